@@ -1,0 +1,188 @@
+#include "CommandLine.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+namespace toporootcli
+{
+
+CommandLine::CommandLine(std::string command, std::string summary)
+  : Command(std::move(command))
+  , Summary(std::move(summary))
+{
+}
+
+void CommandLine::addPositional(const std::string& name, const std::string& help, bool required)
+{
+  Argument a;
+  a.name = name;
+  a.help = help;
+  a.positional = true;
+  a.required = required;
+  this->Arguments.push_back(a);
+}
+
+void CommandLine::addOption(const std::string& name, const std::string& valueName,
+  const std::string& help, const std::string& defaultValue)
+{
+  Argument a;
+  a.name = name;
+  a.valueName = valueName;
+  a.help = help;
+  a.defaultValue = defaultValue;
+  this->Arguments.push_back(a);
+}
+
+void CommandLine::addFlag(const std::string& name, const std::string& help)
+{
+  Argument a;
+  a.name = name;
+  a.help = help;
+  a.flag = true;
+  this->Arguments.push_back(a);
+}
+
+const CommandLine::Argument& CommandLine::find(const std::string& name) const
+{
+  for (const Argument& a : this->Arguments)
+    if (a.name == name)
+      return a;
+  throw std::logic_error("undeclared argument " + name);
+}
+
+void CommandLine::parse(const std::vector<std::string>& args)
+{
+  size_t nextPositional = 0;
+  std::vector<const Argument*> positionals;
+  for (const Argument& a : this->Arguments)
+    if (a.positional)
+      positionals.push_back(&a);
+
+  for (size_t i = 0; i < args.size(); ++i)
+  {
+    const std::string& arg = args[i];
+    if (arg == "-h" || arg == "--help")
+    {
+      this->Help = true;
+      return;
+    }
+    if (arg.size() > 2 && arg.compare(0, 2, "--") == 0)
+    {
+      std::string name = arg.substr(2);
+      std::string value;
+      bool hasValue = false;
+      const size_t eq = name.find('=');
+      if (eq != std::string::npos)
+      {
+        value = name.substr(eq + 1);
+        name = name.substr(0, eq);
+        hasValue = true;
+      }
+      const Argument* option = nullptr;
+      for (const Argument& a : this->Arguments)
+        if (!a.positional && a.name == name)
+          option = &a;
+      if (!option)
+        throw UsageError("unknown option --" + name + " for '" + this->Command + "'.");
+      if (option->flag)
+      {
+        if (hasValue)
+          throw UsageError("--" + name + " takes no value.");
+        this->Values[name] = "1";
+        continue;
+      }
+      if (!hasValue)
+      {
+        if (i + 1 >= args.size())
+          throw UsageError("--" + name + " needs a value (" + option->valueName + ").");
+        value = args[++i];
+      }
+      this->Values[name] = value;
+      continue;
+    }
+    if (nextPositional >= positionals.size())
+      throw UsageError("unexpected argument '" + arg + "' for '" + this->Command + "'.");
+    this->Values[positionals[nextPositional++]->name] = arg;
+  }
+  for (const Argument* p : positionals)
+    if (p->required && !this->Values.count(p->name))
+      throw UsageError("missing argument <" + p->name + "> for '" + this->Command + "'.");
+}
+
+std::string CommandLine::usage() const
+{
+  std::ostringstream s;
+  s << "usage: toporoot " << this->Command;
+  for (const Argument& a : this->Arguments)
+    if (a.positional)
+      s << (a.required ? " <" : " [<") << a.name << (a.required ? ">" : ">]");
+  s << " [options]\n\n" << this->Summary << "\n\n";
+  for (const Argument& a : this->Arguments)
+  {
+    std::string head = a.positional ? "<" + a.name + ">"
+                                    : "--" + a.name + (a.flag ? "" : " " + a.valueName);
+    s << "  " << head;
+    const size_t width = 26;
+    s << (head.size() + 2 < width ? std::string(width - head.size() - 2, ' ') : "\n" + std::string(width, ' '));
+    s << a.help;
+    if (!a.defaultValue.empty())
+      s << " (default " << a.defaultValue << ")";
+    s << "\n";
+  }
+  s << "  -h, --help                show this help\n";
+  return s.str();
+}
+
+bool CommandLine::has(const std::string& name) const
+{
+  return this->Values.count(name) > 0 || !this->find(name).defaultValue.empty();
+}
+
+std::string CommandLine::text(const std::string& name) const
+{
+  const auto it = this->Values.find(name);
+  if (it != this->Values.end())
+    return it->second;
+  const Argument& a = this->find(name);
+  if (a.defaultValue.empty())
+    throw UsageError("--" + name + " is required for '" + this->Command + "'.");
+  return a.defaultValue;
+}
+
+double CommandLine::number(const std::string& name) const
+{
+  const std::string t = this->text(name);
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(t.c_str(), &end);
+  if (t.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
+    throw UsageError("--" + name + " must be a number, not '" + t + "'.");
+  return v;
+}
+
+int CommandLine::integer(const std::string& name) const
+{
+  const std::string t = this->text(name);
+  char* end = nullptr;
+  errno = 0;
+  const long v = std::strtol(t.c_str(), &end, 10);
+  if (t.empty() || *end != '\0' || errno == ERANGE || v < -2147483647L || v > 2147483647L)
+    throw UsageError("--" + name + " must be a whole number, not '" + t + "'.");
+  return static_cast<int>(v);
+}
+
+std::string CommandLine::choice(const std::string& name, const std::vector<std::string>& allowed) const
+{
+  const std::string t = this->text(name);
+  for (const std::string& a : allowed)
+    if (a == t)
+      return t;
+  std::string list;
+  for (const std::string& a : allowed)
+    list += (list.empty() ? "" : ", ") + a;
+  throw UsageError("--" + name + " must be one of " + list + ", not '" + t + "'.");
+}
+
+} // namespace toporootcli

@@ -1,0 +1,70 @@
+// Argument parsing for one `toporoot <command>`: positionals, --options, flags.
+#pragma once
+
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace toporootcli
+{
+
+/// A mistake in how the program was called (exit code 2, usage printed).
+class UsageError : public std::runtime_error
+{
+public:
+  using std::runtime_error::runtime_error;
+};
+
+/// A problem with the input or the run itself (exit code 1).
+class RunError : public std::runtime_error
+{
+public:
+  using std::runtime_error::runtime_error;
+};
+
+class CommandLine
+{
+public:
+  CommandLine(std::string command, std::string summary);
+
+  void addPositional(const std::string& name, const std::string& help, bool required = true);
+  /// --name VALUE (or --name=VALUE). An empty default means "unset".
+  void addOption(const std::string& name, const std::string& valueName, const std::string& help,
+    const std::string& defaultValue = "");
+  void addFlag(const std::string& name, const std::string& help);
+
+  /// Parses the arguments after the command name. Throws UsageError.
+  void parse(const std::vector<std::string>& args);
+
+  bool helpRequested() const { return this->Help; }
+  std::string usage() const;
+
+  bool has(const std::string& name) const;
+  std::string text(const std::string& name) const;
+  double number(const std::string& name) const;
+  int integer(const std::string& name) const;
+  /// One of `allowed` (for enumerated options).
+  std::string choice(const std::string& name, const std::vector<std::string>& allowed) const;
+
+private:
+  struct Argument
+  {
+    std::string name;
+    std::string valueName;
+    std::string help;
+    std::string defaultValue;
+    bool flag = false;
+    bool positional = false;
+    bool required = false;
+  };
+  const Argument& find(const std::string& name) const;
+
+  std::string Command;
+  std::string Summary;
+  std::vector<Argument> Arguments;
+  std::map<std::string, std::string> Values;
+  bool Help = false;
+};
+
+} // namespace toporootcli

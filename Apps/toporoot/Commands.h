@@ -1,0 +1,15 @@
+// The subcommands of `toporoot`; each parses its own arguments.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace toporootcli
+{
+
+using Arguments = std::vector<std::string>;
+
+int runBetti(const Arguments& args);
+int runDemo(const Arguments& args);
+
+} // namespace toporootcli

@@ -1,0 +1,149 @@
+#include "Pipeline.h"
+
+#include "CommandLine.h"
+
+#include "vtkAlgorithm.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
+#include "vtkExecutive.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkOutputWindow.h"
+
+#include <cstdio>
+#include <iostream>
+#include <unistd.h>
+#include <vector>
+
+namespace toporootcli
+{
+namespace
+{
+// "ERROR: In /path/file.cxx, line 12\nvtkClass (0x1234): The message.\n\n"
+// -> "The message."
+std::string plainMessage(const char* text)
+{
+  std::string s = text ? text : "";
+  const size_t header = s.find("): ");
+  if (s.compare(0, 6, "ERROR:") == 0 || s.compare(0, 8, "Warning:") == 0)
+  {
+    if (header != std::string::npos)
+      s = s.substr(header + 3);
+  }
+  while (!s.empty() && (s.back() == '\n' || s.back() == ' '))
+    s.pop_back();
+  return s;
+}
+
+class CapturingOutputWindow : public vtkOutputWindow
+{
+public:
+  static CapturingOutputWindow* New();
+  vtkTypeMacro(CapturingOutputWindow, vtkOutputWindow);
+
+  void DisplayErrorText(const char* text) override
+  {
+    if (this->FirstError.empty())
+      this->FirstError = plainMessage(text);
+  }
+  void DisplayWarningText(const char* text) override
+  {
+    std::cerr << "toporoot: warning: " << plainMessage(text) << "\n";
+  }
+  void DisplayGenericWarningText(const char* text) override { this->DisplayWarningText(text); }
+  void DisplayText(const char* text) override { std::cerr << text; }
+  void DisplayDebugText(const char*) override {}
+
+  std::string TakeError()
+  {
+    std::string e;
+    e.swap(this->FirstError);
+    return e;
+  }
+
+private:
+  std::string FirstError;
+};
+vtkStandardNewMacro(CapturingOutputWindow);
+
+CapturingOutputWindow* captureWindow = nullptr;
+
+struct ProgressState
+{
+  bool Terminal = false;
+  int LastPercent = -1;
+  std::string Label;
+};
+
+void onProgress(vtkObject* caller, unsigned long, void* clientData, void* callData)
+{
+  auto* state = static_cast<ProgressState*>(clientData);
+  const double fraction = *static_cast<double*>(callData);
+  const int percent = static_cast<int>(fraction * 100.0 + 0.5);
+  auto* algorithm = static_cast<vtkAlgorithm*>(caller);
+  std::string label = algorithm->GetClassName();
+  if (label.compare(0, 3, "vtk") == 0)
+    label = label.substr(3);
+  if (percent == state->LastPercent && label == state->Label)
+    return;
+  state->LastPercent = percent;
+  state->Label = label;
+  const int width = 30;
+  const int filled = percent * width / 100;
+  std::fprintf(stderr, "\r%-24s [%s%s] %3d%%", label.c_str(), std::string(filled, '#').c_str(),
+    std::string(width - filled, ' ').c_str(), percent);
+  std::fflush(stderr);
+}
+
+void collectUpstream(vtkAlgorithm* algorithm, std::vector<vtkAlgorithm*>& all)
+{
+  for (vtkAlgorithm* a : all)
+    if (a == algorithm)
+      return;
+  all.push_back(algorithm);
+  for (int port = 0; port < algorithm->GetNumberOfInputPorts(); ++port)
+    for (int c = 0; c < algorithm->GetNumberOfInputConnections(port); ++c)
+      if (vtkAlgorithm* up = algorithm->GetInputAlgorithm(port, c))
+        collectUpstream(up, all);
+}
+} // namespace
+
+void installMessageCapture()
+{
+  if (!captureWindow)
+  {
+    captureWindow = CapturingOutputWindow::New();
+    vtkOutputWindow::SetInstance(captureWindow);
+  }
+}
+
+void runPipeline(vtkAlgorithm* algorithm, bool showProgress)
+{
+  installMessageCapture();
+  captureWindow->TakeError();
+  ProgressState state;
+  state.Terminal = showProgress && isatty(fileno(stderr));
+  std::vector<vtkAlgorithm*> stages;
+  collectUpstream(algorithm, stages);
+  vtkNew<vtkCallbackCommand> progress;
+  progress->SetCallback(onProgress);
+  progress->SetClientData(&state);
+  std::vector<unsigned long> tags;
+  if (state.Terminal)
+    for (vtkAlgorithm* a : stages)
+      tags.push_back(a->AddObserver(vtkCommand::ProgressEvent, progress));
+
+  const bool updated = algorithm->GetExecutive()->Update() != 0;
+  if (state.Terminal)
+  {
+    std::fprintf(stderr, "\r%*s\r", 24 + 40, "");
+    std::fflush(stderr);
+    for (size_t i = 0; i < stages.size(); ++i)
+      stages[i]->RemoveObserver(tags[i]);
+  }
+  const std::string error = captureWindow->TakeError();
+  if (!updated || !error.empty())
+    throw RunError(error.empty() ? std::string("the computation failed.") : error);
+}
+
+} // namespace toporootcli

@@ -1,0 +1,116 @@
+#include "ResultTable.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <iomanip>
+
+namespace toporootcli
+{
+namespace
+{
+bool looksNumeric(const std::string& s)
+{
+  if (s.empty())
+    return false;
+  char* end = nullptr;
+  std::strtod(s.c_str(), &end);
+  return *end == '\0';
+}
+
+std::string jsonString(const std::string& s)
+{
+  std::string out = "\"";
+  for (char c : s)
+  {
+    if (c == '"' || c == '\\')
+      out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string csvCell(const std::string& s)
+{
+  if (s.find_first_of(",\"\n") == std::string::npos)
+    return s;
+  std::string out = "\"";
+  for (char c : s)
+  {
+    if (c == '"')
+      out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+} // namespace
+
+ResultTable::ResultTable(std::vector<std::string> columns)
+  : Columns(std::move(columns))
+{
+}
+
+void ResultTable::addRow(std::vector<std::string> cells)
+{
+  cells.resize(this->Columns.size());
+  this->Rows.push_back(std::move(cells));
+}
+
+const std::vector<std::string>& ResultTable::formats()
+{
+  static const std::vector<std::string> f = { "table", "csv", "json" };
+  return f;
+}
+
+void ResultTable::print(std::ostream& out, const std::string& format) const
+{
+  const size_t n = this->Columns.size();
+  if (format == "csv")
+  {
+    for (size_t c = 0; c < n; ++c)
+      out << (c ? "," : "") << csvCell(this->Columns[c]);
+    out << "\n";
+    for (const auto& row : this->Rows)
+    {
+      for (size_t c = 0; c < n; ++c)
+        out << (c ? "," : "") << csvCell(row[c]);
+      out << "\n";
+    }
+    return;
+  }
+  if (format == "json")
+  {
+    for (const auto& row : this->Rows)
+    {
+      out << "{";
+      for (size_t c = 0; c < n; ++c)
+        out << (c ? ", " : "") << jsonString(this->Columns[c]) << ": "
+            << (looksNumeric(row[c]) ? row[c] : jsonString(row[c]));
+      out << "}\n";
+    }
+    return;
+  }
+  std::vector<size_t> width(n);
+  for (size_t c = 0; c < n; ++c)
+  {
+    width[c] = this->Columns[c].size();
+    for (const auto& row : this->Rows)
+      width[c] = std::max(width[c], row[c].size());
+  }
+  auto line = [&](const std::vector<std::string>& cells, bool header) {
+    for (size_t c = 0; c < n; ++c)
+    {
+      const bool right = !header && looksNumeric(cells[c]);
+      out << (c ? "  " : "") << (right ? std::right : std::left) << std::setw(int(width[c]))
+          << cells[c];
+    }
+    out << std::left << "\n";
+  };
+  line(this->Columns, true);
+  for (size_t c = 0; c < n; ++c)
+    out << (c ? "  " : "") << std::string(width[c], '-');
+  out << "\n";
+  for (const auto& row : this->Rows)
+    line(row, false);
+}
+
+} // namespace toporootcli

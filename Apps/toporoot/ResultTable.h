@@ -1,0 +1,26 @@
+// Printing result rows as an aligned table, CSV or JSON lines.
+#pragma once
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace toporootcli
+{
+
+class ResultTable
+{
+public:
+  explicit ResultTable(std::vector<std::string> columns);
+  void addRow(std::vector<std::string> cells);
+  /// format: "table" (aligned, for people), "csv" or "json" (one object per line).
+  void print(std::ostream& out, const std::string& format) const;
+
+  static const std::vector<std::string>& formats();
+
+private:
+  std::vector<std::string> Columns;
+  std::vector<std::vector<std::string>> Rows;
+};
+
+} // namespace toporootcli

@@ -1,0 +1,72 @@
+// toporoot: the command-line front end of the TopoRoot filters.
+#include "CommandLine.h"
+#include "Commands.h"
+#include "Pipeline.h"
+
+#include "Version.h"
+
+#include <cstring>
+#include <iostream>
+
+namespace
+{
+struct Command
+{
+  const char* name;
+  const char* summary;
+  int (*run)(const toporootcli::Arguments&);
+};
+
+const Command kCommands[] = {
+  { "demo", "run the pipeline on generated shapes with known topology", toporootcli::runDemo },
+  { "betti", "Betti numbers of a thresholded 3D image", toporootcli::runBetti },
+};
+
+void printUsage(std::ostream& out)
+{
+  out << "usage: toporoot <command> [arguments] [options]\n\n"
+         "Plant root architecture and voxel topology from 3D images.\n\ncommands:\n";
+  for (const Command& c : kCommands)
+    out << "  " << c.name << std::string(12 - std::strlen(c.name), ' ') << c.summary << "\n";
+  out << "\n'toporoot <command> --help' describes a command; 'toporoot --version' prints the version.\n";
+}
+} // namespace
+
+int main(int argc, char** argv)
+{
+  toporootcli::installMessageCapture();
+  if (argc < 2 || !std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "--help"))
+  {
+    printUsage(argc < 2 ? std::cerr : std::cout);
+    return argc < 2 ? 2 : 0;
+  }
+  if (!std::strcmp(argv[1], "--version"))
+  {
+    std::cout << "toporoot " << toporoot::kVersion << "\n";
+    return 0;
+  }
+  const toporootcli::Arguments args(argv + 2, argv + argc);
+  for (const Command& c : kCommands)
+  {
+    if (std::strcmp(argv[1], c.name) != 0)
+      continue;
+    try
+    {
+      return c.run(args);
+    }
+    catch (const toporootcli::UsageError& e)
+    {
+      std::cerr << "toporoot " << c.name << ": error: " << e.what() << "\n"
+                << "Run 'toporoot " << c.name << " --help' for usage.\n";
+      return 2;
+    }
+    catch (const std::exception& e)
+    {
+      std::cerr << "toporoot " << c.name << ": error: " << e.what() << "\n";
+      return 1;
+    }
+  }
+  std::cerr << "toporoot: error: unknown command '" << argv[1] << "'.\n";
+  printUsage(std::cerr);
+  return 2;
+}

@@ -1,0 +1,30 @@
+# toporoot::Core — every algorithm, in plain C++17 (no VTK, no ITK), so it can be
+# tested alone and linked into the VTK modules, the CLI and the benchmarks.
+add_library(TopoRootCore STATIC
+  BettiNumbers.cpp
+  FileSeries.cpp
+  ConnectedComponents.cpp
+  Grid.cpp
+  SimplePoint.cpp
+)
+add_library(toporoot::Core ALIAS TopoRootCore)
+configure_file(Version.h.in "${CMAKE_CURRENT_BINARY_DIR}/Version.h" @ONLY)
+target_include_directories(TopoRootCore PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}>
+  $<INSTALL_INTERFACE:include/toporoot>)
+target_compile_features(TopoRootCore PUBLIC cxx_std_17)
+# Linked into shared VTK modules, so position independent.
+set_target_properties(TopoRootCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
+find_package(Threads REQUIRED)
+target_link_libraries(TopoRootCore PUBLIC Threads::Threads)
+
+if(NOT TOPOROOT_CORE_ONLY)
+  # Same export set as the VTK modules, which link it.
+  install(TARGETS TopoRootCore EXPORT TopoRoot
+    ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
+  install(FILES
+    BettiNumbers.h ConnectedComponents.h FileSeries.h Grid.h Progress.h SimplePoint.h
+    "${CMAKE_CURRENT_BINARY_DIR}/Version.h"
+    DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/toporoot")
+endif()

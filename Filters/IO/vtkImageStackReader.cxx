@@ -1,0 +1,416 @@
+#include "vtkImageStackReader.h"
+
+#include "FileSeries.h"
+
+#include "vtkDataArray.h"
+#include "vtkDataObject.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStructuredPoints.h"
+#include "vtkStructuredPointsReader.h"
+#include "vtkXMLImageDataReader.h"
+
+#include "itkImageIOBase.h"
+#include "itkImageIOFactory.h"
+#include "itkMetaImageIOFactory.h"
+#include "itkNiftiImageIOFactory.h"
+#include "itkNrrdImageIOFactory.h"
+#include "itkPNGImageIOFactory.h"
+#include "itkTIFFImageIOFactory.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <mutex>
+#include <sstream>
+
+vtkStandardNewMacro(vtkImageStackReader);
+
+namespace
+{
+const std::vector<std::string> kSliceExtensions = { ".png", ".tif", ".tiff" };
+const std::vector<std::string> kITKVolumeExtensions = { ".mha", ".mhd", ".nrrd", ".nhdr", ".nii",
+  ".nii.gz" };
+
+// The application does not go through ITK's CMake factory registration, so
+// the IO classes we support are registered explicitly, once.
+void registerImageIOFactories()
+{
+  static std::once_flag once;
+  std::call_once(once, [] {
+    itk::PNGImageIOFactory::RegisterOneFactory();
+    itk::TIFFImageIOFactory::RegisterOneFactory();
+    itk::MetaImageIOFactory::RegisterOneFactory();
+    itk::NrrdImageIOFactory::RegisterOneFactory();
+    itk::NiftiImageIOFactory::RegisterOneFactory();
+  });
+}
+
+int vtkTypeOf(itk::IOComponentEnum component)
+{
+  switch (component)
+  {
+    case itk::IOComponentEnum::UCHAR:
+      return VTK_UNSIGNED_CHAR;
+    case itk::IOComponentEnum::CHAR:
+      return VTK_SIGNED_CHAR;
+    case itk::IOComponentEnum::USHORT:
+      return VTK_UNSIGNED_SHORT;
+    case itk::IOComponentEnum::SHORT:
+      return VTK_SHORT;
+    case itk::IOComponentEnum::UINT:
+      return VTK_UNSIGNED_INT;
+    case itk::IOComponentEnum::INT:
+      return VTK_INT;
+    case itk::IOComponentEnum::FLOAT:
+      return VTK_FLOAT;
+    case itk::IOComponentEnum::DOUBLE:
+      return VTK_DOUBLE;
+    default:
+      return 0;
+  }
+}
+
+// First line of an ITK exception description: the rest is a stack of locations.
+std::string describe(const itk::ExceptionObject& e)
+{
+  std::string d = e.GetDescription();
+  const size_t nl = d.find('\n');
+  return nl == std::string::npos ? d : d.substr(0, nl);
+}
+
+// 2D image files store the top row first; VTK (and ParaView's own PNG/TIFF
+// readers) put row 0 at the bottom. Flipping keeps slices read here aligned
+// with the same files opened by ParaView.
+void flipRows(char* slice, size_t rowBytes, int rows)
+{
+  std::vector<char> tmp(rowBytes);
+  for (int top = 0, bottom = rows - 1; top < bottom; ++top, --bottom)
+  {
+    char* a = slice + top * rowBytes;
+    char* b = slice + bottom * rowBytes;
+    std::copy(a, a + rowBytes, tmp.data());
+    std::copy(b, b + rowBytes, a);
+    std::copy(tmp.data(), tmp.data() + rowBytes, b);
+  }
+}
+
+bool contains(const std::vector<std::string>& list, const std::string& s)
+{
+  return std::find(list.begin(), list.end(), s) != list.end();
+}
+
+itk::ImageIOBase::Pointer openImageIO(const std::string& file, std::string& error)
+{
+  registerImageIOFactories();
+  itk::ImageIOBase::Pointer io =
+    itk::ImageIOFactory::CreateImageIO(file.c_str(), itk::IOFileModeEnum::ReadMode);
+  if (!io)
+  {
+    error = "'" + file + "' is not an image that can be read (PNG, TIFF, MetaImage, NRRD, NIfTI).";
+    return nullptr;
+  }
+  io->SetFileName(file);
+  return io;
+}
+
+// Opens `file` and reads its header: size, spacing, origin, VTK scalar type.
+// Returns the ImageIO, ready to read pixels, or null with `error` set.
+itk::ImageIOBase::Pointer readImageInformation(const std::string& file, int dims[3],
+  double spacing[3], double origin[3], int& vtkType, std::string& error)
+{
+  itk::ImageIOBase::Pointer io = openImageIO(file, error);
+  if (!io)
+    return nullptr;
+  try
+  {
+    io->ReadImageInformation();
+  }
+  catch (const itk::ExceptionObject& e)
+  {
+    error = "Cannot read '" + file + "': " + describe(e);
+    return nullptr;
+  }
+  if (io->GetNumberOfComponents() != 1)
+  {
+    std::ostringstream s;
+    s << "'" << file << "' has " << io->GetNumberOfComponents() << " components per pixel ("
+      << itk::ImageIOBase::GetPixelTypeAsString(io->GetPixelType())
+      << "); a single-component grayscale image is needed.";
+    error = s.str();
+    return nullptr;
+  }
+  vtkType = vtkTypeOf(io->GetComponentType());
+  if (vtkType == 0)
+  {
+    error = "'" + file + "' has pixel type " +
+      itk::ImageIOBase::GetComponentTypeAsString(io->GetComponentType()) +
+      ", which is not supported (8/16/32-bit integers, float, double).";
+    return nullptr;
+  }
+  const unsigned int n = io->GetNumberOfDimensions();
+  for (unsigned int d = 3; d < n; ++d)
+  {
+    if (io->GetDimensions(d) > 1)
+    {
+      error = "'" + file + "' has more than three dimensions.";
+      return nullptr;
+    }
+  }
+  for (unsigned int d = 0; d < 3; ++d)
+  {
+    dims[d] = d < n ? static_cast<int>(io->GetDimensions(d)) : 1;
+    spacing[d] = d < n ? io->GetSpacing(d) : 1.0;
+    origin[d] = d < n ? io->GetOrigin(d) : 0.0;
+  }
+  return io;
+}
+} // namespace
+
+vtkImageStackReader::vtkImageStackReader()
+{
+  this->SetNumberOfInputPorts(0);
+}
+
+void vtkImageStackReader::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << this->FileName << "\n";
+  os << indent << "SliceSpacing: " << this->SliceSpacing << "\n";
+  os << indent << "NumberOfFiles: " << this->Files.size() << "\n";
+}
+
+bool vtkImageStackReader::CanReadFile(const char* path)
+{
+  if (!path)
+    return false;
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec) || toporoot::isWildcardPattern(path))
+    return true;
+  const std::string ext = toporoot::fileExtension(path);
+  return contains(kSliceExtensions, ext) || contains(kITKVolumeExtensions, ext) ||
+    ext == ".vti" || ext == ".vtk";
+}
+
+bool vtkImageStackReader::ResolveFiles(std::string& error)
+{
+  this->Files.clear();
+  this->IsStack = false;
+  if (this->FileName.empty())
+  {
+    error = "No file name was given.";
+    return false;
+  }
+  std::error_code ec;
+  const bool isDirectory = std::filesystem::is_directory(this->FileName, ec);
+  if (isDirectory || toporoot::isWildcardPattern(this->FileName))
+  {
+    try
+    {
+      this->Files = toporoot::listSeries(this->FileName, kSliceExtensions);
+    }
+    catch (const std::exception& e)
+    {
+      error = e.what();
+      return false;
+    }
+    if (this->Files.empty())
+    {
+      error = "'" + this->FileName + "' holds no PNG or TIFF slices.";
+      return false;
+    }
+    this->IsStack = true;
+    return true;
+  }
+  if (!std::filesystem::exists(this->FileName, ec))
+  {
+    error = "File '" + this->FileName + "' does not exist.";
+    return false;
+  }
+  this->Files = { this->FileName };
+  // A single 2D file is a stack of one slice.
+  this->IsStack = contains(kSliceExtensions, toporoot::fileExtension(this->FileName));
+  return true;
+}
+
+bool vtkImageStackReader::ReadVTKFile(std::string& error)
+{
+  const std::string& file = this->Files.front();
+  vtkSmartPointer<vtkImageData> image;
+  if (toporoot::fileExtension(file) == ".vti")
+  {
+    vtkNew<vtkXMLImageDataReader> reader;
+    if (!reader->CanReadFile(file.c_str()))
+    {
+      error = "'" + file + "' is not a VTK XML image file.";
+      return false;
+    }
+    reader->SetFileName(file.c_str());
+    reader->Update();
+    image = reader->GetOutput();
+  }
+  else
+  {
+    vtkNew<vtkStructuredPointsReader> reader;
+    reader->SetFileName(file.c_str());
+    if (!reader->IsFileStructuredPoints())
+    {
+      error = "'" + file + "' is not a legacy VTK image (STRUCTURED_POINTS) file.";
+      return false;
+    }
+    reader->Update();
+    image = reader->GetOutput();
+  }
+  if (!image || image->GetNumberOfPoints() == 0)
+  {
+    error = "'" + file + "' holds no image data.";
+    return false;
+  }
+  this->VTKImage = image;
+  return true;
+}
+
+int vtkImageStackReader::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  std::string error;
+  this->VTKImage = nullptr;
+  if (!this->ResolveFiles(error))
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+  const std::string ext = toporoot::fileExtension(this->Files.front());
+  Header& h = this->Info;
+  if (!this->IsStack && (ext == ".vti" || ext == ".vtk"))
+  {
+    if (!this->ReadVTKFile(error))
+    {
+      vtkErrorMacro(<< error);
+      return 0;
+    }
+    this->VTKImage->GetDimensions(h.Dims);
+    this->VTKImage->GetSpacing(h.Spacing);
+    this->VTKImage->GetOrigin(h.Origin);
+    vtkDataArray* scalars = this->VTKImage->GetPointData()->GetScalars();
+    h.VTKType = scalars ? scalars->GetDataType() : VTK_DOUBLE;
+  }
+  else
+  {
+    if (!readImageInformation(this->Files.front(), h.Dims, h.Spacing, h.Origin, h.VTKType, error))
+    {
+      vtkErrorMacro(<< error);
+      return 0;
+    }
+    if (this->IsStack)
+    {
+      if (h.Dims[2] != 1)
+      {
+        vtkErrorMacro(<< "'" << this->Files.front() << "' is a 3D image, not a 2D slice.");
+        return 0;
+      }
+      h.Dims[2] = static_cast<int>(this->Files.size());
+      h.Spacing[2] = this->SliceSpacing;
+      h.Origin[2] = 0.0;
+    }
+  }
+  const int extent[6] = { 0, h.Dims[0] - 1, 0, h.Dims[1] - 1, 0, h.Dims[2] - 1 };
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  outInfo->Set(vtkDataObject::SPACING(), h.Spacing, 3);
+  outInfo->Set(vtkDataObject::ORIGIN(), h.Origin, 3);
+  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, h.VTKType, 1);
+  return 1;
+}
+
+bool vtkImageStackReader::ReadStack(vtkImageData* output, std::string& error)
+{
+  const Header& h = this->Info;
+  output->SetDimensions(h.Dims);
+  output->SetSpacing(h.Spacing);
+  output->SetOrigin(h.Origin);
+  vtkSmartPointer<vtkDataArray> values =
+    vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(h.VTKType));
+  values->SetName("Intensity");
+  const vtkIdType sliceVoxels = static_cast<vtkIdType>(h.Dims[0]) * h.Dims[1];
+  values->SetNumberOfTuples(sliceVoxels * h.Dims[2]);
+  char* buffer = static_cast<char*>(values->GetVoidPointer(0));
+  const vtkIdType sliceBytes = sliceVoxels * values->GetDataTypeSize();
+
+  const size_t fileCount = this->Files.size();
+  for (size_t k = 0; k < fileCount; ++k)
+  {
+    const std::string& file = this->Files[k];
+    Header slice;
+    itk::ImageIOBase::Pointer io =
+      readImageInformation(file, slice.Dims, slice.Spacing, slice.Origin, slice.VTKType, error);
+    if (!io)
+      return false;
+    try
+    {
+      const bool sameSize = slice.Dims[0] == h.Dims[0] && slice.Dims[1] == h.Dims[1] &&
+        (this->IsStack ? slice.Dims[2] == 1 : slice.Dims[2] == h.Dims[2]);
+      if (!sameSize || slice.VTKType != h.VTKType)
+      {
+        std::ostringstream s;
+        s << "Slice '" << file << "' is " << slice.Dims[0] << "x" << slice.Dims[1] << " of type "
+          << vtkImageScalarTypeNameMacro(slice.VTKType) << " but '" << this->Files.front()
+          << "' is " << h.Dims[0] << "x" << h.Dims[1] << " of type "
+          << vtkImageScalarTypeNameMacro(h.VTKType) << ": all slices must match.";
+        error = s.str();
+        return false;
+      }
+      const unsigned int dims = io->GetNumberOfDimensions();
+      itk::ImageIORegion region(dims);
+      for (unsigned int d = 0; d < dims; ++d)
+      {
+        region.SetIndex(d, 0);
+        region.SetSize(d, io->GetDimensions(d));
+      }
+      io->SetIORegion(region);
+      char* target = buffer + (this->IsStack ? k * sliceBytes : 0);
+      io->Read(target);
+      if (this->IsStack)
+      {
+        flipRows(target, h.Dims[0] * values->GetDataTypeSize(), h.Dims[1]);
+      }
+    }
+    catch (const itk::ExceptionObject& e)
+    {
+      error = "Cannot read '" + file + "': " + describe(e);
+      return false;
+    }
+    this->UpdateProgress(static_cast<double>(k + 1) / fileCount);
+    if (this->CheckAbort())
+      return true;
+  }
+  output->GetPointData()->SetScalars(values);
+  return true;
+}
+
+int vtkImageStackReader::RequestData(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkImageData* output = vtkImageData::GetData(outputVector);
+  if (this->VTKImage)
+  {
+    output->ShallowCopy(this->VTKImage);
+    return 1;
+  }
+  if (this->Files.empty())
+  {
+    vtkErrorMacro(<< "No image to read: " << (this->FileName.empty() ? "no file name" : this->FileName));
+    return 0;
+  }
+  std::string error;
+  if (!this->ReadStack(output, error))
+  {
+    output->Initialize();
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+  return 1;
+}

@@ -1,0 +1,8 @@
+vtk_module_add_module(TopoRoot::FiltersTopology
+  CLASSES
+    vtkBettiNumbers
+  NOWRAP_CLASSES
+    vtkTopoRootFieldData
+    vtkTopoRootImageInput
+    vtkTopoRootProgress)
+vtk_module_link(TopoRoot::FiltersTopology PUBLIC toporoot::Core)

@@ -1,0 +1,149 @@
+#include "vtkTopoRootImageInput.h"
+
+#include "vtkDataArray.h"
+#include "vtkDataObject.h"
+#include "vtkImageData.h"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace
+{
+std::string arrayName(vtkDataArray* a)
+{
+  return a->GetName() ? std::string("'") + a->GetName() + "'" : std::string("(unnamed)");
+}
+
+// Applies `visit(index, value)` to every value, reading the buffer directly
+// when the array is a plain contiguous one (all arrays our readers make).
+template <typename Visit>
+void forEachValue(vtkDataArray* array, Visit&& visit)
+{
+  const vtkIdType n = array->GetNumberOfTuples();
+  if (array->HasStandardMemoryLayout())
+  {
+    switch (array->GetDataType())
+    {
+      vtkTemplateMacro({
+        const auto* values = static_cast<const VTK_TT*>(array->GetVoidPointer(0));
+        for (vtkIdType i = 0; i < n; ++i)
+          visit(i, static_cast<double>(values[i]));
+      });
+      default:
+        break;
+    }
+    return;
+  }
+  for (vtkIdType i = 0; i < n; ++i)
+    visit(i, array->GetComponent(i, 0));
+}
+} // namespace
+
+vtkTopoRootImageInput::vtkTopoRootImageInput(
+  vtkImageData* image, vtkDataArray* scalars, int association)
+  : Scalars(scalars)
+{
+  if (!image)
+  {
+    this->Error = "The input is not an image (vtkImageData).";
+    return;
+  }
+  if (!scalars)
+  {
+    this->Error = "The input image has no scalar array to process; select a point-data array.";
+    return;
+  }
+  if (scalars->GetNumberOfComponents() != 1)
+  {
+    std::ostringstream s;
+    s << "Array " << arrayName(scalars) << " has " << scalars->GetNumberOfComponents()
+      << " components; a single-component (grayscale or mask) array is needed.";
+    this->Error = s.str();
+    return;
+  }
+  int dims[3];
+  image->GetDimensions(dims);
+  const bool cells = association == vtkDataObject::FIELD_ASSOCIATION_CELLS;
+  if (cells)
+  {
+    for (int& d : dims)
+      d = d > 1 ? d - 1 : d;
+  }
+  this->Dims = { dims[0], dims[1], dims[2] };
+  if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
+  {
+    this->Error = "The image is " + this->Dims.toString() +
+      " voxels: a 3D image (at least 2 voxels along each axis) is needed.";
+    return;
+  }
+  if (scalars->GetNumberOfTuples() != this->Dims.voxelCount())
+  {
+    this->Error = "Array " + arrayName(scalars) + " does not have one value per voxel.";
+    return;
+  }
+  this->ScanValues();
+}
+
+void vtkTopoRootImageInput::ScanValues()
+{
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -lo;
+  bool nan = false;
+  forEachValue(this->Scalars, [&](vtkIdType, double v) {
+    if (std::isnan(v))
+    {
+      nan = true;
+      return;
+    }
+    lo = v < lo ? v : lo;
+    hi = v > hi ? v : hi;
+  });
+  if (nan)
+  {
+    this->Error = "Array " + arrayName(this->Scalars) +
+      " contains NaN values; replace them (e.g. with the background value) first.";
+    return;
+  }
+  this->Minimum = lo;
+  this->Maximum = hi;
+}
+
+std::vector<uint8_t> vtkTopoRootImageInput::ThresholdMask(double threshold) const
+{
+  std::vector<uint8_t> mask(static_cast<size_t>(this->Dims.voxelCount()));
+  forEachValue(this->Scalars, [&](vtkIdType i, double v) { mask[i] = v >= threshold ? 1 : 0; });
+  return mask;
+}
+
+std::vector<float> vtkTopoRootImageInput::Intensities() const
+{
+  std::vector<float> values(static_cast<size_t>(this->Dims.voxelCount()));
+  forEachValue(this->Scalars, [&](vtkIdType i, double v) { values[i] = static_cast<float>(v); });
+  return values;
+}
+
+std::string vtkTopoRootImageInput::CheckThreshold(const char* name, double threshold) const
+{
+  std::ostringstream s;
+  if (!std::isfinite(threshold))
+  {
+    s << name << " must be a finite number.";
+  }
+  else if (threshold > this->Maximum)
+  {
+    s << name << " = " << threshold << " is above the largest value " << this->Maximum
+      << " of array " << arrayName(this->Scalars) << ", so the shape would be empty.";
+  }
+  else if (threshold <= this->Minimum && this->Minimum < this->Maximum)
+  {
+    s << name << " = " << threshold << " is at or below the smallest value " << this->Minimum
+      << " of array " << arrayName(this->Scalars) << ", so every voxel would be in the shape.";
+  }
+  else if (this->Minimum == this->Maximum)
+  {
+    s << "Array " << arrayName(this->Scalars) << " is constant (" << this->Minimum
+      << "): there is no shape to separate from the background.";
+  }
+  return s.str();
+}

@@ -1,0 +1,58 @@
+/**
+ * @class   vtkTopoRootImageInput
+ * @brief   Checks a vtkImageData scalar array and views it as a core voxel grid.
+ *
+ * Every TopoRoot image filter starts the same way: the input must be a 3D
+ * image with one single-component numeric array on its points (or cells),
+ * free of NaN. This class performs those checks, reports the first problem
+ * as one readable sentence, and converts the array into what core wants: a
+ * binary mask for a threshold, or float intensities.
+ */
+#ifndef vtkTopoRootImageInput_h
+#define vtkTopoRootImageInput_h
+
+#include "Grid.h"
+#include "TopoRootFiltersTopologyModule.h" // for export macro
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+class vtkDataArray;
+class vtkImageData;
+
+class TOPOROOTFILTERSTOPOLOGY_EXPORT vtkTopoRootImageInput
+{
+public:
+  /// `association` is vtkDataObject::FIELD_ASSOCIATION_POINTS or _CELLS.
+  vtkTopoRootImageInput(vtkImageData* image, vtkDataArray* scalars, int association);
+
+  /// False when the input cannot be processed; GetError() says why.
+  bool IsValid() const { return this->Error.empty(); }
+  const std::string& GetError() const { return this->Error; }
+
+  toporoot::GridDims GetDims() const { return this->Dims; }
+  /// Smallest and largest value of the array (valid inputs only).
+  double GetMinimum() const { return this->Minimum; }
+  double GetMaximum() const { return this->Maximum; }
+  vtkDataArray* GetScalars() const { return this->Scalars; }
+
+  /// 1 where the value is >= threshold, 0 elsewhere.
+  std::vector<uint8_t> ThresholdMask(double threshold) const;
+  /// The values as float (exact for integer types up to 24 bits).
+  std::vector<float> Intensities() const;
+
+  /// Error sentence for a threshold that leaves the shape empty or full, or "".
+  std::string CheckThreshold(const char* name, double threshold) const;
+
+private:
+  void ScanValues();
+
+  vtkDataArray* Scalars = nullptr;
+  toporoot::GridDims Dims;
+  double Minimum = 0.0;
+  double Maximum = 0.0;
+  std::string Error;
+};
+
+#endif

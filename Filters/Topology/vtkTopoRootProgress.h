@@ -1,0 +1,31 @@
+/**
+ * @class   vtkTopoRootProgress
+ * @brief   Forwards progress of a core computation to a vtkAlgorithm.
+ *
+ * Core algorithms report through toporoot::ProgressSink; this sink calls
+ * UpdateProgress on the algorithm (so ParaView's progress bar moves and
+ * ProgressEvent observers fire) and asks CheckAbort whether to stop.
+ */
+#ifndef vtkTopoRootProgress_h
+#define vtkTopoRootProgress_h
+
+#include "Progress.h"
+#include "TopoRootFiltersTopologyModule.h" // for export macro
+
+class vtkAlgorithm;
+
+class TOPOROOTFILTERSTOPOLOGY_EXPORT vtkTopoRootProgress : public toporoot::ProgressSink
+{
+public:
+  /// Progress of the computation is mapped onto [begin, end] of the algorithm's.
+  explicit vtkTopoRootProgress(vtkAlgorithm* algorithm, double begin = 0.0, double end = 1.0);
+  void update(double fraction) override;
+  bool abortRequested() override;
+
+private:
+  vtkAlgorithm* Algorithm;
+  double Begin;
+  double End;
+};
+
+#endif

@@ -1,0 +1,29 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="sources">
+    <SourceProxy name="TopoRootImageStackReader" class="vtkImageStackReader"
+                 label="TopoRoot Image Stack Reader">
+      <Documentation short_help="Reads a 3D image from a folder of 2D slices or a 3D file.">
+        Reads a directory of PNG or TIFF slices (natural order), a wildcard pattern such
+        as scan/img_*.tif, or a 3D image file (.mha/.mhd, .nrrd/.nhdr, .nii/.nii.gz,
+        .vti, legacy .vtk). The pixel type, spacing and origin are kept; the slices of a
+        stack are SliceSpacing apart.
+      </Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName"
+                            number_of_elements="1" animateable="0" panel_visibility="default">
+        <FileListDomain name="files"/>
+        <Hints>
+          <UseDirectoryName/>
+        </Hints>
+        <Documentation>Directory of slices, wildcard pattern, or 3D image file.</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="SliceSpacing" command="SetSliceSpacing"
+                            number_of_elements="1" default_values="1.0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Distance between consecutive slices of a 2D stack.</Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="TopoRoot"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

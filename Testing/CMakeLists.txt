@@ -1,0 +1,25 @@
+add_subdirectory(Cxx)
+add_subdirectory(Python)
+
+# The core tests again, built with ASan + UBSan in a nested build, so one
+# `ctest` run covers both. Core only: it stays quick.
+if(TOPOROOT_SANITIZER_TESTS)
+  set(_sanitize "-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer")
+  set(_launcher "")
+  if(CMAKE_CXX_COMPILER_LAUNCHER)
+    set(_launcher "-DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}")
+  endif()
+  add_test(NAME core.sanitizers
+    COMMAND "${CMAKE_CTEST_COMMAND}"
+      --build-and-test "${CMAKE_SOURCE_DIR}" "${CMAKE_BINARY_DIR}/sanitizers"
+      --build-generator "${CMAKE_GENERATOR}"
+      --build-noclean
+      --build-options
+        -DTOPOROOT_CORE_ONLY=ON
+        -DCMAKE_BUILD_TYPE=RelWithDebInfo
+        "-DCMAKE_CXX_FLAGS=${_sanitize}"
+        "-DCMAKE_EXE_LINKER_FLAGS=${_sanitize}"
+        ${_launcher}
+      --test-command "${CMAKE_CTEST_COMMAND}" --output-on-failure -j2)
+  set_tests_properties(core.sanitizers PROPERTIES TIMEOUT 1800)
+endif()

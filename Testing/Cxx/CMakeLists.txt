@@ -1,0 +1,14 @@
+# GoogleTest suites of the core library (no VTK). They also run in a second
+# build with AddressSanitizer and UndefinedBehaviorSanitizer (see Testing/).
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(TopoRootCoreTests
+  TestBettiNumbers.cpp
+  TestFileSeries.cpp
+  TestSimplePoint.cpp)
+target_link_libraries(TopoRootCoreTests PRIVATE toporoot::Core GTest::gtest_main)
+gtest_discover_tests(TopoRootCoreTests
+  TEST_PREFIX "core."
+  DISCOVERY_TIMEOUT 120
+  PROPERTIES TIMEOUT 600)

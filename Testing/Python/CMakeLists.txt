@@ -1,0 +1,27 @@
+# Python tests: the `toporoot` package under Debian's system python3 (which
+# sees ParaView's VTK), the CLI driven from Python, and the plugin in pvpython.
+# Tests needing ../shared/data exit with 77 and show as skipped without it.
+find_program(TOPOROOT_PVPYTHON pvpython REQUIRED)
+set(_pythonpath "${CMAKE_BINARY_DIR}/${TOPOROOT_PYTHON_DESTINATION}:${CMAKE_CURRENT_SOURCE_DIR}")
+set(_environment
+  "PYTHONPATH=${_pythonpath}"
+  "TOPOROOT_DATA_DIR=${TOPOROOT_DATA_DIR}"
+  "TOPOROOT_CLI=$<TARGET_FILE:toporoot>")
+
+foreach(_name betti_oracle filters reader real_data cli)
+  add_test(NAME python.${_name}
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_${_name}.py")
+  set_tests_properties(python.${_name} PROPERTIES
+    ENVIRONMENT "${_environment}"
+    SKIP_RETURN_CODE 77
+    TIMEOUT 900)
+endforeach()
+
+if(TOPOROOT_USE_PARAVIEW)
+  add_test(NAME pvpython.plugin
+    COMMAND "${TOPOROOT_PVPYTHON}" --force-offscreen-rendering
+      "${CMAKE_CURRENT_SOURCE_DIR}/test_plugin.py" "${TOPOROOT_PLUGIN_FILE}")
+  set_tests_properties(pvpython.plugin PROPERTIES
+    ENVIRONMENT "${_environment}"
+    TIMEOUT 600)
+endif()

@@ -1,0 +1,136 @@
+"""The toporoot command line: good runs, and one readable sentence on bad input."""
+import hashlib
+import json
+import os
+import shutil
+import subprocess
+import tempfile
+import unittest
+
+import numpy
+from vtkmodules.vtkIOImage import vtkMetaImageWriter, vtkPNGWriter
+
+import toporoot
+from toporoot_testing import cli, run_tests
+
+
+def run(*args):
+    p = subprocess.run([cli(), *args], capture_output=True, text=True, timeout=300)
+    return p.returncode, p.stdout, p.stderr
+
+
+def digest(path):
+    with open(path, "rb") as f:
+        return hashlib.sha256(f.read()).hexdigest()
+
+
+class CliTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.mkdtemp(prefix="toporoot-cli-")
+        x, y, z = numpy.mgrid[0:30, 0:30, 0:12]
+        rho = numpy.hypot(x - 14.5, y - 14.5) - 9
+        torus = numpy.where(rho ** 2 + (z - 5.5) ** 2 <= 3.5 ** 2, 200, 20).astype(numpy.uint8)
+        cls.torus = os.path.join(cls.tmp, "torus.mha")
+        writer = vtkMetaImageWriter()
+        writer.SetInputData(toporoot.image_from_array(torus))
+        writer.SetFileName(cls.torus)
+        writer.Write()
+        cls.slice = os.path.join(cls.tmp, "slice.png")
+        png = vtkPNGWriter()
+        png.SetInputData(toporoot.image_from_array(torus[:, :, 5:6]))
+        png.SetFileName(cls.slice)
+        png.Write()
+        cls.broken = os.path.join(cls.tmp, "broken")
+        os.makedirs(cls.broken)
+        with open(os.path.join(cls.broken, "0001.png"), "wb") as f:
+            f.write(b"\x89PNG but truncated")
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.tmp)
+
+    def assertOneSentenceError(self, code, err, fragment, expected_code=1):
+        self.assertEqual(code, expected_code, err)
+        lines = err.strip().splitlines()
+        self.assertEqual(len(lines), 1 if expected_code == 1 else 2, err)
+        self.assertIn(fragment, lines[0])
+        self.assertTrue(lines[0].startswith("toporoot "), err)
+
+    def test_help(self):
+        code, out, _ = run("--help")
+        self.assertEqual(code, 0)
+        self.assertIn("betti", out)
+        code, out, _ = run("betti", "--help")
+        self.assertEqual(code, 0)
+        self.assertIn("--threshold", out)
+        self.assertIn("--connectivity", out)
+        code, _, err = run()
+        self.assertEqual(code, 2)
+        self.assertIn("usage", err)
+
+    def test_version(self):
+        code, out, _ = run("--version")
+        self.assertEqual(code, 0)
+        self.assertEqual(out.strip(), "toporoot " + toporoot.__version__)
+
+    def test_demo(self):
+        code, out, err = run("demo")
+        self.assertEqual(code, 0, err)
+        self.assertIn("torus", out)
+        self.assertNotIn("MISMATCH", out)
+        self.assertEqual(out.count(" ok"), 10)
+
+    def test_betti_torus(self):
+        before = digest(self.torus)
+        for connectivity in ("26", "6"):
+            code, out, err = run("betti", self.torus, "--threshold", "100",
+                                 "--connectivity", connectivity, "--format", "json")
+            self.assertEqual(code, 0, err)
+            row = json.loads(out)
+            self.assertEqual((row["beta0"], row["beta1"], row["beta2"]), (1, 1, 0))
+            self.assertEqual(row["dimensions"], "30x30x12")
+        self.assertEqual(digest(self.torus), before)
+
+    def test_betti_table_and_csv(self):
+        code, out, _ = run("betti", self.torus, "--threshold=100")
+        self.assertEqual(code, 0)
+        self.assertEqual(len(out.strip().splitlines()), 3)  # header, rule, row
+        code, out, _ = run("betti", self.torus, "--threshold", "100", "--format", "csv")
+        self.assertEqual(out.splitlines()[0],
+                         "input,dimensions,threshold,connectivity,beta0,beta1,beta2,euler")
+
+    def test_missing_file(self):
+        code, _, err = run("betti", os.path.join(self.tmp, "missing.mha"), "--threshold", "1")
+        self.assertOneSentenceError(code, err, "does not exist")
+
+    def test_not_3d(self):
+        code, _, err = run("betti", self.slice, "--threshold", "100")
+        self.assertOneSentenceError(code, err, "3D image")
+
+    def test_threshold_outside_range(self):
+        code, _, err = run("betti", self.torus, "--threshold", "250")
+        self.assertOneSentenceError(code, err, "above the largest value")
+        code, _, err = run("betti", self.torus, "--threshold", "3")
+        self.assertOneSentenceError(code, err, "every voxel")
+
+    def test_unreadable_png(self):
+        code, _, err = run("betti", self.broken, "--threshold", "1")
+        self.assertOneSentenceError(code, err, "0001.png")
+
+    def test_usage_errors(self):
+        code, _, err = run("betti", self.torus)
+        self.assertOneSentenceError(code, err, "--threshold is required", expected_code=2)
+        code, _, err = run("betti", self.torus, "--threshold", "abc")
+        self.assertOneSentenceError(code, err, "must be a number", expected_code=2)
+        code, _, err = run("betti", self.torus, "--threshold", "1", "--connectivity", "18")
+        self.assertOneSentenceError(code, err, "must be one of 26, 6", expected_code=2)
+        code, _, err = run("betti", self.torus, "--threshold", "1", "--bogus")
+        self.assertOneSentenceError(code, err, "unknown option --bogus", expected_code=2)
+        code, _, err = run("frobnicate")
+        self.assertEqual(code, 2)
+        self.assertIn("unknown command", err)
+
+
+if __name__ == "__main__":
+    run_tests()

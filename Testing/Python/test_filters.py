@@ -1,0 +1,130 @@
+"""The toporoot package as plain VTK filters (system python3 + ParaView's VTK)."""
+import unittest
+
+import numpy
+from vtkmodules.vtkCommonCore import vtkCommand, vtkFloatArray
+from vtkmodules.vtkCommonDataModel import vtkImageData
+
+import toporoot
+from toporoot_testing import run_tests
+
+
+class ErrorCatcher:
+    """Collects the ErrorEvent messages of a VTK object instead of printing them."""
+
+    def __init__(self, obj):
+        self.messages = []
+        obj.AddObserver(vtkCommand.ErrorEvent, self)
+        obj.GetExecutive().AddObserver(vtkCommand.ErrorEvent, self)
+
+    def __call__(self, caller, event, message=None):
+        self.messages.append(str(message))
+
+    __call__.CallDataType = "string0"
+
+
+def torus_image():
+    x, y, z = numpy.mgrid[0:40, 0:40, 0:16]
+    rho = numpy.hypot(x - 19.5, y - 19.5) - 12
+    inside = rho ** 2 + (z - 7.5) ** 2 <= 4.5 ** 2
+    # A grayscale image: 100 inside, 10 outside.
+    return toporoot.image_from_array(numpy.where(inside, 100, 10).astype(numpy.uint8))
+
+
+def betti_filter(image, threshold, connectivity=26):
+    f = toporoot.vtkBettiNumbers()
+    f.SetInputData(image)
+    f.SetThreshold(threshold)
+    f.SetConnectivity(connectivity)
+    return f
+
+
+class BettiFilterTest(unittest.TestCase):
+    def test_torus_table_and_field_data(self):
+        f = betti_filter(torus_image(), 50)
+        f.Update()
+        table = f.GetOutput()
+        row = toporoot.table_row(table)
+        self.assertEqual((row["Beta0"], row["Beta1"], row["Beta2"]), (1, 1, 0))
+        self.assertEqual(row["EulerCharacteristic"], 0)
+        fd = table.GetFieldData()
+        self.assertEqual([fd.GetArray("BettiNumbers").GetComponent(0, i) for i in range(3)],
+                         [1, 1, 0])
+        self.assertEqual(fd.GetArray("Threshold").GetValue(0), 50)
+        self.assertEqual(fd.GetAbstractArray("TopoRootVersion").GetValue(0), toporoot.__version__)
+
+    def test_threshold_selects_shape(self):
+        # Below the background value every voxel is in the shape: reported, not computed.
+        f = betti_filter(torus_image(), 5)
+        errors = ErrorCatcher(f)
+        f.Update()
+        self.assertTrue(any("every voxel" in m for m in errors.messages), errors.messages)
+        f = betti_filter(torus_image(), 101)
+        errors = ErrorCatcher(f)
+        f.Update()
+        self.assertTrue(any("empty" in m for m in errors.messages), errors.messages)
+
+    def test_rejects_2d_image(self):
+        image = toporoot.image_from_array(numpy.ones((10, 10, 1), dtype=numpy.uint8))
+        f = betti_filter(image, 0.5)
+        errors = ErrorCatcher(f)
+        f.Update()
+        self.assertTrue(any("3D image" in m for m in errors.messages), errors.messages)
+        self.assertEqual(f.GetOutput().GetNumberOfColumns(), 0)
+
+    def test_rejects_nan(self):
+        image = vtkImageData()
+        image.SetDimensions(4, 4, 4)
+        values = vtkFloatArray()
+        values.SetName("density")
+        values.SetNumberOfTuples(64)
+        for i in range(64):
+            values.SetValue(i, float(i))
+        values.SetValue(10, float("nan"))
+        image.GetPointData().SetScalars(values)
+        f = betti_filter(image, 20)
+        errors = ErrorCatcher(f)
+        f.Update()
+        self.assertTrue(any("NaN" in m for m in errors.messages), errors.messages)
+
+    def test_rejects_bad_connectivity(self):
+        f = betti_filter(torus_image(), 50, connectivity=18)
+        errors = ErrorCatcher(f)
+        f.Update()
+        self.assertTrue(any("6 or 26" in m for m in errors.messages), errors.messages)
+
+    def test_missing_scalars(self):
+        image = vtkImageData()
+        image.SetDimensions(4, 4, 4)
+        f = betti_filter(image, 1)
+        errors = ErrorCatcher(f)
+        f.Update()
+        self.assertTrue(any("no scalar array" in m for m in errors.messages), errors.messages)
+
+    def test_input_is_not_modified(self):
+        image = torus_image()
+        before = image.GetPointData().GetScalars().GetValue(0)
+        mtime = image.GetMTime()
+        betti_filter(image, 50).Update()
+        self.assertEqual(image.GetPointData().GetScalars().GetValue(0), before)
+        self.assertEqual(image.GetMTime(), mtime)
+
+    def test_cell_data_scalars(self):
+        # A label map on cells: dimensions are the cell counts.
+        image = vtkImageData()
+        image.SetDimensions(6, 6, 6)  # 5x5x5 cells
+        values = vtkFloatArray()
+        values.SetName("cells")
+        values.SetNumberOfTuples(125)
+        for i in range(125):
+            values.SetValue(i, 1.0 if i == 62 else 0.0)  # the centre cell only
+        image.GetCellData().SetScalars(values)
+        f = betti_filter(image, 0.5)
+        f.SetInputArrayToProcess(0, 0, 0, 1, "cells")  # 1 = cell association
+        f.Update()
+        row = toporoot.table_row(f.GetOutput())
+        self.assertEqual((row["Beta0"], row["Beta1"], row["Beta2"]), (1, 0, 0))
+
+
+if __name__ == "__main__":
+    run_tests()

@@ -1,0 +1,73 @@
+"""The ParaView plugin in pvpython: proxy definitions and a run on a torus.
+
+usage: pvpython test_plugin.py <path to TopoRoot.so>
+"""
+import sys
+
+from paraview import servermanager
+from paraview.simple import LoadPlugin, ProgrammableSource
+
+plugin = sys.argv[1]
+LoadPlugin(plugin, remote=False, ns=globals())
+
+failures = []
+
+
+def check(condition, message):
+    if not condition:
+        failures.append(message)
+        print("FAILED:", message)
+
+
+# The XML: label, menu category and properties as users see them.
+pxm = servermanager.ProxyManager()
+proto = pxm.GetPrototypeProxy("filters", "TopoRootBettiNumbers")
+check(proto is not None, "filter proxy TopoRootBettiNumbers is registered")
+if proto is not None:
+    check(proto.GetXMLLabel() == "TopoRoot Betti Numbers", "label is 'TopoRoot Betti Numbers'")
+    menu = proto.GetHints().FindNestedElementByName("ShowInMenu")
+    check(menu is not None and menu.GetAttribute("category") == "TopoRoot",
+          "Betti Numbers is in the TopoRoot menu category")
+    for name in ("Threshold", "Connectivity", "SelectInputScalars"):
+        check(proto.GetProperty(name) is not None, "property %s exists" % name)
+reader = pxm.GetPrototypeProxy("sources", "TopoRootImageStackReader")
+check(reader is not None and reader.GetXMLLabel() == "TopoRoot Image Stack Reader",
+      "reader proxy is registered")
+
+# A torus voxelised by a programmable source, through the plugin's filter.
+source = ProgrammableSource(OutputDataSetType="vtkImageData")
+source.ScriptRequestInformation = """
+from paraview import util
+util.SetOutputWholeExtent(self, [0, 39, 0, 39, 0, 15])
+"""
+source.Script = """
+import numpy
+from vtkmodules.util import numpy_support
+x, y, z = numpy.mgrid[0:40, 0:40, 0:16]
+rho = numpy.hypot(x - 19.5, y - 19.5) - 12
+mask = (rho ** 2 + (z - 7.5) ** 2 <= 4.5 ** 2).astype(numpy.uint8)
+out = self.GetOutput()
+out.SetDimensions(40, 40, 16)
+a = numpy_support.numpy_to_vtk(mask.transpose(2, 1, 0).ravel(), deep=True)
+a.SetName("Mask")
+out.GetPointData().SetScalars(a)
+"""
+betti = TopoRootBettiNumbers(Input=source)  # noqa: F821 (defined by LoadPlugin)
+betti.SelectInputScalars = ["POINTS", "Mask"]
+betti.Threshold = 0.5
+betti.Connectivity = 26
+betti.UpdatePipeline()
+table = servermanager.Fetch(betti)
+values = [table.GetValueByName(0, c).ToInt() for c in ("Beta0", "Beta1", "Beta2")]
+check(values == [1, 1, 0], "torus Betti numbers are 1 1 0, got %s" % values)
+check(table.GetFieldData().GetArray("BettiNumbers") is not None, "field data holds BettiNumbers")
+
+betti.Connectivity = 6
+betti.UpdatePipeline()
+table = servermanager.Fetch(betti)
+values = [table.GetValueByName(0, c).ToInt() for c in ("Beta0", "Beta1", "Beta2")]
+check(values == [1, 1, 0], "torus Betti numbers (6-connected) are 1 1 0, got %s" % values)
+
+if failures:
+    sys.exit(1)
+print("plugin test passed")

@@ -1,0 +1,38 @@
+"""Shared helpers for the Python tests: locating data, the CLI and the package."""
+import os
+import sys
+import unittest
+
+SKIP = 77  # ctest's SKIP_RETURN_CODE for these tests
+
+
+def data_dir():
+    """The shared real-data folder, or None when it is not on this machine."""
+    path = os.environ.get("TOPOROOT_DATA_DIR", "")
+    return path if path and os.path.isdir(path) else None
+
+
+def require_data(*parts):
+    """Path inside the data folder; exits with SKIP (and says why) when missing."""
+    root = data_dir()
+    path = os.path.join(root, *parts) if root else None
+    if not path or not os.path.exists(path):
+        print("SKIPPED: real data %s not found (set TOPOROOT_DATA_DIR to ../shared/data)"
+              % os.path.join(*parts))
+        sys.exit(SKIP)
+    return path
+
+
+def cli():
+    return os.environ["TOPOROOT_CLI"]
+
+
+def run_tests():
+    """unittest.main that exits with SKIP when every test was skipped."""
+    program = unittest.main(exit=False, verbosity=2)
+    result = program.result
+    if not result.wasSuccessful():
+        sys.exit(1)
+    if result.testsRun and len(result.skipped) == result.testsRun:
+        sys.exit(SKIP)
+    sys.exit(0)

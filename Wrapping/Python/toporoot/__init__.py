@@ -1,0 +1,19 @@
+"""TopoRoot: plant root architecture from 3D images, as VTK filters.
+
+Every filter is a VTK algorithm and chains with any other VTK or ParaView
+pipeline object::
+
+    import toporoot
+    reader = toporoot.vtkImageStackReader(FileName="ct-slices/")
+    betti = toporoot.vtkBettiNumbers(Threshold=15)
+    betti.SetInputConnection(reader.GetOutputPort())
+    betti.Update()
+    print(toporoot.table_row(betti.GetOutput()))
+"""
+
+from .TopoRootFiltersTopology import *  # noqa: F401,F403
+from .TopoRootIO import *  # noqa: F401,F403
+
+from ._helpers import image_from_array, table_row  # noqa: F401
+
+__version__ = "@PROJECT_VERSION@"
