@@ -6,6 +6,7 @@
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkExecutive.h"
+#include "vtkLogger.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOutputWindow.h"
@@ -112,6 +113,8 @@ void installMessageCapture()
 {
   if (!captureWindow)
   {
+    // VTK also logs errors to stderr through vtkLogger; the CLI prints its own sentence.
+    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
     captureWindow = CapturingOutputWindow::New();
     vtkOutputWindow::SetInstance(captureWindow);
   }

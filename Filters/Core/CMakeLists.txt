@@ -28,3 +28,11 @@ if(NOT TOPOROOT_CORE_ONLY)
     "${CMAKE_CURRENT_BINARY_DIR}/Version.h"
     DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/toporoot")
 endif()
+
+# The simple-point test counts bits; every x86-64 CPU of the last 15 years has
+# POPCNT, and without the flag GCC calls a slow generic routine.
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-mpopcnt TOPOROOT_HAVE_MPOPCNT)
+if(TOPOROOT_HAVE_MPOPCNT)
+  target_compile_options(TopoRootCore PUBLIC -mpopcnt)
+endif()

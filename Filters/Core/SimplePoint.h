@@ -1,18 +1,20 @@
 // Simple-point test on the 3x3x3 neighbourhood of a voxel.
 //
 // A voxel is simple when adding it to, or removing it from, the shape changes
-// no topology (components, handles, cavities). Following Bertrand & Malandain,
-// for a 26-connected shape with 6-connected background, x is simple iff
-//   T26(x, X) = 1: X in the 26-neighbourhood minus x has one 26-component, and
-//   T6(x, ~X) = 1: the background in the 18-neighbourhood has exactly one
-//                  6-component that is 6-adjacent to x.
+// no topology (components, handles, cavities). For a 26-connected shape the
+// shape is the union of closed voxel cubes; the cube of x meets the cubes of
+// its shape neighbours in A, a subcomplex of the cube's boundary sphere, and x
+// is simple iff A is contractible. For a subcomplex of the sphere that means
+//   - A is connected: the shape neighbours form one 26-component (T26 = 1;
+//     two neighbours' pieces of A meet iff the neighbours are 26-adjacent), and
+//   - chi(A) = 1 (then b1(A) = b2(A) = 0; chi(A) = 2 is the interior point).
+// This is the Euler-invariance plus connectivity criterion of Lee, Kashyap and
+// Chu (1994); it implies the background condition T6 = 1 of Bertrand and
+// Malandain. chi(A) is counted with shifts and popcounts (vertices, edges and
+// faces of the cube covered by some neighbour), T26 with a flood fill on the
+// 27-bit word, so a test costs a few dozen instructions and no table.
 // For a 6-connected shape the roles of shape and background swap, so the test
 // is the 26 test on the complemented neighbourhood.
-//
-// The neighbourhood is a 27-bit code; both tests are geodesic flood fills done
-// with shifts and masks on that word, so a test costs a few dozen instructions
-// and needs no table (a 2^26-entry table would be 8 MiB and miss the cache on
-// every random access).
 #pragma once
 
 #include "Grid.h"
@@ -56,18 +58,25 @@ constexpr bool isFaceNeighbour(int dx, int dy, int dz)
 {
   return (dx != 0) + (dy != 0) + (dz != 0) == 1;
 }
-constexpr bool in18Punctured(int dx, int dy, int dz)
+// Block starts: (dx, dy, dz) in {-1, 0}^3 etc. pick the 2x2x2 (or 2x2x1)
+// blocks of the neighbourhood that contain the centre.
+constexpr bool isOctantStart(int dx, int dy, int dz)
 {
-  const int n = (dx != 0) + (dy != 0) + (dz != 0);
-  return n == 1 || n == 2;
+  return dx <= 0 && dy <= 0 && dz <= 0;
 }
+constexpr bool isEdgeStartZ(int dx, int dy, int dz) { return dx <= 0 && dy <= 0 && dz == 0; }
+constexpr bool isEdgeStartX(int dx, int dy, int dz) { return dx == 0 && dy <= 0 && dz <= 0; }
+constexpr bool isEdgeStartY(int dx, int dy, int dz) { return dx <= 0 && dy == 0 && dz <= 0; }
 
 constexpr uint32_t kNotLowX = maskWhere(notLowX);
 constexpr uint32_t kNotHighX = maskWhere(notHighX);
 constexpr uint32_t kNotLowY = maskWhere(notLowY);
 constexpr uint32_t kNotHighY = maskWhere(notHighY);
 constexpr uint32_t kFaces = maskWhere(isFaceNeighbour);
-constexpr uint32_t kPunctured18 = maskWhere(in18Punctured);
+constexpr uint32_t kOctantStarts = maskWhere(isOctantStart);
+constexpr uint32_t kEdgeStartsZ = maskWhere(isEdgeStartZ);
+constexpr uint32_t kEdgeStartsX = maskWhere(isEdgeStartX);
+constexpr uint32_t kEdgeStartsY = maskWhere(isEdgeStartY);
 constexpr uint32_t kPunctured26 = kAll & ~kCentre;
 
 /// Bits reachable from s in one 26-step (s included), inside the cube.
@@ -77,14 +86,6 @@ inline uint32_t dilate26(uint32_t s)
   s |= ((s << 3) & kNotLowY) | ((s >> 3) & kNotHighY);
   s |= (s << 9) | (s >> 9);
   return s & kAll;
-}
-
-/// Bits reachable from s in one 6-step (s included), inside the cube.
-inline uint32_t dilate6(uint32_t s)
-{
-  return (s | ((s << 1) & kNotLowX) | ((s >> 1) & kNotHighX) | ((s << 3) & kNotLowY) |
-           ((s >> 3) & kNotHighY) | (s << 9) | (s >> 9)) &
-    kAll;
 }
 
 /// True when the set bits of `set` form one component under 26-adjacency.
@@ -100,18 +101,23 @@ inline bool singleComponent26(uint32_t set)
   }
 }
 
-/// True when exactly one 6-component of `set` contains bits of `anchors`
-/// (anchors must be a subset of set and non-empty).
-inline bool oneComponentHolds6(uint32_t set, uint32_t anchors)
+/// Euler characteristic of the part of the centre cube's boundary covered by
+/// the closed cubes of the set bits (centre excluded): vertices - edges + faces.
+inline int boundaryEuler(uint32_t set)
 {
-  uint32_t reached = anchors & (~anchors + 1);
-  for (;;)
-  {
-    const uint32_t next = dilate6(reached) & set;
-    if (next == reached)
-      return (anchors & ~reached) == 0;
-    reached = next;
-  }
+  // OR over blocks: bit (dx, dy, dz) of orX is set if (dx, dy, dz) or (dx+1, dy, dz) is.
+  // Only block starts inside the cube are read, so shifts need no masking.
+  const uint32_t orX = set | (set >> 1);
+  const uint32_t orXY = orX | (orX >> 3);
+  const uint32_t orXYZ = orXY | (orXY >> 9);
+  const uint32_t orY = set | (set >> 3);
+  const uint32_t orYZ = orY | (orY >> 9);
+  const uint32_t orXZ = orX | (orX >> 9);
+  const int vertices = __builtin_popcount(orXYZ & kOctantStarts);
+  const int edges = __builtin_popcount(orXY & kEdgeStartsZ) + __builtin_popcount(orYZ & kEdgeStartsX) +
+    __builtin_popcount(orXZ & kEdgeStartsY);
+  const int faces = __builtin_popcount(set & kFaces);
+  return vertices - edges + faces;
 }
 } // namespace neighbourhood
 
@@ -123,11 +129,7 @@ inline bool isSimple26(NeighbourhoodCode code)
   const uint32_t fore = code & kPunctured26;
   if (fore == 0)
     return false; // isolated point: removing it deletes a component
-  const uint32_t back = ~code & kPunctured18;
-  const uint32_t backFaces = back & kFaces;
-  if (backFaces == 0)
-    return false; // interior point: removing it creates a cavity
-  return singleComponent26(fore) && oneComponentHolds6(back, backFaces);
+  return boundaryEuler(fore) == 1 && singleComponent26(fore);
 }
 
 /// Simple-point test for a 6-connected shape (26-connected background).

@@ -7,6 +7,7 @@
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkNrrdReader.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
@@ -252,7 +253,7 @@ bool vtkImageStackReader::ReadVTKFile(std::string& error)
     reader->Update();
     image = reader->GetOutput();
   }
-  else
+  else if (toporoot::fileExtension(file) == ".vtk")
   {
     vtkNew<vtkStructuredPointsReader> reader;
     reader->SetFileName(file.c_str());
@@ -261,6 +262,18 @@ bool vtkImageStackReader::ReadVTKFile(std::string& error)
       error = "'" + file + "' is not a legacy VTK image (STRUCTURED_POINTS) file.";
       return false;
     }
+    reader->Update();
+    image = reader->GetOutput();
+  }
+  else
+  {
+    vtkNew<vtkNrrdReader> reader;
+    if (!reader->CanReadFile(file.c_str()))
+    {
+      error = "'" + file + "' is not a NRRD file.";
+      return false;
+    }
+    reader->SetFileName(file.c_str());
     reader->Update();
     image = reader->GetOutput();
   }
@@ -286,9 +299,25 @@ int vtkImageStackReader::RequestInformation(
   }
   const std::string ext = toporoot::fileExtension(this->Files.front());
   Header& h = this->Info;
-  if (!this->IsStack && (ext == ".vti" || ext == ".vtk"))
+  this->FlipRows = false;
+  bool readByVTK = ext == ".vti" || ext == ".vtk";
+  if (!readByVTK &&
+    !readImageInformation(this->Files.front(), h.Dims, h.Spacing, h.Origin, h.VTKType, error))
   {
-    if (!this->ReadVTKFile(error))
+    // ITK follows the NRRD specification strictly; VTK's reader accepts
+    // common deviations (e.g. "space" together with "spacings").
+    const bool nrrd = ext == ".nrrd" || ext == ".nhdr";
+    std::string vtkError;
+    if (!nrrd || !this->ReadVTKFile(vtkError))
+    {
+      vtkErrorMacro(<< error);
+      return 0;
+    }
+    readByVTK = true;
+  }
+  if (readByVTK)
+  {
+    if (!this->VTKImage && !this->ReadVTKFile(error))
     {
       vtkErrorMacro(<< error);
       return 0;
@@ -301,18 +330,18 @@ int vtkImageStackReader::RequestInformation(
   }
   else
   {
-    if (!readImageInformation(this->Files.front(), h.Dims, h.Spacing, h.Origin, h.VTKType, error))
+    this->FlipRows = contains(kSliceExtensions, ext);
+    if (this->IsStack && h.Dims[2] != 1)
     {
-      vtkErrorMacro(<< error);
-      return 0;
-    }
-    if (this->IsStack)
-    {
-      if (h.Dims[2] != 1)
+      if (this->Files.size() > 1)
       {
         vtkErrorMacro(<< "'" << this->Files.front() << "' is a 3D image, not a 2D slice.");
         return 0;
       }
+      this->IsStack = false; // one multi-page TIFF: a volume
+    }
+    else if (this->IsStack)
+    {
       h.Dims[2] = static_cast<int>(this->Files.size());
       h.Spacing[2] = this->SliceSpacing;
       h.Origin[2] = 0.0;
@@ -373,9 +402,11 @@ bool vtkImageStackReader::ReadStack(vtkImageData* output, std::string& error)
       io->SetIORegion(region);
       char* target = buffer + (this->IsStack ? k * sliceBytes : 0);
       io->Read(target);
-      if (this->IsStack)
+      if (this->FlipRows)
       {
-        flipRows(target, h.Dims[0] * values->GetDataTypeSize(), h.Dims[1]);
+        const int pages = this->IsStack ? 1 : h.Dims[2];
+        for (int page = 0; page < pages; ++page)
+          flipRows(target + page * sliceBytes, h.Dims[0] * values->GetDataTypeSize(), h.Dims[1]);
       }
     }
     catch (const itk::ExceptionObject& e)

@@ -7,7 +7,9 @@
  *   (slice2 before slice10);
  * - a wildcard pattern such as "scan/img_*.tif";
  * - one 3D file: MetaImage (.mha/.mhd), NRRD (.nrrd/.nhdr), NIfTI (.nii,
- *   .nii.gz), VTK XML image (.vti) or legacy VTK structured points (.vtk).
+ *   .nii.gz), multi-page TIFF, VTK XML image (.vti) or legacy VTK structured
+ *   points (.vtk). NRRD headers that ITK rejects as off-specification are
+ *   read with VTK's NRRD reader instead.
  *
  * Slices and files are read with ITK (8- and 16-bit integers, 32-bit integers
  * and floats, single component). The pixel type is kept; the output has one
@@ -83,9 +85,10 @@ private:
   bool ReadVTKFile(std::string& error);
 
   std::vector<std::string> Files;
-  bool IsStack = false;
+  bool IsStack = false;  // one slice per file
+  bool FlipRows = false; // 2D formats store the top row first
   Header Info;
-  vtkSmartPointer<vtkImageData> VTKImage; // .vti / .vtk content
+  vtkSmartPointer<vtkImageData> VTKImage; // content of files read by VTK readers
 };
 
 #endif

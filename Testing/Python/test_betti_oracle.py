@@ -55,13 +55,20 @@ def ours(mask, connectivity):
 
 
 class OracleTest(unittest.TestCase):
-    def check_random(self, connectivity, seed):
+    def check_random(self, connectivity, seed, densities):
         rng = random.Random(seed)
         nontrivial = [0, 0, 0]
         for case in range(CASES_PER_CONNECTIVITY):
             shape = tuple(rng.randint(2, 9) for _ in range(3))
-            density = rng.uniform(0.2, 0.85)
-            mask = numpy.random.default_rng(seed * 1000 + case).random(shape) < density
+            density = rng.uniform(*densities)
+            noise = numpy.random.default_rng(seed * 1000 + case).random(shape)
+            if case % 2:
+                mask = noise < density
+            else:
+                # A solid block riddled with small holes: many cavities and tunnels.
+                mask = noise >= rng.uniform(0.03, 0.3)
+                mask[:rng.randint(0, 2), :, :] = False
+                mask[:, -rng.randint(1, 2):, :] = False
             if not mask.any() or mask.all():
                 mask.flat[0] = not mask.flat[0]
             expected = oracle(mask, connectivity)
@@ -77,10 +84,10 @@ class OracleTest(unittest.TestCase):
             self.assertGreater(count, 10, "too few cases with nontrivial beta%d" % i)
 
     def test_connectivity_26(self):
-        self.check_random(26, seed=1)
+        self.check_random(26, seed=1, densities=(0.2, 0.85))
 
     def test_connectivity_6(self):
-        self.check_random(6, seed=2)
+        self.check_random(6, seed=2, densities=(0.35, 0.9))
 
     def test_analytic_torus(self):
         x, y, z = numpy.mgrid[0:30, 0:30, 0:12]

@@ -2,25 +2,11 @@
 import unittest
 
 import numpy
-from vtkmodules.vtkCommonCore import vtkCommand, vtkFloatArray
+from vtkmodules.vtkCommonCore import vtkFloatArray
 from vtkmodules.vtkCommonDataModel import vtkImageData
 
 import toporoot
-from toporoot_testing import run_tests
-
-
-class ErrorCatcher:
-    """Collects the ErrorEvent messages of a VTK object instead of printing them."""
-
-    def __init__(self, obj):
-        self.messages = []
-        obj.AddObserver(vtkCommand.ErrorEvent, self)
-        obj.GetExecutive().AddObserver(vtkCommand.ErrorEvent, self)
-
-    def __call__(self, caller, event, message=None):
-        self.messages.append(str(message))
-
-    __call__.CallDataType = "string0"
+from toporoot_testing import ErrorCatcher, run_tests
 
 
 def torus_image():

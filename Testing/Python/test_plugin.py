@@ -53,7 +53,7 @@ a.SetName("Mask")
 out.GetPointData().SetScalars(a)
 """
 betti = TopoRootBettiNumbers(Input=source)  # noqa: F821 (defined by LoadPlugin)
-betti.SelectInputScalars = ["POINTS", "Mask"]
+betti.Scalars = ["POINTS", "Mask"]
 betti.Threshold = 0.5
 betti.Connectivity = 26
 betti.UpdatePipeline()

@@ -6,26 +6,13 @@ import unittest
 
 import numpy
 from vtkmodules.util import numpy_support
-from vtkmodules.vtkCommonCore import vtkCommand
 from vtkmodules.vtkIOImage import (vtkMetaImageWriter, vtkNIFTIImageWriter, vtkPNGWriter,
                                    vtkTIFFWriter)
 from vtkmodules.vtkIOLegacy import vtkStructuredPointsWriter
 from vtkmodules.vtkIOXML import vtkXMLImageDataWriter
 
 import toporoot
-from toporoot_testing import run_tests
-
-
-class ErrorCatcher:
-    def __init__(self, obj):
-        self.messages = []
-        obj.AddObserver(vtkCommand.ErrorEvent, self)
-        obj.GetExecutive().AddObserver(vtkCommand.ErrorEvent, self)
-
-    def __call__(self, caller, event, message=None):
-        self.messages.append(str(message))
-
-    __call__.CallDataType = "string0"
+from toporoot_testing import ErrorCatcher, run_tests
 
 
 def as_array(image):
@@ -47,14 +34,38 @@ def read(path, expect_error=None, **properties):
     return reader.GetOutput(), errors.messages
 
 
-def write_slices(image, directory, writer_class, extension):
+def write_slices(values, directory, writer_class, extension):
+    """One file per z slice, named slice0, slice1, ... (not zero padded)."""
     os.makedirs(directory, exist_ok=True)
-    writer = writer_class()
-    writer.SetInputData(image)
-    writer.SetFileDimensionality(2)
-    writer.SetFilePrefix(os.path.join(directory, "slice"))
-    writer.SetFilePattern("%s%d." + extension)
-    writer.Write()
+    for z in range(values.shape[2]):
+        writer = writer_class()
+        writer.SetInputData(toporoot.image_from_array(values[:, :, z:z + 1]))
+        writer.SetFileName(os.path.join(directory, "slice%d.%s" % (z, extension)))
+        writer.Write()
+
+
+def write_multipage_tiff(path, values):
+    """Uncompressed 16-bit grayscale TIFF, one page per z, rows top (high y) first."""
+    import struct
+    nx, ny, nz = values.shape
+    pages = [numpy.ascontiguousarray(values[:, ::-1, z].T).astype("<u2").tobytes()
+             for z in range(nz)]
+    out = bytearray(b"II*\x00") + struct.pack("<I", 8)
+    entries = 9
+    ifd_size = 2 + 12 * entries + 4
+    offset = 8
+    for z, data in enumerate(pages):
+        data_offset = offset + ifd_size
+        next_ifd = data_offset + len(data) if z + 1 < nz else 0
+        tags = [(256, 3, nx), (257, 3, ny), (258, 3, 16), (259, 3, 1), (262, 3, 1),
+                (273, 4, data_offset), (277, 3, 1), (278, 3, ny), (279, 4, len(data))]
+        out += struct.pack("<H", entries)
+        for tag, kind, value in tags:
+            out += struct.pack("<HHII", tag, kind, 1, value)
+        out += struct.pack("<I", next_ifd) + data
+        offset = next_ifd
+    with open(path, "wb") as f:
+        f.write(out)
 
 
 class ReaderTest(unittest.TestCase):
@@ -73,7 +84,7 @@ class ReaderTest(unittest.TestCase):
     def test_png_stack_8_and_16_bit_in_natural_order(self):
         for values, name in ((self.values8, "png8"), (self.values16, "png16")):
             # 12 slices named slice0..slice11: natural order, not "slice10" < "slice2".
-            write_slices(toporoot.image_from_array(values), self.path(name), vtkPNGWriter, "png")
+            write_slices(values, self.path(name), vtkPNGWriter, "png")
             image, _ = read(self.path(name), SliceSpacing=2.5)
             self.assertEqual(image.GetDimensions(), (7, 5, 12))
             self.assertEqual(image.GetSpacing()[2], 2.5)
@@ -82,7 +93,7 @@ class ReaderTest(unittest.TestCase):
                              values.dtype.itemsize)
 
     def test_tiff_stack_and_pattern(self):
-        write_slices(toporoot.image_from_array(self.values16), self.path("tif"), vtkTIFFWriter, "tif")
+        write_slices(self.values16, self.path("tif"), vtkTIFFWriter, "tif")
         image, _ = read(self.path("tif"))
         self.assertTrue(numpy.array_equal(as_array(image), self.values16))
         # A wildcard picks a subset: slice1, slice10, slice11.
@@ -115,6 +126,14 @@ class ReaderTest(unittest.TestCase):
                 for got, want in zip(image.GetOrigin(), (1.0, -2.0, 3.0)):
                     self.assertAlmostEqual(got, want, places=5, msg=name)
 
+    def test_multipage_tiff_is_a_volume(self):
+        # Written by hand: VTK's multi-page TIFF writer stores rows bottom first
+        # while tagging the pages top-left, so it cannot serve as the reference.
+        write_multipage_tiff(self.path("volume.tif"), self.values16)
+        image, _ = read(self.path("volume.tif"))
+        self.assertEqual(image.GetDimensions(), (7, 5, 12))
+        self.assertTrue(numpy.array_equal(as_array(image), self.values16))
+
     def test_nrrd_header(self):
         raw = self.path("data.raw")
         self.values8.transpose(2, 1, 0).tofile(raw)
@@ -137,7 +156,7 @@ class ReaderTest(unittest.TestCase):
         self.assertTrue(any("no PNG or TIFF slices" in m for m in errors), errors)
 
     def test_mixed_slice_sizes(self):
-        write_slices(toporoot.image_from_array(self.values8), self.path("mixed"), vtkPNGWriter, "png")
+        write_slices(self.values8, self.path("mixed"), vtkPNGWriter, "png")
         other = toporoot.image_from_array(numpy.zeros((4, 4, 1), dtype=numpy.uint8))
         writer = vtkPNGWriter()
         writer.SetInputData(other)

@@ -27,6 +27,21 @@ def cli():
     return os.environ["TOPOROOT_CLI"]
 
 
+class ErrorCatcher:
+    """Collects the ErrorEvent messages of a VTK algorithm (and its executive)
+    instead of letting VTK print them."""
+
+    def __init__(self, algorithm):
+        from vtkmodules.vtkCommonCore import vtkCommand
+        self.messages = []
+        self.CallDataType = "string0"  # tells VTK to pass the message text
+        algorithm.AddObserver(vtkCommand.ErrorEvent, self)
+        algorithm.GetExecutive().AddObserver(vtkCommand.ErrorEvent, self)
+
+    def __call__(self, caller, event, message=None):
+        self.messages.append(str(message))
+
+
 def run_tests():
     """unittest.main that exits with SKIP when every test was skipped."""
     program = unittest.main(exit=False, verbosity=2)

@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# Builds TopoRoot if needed and prints the benchmark measurements, one JSON
+# line each. Real-data entries need ../shared/data (or --data DIR).
+#   Benchmarks/run.sh [--data DIR] [--only SUBSTRING]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/setup.sh >&2
+exec "${TOPOROOT_BUILD_DIR:-build}/bin/toporoot-bench" "$@"
