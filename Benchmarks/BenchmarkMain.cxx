@@ -115,6 +115,7 @@ void simplePointRate(const std::string& name, const std::string& input,
   } while (m.seconds() < 0.5);
   const double seconds = m.seconds();
   m.set("connectivity", static_cast<int>(c));
+  m.set("distinct_neighbourhoods", static_cast<double>(codes.size()));
   m.set("tests", static_cast<double>(tests));
   m.set("simple_fraction", static_cast<double>(simple) / tests);
   m.set("tests_per_second", tests / seconds);

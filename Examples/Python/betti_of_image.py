@@ -14,14 +14,17 @@ def with_plugin(path, threshold, plugin):
     from paraview.simple import LoadPlugin
     LoadPlugin(plugin, remote=False, ns=globals())
     reader = TopoRootImageStackReader(FileName=path)  # noqa: F821
+    reader.UpdatePipeline()  # so that the filter's Scalars default to the image's array
     betti = TopoRootBettiNumbers(Input=reader, Threshold=threshold)  # noqa: F821
     return servermanager.Fetch(betti)
 
 
 def with_package(path, threshold):
     import toporoot
-    reader = toporoot.vtkImageStackReader(FileName=path)
-    betti = toporoot.vtkBettiNumbers(Threshold=threshold)
+    reader = toporoot.vtkImageStackReader()
+    reader.SetFileName(path)
+    betti = toporoot.vtkBettiNumbers()
+    betti.SetThreshold(threshold)
     betti.SetInputConnection(reader.GetOutputPort())
     betti.Update()
     return betti.GetOutput()

@@ -3,6 +3,7 @@
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
 #include "vtkImageData.h"
+#include "vtkPointData.h"
 
 #include <cmath>
 #include <limits>
@@ -48,6 +49,14 @@ vtkTopoRootImageInput::vtkTopoRootImageInput(
   {
     this->Error = "The input is not an image (vtkImageData).";
     return;
+  }
+  if (!scalars)
+  {
+    vtkPointData* pd = image->GetPointData();
+    scalars = pd->GetScalars() ? pd->GetScalars()
+                               : (pd->GetNumberOfArrays() == 1 ? pd->GetArray(0) : nullptr);
+    association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+    this->Scalars = scalars;
   }
   if (!scalars)
   {

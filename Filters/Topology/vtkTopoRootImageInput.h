@@ -25,6 +25,8 @@ class TOPOROOTFILTERSTOPOLOGY_EXPORT vtkTopoRootImageInput
 {
 public:
   /// `association` is vtkDataObject::FIELD_ASSOCIATION_POINTS or _CELLS.
+  /// When `scalars` is null (no array selected, or the selected one is
+  /// missing) the image's active point scalars are used, or its only point array.
   vtkTopoRootImageInput(vtkImageData* image, vtkDataArray* scalars, int association);
 
   /// False when the input cannot be processed; GetError() says why.

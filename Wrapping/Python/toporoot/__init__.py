@@ -4,8 +4,10 @@ Every filter is a VTK algorithm and chains with any other VTK or ParaView
 pipeline object::
 
     import toporoot
-    reader = toporoot.vtkImageStackReader(FileName="ct-slices/")
-    betti = toporoot.vtkBettiNumbers(Threshold=15)
+    reader = toporoot.vtkImageStackReader()
+    reader.SetFileName("ct-slices/")
+    betti = toporoot.vtkBettiNumbers()
+    betti.SetThreshold(15)
     betti.SetInputConnection(reader.GetOutputPort())
     betti.Update()
     print(toporoot.table_row(betti.GetOutput()))

@@ -1,14 +1,18 @@
 """Small conveniences for using the filters from Python and NumPy."""
 
 
+def _python_value(variant):
+    if variant.IsFloat() or variant.IsDouble():
+        return variant.ToDouble()
+    if variant.IsNumeric():
+        return variant.ToLongLong()
+    return variant.ToString()
+
+
 def table_row(table, row=0):
     """Returns one row of a vtkTable as a {column name: value} dict."""
-    return {
-        table.GetColumnName(c): table.GetValue(row, c).ToDouble()
-        if table.GetValue(row, c).IsNumeric()
-        else table.GetValue(row, c).ToString()
-        for c in range(table.GetNumberOfColumns())
-    }
+    return {table.GetColumnName(c): _python_value(table.GetValue(row, c))
+            for c in range(table.GetNumberOfColumns())}
 
 
 def image_from_array(array, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0.0), name="Intensity"):
