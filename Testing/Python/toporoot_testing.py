@@ -13,13 +13,12 @@ def data_dir():
 
 
 def require_data(*parts):
-    """Path inside the data folder; exits with SKIP (and says why) when missing."""
+    """Path inside the data folder; skips the calling test (saying why) when missing."""
     root = data_dir()
     path = os.path.join(root, *parts) if root else None
     if not path or not os.path.exists(path):
-        print("SKIPPED: real data %s not found (set TOPOROOT_DATA_DIR to ../shared/data)"
-              % os.path.join(*parts))
-        sys.exit(SKIP)
+        raise unittest.SkipTest("real data %s not found (TOPOROOT_DATA_DIR=%s)"
+                                % (os.path.join(*parts), os.environ.get("TOPOROOT_DATA_DIR", "")))
     return path
 
 
@@ -49,5 +48,6 @@ def run_tests():
     if not result.wasSuccessful():
         sys.exit(1)
     if result.testsRun and len(result.skipped) == result.testsRun:
+        print("SKIPPED: every test of this file was skipped")
         sys.exit(SKIP)
     sys.exit(0)
