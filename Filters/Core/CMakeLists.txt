@@ -2,10 +2,20 @@
 # tested alone and linked into the VTK modules, the CLI and the benchmarks.
 add_library(TopoRootCore STATIC
   BettiNumbers.cpp
-  FileSeries.cpp
   ConnectedComponents.cpp
+  DistanceTransform.cpp
+  FileSeries.cpp
+  GeometricCost.cpp
   Grid.cpp
+  Histogram.cpp
+  HollowStemFill.cpp
+  LabellingSolver.cpp
+  Morphology.cpp
   SimplePoint.cpp
+  SimplificationCandidates.cpp
+  TopologicalSimplification.cpp
+  TopologyGraph.cpp
+  TopologyPreservingFront.cpp
 )
 add_library(toporoot::Core ALIAS TopoRootCore)
 configure_file(Version.h.in "${CMAKE_CURRENT_BINARY_DIR}/Version.h" @ONLY)
@@ -24,7 +34,10 @@ if(NOT TOPOROOT_CORE_ONLY)
   install(TARGETS TopoRootCore EXPORT TopoRoot
     ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
   install(FILES
-    BettiNumbers.h ConnectedComponents.h FileSeries.h Grid.h Progress.h SimplePoint.h
+    AnalyticShapes.h BettiNumbers.h ConnectedComponents.h DistanceTransform.h FileSeries.h
+    GeometricCost.h Grid.h Histogram.h HollowStemFill.h LabellingSolver.h Morphology.h
+    Parallel.h Progress.h SimplePoint.h SimplificationCandidates.h TopologicalSimplification.h
+    TopologyGraph.h TopologyPreservingFront.h UnionFind.h
     "${CMAKE_CURRENT_BINARY_DIR}/Version.h"
     DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/toporoot")
 endif()

@@ -186,17 +186,22 @@ void ConnectedComponents::assignLabels()
 std::vector<int32_t> ConnectedComponents::labels() const
 {
   std::vector<int32_t> out(static_cast<size_t>(this->Dims.voxelCount()), -1);
+  this->paintLabels(out.data(), 0);
+  return out;
+}
+
+void ConnectedComponents::paintLabels(int32_t* out, int32_t offset) const
+{
   const int64_t rows = this->Dims.ny * this->Dims.nz;
   for (int64_t row = 0; row < rows; ++row)
   {
-    int32_t* line = out.data() + row * this->Dims.nx;
+    int32_t* line = out + row * this->Dims.nx;
     for (int64_t r = this->RowStart[row]; r < this->RowStart[row + 1]; ++r)
     {
       for (int32_t x = this->Runs[r].x0; x <= this->Runs[r].x1; ++x)
-        line[x] = this->RunLabel[r];
+        line[x] = this->RunLabel[r] + offset;
     }
   }
-  return out;
 }
 
 std::vector<int64_t> ConnectedComponents::sizes() const

@@ -27,6 +27,9 @@ public:
   /// Labels follow the order of first voxels (the outside component, if any, is 0).
   std::vector<int32_t> labels() const;
 
+  /// Writes label + offset into `out` at member voxels; other voxels are untouched.
+  void paintLabels(int32_t* out, int32_t offset) const;
+
   /// Voxel count per label (same labelling as labels()).
   std::vector<int64_t> sizes() const;
 

@@ -36,6 +36,13 @@ public:
     , End(end)
   {
   }
+  /// The part [a, b] of this phase, as a phase of its own.
+  ProgressRange sub(double a, double b) const
+  {
+    const double w = this->End - this->Begin;
+    return ProgressRange(this->Sink, this->Begin + w * a, this->Begin + w * b);
+  }
+
   /// Reports `fraction` of this phase; throws Aborted when asked to stop.
   void update(double fraction) const
   {

@@ -1,0 +1,100 @@
+#include "DistanceTransform.h"
+
+#include "Parallel.h"
+
+#include <cmath>
+#include <limits>
+
+namespace toporoot
+{
+namespace
+{
+constexpr float kInfinity = std::numeric_limits<float>::infinity();
+
+// One 1D pass: f[i] = min_j (w (i - j))^2 + g[j], over the n samples of a line
+// and, when `outside`, over virtual zero-valued sites at j = -1 and j = n.
+// site, value, boundary are scratch arrays of at least n + 2 entries.
+void envelope(const float* g, float* f, int64_t n, double w, bool outside, std::vector<double>& site,
+  std::vector<double>& value, std::vector<double>& boundary)
+{
+  // Sites (position, value) with finite value, in increasing position.
+  int64_t k = -1;
+  auto intersect = [&](double p, double gp, int64_t top) {
+    const double q = site[top];
+    const double gq = value[top];
+    return ((gp + w * w * p * p) - (gq + w * w * q * q)) / (2.0 * w * w * (p - q));
+  };
+  auto push = [&](double p, double gp) {
+    while (k >= 0)
+    {
+      const double s = intersect(p, gp, k);
+      if (s > boundary[k])
+      {
+        ++k;
+        site[k] = p;
+        value[k] = gp;
+        boundary[k] = s;
+        return;
+      }
+      --k;
+    }
+    k = 0;
+    site[0] = p;
+    value[0] = gp;
+    boundary[0] = -std::numeric_limits<double>::infinity();
+  };
+  if (outside)
+    push(-1.0, 0.0);
+  for (int64_t j = 0; j < n; ++j)
+    if (g[j] < kInfinity)
+      push(static_cast<double>(j), g[j]);
+  if (outside)
+    push(static_cast<double>(n), 0.0);
+  if (k < 0)
+  {
+    for (int64_t i = 0; i < n; ++i)
+      f[i] = kInfinity;
+    return;
+  }
+  int64_t s = 0;
+  for (int64_t i = 0; i < n; ++i)
+  {
+    while (s < k && boundary[s + 1] < static_cast<double>(i))
+      ++s;
+    const double d = w * (static_cast<double>(i) - site[s]);
+    f[i] = static_cast<float>(d * d + value[s]);
+  }
+}
+} // namespace
+
+std::vector<float> squaredDistanceTransform(const uint8_t* mask, const GridDims& dims,
+  const double spacing[3], bool target, bool outsideIsTarget)
+{
+  const int64_t nx = dims.nx, ny = dims.ny, nz = dims.nz;
+  std::vector<float> dist(static_cast<size_t>(dims.voxelCount()));
+  for (int64_t i = 0; i < dims.voxelCount(); ++i)
+    dist[i] = ((mask[i] != 0) == target) ? 0.0f : kInfinity;
+
+  // Pass along one axis: lines are gathered into a buffer, transformed, scattered back.
+  auto pass = [&](int64_t length, int64_t stride, int64_t lines, auto&& lineStart, double w) {
+    parallelFor(lines, [&](int64_t begin, int64_t end) {
+      std::vector<float> in(length), out(length);
+      std::vector<double> site(length + 3), value(length + 3), boundary(length + 3);
+      for (int64_t l = begin; l < end; ++l)
+      {
+        const int64_t start = lineStart(l);
+        for (int64_t i = 0; i < length; ++i)
+          in[i] = dist[start + i * stride];
+        envelope(in.data(), out.data(), length, w, outsideIsTarget, site, value, boundary);
+        for (int64_t i = 0; i < length; ++i)
+          dist[start + i * stride] = out[i];
+      }
+    });
+  };
+  pass(nx, 1, ny * nz, [&](int64_t l) { return l * nx; }, spacing[0]);
+  pass(ny, nx, nx * nz, [&](int64_t l) { return (l % nx) + (l / nx) * nx * ny; }, spacing[1]);
+  pass(nz, nx * ny, nx * ny, [&](int64_t l) { return l; }, spacing[2]);
+  return dist;
+}
+
+} // namespace toporoot

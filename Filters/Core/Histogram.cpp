@@ -1,0 +1,80 @@
+#include "Histogram.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace toporoot
+{
+
+Histogram::Histogram(const float* values, int64_t count)
+{
+  if (count <= 0)
+    throw std::invalid_argument("histogram of no values");
+  float lo = values[0], hi = values[0];
+  bool integral = true;
+  for (int64_t i = 0; i < count; ++i)
+  {
+    lo = std::min(lo, values[i]);
+    hi = std::max(hi, values[i]);
+    integral = integral && values[i] == std::floor(values[i]);
+  }
+  const double span = static_cast<double>(hi) - lo;
+  int64_t bins;
+  if (integral && span < (1 << 20))
+  {
+    this->Width = 1.0;
+    bins = static_cast<int64_t>(span) + 1;
+  }
+  else
+  {
+    bins = 4096;
+    this->Width = span > 0 ? span / (bins - 1) : 1.0;
+  }
+  this->Minimum = lo;
+  this->Counts.assign(static_cast<size_t>(bins), 0);
+  for (int64_t i = 0; i < count; ++i)
+    ++this->Counts[this->binOf(values[i])];
+  this->Cumulative.resize(this->Counts.size());
+  int64_t running = 0;
+  for (size_t b = 0; b < this->Counts.size(); ++b)
+  {
+    running += this->Counts[b];
+    this->Cumulative[b] = static_cast<double>(running) / count;
+  }
+}
+
+int64_t Histogram::binOf(double value) const
+{
+  const double b = std::floor((value - this->Minimum) / this->Width + 1e-9);
+  return std::clamp<int64_t>(static_cast<int64_t>(b), 0, this->binCount() - 1);
+}
+
+double Histogram::mode() const
+{
+  const auto it = std::max_element(this->Counts.begin(), this->Counts.end());
+  return this->binValue(it - this->Counts.begin());
+}
+
+double autoNeighbourhoodThreshold(const Histogram& h, double shapeThreshold)
+{
+  const int64_t s = h.binOf(shapeThreshold);
+  const double target = h.cdf(s) - 0.01;
+  int64_t b = s - 1;
+  while (b > 0 && h.cdf(b) >= target)
+    --b;
+  const double n = std::max(h.binValue(std::max<int64_t>(b, 0)), h.mode() + 3);
+  return std::min(n, shapeThreshold);
+}
+
+double autoKernelThreshold(const Histogram& h, double shapeThreshold)
+{
+  const int64_t s = h.binOf(shapeThreshold);
+  const double target = h.cdf(s) + 0.001;
+  int64_t b = s + 1;
+  while (b < h.binCount() - 1 && h.cdf(b) <= target)
+    ++b;
+  return std::max(h.binValue(std::min(b, h.binCount() - 1)), shapeThreshold);
+}
+
+} // namespace toporoot

@@ -1,0 +1,62 @@
+#include "HollowStemFill.h"
+
+#include "ConnectedComponents.h"
+#include "TopologyPreservingFront.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace toporoot
+{
+
+HollowFillResult findHollowFill(const float* intensity, const GridDims& d,
+  double neighbourhoodThreshold, double shapeThreshold, Connectivity connectivity,
+  const ProgressRange& progress)
+{
+  if (!(neighbourhoodThreshold <= shapeThreshold))
+    throw std::invalid_argument("hollow filling needs N <= S (got N = " +
+      std::to_string(neighbourhoodThreshold) + ", S = " + std::to_string(shapeThreshold) + ")");
+  const size_t n = static_cast<size_t>(d.voxelCount());
+  std::vector<uint8_t> low(n), erodible(n);
+  for (size_t i = 0; i < n; ++i)
+  {
+    low[i] = intensity[i] >= neighbourhoodThreshold;
+    erodible[i] = low[i] && intensity[i] < shapeThreshold;
+  }
+  propagateFront(low, erodible, intensity, d, connectivity, FrontDirection::Shrink,
+    progress.sub(0.0, 0.8));
+
+  // Cavities: background components (dual connectivity) away from the border.
+  const ConnectedComponents background(
+    low.data(), d, false, dualConnectivity(connectivity), true);
+  std::vector<int32_t> labels = background.labels();
+  progress.update(0.9);
+  HollowFillResult r;
+  r.voids = background.count() - 1;
+  if (r.voids == 0)
+    return r;
+  for (int64_t z = 0; z < d.nz; ++z)
+    for (int64_t y = 0; y < d.ny; ++y)
+      for (int64_t x = 0; x < d.nx; ++x)
+      {
+        const int64_t i = d.index(x, y, z);
+        if (labels[i] > 0)
+        {
+          r.voxels.push_back(i);
+          continue;
+        }
+        if (!low[i] || intensity[i] >= shapeThreshold)
+          continue;
+        bool lid = false;
+        for (int dz = -1; dz <= 1 && !lid; ++dz)
+          for (int dy = -1; dy <= 1 && !lid; ++dy)
+            for (int dx = -1; dx <= 1 && !lid; ++dx)
+              lid = d.contains(x + dx, y + dy, z + dz) && labels[d.index(x + dx, y + dy, z + dz)] > 0;
+        if (lid)
+          r.voxels.push_back(i);
+      }
+  progress.update(1.0);
+  return r;
+}
+
+} // namespace toporoot

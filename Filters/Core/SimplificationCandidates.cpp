@@ -1,0 +1,160 @@
+#include "SimplificationCandidates.h"
+
+#include "ConnectedComponents.h"
+#include "Morphology.h"
+
+#include <stdexcept>
+
+namespace toporoot
+{
+namespace
+{
+// Voxels of the neighbourhood outside any component that holds shape voxels are dropped.
+void keepComponentsWithShape(
+  std::vector<uint8_t>& neighbourhood, const std::vector<uint8_t>& shape, const GridDims& dims,
+  Connectivity connectivity)
+{
+  const ConnectedComponents components(neighbourhood.data(), dims, true, connectivity);
+  const std::vector<int32_t> labels = components.labels();
+  std::vector<uint8_t> useful(static_cast<size_t>(components.count()), 0);
+  for (size_t i = 0; i < shape.size(); ++i)
+    if (shape[i] && labels[i] >= 0)
+      useful[labels[i]] = 1;
+  for (size_t i = 0; i < neighbourhood.size(); ++i)
+    if (neighbourhood[i] && !useful[labels[i]])
+      neighbourhood[i] = 0;
+}
+
+// Fill components (26-connected) that touch no shape voxel become neighbourhood.
+int64_t discardDetachedFills(std::vector<uint8_t>& classes, const GridDims& d)
+{
+  std::vector<uint8_t> fill(classes.size());
+  for (size_t i = 0; i < classes.size(); ++i)
+    fill[i] = classes[i] == static_cast<uint8_t>(VoxelClass::Fill);
+  const ConnectedComponents components(fill.data(), d, true, Connectivity::TwentySix);
+  const std::vector<int32_t> labels = components.labels();
+  std::vector<uint8_t> touches(static_cast<size_t>(components.count()), 0);
+  for (int64_t z = 0; z < d.nz; ++z)
+    for (int64_t y = 0; y < d.ny; ++y)
+      for (int64_t x = 0; x < d.nx; ++x)
+      {
+        const int64_t i = d.index(x, y, z);
+        if (!fill[i] || touches[labels[i]])
+          continue;
+        for (int dz = -1; dz <= 1 && !touches[labels[i]]; ++dz)
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx)
+            {
+              const int64_t xx = x + dx, yy = y + dy, zz = z + dz;
+              if (!d.contains(xx, yy, zz))
+                continue;
+              const uint8_t c = classes[d.index(xx, yy, zz)];
+              if (c == static_cast<uint8_t>(VoxelClass::Cut) ||
+                c == static_cast<uint8_t>(VoxelClass::Kernel))
+                touches[labels[i]] = 1;
+            }
+      }
+  int64_t discarded = 0;
+  for (size_t i = 0; i < classes.size(); ++i)
+    if (fill[i] && !touches[labels[i]])
+    {
+      classes[i] = static_cast<uint8_t>(VoxelClass::Neighbourhood);
+      ++discarded;
+    }
+  return discarded;
+}
+
+void countClasses(const std::vector<uint8_t>& classes, CandidateStatistics& s)
+{
+  s.kernelVoxels = s.cutVoxels = s.fillVoxels = 0;
+  for (uint8_t c : classes)
+  {
+    s.kernelVoxels += c == static_cast<uint8_t>(VoxelClass::Kernel);
+    s.cutVoxels += c == static_cast<uint8_t>(VoxelClass::Cut);
+    s.fillVoxels += c == static_cast<uint8_t>(VoxelClass::Fill);
+  }
+}
+} // namespace
+
+std::vector<uint8_t> inflationDeflationCandidates(const float* key, const GridDims& dims,
+  const std::vector<uint8_t>& shape, std::vector<uint8_t> kernel,
+  std::vector<uint8_t> neighbourhood, Connectivity connectivity, const ProgressRange& progress,
+  CandidateStatistics* statistics)
+{
+  const size_t n = static_cast<size_t>(dims.voxelCount());
+  if (shape.size() != n || kernel.size() != n || neighbourhood.size() != n)
+    throw std::invalid_argument("candidate masks must cover the grid");
+  CandidateStatistics stats;
+  for (size_t i = 0; i < n; ++i)
+  {
+    kernel[i] = kernel[i] && shape[i];
+    neighbourhood[i] = neighbourhood[i] || shape[i];
+    stats.shapeVoxels += shape[i] != 0;
+    stats.kernelSeedVoxels += kernel[i];
+  }
+  progress.update(0.02);
+  stats.growth = propagateFront(kernel, shape, key, dims, connectivity, FrontDirection::Grow,
+    progress.sub(0.02, 0.4));
+  progress.update(0.4);
+
+  keepComponentsWithShape(neighbourhood, shape, dims, connectivity);
+  std::vector<uint8_t> shrinkable(n);
+  for (size_t i = 0; i < n; ++i)
+    shrinkable[i] = neighbourhood[i] && !shape[i];
+  stats.shrinking = propagateFront(neighbourhood, shrinkable, key, dims, connectivity,
+    FrontDirection::Shrink, progress.sub(0.45, 0.9));
+  progress.update(0.9);
+
+  std::vector<uint8_t> classes(n);
+  for (size_t i = 0; i < n; ++i)
+  {
+    VoxelClass c = VoxelClass::Neighbourhood;
+    if (kernel[i])
+      c = VoxelClass::Kernel;
+    else if (shape[i])
+      c = VoxelClass::Cut;
+    else if (neighbourhood[i])
+      c = VoxelClass::Fill;
+    classes[i] = static_cast<uint8_t>(c);
+  }
+  stats.discardedFillVoxels = discardDetachedFills(classes, dims);
+  countClasses(classes, stats);
+  progress.update(1.0);
+  if (statistics)
+    *statistics = stats;
+  return classes;
+}
+
+std::vector<uint8_t> morphologicalCandidates(const std::vector<uint8_t>& shape,
+  const GridDims& dims, const double spacing[3], double radius, const ProgressRange& progress,
+  CandidateStatistics* statistics)
+{
+  if (!(radius > 0))
+    throw std::invalid_argument("the morphological radius must be positive");
+  const size_t n = static_cast<size_t>(dims.voxelCount());
+  CandidateStatistics stats;
+  const std::vector<uint8_t> opened = openBall(shape.data(), dims, spacing, radius);
+  progress.update(0.45);
+  const std::vector<uint8_t> closed = closeBall(shape.data(), dims, spacing, radius);
+  progress.update(0.9);
+  std::vector<uint8_t> classes(n);
+  for (size_t i = 0; i < n; ++i)
+  {
+    VoxelClass c = VoxelClass::Neighbourhood;
+    if (shape[i])
+      c = opened[i] ? VoxelClass::Kernel : VoxelClass::Cut;
+    else if (closed[i])
+      c = VoxelClass::Fill;
+    classes[i] = static_cast<uint8_t>(c);
+    stats.shapeVoxels += shape[i] != 0;
+  }
+  stats.kernelSeedVoxels = 0;
+  stats.discardedFillVoxels = discardDetachedFills(classes, dims);
+  countClasses(classes, stats);
+  progress.update(1.0);
+  if (statistics)
+    *statistics = stats;
+  return classes;
+}
+
+} // namespace toporoot

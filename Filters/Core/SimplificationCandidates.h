@@ -1,0 +1,56 @@
+// Candidate cuts and fills for topological simplification (thesis 2.4, 2.7.2).
+#pragma once
+
+#include "Grid.h"
+#include "Progress.h"
+#include "TopologyPreservingFront.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace toporoot
+{
+
+/// What each voxel is for the labelling problem. The numeric order is the
+/// rank order of a 26-connected shape (thesis 2.5); a 6-connected shape uses
+/// the reverse order.
+enum class VoxelClass : uint8_t
+{
+  Neighbourhood = 0, // always background
+  Fill = 1,          // background now, may be filled in
+  Cut = 2,           // shape now, may be cut away
+  Kernel = 3         // always shape
+};
+
+struct CandidateStatistics
+{
+  int64_t shapeVoxels = 0;
+  int64_t kernelSeedVoxels = 0;
+  int64_t kernelVoxels = 0;      // after growth
+  int64_t cutVoxels = 0;
+  int64_t fillVoxels = 0;
+  int64_t discardedFillVoxels = 0; // fill voxels that touch no shape voxel
+  FrontStatistics growth;
+  FrontStatistics shrinking;
+};
+
+/// Inflation/deflation candidates. The kernel seed (intersected with the
+/// shape) grows inside the shape, adding simple voxels in decreasing order of
+/// `key` until none can be added; the rest of the shape is cut candidates.
+/// The neighbourhood (united with the shape) shrinks towards the shape,
+/// removing simple voxels of neighbourhood minus shape in increasing order of
+/// `key`; what remains outside the shape is fill candidates. Components of the
+/// neighbourhood without shape voxels, and fill voxels not 26-adjacent to the
+/// shape, can never help and become plain neighbourhood.
+std::vector<uint8_t> inflationDeflationCandidates(const float* key, const GridDims& dims,
+  const std::vector<uint8_t>& shape, std::vector<uint8_t> kernelSeed,
+  std::vector<uint8_t> neighbourhood, Connectivity connectivity, const ProgressRange& progress,
+  CandidateStatistics* statistics = nullptr);
+
+/// Morphological candidates (thesis 2.7.2): cuts = shape minus its opening,
+/// fills = closing minus shape, with a ball of radius r (world units).
+std::vector<uint8_t> morphologicalCandidates(const std::vector<uint8_t>& shape,
+  const GridDims& dims, const double spacing[3], double radius, const ProgressRange& progress,
+  CandidateStatistics* statistics = nullptr);
+
+} // namespace toporoot

@@ -1,0 +1,79 @@
+// Topological simplification of a thresholded image by global optimisation
+// over candidate cuts and fills (thesis ch. 2, 3.4.1).
+#pragma once
+
+#include "BettiNumbers.h"
+#include "GeometricCost.h"
+#include "Grid.h"
+#include "LabellingSolver.h"
+#include "Progress.h"
+#include "SimplificationCandidates.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace toporoot
+{
+
+enum class CandidateMethod
+{
+  Thresholds,   // kernel seed {I >= K}, neighbourhood {I >= N}
+  Masks,        // kernel seed and neighbourhood given as masks
+  Morphological // cuts = shape - opening, fills = closing - shape
+};
+
+/// Codes of the candidate map (second output of the VTK filter).
+enum class CandidateCode : uint8_t
+{
+  Background = 0,
+  Kernel = 1,
+  CutKept = 2,
+  CutRemoved = 3,
+  FillAdded = 4,
+  FillRejected = 5
+};
+
+struct SimplificationParameters
+{
+  CandidateMethod method = CandidateMethod::Thresholds;
+  double shapeThreshold = 0.5;         // S
+  double neighbourhoodThreshold = 0.5; // N (Thresholds method)
+  double kernelThreshold = 0.5;        // K (Thresholds method)
+  double morphologicalRadius = 1.0;    // world units (Morphological method)
+  Connectivity connectivity = Connectivity::TwentySix;
+  GeometricCostType cost = GeometricCostType::IntensityDistance;
+  LabellingOptions solver;
+};
+
+struct SimplificationTimings
+{
+  double candidates = 0, graph = 0, solve = 0, betti = 0;
+};
+
+struct SimplificationResult
+{
+  std::vector<uint8_t> label;        // 1 = shape
+  std::vector<int8_t> edit;          // +1 filled, -1 cut, 0 unchanged
+  std::vector<uint8_t> candidateMap; // CandidateCode per voxel
+  std::vector<int32_t> nodeOfVoxel;  // graph node of every voxel
+  BettiNumbers before;               // of {I >= S}
+  BettiNumbers after;                // of `label`, recomputed from the voxels
+  double geometricCost = 0;          // of the changed voxels
+  int64_t voxelsCut = 0, voxelsFilled = 0;
+  int64_t cutsRemoved = 0, fillsAdded = 0;
+  int64_t kernelNodes = 0, cutNodes = 0, fillNodes = 0, neighbourhoodNodes = 0, edges = 0;
+  CandidateStatistics candidates;
+  LabellingStatistics solver;
+  SimplificationTimings seconds;
+};
+
+/// `intensity` is the grayscale image. For CandidateMethod::Masks,
+/// `kernelMask` and `neighbourhoodMask` (nonzero = in) must be given; they
+/// are ignored otherwise. Throws std::invalid_argument on bad parameters
+/// (thresholds out of order), Aborted on request, and std::logic_error if the
+/// topology of the result disagrees with what the graph predicted (a bug).
+SimplificationResult simplifyTopology(const float* intensity, const GridDims& dims,
+  const double spacing[3], const SimplificationParameters& parameters,
+  const uint8_t* kernelMask, const uint8_t* neighbourhoodMask, ProgressSink* progress);
+
+} // namespace toporoot

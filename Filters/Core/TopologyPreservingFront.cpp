@@ -1,0 +1,122 @@
+#include "TopologyPreservingFront.h"
+
+#include "SimplePoint.h"
+
+#include <queue>
+#include <stdexcept>
+
+namespace toporoot
+{
+namespace
+{
+struct Entry
+{
+  float key;
+  int64_t index;
+};
+
+// Orders the queue so that top() is the voxel to try next.
+struct GrowOrder // highest key first, then lowest index
+{
+  bool operator()(const Entry& a, const Entry& b) const
+  {
+    return a.key < b.key || (a.key == b.key && a.index > b.index);
+  }
+};
+struct ShrinkOrder // lowest key first, then lowest index
+{
+  bool operator()(const Entry& a, const Entry& b) const
+  {
+    return a.key > b.key || (a.key == b.key && a.index > b.index);
+  }
+};
+
+template <typename Order>
+FrontStatistics run(std::vector<uint8_t>& mask, const std::vector<uint8_t>& region,
+  const float* key, const GridDims& d, Connectivity connectivity, bool grow,
+  const ProgressRange& progress)
+{
+  FrontStatistics stats;
+  const int64_t n = d.voxelCount();
+  // A voxel can change when it is in the region and on the side of the mask
+  // that the front moves into.
+  auto eligible = [&](int64_t i) { return region[i] != 0 && (mask[i] != 0) != grow; };
+  std::vector<uint8_t> queued(static_cast<size_t>(n), 0);
+  std::priority_queue<Entry, std::vector<Entry>, Order> queue;
+
+  auto visitNeighbours = [&](int64_t x, int64_t y, int64_t z, auto&& visit) {
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx)
+        {
+          if (!dx && !dy && !dz)
+            continue;
+          const int64_t xx = x + dx, yy = y + dy, zz = z + dz;
+          if (d.contains(xx, yy, zz))
+            visit(d.index(xx, yy, zz));
+        }
+  };
+
+  // Initial front: eligible voxels touching the other side (or the border,
+  // which is background).
+  for (int64_t z = 0; z < d.nz; ++z)
+    for (int64_t y = 0; y < d.ny; ++y)
+      for (int64_t x = 0; x < d.nx; ++x)
+      {
+        const int64_t i = d.index(x, y, z);
+        if (!eligible(i))
+          continue;
+        bool touches = !grow && d.onBorder(x, y, z);
+        visitNeighbours(x, y, z, [&](int64_t j) { touches = touches || ((mask[j] != 0) == grow); });
+        if (touches)
+        {
+          queued[i] = 1;
+          queue.push({ key[i], i });
+        }
+      }
+
+  const int64_t initial = static_cast<int64_t>(queue.size()) + 1;
+  int64_t pops = 0;
+  while (!queue.empty())
+  {
+    const Entry e = queue.top();
+    queue.pop();
+    queued[e.index] = 0;
+    if ((++pops & 0xffff) == 0)
+      progress.update(std::min(0.99, static_cast<double>(pops) / (4.0 * initial)));
+    if (!eligible(e.index))
+      continue;
+    const int64_t x = e.index % d.nx;
+    const int64_t y = (e.index / d.nx) % d.ny;
+    const int64_t z = e.index / (d.nx * d.ny);
+    ++stats.simpleTests;
+    if (!isSimplePoint(neighbourhoodCode(mask.data(), d, x, y, z), connectivity))
+      continue;
+    mask[e.index] = grow ? 1 : 0;
+    ++stats.changed;
+    visitNeighbours(x, y, z, [&](int64_t j) {
+      if (!queued[j] && eligible(j))
+      {
+        queued[j] = 1;
+        queue.push({ key[j], j });
+      }
+    });
+  }
+  progress.update(1.0);
+  return stats;
+}
+} // namespace
+
+FrontStatistics propagateFront(std::vector<uint8_t>& mask, const std::vector<uint8_t>& region,
+  const float* key, const GridDims& dims, Connectivity connectivity, FrontDirection direction,
+  const ProgressRange& progress)
+{
+  const size_t n = static_cast<size_t>(dims.voxelCount());
+  if (mask.size() != n || region.size() != n)
+    throw std::invalid_argument("propagateFront: mask and region must cover the grid");
+  if (direction == FrontDirection::Grow)
+    return run<GrowOrder>(mask, region, key, dims, connectivity, true, progress);
+  return run<ShrinkOrder>(mask, region, key, dims, connectivity, false, progress);
+}
+
+} // namespace toporoot
