@@ -6,6 +6,7 @@ include(GoogleTest)
 add_executable(TopoRootCoreTests
   TestBettiNumbers.cpp
   TestFileSeries.cpp
+  TestSimplification.cpp
   TestSimplePoint.cpp)
 target_link_libraries(TopoRootCoreTests PRIVATE toporoot::Core GTest::gtest_main)
 gtest_discover_tests(TopoRootCoreTests
