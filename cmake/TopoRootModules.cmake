@@ -1,11 +1,12 @@
 # Builds the VTK modules of TopoRoot and their Python wrapping (package `toporoot`).
 set(TOPOROOT_MODULE_FILES
   "${CMAKE_SOURCE_DIR}/Filters/Topology/vtk.module"
+  "${CMAKE_SOURCE_DIR}/Filters/Root/vtk.module"
   "${CMAKE_SOURCE_DIR}/Filters/IO/vtk.module")
 
 vtk_module_scan(
   MODULE_FILES      ${TOPOROOT_MODULE_FILES}
-  REQUEST_MODULES   TopoRoot::FiltersTopology TopoRoot::IO
+  REQUEST_MODULES   TopoRoot::FiltersTopology TopoRoot::FiltersRoot TopoRoot::IO
   PROVIDES_MODULES  TOPOROOT_MODULES
   ENABLE_TESTS      OFF)
 

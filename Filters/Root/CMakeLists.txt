@@ -1,0 +1,4 @@
+vtk_module_add_module(TopoRoot::FiltersRoot
+  CLASSES
+    vtkHollowStemFill)
+vtk_module_link(TopoRoot::FiltersRoot PRIVATE toporoot::Core)

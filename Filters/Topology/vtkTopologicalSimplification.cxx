@@ -1,0 +1,295 @@
+#include "vtkTopologicalSimplification.h"
+
+#include "vtkTopoRootFieldData.h"
+#include "vtkTopoRootImageInput.h"
+#include "vtkTopoRootProgress.h"
+
+#include "Histogram.h"
+#include "TopologicalSimplification.h"
+
+#include "vtkCellData.h"
+#include "vtkCharArray.h"
+#include "vtkDataObject.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkFieldData.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkSignedCharArray.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <algorithm>
+#include <sstream>
+
+vtkStandardNewMacro(vtkTopologicalSimplification);
+
+namespace
+{
+const char* methodName(int m)
+{
+  switch (m)
+  {
+    case vtkTopologicalSimplification::MASKS:
+      return "masks";
+    case vtkTopologicalSimplification::MORPHOLOGICAL:
+      return "morphological";
+    default:
+      return "thresholds";
+  }
+}
+
+// A point (or cell) array of the input as a 0/1 mask, or an error.
+bool maskFromArray(vtkImageData* image, int association, const std::string& name,
+  const char* role, std::vector<uint8_t>& mask, std::string& error)
+{
+  vtkDataSetAttributes* attributes = association == vtkDataObject::FIELD_ASSOCIATION_CELLS
+    ? static_cast<vtkDataSetAttributes*>(image->GetCellData())
+    : static_cast<vtkDataSetAttributes*>(image->GetPointData());
+  vtkDataArray* array = name.empty() ? nullptr : attributes->GetArray(name.c_str());
+  if (!array)
+  {
+    error = std::string("The ") + role + " array '" + name + "' is not an array of the input.";
+    return false;
+  }
+  if (array->GetNumberOfComponents() != 1)
+  {
+    error = std::string("The ") + role + " array '" + name + "' must have one component.";
+    return false;
+  }
+  mask.resize(static_cast<size_t>(array->GetNumberOfTuples()));
+  for (vtkIdType i = 0; i < array->GetNumberOfTuples(); ++i)
+    mask[i] = array->GetComponent(i, 0) != 0 ? 1 : 0;
+  return true;
+}
+
+template <typename ArrayType, typename Value>
+vtkSmartPointer<ArrayType> makeArray(const char* name, const std::vector<Value>& values)
+{
+  auto a = vtkSmartPointer<ArrayType>::New();
+  a->SetName(name);
+  a->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
+  std::copy(values.begin(), values.end(), a->GetPointer(0));
+  return a;
+}
+} // namespace
+
+vtkTopologicalSimplification::vtkTopologicalSimplification()
+{
+  this->SetNumberOfOutputPorts(2);
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+}
+
+void vtkTopologicalSimplification::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "ShapeThreshold: " << this->ShapeThreshold << "\n";
+  os << indent << "NeighbourhoodThreshold: " << this->NeighbourhoodThreshold
+     << (this->AutomaticNeighbourhoodThreshold ? " (automatic)" : "") << "\n";
+  os << indent << "KernelThreshold: " << this->KernelThreshold
+     << (this->AutomaticKernelThreshold ? " (automatic)" : "") << "\n";
+  os << indent << "CandidateMethod: " << methodName(this->CandidateMethod) << "\n";
+  os << indent << "KernelArrayName: " << this->KernelArrayName << "\n";
+  os << indent << "NeighbourhoodArrayName: " << this->NeighbourhoodArrayName << "\n";
+  os << indent << "MorphologicalRadius: " << this->MorphologicalRadius << "\n";
+  os << indent << "Mode: " << this->Mode << "\n";
+  os << indent << "GeometricCost: " << this->GeometricCost << "\n";
+  os << indent << "Connectivity: " << this->Connectivity << "\n";
+  os << indent << "ExactLimit: " << this->ExactLimit << "\n";
+  os << indent << "TimeLimit: " << this->TimeLimit << "\n";
+}
+
+int vtkTopologicalSimplification::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  return 1;
+}
+
+int vtkTopologicalSimplification::RequestInformation(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  this->Superclass::RequestInformation(request, inputVector, outputVector);
+  for (int port = 0; port < 2; ++port)
+    vtkDataObject::SetPointDataActiveScalarInfo(
+      outputVector->GetInformationObject(port), VTK_UNSIGNED_CHAR, 1);
+  return 1;
+}
+
+int vtkTopologicalSimplification::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkImageData* image = vtkImageData::GetData(inputVector[0]);
+  vtkImageData* segmentation = vtkImageData::GetData(outputVector, 0);
+  vtkImageData* candidates = vtkImageData::GetData(outputVector, 1);
+
+  if (this->Connectivity != 6 && this->Connectivity != 26)
+  {
+    vtkErrorMacro("Connectivity must be 6 or 26, not " << this->Connectivity << ".");
+    return 0;
+  }
+  int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  vtkDataArray* scalars = this->GetInputArrayToProcess(0, inputVector, association);
+  const vtkTopoRootImageInput input(image, scalars, association);
+  if (!input.IsValid())
+  {
+    vtkErrorMacro(<< input.GetError());
+    return 0;
+  }
+  std::string error = input.CheckThreshold("ShapeThreshold", this->ShapeThreshold);
+  if (!error.empty())
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+  const std::vector<float> intensity = input.Intensities();
+  const toporoot::GridDims dims = input.GetDims();
+
+  toporoot::SimplificationParameters p;
+  p.shapeThreshold = this->ShapeThreshold;
+  p.connectivity = toporoot::connectivityFromInt(this->Connectivity);
+  p.cost = static_cast<toporoot::GeometricCostType>(this->GeometricCost);
+  p.solver.mode = static_cast<toporoot::SolverMode>(this->Mode);
+  p.solver.exactLimit = this->ExactLimit;
+  p.solver.timeLimitSeconds = this->TimeLimit;
+  p.morphologicalRadius = this->MorphologicalRadius;
+  p.method = static_cast<toporoot::CandidateMethod>(this->CandidateMethod);
+
+  std::vector<uint8_t> kernelMask, neighbourhoodMask;
+  int64_t kernelSeed = 0;
+  if (p.method == toporoot::CandidateMethod::Masks)
+  {
+    if (!maskFromArray(image, association, this->KernelArrayName, "kernel", kernelMask, error) ||
+      !maskFromArray(
+        image, association, this->NeighbourhoodArrayName, "neighbourhood", neighbourhoodMask, error))
+    {
+      vtkErrorMacro(<< error);
+      return 0;
+    }
+    for (size_t i = 0; i < kernelMask.size(); ++i)
+      kernelSeed += kernelMask[i] && intensity[i] >= p.shapeThreshold;
+  }
+  else if (p.method == toporoot::CandidateMethod::Thresholds)
+  {
+    const toporoot::Histogram histogram(intensity.data(), dims.voxelCount());
+    p.neighbourhoodThreshold = this->AutomaticNeighbourhoodThreshold
+      ? toporoot::autoNeighbourhoodThreshold(histogram, p.shapeThreshold)
+      : this->NeighbourhoodThreshold;
+    p.kernelThreshold = this->AutomaticKernelThreshold
+      ? toporoot::autoKernelThreshold(histogram, p.shapeThreshold)
+      : this->KernelThreshold;
+    if (!(p.neighbourhoodThreshold <= p.shapeThreshold && p.shapeThreshold <= p.kernelThreshold))
+    {
+      vtkErrorMacro("The thresholds must satisfy N <= S <= K, but N = "
+        << p.neighbourhoodThreshold << ", S = " << p.shapeThreshold << ", K = "
+        << p.kernelThreshold << ".");
+      return 0;
+    }
+    for (float v : intensity)
+      kernelSeed += v >= p.kernelThreshold;
+  }
+  if (p.method != toporoot::CandidateMethod::Morphological && kernelSeed == 0)
+  {
+    vtkErrorMacro("No shape voxel is in the kernel (K = "
+      << p.kernelThreshold << "): with nothing protected the optimum would be the empty shape. "
+      << "Lower the kernel threshold.");
+    return 0;
+  }
+
+  double spacing[3];
+  image->GetSpacing(spacing);
+  vtkTopoRootProgress progress(this);
+  toporoot::SimplificationResult r;
+  try
+  {
+    r = toporoot::simplifyTopology(intensity.data(), dims, spacing, p,
+      kernelMask.empty() ? nullptr : kernelMask.data(),
+      neighbourhoodMask.empty() ? nullptr : neighbourhoodMask.data(), &progress);
+  }
+  catch (const toporoot::Aborted&)
+  {
+    return 1;
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< e.what());
+    return 0;
+  }
+  if (p.method == toporoot::CandidateMethod::Morphological && r.candidates.kernelVoxels == 0 &&
+    r.cutsRemoved > 0)
+  {
+    vtkWarningMacro("The opening of the shape is empty: no part of the shape is protected.");
+  }
+
+  const bool cells = association == vtkDataObject::FIELD_ASSOCIATION_CELLS;
+  auto attach = [&](vtkImageData* out, std::initializer_list<vtkDataArray*> arrays) {
+    out->CopyStructure(image);
+    vtkDataSetAttributes* a = cells ? static_cast<vtkDataSetAttributes*>(out->GetCellData())
+                                    : static_cast<vtkDataSetAttributes*>(out->GetPointData());
+    bool first = true;
+    for (vtkDataArray* array : arrays)
+    {
+      if (first)
+        a->SetScalars(array);
+      else
+        a->AddArray(array);
+      first = false;
+    }
+  };
+  auto label = makeArray<vtkUnsignedCharArray>("Label", r.label);
+  auto edit = makeArray<vtkSignedCharArray>("Edit", r.edit);
+  attach(segmentation, { label, edit });
+  auto code = makeArray<vtkUnsignedCharArray>("Candidate", r.candidateMap);
+  auto node = makeArray<vtkIntArray>("NodeId", r.nodeOfVoxel);
+  attach(candidates, { code, node });
+
+  for (vtkImageData* out : { segmentation, candidates })
+  {
+    vtkFieldData* fd = out->GetFieldData();
+    using F = vtkTopoRootFieldData;
+    F::SetIntegers(fd, "BettiBefore", { r.before.b0, r.before.b1, r.before.b2 });
+    F::SetIntegers(fd, "BettiAfter", { r.after.b0, r.after.b1, r.after.b2 });
+    F::SetIntegers(fd, "EulerBefore", { r.before.euler });
+    F::SetIntegers(fd, "EulerAfter", { r.after.euler });
+    F::SetNumber(fd, "GeometricCost", r.geometricCost);
+    F::SetIntegers(fd, "VoxelsCut", { r.voxelsCut });
+    F::SetIntegers(fd, "VoxelsFilled", { r.voxelsFilled });
+    F::SetIntegers(fd, "CutsRemoved", { r.cutsRemoved });
+    F::SetIntegers(fd, "FillsAdded", { r.fillsAdded });
+    F::SetIntegers(fd, "CandidateVoxels",
+      { r.candidates.kernelVoxels, r.candidates.cutVoxels, r.candidates.fillVoxels });
+    F::SetIntegers(fd, "Nodes", { r.kernelNodes, r.cutNodes, r.fillNodes, r.neighbourhoodNodes });
+    F::SetIntegers(fd, "Edges", { r.edges });
+    F::SetIntegers(fd, "Pieces", { r.solver.pieces });
+    F::SetIntegers(fd, "PiecesSolved", { r.solver.exactPieces, r.solver.heuristicPieces });
+    F::SetIntegers(fd, "FreeNodesSolved", { r.solver.exactFreeNodes, r.solver.heuristicFreeNodes });
+    F::SetIntegers(fd, "LargestPiece", { r.solver.largestPiece });
+    F::SetIntegers(fd, "TimeLimitReached", { r.solver.timeLimitReached ? 1 : 0 });
+    F::SetNumber(fd, "SecondsCandidates", r.seconds.candidates);
+    F::SetNumber(fd, "SecondsGraph", r.seconds.graph);
+    F::SetNumber(fd, "SecondsSolve", r.seconds.solve);
+    F::SetNumber(fd, "SecondsBetti", r.seconds.betti);
+    F::SetNumber(fd, "ShapeThreshold", p.shapeThreshold);
+    if (p.method == toporoot::CandidateMethod::Thresholds)
+    {
+      F::SetNumber(fd, "NeighbourhoodThreshold", p.neighbourhoodThreshold);
+      F::SetNumber(fd, "KernelThreshold", p.kernelThreshold);
+    }
+    if (p.method == toporoot::CandidateMethod::Morphological)
+      F::SetNumber(fd, "MorphologicalRadius", p.morphologicalRadius);
+    F::SetString(fd, "CandidateMethod", methodName(this->CandidateMethod));
+    F::SetString(fd, "Mode", toporoot::solverModeName(p.solver.mode));
+    F::SetString(fd, "GeometricCostType",
+      toporoot::geometricCostName(p.method == toporoot::CandidateMethod::Morphological
+          ? toporoot::GeometricCostType::Unit
+          : p.cost));
+    F::SetIntegers(fd, "Connectivity", { this->Connectivity });
+    F::SetIntegers(fd, "ExactLimit", { this->ExactLimit });
+    F::SetNumber(fd, "TimeLimit", this->TimeLimit);
+    F::SetVersion(fd);
+  }
+  return 1;
+}
