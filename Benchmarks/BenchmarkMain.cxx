@@ -3,7 +3,9 @@
 #include "Measurement.h"
 
 #include "BettiNumbers.h"
+#include "Histogram.h"
 #include "SimplePoint.h"
+#include "TopologicalSimplification.h"
 
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
@@ -11,6 +13,7 @@
 #include "vtkNew.h"
 #include "vtkPointData.h"
 
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <functional>
@@ -37,21 +40,30 @@ struct LoadedMask
   std::string name;
 };
 
+struct LoadedImage
+{
+  std::string name;
+  GridDims dims;
+  double spacing[3] = { 1, 1, 1 };
+  std::vector<float> values;
+};
+
 bool wanted(const Options& o, const std::string& name)
 {
   return o.only.empty() || name.find(o.only) != std::string::npos;
 }
 
-// The CT root crown thresholded at `threshold`, or nothing without the data.
-bool loadCtMask(const Options& o, double threshold, LoadedMask& out)
+// A data set of ../shared/data as float intensities, or nothing without it.
+bool loadImage(const Options& o, const std::string& relative, LoadedImage& out)
 {
-  const std::string path = o.dataDir + "/ct-maize-root-crown";
-  if (!std::filesystem::is_directory(path))
+  const std::string path = o.dataDir + "/" + relative;
+  if (!std::filesystem::exists(path))
   {
-    std::cerr << "toporoot-bench: " << path << " not found; skipping CT benchmarks\n";
+    std::cerr << "toporoot-bench: " << path << " not found; skipping its benchmarks\n";
     return false;
   }
-  Measurement m("read/png-stack", "ct-maize-root-crown", 0);
+  out.name = std::filesystem::path(relative).filename().string();
+  Measurement m("read", out.name, 0);
   vtkNew<vtkImageStackReader> reader;
   reader->SetFileName(path.c_str());
   reader->Update();
@@ -59,14 +71,66 @@ bool loadCtMask(const Options& o, double threshold, LoadedMask& out)
   int d[3];
   image->GetDimensions(d);
   out.dims = { d[0], d[1], d[2] };
-  out.name = "ct-maize-root-crown";
+  image->GetSpacing(out.spacing);
   vtkDataArray* values = image->GetPointData()->GetScalars();
-  out.mask.resize(out.dims.voxelCount());
+  if (!values)
+    return false;
+  out.values.resize(out.dims.voxelCount());
   for (int64_t i = 0; i < out.dims.voxelCount(); ++i)
-    out.mask[i] = values->GetComponent(i, 0) >= threshold ? 1 : 0;
+    out.values[i] = static_cast<float>(values->GetComponent(i, 0));
   m.set("files", reader->GetNumberOfFiles());
   m.finish();
   return true;
+}
+
+LoadedMask thresholded(const LoadedImage& image, double threshold)
+{
+  LoadedMask out;
+  out.dims = image.dims;
+  out.name = image.name;
+  out.mask.resize(image.values.size());
+  for (size_t i = 0; i < image.values.size(); ++i)
+    out.mask[i] = image.values[i] >= threshold ? 1 : 0;
+  return out;
+}
+
+// One simplification run: thresholds (NaN = automatic), mode; one JSON line.
+void simplification(const LoadedImage& image, double n, double s, double k, SolverMode mode)
+{
+  SimplificationParameters p;
+  p.shapeThreshold = s;
+  const Histogram histogram(image.values.data(), image.dims.voxelCount());
+  const bool autoN = std::isnan(n), autoK = std::isnan(k);
+  p.neighbourhoodThreshold = autoN ? autoNeighbourhoodThreshold(histogram, s) : n;
+  p.kernelThreshold = autoK ? autoKernelThreshold(histogram, s) : k;
+  p.solver.mode = mode;
+  Measurement m("simplify/" + std::string(solverModeName(mode)), image.name, image.dims.voxelCount());
+  const SimplificationResult r =
+    simplifyTopology(image.values.data(), image.dims, image.spacing, p, nullptr, nullptr, nullptr);
+  m.set("N", p.neighbourhoodThreshold);
+  m.set("S", p.shapeThreshold);
+  m.set("K", p.kernelThreshold);
+  m.set("thresholds", std::string(autoN || autoK ? "auto" : "manual"));
+  m.set("betti_before", std::to_string(r.before.b0) + "/" + std::to_string(r.before.b1) + "/" +
+      std::to_string(r.before.b2));
+  m.set("betti_after", std::to_string(r.after.b0) + "/" + std::to_string(r.after.b1) + "/" +
+      std::to_string(r.after.b2));
+  m.set("total_after", static_cast<double>(r.after.total()));
+  m.set("geometric_cost", r.geometricCost);
+  m.set("cut_voxels", static_cast<double>(r.candidates.cutVoxels));
+  m.set("fill_voxels", static_cast<double>(r.candidates.fillVoxels));
+  m.set("cut_nodes", static_cast<double>(r.cutNodes));
+  m.set("fill_nodes", static_cast<double>(r.fillNodes));
+  m.set("kernel_nodes", static_cast<double>(r.kernelNodes));
+  m.set("pieces", static_cast<double>(r.solver.pieces));
+  m.set("largest_piece", static_cast<double>(r.solver.largestPiece));
+  m.set("free_exact", static_cast<double>(r.solver.exactFreeNodes));
+  m.set("free_heuristic", static_cast<double>(r.solver.heuristicFreeNodes));
+  m.set("seconds_candidates", r.seconds.candidates);
+  m.set("seconds_graph", r.seconds.graph);
+  m.set("seconds_solve", r.seconds.solve);
+  m.set("seconds_betti", r.seconds.betti);
+  m.finish();
 }
 
 std::vector<NeighbourhoodCode> randomCodes(size_t count)
@@ -157,10 +221,11 @@ int main(int argc, char** argv)
     for (Connectivity c : { Connectivity::TwentySix, Connectivity::Six })
       simplePointRate("simple-point/random", "2^20 random neighbourhoods", codes, c);
   }
-  LoadedMask ct;
-  const bool needCt = wanted(o, "betti") || wanted(o, "simple-point");
-  if (needCt && loadCtMask(o, 15, ct))
+  LoadedImage ctImage;
+  const bool needCt = wanted(o, "betti") || wanted(o, "simple-point") || wanted(o, "simplify");
+  if (needCt && loadImage(o, "ct-maize-root-crown", ctImage))
   {
+    const LoadedMask ct = thresholded(ctImage, 15);
     if (wanted(o, "simple-point"))
     {
       const auto codes = boundaryCodes(ct);
@@ -170,6 +235,32 @@ int main(int argc, char** argv)
     if (wanted(o, "betti"))
       for (Connectivity c : { Connectivity::TwentySix, Connectivity::Six })
         bettiOf(ct, c);
+  }
+  const double automatic = std::nan("");
+  const SolverMode modes[] = { SolverMode::Global, SolverMode::CutOnly, SolverMode::FillOnly,
+    SolverMode::Greedy };
+  if (wanted(o, "simplify"))
+  {
+    if (!ctImage.values.empty())
+    {
+      for (SolverMode mode : modes)
+        simplification(ctImage, 11, 15, 19, mode);
+      simplification(ctImage, automatic, 15, automatic, SolverMode::Global);
+    }
+    const struct
+    {
+      const char* path;
+      double s;
+    } volumes[] = { { "volumes/HeadMRVolume.mhd", 60 }, { "volumes/headsq/quarter.nhdr", 1150 },
+      { "volumes/ironProt.vtk", 128 } };
+    for (const auto& v : volumes)
+    {
+      LoadedImage image;
+      if (!loadImage(o, v.path, image))
+        continue;
+      for (SolverMode mode : modes)
+        simplification(image, automatic, v.s, automatic, mode);
+    }
   }
   return 0;
 }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <queue>
 #include <random>
 #include <stdexcept>
 
@@ -74,6 +75,7 @@ struct Piece
   std::vector<std::pair<int, int>> zeroEdges; // (free, local id of a fixed-0 group)
   std::vector<std::vector<int>> freeNeighbours;
   std::vector<std::vector<int>> cutFillConflicts; // for a cut: adjacent free fills
+  std::vector<int8_t> forced; // empty, or per free node -1 (free), 0 or 1
 
   int size() const { return static_cast<int>(this->nodes.size()); }
 
@@ -457,6 +459,8 @@ std::vector<uint8_t> solveExactly(const Piece& p)
       --depth;
       continue;
     }
+    if (!p.forced.empty() && p.forced[v] >= 0 && p.forced[v] != value[depth])
+      continue;
     l[v] = static_cast<uint8_t>(value[depth]);
     if (consistent(v))
       ++depth;
@@ -464,47 +468,229 @@ std::vector<uint8_t> solveExactly(const Piece& p)
   return best;
 }
 
-// Flips node v and whatever properness forces with it (a cut going to 0 takes
-// its adjacent fills to 0; a fill going to 1 takes its adjacent cuts to 1).
-void flipWithForced(const Piece& p, std::vector<uint8_t>& l, int v)
+// ---------------------------------------------------------------------------
+// Local search for pieces too large to enumerate.
+//
+// PieceState keeps, for the current labelling, the components of G1 and G0
+// and the number of biconnected blocks at every vertex, so that the change of
+// energy of flipping one node costs O(degree): removing v from its graph
+// splits its component into blocks(v) parts (or deletes it when v is
+// isolated); adding v to the other graph merges the distinct components
+// among its neighbours there.
+class PieceState
 {
-  l[v] = !l[v];
-  if (p.isCut[v] && !l[v])
+public:
+  PieceState(const Piece& p, std::vector<uint8_t> labels)
+    : P(p)
+    , L(std::move(labels))
   {
-    for (int f : p.cutFillConflicts[v])
-      l[f] = 0;
+    const int n = p.size();
+    this->Vertices = n + p.fixedOnes + p.fixedZeros;
+    std::vector<std::vector<int>> adjacency(this->Vertices);
+    auto link = [&](int a, int b) {
+      adjacency[a].push_back(b);
+      adjacency[b].push_back(a);
+    };
+    for (const auto& [a, b] : p.freeEdges)
+      link(a, b);
+    for (const auto& [a, g] : p.oneEdges)
+      link(a, g);
+    for (const auto& [a, g] : p.zeroEdges)
+      link(a, g);
+    this->Offsets.assign(this->Vertices + 1, 0);
+    for (int v = 0; v < this->Vertices; ++v)
+      this->Offsets[v + 1] = this->Offsets[v] + static_cast<int>(adjacency[v].size());
+    this->Adjacency.reserve(this->Offsets.back());
+    for (const auto& list : adjacency)
+      this->Adjacency.insert(this->Adjacency.end(), list.begin(), list.end());
+    this->Component.assign(this->Vertices, -1);
+    this->Blocks.assign(this->Vertices, 0);
+    this->rebuild();
   }
-  else if (!p.isCut[v] && l[v])
-  {
-    for (int t : p.freeNeighbours[v])
-      if (p.isCut[t])
-        l[t] = 1;
-  }
-}
 
-// First-improvement descent over single (forced) flips. Returns the energy.
-Energy descend(const Piece& p, std::vector<uint8_t>& l, Energy current, UnionFind& uf,
-  const std::vector<int>& order, bool forced, Clock::time_point deadline, bool& timedOut)
+  const std::vector<uint8_t>& labels() const { return this->L; }
+  const Energy& energy() const { return this->Current; }
+  int vertexCount() const { return this->Vertices; }
+  int component(int v) const { return this->Component[v]; }
+  template <typename Visit>
+  void forEachNeighbour(int v, Visit&& visit) const
+  {
+    for (int e = this->Offsets[v]; e < this->Offsets[v + 1]; ++e)
+      visit(this->Adjacency[e]);
+  }
+
+  uint8_t label(int v) const
+  {
+    const int n = this->P.size();
+    return v < n ? this->L[v] : (v < n + this->P.fixedOnes ? 1 : 0);
+  }
+
+  bool flipIsProper(int v) const
+  {
+    if (this->P.isCut[v])
+    {
+      if (!this->L[v])
+        return true; // a cut coming back is always allowed
+      for (int f : this->P.cutFillConflicts[v])
+        if (this->L[f])
+          return false;
+      return true;
+    }
+    if (this->L[v])
+      return true; // a fill going away is always allowed
+    for (int t : this->P.freeNeighbours[v])
+      if (this->P.isCut[t] && !this->L[t])
+        return false;
+    return true;
+  }
+
+  Energy flipDelta(int v) const
+  {
+    const uint8_t from = this->L[v], to = !from;
+    bool hasSameNeighbour = false;
+    int distinct = 0;
+    int seen[64];
+    for (int e = this->Offsets[v]; e < this->Offsets[v + 1]; ++e)
+    {
+      const int w = this->Adjacency[e];
+      if (this->label(w) == from)
+      {
+        hasSameNeighbour = true;
+        continue;
+      }
+      const int c = this->Component[w];
+      bool known = false;
+      for (int i = 0; i < std::min(distinct, 64) && !known; ++i)
+        known = seen[i] == c;
+      if (!known)
+      {
+        if (distinct < 64)
+          seen[distinct] = c;
+        ++distinct;
+      }
+    }
+    const int leaving = hasSameNeighbour ? this->Blocks[v] - 1 : -1;
+    const int joining = 1 - distinct;
+    Energy d;
+    d.topology = 2 * (leaving + joining) - (to ? this->P.euler[v] : -this->P.euler[v]);
+    const bool changedAfter = (to != 0) != (this->P.isCut[v] != 0);
+    d.geometry = changedAfter ? this->P.cost[v] : -this->P.cost[v];
+    return d;
+  }
+
+  void set(const std::vector<uint8_t>& labels)
+  {
+    this->L = labels;
+    this->rebuild();
+  }
+
+  void flip(int v)
+  {
+    this->L[v] = !this->L[v];
+    this->rebuild();
+  }
+
+  // Components, block counts and energy from scratch (iterative Tarjan over
+  // the edges whose ends have the same label).
+  void rebuild()
+  {
+    const int V = this->Vertices;
+    std::fill(this->Component.begin(), this->Component.end(), -1);
+    std::fill(this->Blocks.begin(), this->Blocks.end(), 0);
+    this->Discovery.assign(V, -1);
+    this->Low.assign(V, 0);
+    this->Cursor.assign(V, 0);
+    this->Parent.assign(V, -1);
+    int time = 0, components[2] = { 0, 0 };
+    std::vector<int>& stack = this->Stack;
+    for (int root = 0; root < V; ++root)
+    {
+      if (this->Discovery[root] >= 0)
+        continue;
+      const uint8_t x = this->label(root);
+      const int id = components[x]++ * 2 + x;
+      this->Discovery[root] = this->Low[root] = time++;
+      this->Component[root] = id;
+      this->Cursor[root] = this->Offsets[root];
+      stack.assign(1, root);
+      int rootChildren = 0;
+      while (!stack.empty())
+      {
+        const int v = stack.back();
+        if (this->Cursor[v] < this->Offsets[v + 1])
+        {
+          const int w = this->Adjacency[this->Cursor[v]++];
+          if (this->label(w) != x)
+            continue;
+          if (this->Discovery[w] < 0)
+          {
+            this->Parent[w] = v;
+            this->Discovery[w] = this->Low[w] = time++;
+            this->Component[w] = id;
+            this->Cursor[w] = this->Offsets[w];
+            stack.push_back(w);
+            if (v == root)
+              ++rootChildren;
+          }
+          else if (w != this->Parent[v])
+            this->Low[v] = std::min(this->Low[v], this->Discovery[w]);
+          continue;
+        }
+        stack.pop_back();
+        const int p = this->Parent[v];
+        if (p < 0)
+          continue;
+        this->Low[p] = std::min(this->Low[p], this->Low[v]);
+        if (p != root && this->Low[v] >= this->Discovery[p])
+          ++this->Blocks[p]; // v's subtree hangs off p as a block of its own
+      }
+      // Non-root vertices with a parent are in one more block (the one above);
+      // the root is in one block per child.
+      this->Blocks[root] = rootChildren;
+    }
+    for (int v = 0; v < V; ++v)
+      if (this->Parent[v] >= 0)
+        ++this->Blocks[v];
+    Energy e;
+    e.topology = 2 * (components[0] + components[1]);
+    for (int i = 0; i < this->P.size(); ++i)
+    {
+      if (this->L[i])
+        e.topology -= this->P.euler[i];
+      if ((this->L[i] != 0) != (this->P.isCut[i] != 0))
+        e.geometry += this->P.cost[i];
+    }
+    this->Current = e;
+  }
+
+private:
+  const Piece& P;
+  std::vector<uint8_t> L;
+  int Vertices = 0;
+  std::vector<int> Offsets, Adjacency;
+  std::vector<int> Component, Blocks;
+  std::vector<int> Discovery, Low, Cursor, Parent, Stack;
+  Energy Current;
+};
+
+// First-improvement descent over single proper flips, in the given order,
+// until no flip helps. Returns whether anything changed.
+bool descend(PieceState& state, const std::vector<int>& order, Clock::time_point deadline,
+  bool& timedOut)
 {
-  std::vector<uint8_t> trial;
+  const Energy zero;
+  bool changed = false;
   for (bool improved = true; improved;)
   {
     improved = false;
     for (int v : order)
     {
-      trial = l;
-      if (forced)
-        flipWithForced(p, trial, v);
-      else
-        trial[v] = !trial[v];
-      if (!forced && !p.proper(trial))
+      if (!state.flipIsProper(v))
         continue;
-      const Energy e = p.evaluate(trial, uf);
-      if (e < current)
+      if (state.flipDelta(v) < zero)
       {
-        l.swap(trial);
-        current = e;
-        improved = true;
+        state.flip(v);
+        improved = changed = true;
       }
     }
     if (Clock::now() > deadline)
@@ -513,59 +699,300 @@ Energy descend(const Piece& p, std::vector<uint8_t>& l, Energy current, UnionFin
       break;
     }
   }
-  return current;
+  return changed;
 }
 
-// Iterated local search: descend, then repeatedly perturb a few nodes and
-// descend again, keeping the best. Deterministic for a given seed unless the
-// deadline cuts it short.
-std::vector<uint8_t> solveHeuristically(const Piece& p, uint64_t seed, Clock::time_point deadline,
-  bool& timedOut)
+// Exact re-optimisation of a window of free nodes with every other node fixed
+// at its current label: the nodes outside the window collapse into their
+// components, which become the fixed groups of a small piece. Returns whether
+// the window found a better labelling (and applied it).
+bool improveWindow(PieceState& state, const Piece& p, const std::vector<int>& window)
+{
+  const int n = p.size();
+  const int V = n + p.fixedOnes + p.fixedZeros;
+  std::vector<int> inWindow(n, -1);
+  for (size_t i = 0; i < window.size(); ++i)
+    inWindow[window[i]] = static_cast<int>(i);
+  auto label = [&](int v) { return state.label(v); };
+  // Components of the graph without the window, per label.
+  UnionFind uf(static_cast<size_t>(V));
+  for (const auto& [a, b] : p.freeEdges)
+    if (inWindow[a] < 0 && inWindow[b] < 0 && label(a) == label(b))
+      uf.unite(a, b);
+  for (const auto& [a, g] : p.oneEdges)
+    if (inWindow[a] < 0 && label(a) == 1)
+      uf.unite(a, g);
+  for (const auto& [a, g] : p.zeroEdges)
+    if (inWindow[a] < 0 && label(a) == 0)
+      uf.unite(a, g);
+
+  Piece sub;
+  const int k = static_cast<int>(window.size());
+  sub.forced.assign(k, -1);
+  for (int v : window)
+  {
+    sub.nodes.push_back(p.nodes[v]);
+    sub.isCut.push_back(p.isCut[v]);
+    sub.euler.push_back(p.euler[v]);
+    sub.cost.push_back(p.cost[v]);
+  }
+  sub.freeNeighbours.assign(k, {});
+  sub.cutFillConflicts.assign(k, {});
+  std::vector<std::pair<int, int>> ones, zeros; // (outside root, window index)
+  auto outside = [&](int wi, int u) {
+    (label(u) ? ones : zeros).push_back({ uf.find(u), wi });
+  };
+  for (int i = 0; i < k; ++i)
+  {
+    const int v = window[i];
+    for (int t : p.freeNeighbours[v])
+    {
+      if (inWindow[t] >= 0)
+      {
+        const int j = inWindow[t];
+        sub.freeNeighbours[i].push_back(j);
+        if (i < j)
+          sub.freeEdges.push_back({ i, j });
+        if (p.isCut[v] && !p.isCut[t])
+          sub.cutFillConflicts[i].push_back(j);
+        continue;
+      }
+      outside(i, t);
+      // Properness with fixed outside neighbours.
+      if (p.isCut[v] && !p.isCut[t] && label(t))
+        sub.forced[i] = 1;
+      if (!p.isCut[v] && p.isCut[t] && !label(t))
+        sub.forced[i] = 0;
+    }
+  }
+  for (const auto& [a, g] : p.oneEdges)
+    if (inWindow[a] >= 0)
+      ones.push_back({ uf.find(g), inWindow[a] });
+  for (const auto& [a, g] : p.zeroEdges)
+    if (inWindow[a] >= 0)
+      zeros.push_back({ uf.find(g), inWindow[a] });
+  auto localise = [&](std::vector<std::pair<int, int>>& list, int base,
+                    std::vector<std::pair<int, int>>& edges) {
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+    int count = 0, previous = -1;
+    for (const auto& [root, wi] : list)
+    {
+      if (root != previous)
+      {
+        ++count;
+        previous = root;
+      }
+      edges.push_back({ wi, base + count - 1 });
+    }
+    return count;
+  };
+  sub.fixedOnes = localise(ones, k, sub.oneEdges);
+  sub.fixedZeros = localise(zeros, k + sub.fixedOnes, sub.zeroEdges);
+
+  std::vector<uint8_t> current(k);
+  for (int i = 0; i < k; ++i)
+    current[i] = state.labels()[window[i]];
+  UnionFind scratch;
+  const Energy before = sub.evaluate(current, scratch);
+  const std::vector<uint8_t> best = solveExactly(sub);
+  if (best.empty() || !(sub.evaluate(best, scratch) < before))
+    return false;
+  std::vector<uint8_t> labels = state.labels();
+  for (int i = 0; i < k; ++i)
+    labels[window[i]] = best[i];
+  state.set(labels);
+  return true;
+}
+
+// Sets l[v] = value and whatever properness then forces (a cut going to 0
+// takes its adjacent fills to 0; a fill going to 1 takes its adjacent cuts to 1).
+void assignWithForced(const Piece& p, std::vector<uint8_t>& l, int v, uint8_t value)
+{
+  l[v] = value;
+  if (p.isCut[v] && !value)
+  {
+    for (int f : p.cutFillConflicts[v])
+      l[f] = 0;
+  }
+  else if (!p.isCut[v] && value)
+  {
+    for (int t : p.freeNeighbours[v])
+      if (p.isCut[t])
+        l[t] = 1;
+  }
+}
+
+// Tries `labels`; keeps them when the energy is lower. Returns whether it did.
+bool tryLabels(PieceState& state, const Piece& p, const std::vector<uint8_t>& labels, UnionFind& uf)
+{
+  if (!p.proper(labels) || !(p.evaluate(labels, uf) < state.energy()))
+    return false;
+  state.set(labels);
+  return true;
+}
+
+// Moves that need many nodes to change together, which single flips and
+// small windows miss:
+// - joining two components of G_x (x = 1: shape pieces, x = 0: background
+//   pieces, i.e. a cavity and the outside) along the cheapest path of free
+//   nodes of the other label (Dijkstra on node costs);
+// - deleting a component of G_x that holds no fixed node (an island made of
+//   cuts only, or a cavity made of fills only).
+bool groupMoves(PieceState& state, const Piece& p, Clock::time_point deadline, bool& timedOut)
 {
   const int n = p.size();
   UnionFind uf;
-  std::vector<uint8_t> l(n);
+  bool improved = false;
+  for (uint8_t x : { uint8_t(1), uint8_t(0) })
+  {
+    // Components of G_x and their members, in a deterministic order.
+    std::vector<int> ids;
+    for (int v = 0; v < state.vertexCount(); ++v)
+      if (state.label(v) == x)
+        ids.push_back(state.component(v));
+    std::sort(ids.begin(), ids.end());
+    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+    for (int id : ids)
+    {
+      if (Clock::now() > deadline)
+      {
+        timedOut = true;
+        return improved;
+      }
+      // Members may have changed since `ids` was taken; skip stale ones.
+      std::vector<int> members;
+      bool hasFixed = false;
+      for (int v = 0; v < state.vertexCount(); ++v)
+        if (state.label(v) == x && state.component(v) == id)
+        {
+          members.push_back(v);
+          hasFixed = hasFixed || v >= n;
+        }
+      if (members.empty())
+        continue;
+      if (!hasFixed)
+      {
+        std::vector<uint8_t> l = state.labels();
+        for (int v : members)
+          assignWithForced(p, l, v, !x);
+        if (tryLabels(state, p, l, uf))
+        {
+          improved = true;
+          continue;
+        }
+      }
+      // Dijkstra from the component over free nodes of the other label.
+      std::vector<double> dist(n, 1e300);
+      std::vector<int> previous(n, -1);
+      using Item = std::pair<double, int>;
+      std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+      for (int v : members)
+        state.forEachNeighbour(v, [&](int w) {
+          if (w < n && state.label(w) != x && p.cost[w] + 1e-9 < dist[w])
+          {
+            dist[w] = p.cost[w] + 1e-9;
+            previous[w] = -1;
+            queue.push({ dist[w], w });
+          }
+        });
+      int target = -1;
+      while (!queue.empty() && target < 0)
+      {
+        const auto [d, v] = queue.top();
+        queue.pop();
+        if (d > dist[v])
+          continue;
+        state.forEachNeighbour(v, [&](int w) {
+          if (target >= 0)
+            return;
+          if (state.label(w) == x && state.component(w) != id)
+          {
+            target = v;
+            return;
+          }
+          if (w < n && state.label(w) != x && d + p.cost[w] + 1e-9 < dist[w])
+          {
+            dist[w] = d + p.cost[w] + 1e-9;
+            previous[w] = v;
+            queue.push({ dist[w], w });
+          }
+        });
+      }
+      if (target < 0)
+        continue;
+      std::vector<uint8_t> l = state.labels();
+      for (int v = target; v >= 0; v = previous[v])
+        assignWithForced(p, l, v, x);
+      improved = tryLabels(state, p, l, uf) || improved;
+    }
+  }
+  return improved;
+}
+
+// Large pieces: descent over single flips, then group moves and exact
+// re-optimisation of windows of `windowSize` free nodes around every node,
+// repeated while they help. Deterministic; the deadline may cut it short.
+std::vector<uint8_t> solveHeuristically(
+  const Piece& p, int windowSize, Clock::time_point deadline, bool& timedOut)
+{
+  const int n = p.size();
+  std::vector<uint8_t> start(n);
   for (int i = 0; i < n; ++i)
-    l[i] = p.isCut[i];
+    start[i] = p.isCut[i];
+  PieceState state(p, start);
   std::vector<int> order(n);
   for (int i = 0; i < n; ++i)
     order[i] = i;
-  // Cheap changes first.
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return p.cost[a] < p.cost[b]; });
-  Energy best = descend(p, l, p.evaluate(l, uf), uf, order, true, deadline, timedOut);
-  std::vector<uint8_t> bestLabels = l;
-  std::mt19937_64 rng(seed);
-  const int rounds = std::min(2000, 20 + 4 * n);
-  for (int round = 0; round < rounds && !timedOut; ++round)
+  descend(state, order, deadline, timedOut);
+  std::vector<int> window, queueIndex(n, -1);
+  for (bool improved = true; improved && !timedOut;)
   {
-    l = bestLabels;
-    const int kicks = 2 + static_cast<int>(rng() % 3);
-    for (int k = 0; k < kicks; ++k)
-      flipWithForced(p, l, static_cast<int>(rng() % n));
-    const Energy e = descend(p, l, p.evaluate(l, uf), uf, order, true, deadline, timedOut);
-    if (e < best)
+    improved = false;
+    if (groupMoves(state, p, deadline, timedOut))
     {
-      best = e;
-      bestLabels = l;
+      improved = true;
+      descend(state, order, deadline, timedOut);
+    }
+    for (int centre = 0; centre < n && !timedOut; ++centre)
+    {
+      // Breadth-first ball of free nodes around the centre.
+      window.assign(1, centre);
+      queueIndex[centre] = centre;
+      for (size_t q = 0; q < window.size() && static_cast<int>(window.size()) < windowSize; ++q)
+        for (int t : p.freeNeighbours[window[q]])
+          if (queueIndex[t] != centre && static_cast<int>(window.size()) < windowSize)
+          {
+            queueIndex[t] = centre;
+            window.push_back(t);
+          }
+      if (improveWindow(state, p, window))
+      {
+        improved = true;
+        descend(state, order, deadline, timedOut);
+      }
+      if (Clock::now() > deadline)
+        timedOut = true;
     }
   }
-  return bestLabels;
+  return state.labels();
 }
 
-// The greedy baseline: single flips (no forced companions) while they help.
+// The greedy baseline: single flips while they help, cheapest nodes first.
 std::vector<uint8_t> solveGreedily(const Piece& p, Clock::time_point deadline, bool& timedOut)
 {
   const int n = p.size();
-  UnionFind uf;
-  std::vector<uint8_t> l(n);
+  std::vector<uint8_t> start(n);
   for (int i = 0; i < n; ++i)
-    l[i] = p.isCut[i];
+    start[i] = p.isCut[i];
+  PieceState state(p, start);
   std::vector<int> order(n);
   for (int i = 0; i < n; ++i)
     order[i] = i;
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return p.cost[a] < p.cost[b]; });
-  descend(p, l, p.evaluate(l, uf), uf, order, false, deadline, timedOut);
-  return l;
+  descend(state, order, deadline, timedOut);
+  return state.labels();
 }
 } // namespace
 
@@ -658,7 +1085,7 @@ LabellingResult solveLabelling(
     else if (exact)
       local = solveExactly(p);
     else
-      local = solveHeuristically(p, options.seed + order[k], deadline, timedOut);
+      local = solveHeuristically(p, options.windowSize, deadline, timedOut);
     stats.timeLimitReached = stats.timeLimitReached || timedOut;
     (exact ? stats.exactPieces : stats.heuristicPieces)++;
     (exact ? stats.exactFreeNodes : stats.heuristicFreeNodes) += p.size();

@@ -14,9 +14,10 @@
 // would otherwise have to). Groups attached to the rest only through single
 // fixed nodes, in a tree-like way, are independent: their contributions to
 // b0(G_1) and b0(G_0) add up to a constant. Pieces with at most `exactLimit`
-// free nodes are solved by exhaustive search (exact); larger ones by iterated
-// local search from the unmodified labelling, which never returns anything
-// worse than its starting point.
+// free nodes are solved by exhaustive search (exact); larger ones by local
+// search from the unmodified labelling (single flips with O(degree) energy
+// updates, then exact re-optimisation of windows of a few free nodes with the
+// rest held fixed), which never returns anything worse than its start.
 #pragma once
 
 #include "Progress.h"
@@ -56,8 +57,8 @@ struct LabellingOptions
 {
   SolverMode mode = SolverMode::Global;
   int exactLimit = 20;            // free nodes of a piece solved exhaustively
+  int windowSize = 12;            // free nodes re-optimised exactly at once in large pieces
   double timeLimitSeconds = 60.0; // for all heuristic pieces together
-  uint64_t seed = 1;
 };
 
 struct LabellingStatistics

@@ -101,6 +101,7 @@ void vtkTopologicalSimplification::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Connectivity: " << this->Connectivity << "\n";
   os << indent << "ExactLimit: " << this->ExactLimit << "\n";
   os << indent << "TimeLimit: " << this->TimeLimit << "\n";
+  os << indent << "WindowSize: " << this->WindowSize << "\n";
 }
 
 int vtkTopologicalSimplification::FillInputPortInformation(int, vtkInformation* info)
@@ -155,6 +156,7 @@ int vtkTopologicalSimplification::RequestData(
   p.solver.mode = static_cast<toporoot::SolverMode>(this->Mode);
   p.solver.exactLimit = this->ExactLimit;
   p.solver.timeLimitSeconds = this->TimeLimit;
+  p.solver.windowSize = this->WindowSize;
   p.morphologicalRadius = this->MorphologicalRadius;
   p.method = static_cast<toporoot::CandidateMethod>(this->CandidateMethod);
 
@@ -289,6 +291,7 @@ int vtkTopologicalSimplification::RequestData(
     F::SetIntegers(fd, "Connectivity", { this->Connectivity });
     F::SetIntegers(fd, "ExactLimit", { this->ExactLimit });
     F::SetNumber(fd, "TimeLimit", this->TimeLimit);
+    F::SetIntegers(fd, "WindowSize", { this->WindowSize });
     F::SetVersion(fd);
   }
   return 1;

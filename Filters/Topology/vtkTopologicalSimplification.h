@@ -126,6 +126,13 @@ public:
   vtkGetMacro(TimeLimit, double);
   ///@}
 
+  ///@{
+  /// Local search in large pieces re-optimises this many free nodes at a
+  /// time, exactly (default 12, 1 to 20; larger is slower and better).
+  vtkSetClampMacro(WindowSize, int, 1, 20);
+  vtkGetMacro(WindowSize, int);
+  ///@}
+
 protected:
   vtkTopologicalSimplification();
   ~vtkTopologicalSimplification() override = default;
@@ -150,6 +157,7 @@ protected:
   int Connectivity = 26;
   int ExactLimit = 20;
   double TimeLimit = 60.0;
+  int WindowSize = 12;
 
 private:
   vtkTopologicalSimplification(const vtkTopologicalSimplification&) = delete;
