@@ -4,12 +4,15 @@ add_executable(toporoot
   DemoCommand.cxx
   Pipeline.cxx
   ResultTable.cxx
+  SimplifyCommand.cxx
   main.cxx)
 target_link_libraries(toporoot PRIVATE
   toporoot::Core
+  TopoRoot::FiltersRoot
   TopoRoot::FiltersTopology
   TopoRoot::IO
   VTK::CommonCore
   VTK::CommonDataModel
-  VTK::CommonExecutionModel)
+  VTK::CommonExecutionModel
+  VTK::IOXML)
 install(TARGETS toporoot RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

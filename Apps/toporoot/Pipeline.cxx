@@ -3,6 +3,11 @@
 #include "CommandLine.h"
 
 #include "vtkAlgorithm.h"
+#include "vtkDataArray.h"
+#include "vtkDataObject.h"
+#include "vtkFieldData.h"
+#include "vtkImageData.h"
+#include "vtkXMLImageDataWriter.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkExecutive.h"
@@ -11,7 +16,10 @@
 #include "vtkObjectFactory.h"
 #include "vtkOutputWindow.h"
 
+#include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <sstream>
 #include <iostream>
 #include <unistd.h>
 #include <vector>
@@ -147,6 +155,57 @@ void runPipeline(vtkAlgorithm* algorithm, bool showProgress)
   const std::string error = captureWindow->TakeError();
   if (!updated || !error.empty())
     throw RunError(error.empty() ? std::string("the computation failed.") : error);
+}
+
+void checkOutputPath(const std::string& input, const std::string& output, const char* option)
+{
+  namespace fs = std::filesystem;
+  if (fs::path(output).extension() != ".vti")
+    throw UsageError(std::string("--") + option + " must name a .vti file, not '" + output + "'.");
+  std::error_code ec;
+  const fs::path a = fs::weakly_canonical(input, ec), b = fs::weakly_canonical(output, ec);
+  if (!ec && a == b)
+    throw UsageError(std::string("--") + option + " is the input file; refusing to overwrite it.");
+  const fs::path parent = fs::path(output).parent_path();
+  if (!parent.empty() && !fs::is_directory(parent, ec))
+    throw UsageError(std::string("the folder of --") + option + " ('" + parent.string() + "') does not exist.");
+}
+
+void writeImage(vtkImageData* image, const std::string& path)
+{
+  captureWindow->TakeError();
+  vtkNew<vtkXMLImageDataWriter> writer;
+  writer->SetInputData(image);
+  writer->SetFileName(path.c_str());
+  writer->SetCompressorTypeToLZ4();
+  writer->SetDataModeToAppended();
+  writer->EncodeAppendedDataOff();
+  const int ok = writer->Write();
+  const std::string error = captureWindow->TakeError();
+  if (!ok || !error.empty())
+    throw RunError("cannot write '" + path + "'" + (error.empty() ? "." : ": " + error));
+}
+
+double fieldValue(vtkDataObject* data, const char* name, int c)
+{
+  vtkDataArray* a = data->GetFieldData()->GetArray(name);
+  if (!a || c >= a->GetNumberOfComponents() || a->GetNumberOfTuples() < 1)
+    return std::nan("");
+  return a->GetComponent(0, c);
+}
+
+std::string numberText(double value)
+{
+  std::ostringstream s;
+  s.precision(10);
+  s << value;
+  return s.str();
+}
+
+std::string bettiText(vtkDataObject* data, const char* name)
+{
+  return numberText(fieldValue(data, name, 0)) + "/" + numberText(fieldValue(data, name, 1)) + "/" +
+    numberText(fieldValue(data, name, 2));
 }
 
 } // namespace toporootcli

@@ -4,6 +4,8 @@
 #include <string>
 
 class vtkAlgorithm;
+class vtkDataObject;
+class vtkImageData;
 
 namespace toporootcli
 {
@@ -17,5 +19,18 @@ void installMessageCapture();
 /// on stderr when it is a terminal and `showProgress` is set. Throws RunError
 /// with the first VTK error message if any stage fails.
 void runPipeline(vtkAlgorithm* algorithm, bool showProgress);
+
+/// Throws UsageError unless `output` is a .vti path that is not the input.
+void checkOutputPath(const std::string& input, const std::string& output, const char* option);
+
+/// Writes an image as VTK XML (.vti, LZ4-compressed). Throws RunError on failure.
+void writeImage(vtkImageData* image, const std::string& path);
+
+/// Component `c` of a numeric field-data array of `data`, or NaN when absent.
+double fieldValue(vtkDataObject* data, const char* name, int c = 0);
+/// "b0/b1/b2" from a 3-component field-data array.
+std::string bettiText(vtkDataObject* data, const char* name);
+/// A number without trailing zeros ("15", "0.25", "5231.5").
+std::string numberText(double value);
 
 } // namespace toporootcli

@@ -20,6 +20,8 @@ struct Command
 const Command kCommands[] = {
   { "demo", "run the pipeline on generated shapes with known topology", toporootcli::runDemo },
   { "betti", "Betti numbers of a thresholded 3D image", toporootcli::runBetti },
+  { "fill-hollow", "fill the hollow inside of stems and thick roots", toporootcli::runFillHollow },
+  { "simplify", "remove islands, handles and cavities with the least change", toporootcli::runSimplify },
 };
 
 void printUsage(std::ostream& out)
@@ -27,7 +29,7 @@ void printUsage(std::ostream& out)
   out << "usage: toporoot <command> [arguments] [options]\n\n"
          "Plant root architecture and voxel topology from 3D images.\n\ncommands:\n";
   for (const Command& c : kCommands)
-    out << "  " << c.name << std::string(12 - std::strlen(c.name), ' ') << c.summary << "\n";
+    out << "  " << c.name << std::string(14 - std::strlen(c.name), ' ') << c.summary << "\n";
   out << "\n'toporoot <command> --help' describes a command; 'toporoot --version' prints the version.\n";
 }
 } // namespace

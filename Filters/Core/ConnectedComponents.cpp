@@ -31,8 +31,7 @@ inline int64_t scanTo(const uint8_t* row, int64_t x, int64_t n, bool nonzero)
 }
 } // namespace
 
-ConnectedComponents::ConnectedComponents(const uint8_t* mask, const GridDims& dims,
-  bool member, Connectivity adjacency, bool borderJoinsOutside)
+ConnectedComponents::ConnectedComponents(const GridDims& dims, bool borderJoinsOutside)
   : Dims(dims)
   , HasOutside(borderJoinsOutside)
 {
@@ -44,7 +43,36 @@ ConnectedComponents::ConnectedComponents(const uint8_t* mask, const GridDims& di
   {
     throw std::invalid_argument("grid rows are too long: " + dims.toString());
   }
-  this->extractRuns(mask, member);
+}
+
+ConnectedComponents::ConnectedComponents(const uint8_t* mask, const GridDims& dims,
+  bool member, Connectivity adjacency, bool borderJoinsOutside)
+  : ConnectedComponents(dims, borderJoinsOutside)
+{
+  this->extractRuns([mask, member](int64_t offset, int64_t x, int64_t n, bool inside) {
+    return scanTo(mask + offset, x, n, inside == member);
+  });
+  this->label(adjacency);
+}
+
+ConnectedComponents ConnectedComponents::ofValue(const uint8_t* values, const GridDims& dims,
+  uint8_t value, Connectivity adjacency, bool borderJoinsOutside)
+{
+  ConnectedComponents c(dims, borderJoinsOutside);
+  c.extractRuns([values, value](int64_t offset, int64_t x, int64_t n, bool inside) {
+    const uint8_t* row = values + offset;
+    while (x < n && (row[x] == value) != inside)
+      ++x;
+    return x;
+  });
+  c.label(adjacency);
+  return c;
+}
+
+void ConnectedComponents::label(Connectivity adjacency)
+{
+  const GridDims& dims = this->Dims;
+  const bool borderJoinsOutside = this->HasOutside;
   if (this->Runs.size() >= std::numeric_limits<uint32_t>::max() - 1)
   {
     throw std::length_error("too many voxel runs for one labelling");
@@ -93,7 +121,9 @@ ConnectedComponents::ConnectedComponents(const uint8_t* mask, const GridDims& di
   this->assignLabels();
 }
 
-void ConnectedComponents::extractRuns(const uint8_t* mask, bool member)
+// scan(rowOffset, x, nx, inside): first x' >= x where membership == inside.
+template <typename Scan>
+void ConnectedComponents::extractRuns(Scan&& scan)
 {
   const int64_t nx = this->Dims.nx;
   const int64_t rows = this->Dims.ny * this->Dims.nz;
@@ -101,14 +131,13 @@ void ConnectedComponents::extractRuns(const uint8_t* mask, bool member)
   for (int64_t row = 0; row < rows; ++row)
   {
     this->RowStart[row] = static_cast<int64_t>(this->Runs.size());
-    const uint8_t* line = mask + row * nx;
     int64_t x = 0;
     while (x < nx)
     {
-      const int64_t start = scanTo(line, x, nx, member);
+      const int64_t start = scan(row * nx, x, nx, true);
       if (start >= nx)
         break;
-      const int64_t end = scanTo(line, start, nx, !member);
+      const int64_t end = scan(row * nx, start, nx, false);
       this->Runs.push_back({ static_cast<int32_t>(start), static_cast<int32_t>(end - 1) });
       x = end;
     }

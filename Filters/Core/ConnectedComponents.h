@@ -20,6 +20,10 @@ public:
   ConnectedComponents(const uint8_t* mask, const GridDims& dims, bool member,
     Connectivity adjacency, bool borderJoinsOutside = false);
 
+  /// Components of the voxels whose value equals `value` exactly.
+  static ConnectedComponents ofValue(const uint8_t* values, const GridDims& dims, uint8_t value,
+    Connectivity adjacency, bool borderJoinsOutside = false);
+
   /// Number of components, the outside one included when present.
   int64_t count() const { return this->Count; }
 
@@ -33,6 +37,19 @@ public:
   /// Voxel count per label (same labelling as labels()).
   std::vector<int64_t> sizes() const;
 
+  /// Calls visit(first voxel index, last voxel index, label) for every run of
+  /// member voxels along x, in voxel order. Cheaper than labels() when only
+  /// per-component facts are needed.
+  template <typename Visit>
+  void forEachRun(Visit&& visit) const
+  {
+    const int64_t rows = this->Dims.ny * this->Dims.nz;
+    for (int64_t row = 0; row < rows; ++row)
+      for (int64_t r = this->RowStart[row]; r < this->RowStart[row + 1]; ++r)
+        visit(row * this->Dims.nx + this->Runs[r].x0, row * this->Dims.nx + this->Runs[r].x1,
+          this->RunLabel[r]);
+  }
+
 private:
   struct Run
   {
@@ -40,9 +57,12 @@ private:
     int32_t x1; // last voxel (inclusive)
   };
 
+  ConnectedComponents(const GridDims& dims, bool borderJoinsOutside);
+  void label(Connectivity adjacency);
   uint32_t find(uint32_t node);
   void unite(uint32_t a, uint32_t b);
-  void extractRuns(const uint8_t* mask, bool member);
+  template <typename Scan>
+  void extractRuns(Scan&& scan);
   void joinRows(int64_t row, int64_t otherRow, int overlapSlack);
   void assignLabels();
 

@@ -3,6 +3,7 @@
 #include "ConnectedComponents.h"
 #include "Morphology.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace toporoot
@@ -15,52 +16,57 @@ void keepComponentsWithShape(
   Connectivity connectivity)
 {
   const ConnectedComponents components(neighbourhood.data(), dims, true, connectivity);
-  const std::vector<int32_t> labels = components.labels();
   std::vector<uint8_t> useful(static_cast<size_t>(components.count()), 0);
-  for (size_t i = 0; i < shape.size(); ++i)
-    if (shape[i] && labels[i] >= 0)
-      useful[labels[i]] = 1;
-  for (size_t i = 0; i < neighbourhood.size(); ++i)
-    if (neighbourhood[i] && !useful[labels[i]])
-      neighbourhood[i] = 0;
+  components.forEachRun([&](int64_t first, int64_t last, int32_t label) {
+    for (int64_t i = first; i <= last && !useful[label]; ++i)
+      useful[label] = shape[i] != 0;
+  });
+  components.forEachRun([&](int64_t first, int64_t last, int32_t label) {
+    if (!useful[label])
+      std::fill(neighbourhood.begin() + first, neighbourhood.begin() + last + 1, uint8_t(0));
+  });
 }
 
 // Fill components (26-connected) that touch no shape voxel become neighbourhood.
 int64_t discardDetachedFills(std::vector<uint8_t>& classes, const GridDims& d)
 {
-  std::vector<uint8_t> fill(classes.size());
-  for (size_t i = 0; i < classes.size(); ++i)
-    fill[i] = classes[i] == static_cast<uint8_t>(VoxelClass::Fill);
-  const ConnectedComponents components(fill.data(), d, true, Connectivity::TwentySix);
-  const std::vector<int32_t> labels = components.labels();
+  const uint8_t fill = static_cast<uint8_t>(VoxelClass::Fill);
+  const ConnectedComponents components =
+    ConnectedComponents::ofValue(classes.data(), d, fill, Connectivity::TwentySix);
   std::vector<uint8_t> touches(static_cast<size_t>(components.count()), 0);
-  for (int64_t z = 0; z < d.nz; ++z)
-    for (int64_t y = 0; y < d.ny; ++y)
-      for (int64_t x = 0; x < d.nx; ++x)
+  auto isShape = [&](int64_t i) {
+    return classes[i] == static_cast<uint8_t>(VoxelClass::Cut) ||
+      classes[i] == static_cast<uint8_t>(VoxelClass::Kernel);
+  };
+  // A run touches the shape when a voxel of the 3x3 rows around it, one voxel
+  // beyond its ends, is shape.
+  components.forEachRun([&](int64_t first, int64_t last, int32_t label) {
+    if (touches[label])
+      return;
+    const int64_t x0 = first % d.nx, x1 = last % d.nx, y = (first / d.nx) % d.ny,
+                  z = first / (d.nx * d.ny);
+    for (int dz = -1; dz <= 1 && !touches[label]; ++dz)
+      for (int dy = -1; dy <= 1 && !touches[label]; ++dy)
       {
-        const int64_t i = d.index(x, y, z);
-        if (!fill[i] || touches[labels[i]])
+        if (!d.contains(0, y + dy, z + dz))
           continue;
-        for (int dz = -1; dz <= 1 && !touches[labels[i]]; ++dz)
-          for (int dy = -1; dy <= 1; ++dy)
-            for (int dx = -1; dx <= 1; ++dx)
-            {
-              const int64_t xx = x + dx, yy = y + dy, zz = z + dz;
-              if (!d.contains(xx, yy, zz))
-                continue;
-              const uint8_t c = classes[d.index(xx, yy, zz)];
-              if (c == static_cast<uint8_t>(VoxelClass::Cut) ||
-                c == static_cast<uint8_t>(VoxelClass::Kernel))
-                touches[labels[i]] = 1;
-            }
+        const int64_t row = d.index(0, y + dy, z + dz);
+        for (int64_t x = std::max<int64_t>(0, x0 - 1); x <= std::min(d.nx - 1, x1 + 1); ++x)
+          if (isShape(row + x))
+          {
+            touches[label] = 1;
+            break;
+          }
       }
+  });
   int64_t discarded = 0;
-  for (size_t i = 0; i < classes.size(); ++i)
-    if (fill[i] && !touches[labels[i]])
-    {
-      classes[i] = static_cast<uint8_t>(VoxelClass::Neighbourhood);
-      ++discarded;
-    }
+  components.forEachRun([&](int64_t first, int64_t last, int32_t label) {
+    if (touches[label])
+      return;
+    std::fill(classes.begin() + first, classes.begin() + last + 1,
+      static_cast<uint8_t>(VoxelClass::Neighbourhood));
+    discarded += last - first + 1;
+  });
   return discarded;
 }
 

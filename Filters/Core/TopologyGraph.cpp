@@ -131,11 +131,8 @@ TopologyGraph buildTopologyGraph(const std::vector<uint8_t>& classes, const Grid
   const uint8_t kernelClass = static_cast<uint8_t>(VoxelClass::Kernel);
   int32_t nodes = 0;
   {
-    std::vector<uint8_t> mask(classes.size());
-    for (size_t i = 0; i < classes.size(); ++i)
-      mask[i] = classes[i] == kernelClass;
-    const ConnectedComponents kernels(mask.data(), d, true,
-      ranks.reversed ? Connectivity::Six : Connectivity::TwentySix);
+    const ConnectedComponents kernels = ConnectedComponents::ofValue(classes.data(), d,
+      kernelClass, ranks.reversed ? Connectivity::Six : Connectivity::TwentySix);
     kernels.paintLabels(g.nodeOfVoxel.data(), nodes);
     g.type.insert(g.type.end(), kernels.count(), VoxelClass::Kernel);
     nodes += static_cast<int32_t>(kernels.count());
@@ -149,11 +146,8 @@ TopologyGraph buildTopologyGraph(const std::vector<uint8_t>& classes, const Grid
   }
   progress.update(0.3);
   {
-    std::vector<uint8_t> mask(classes.size());
-    for (size_t i = 0; i < classes.size(); ++i)
-      mask[i] = classes[i] == kNeighbourhood;
-    const ConnectedComponents outside(mask.data(), d, true,
-      ranks.reversed ? Connectivity::TwentySix : Connectivity::Six, true);
+    const ConnectedComponents outside = ConnectedComponents::ofValue(classes.data(), d,
+      kNeighbourhood, ranks.reversed ? Connectivity::TwentySix : Connectivity::Six, true);
     outside.paintLabels(g.nodeOfVoxel.data(), nodes);
     g.outsideNode = nodes; // label 0 of a labelling with borderJoinsOutside
     g.type.insert(g.type.end(), outside.count(), VoxelClass::Neighbourhood);
