@@ -2,7 +2,9 @@
 # in the "TopoRoot" menu category.
 paraview_add_plugin(TopoRoot
   VERSION             "${PROJECT_VERSION}"
-  MODULES             TopoRoot::FiltersTopology TopoRoot::IO
+  MODULES             TopoRoot::FiltersTopology TopoRoot::FiltersRoot TopoRoot::IO
   SERVER_MANAGER_XML
     BettiNumbers.xml
-    ImageStackReader.xml)
+    HollowStemFill.xml
+    ImageStackReader.xml
+    TopologicalSimplification.xml)

@@ -33,6 +33,14 @@ if proto is not None:
 reader = pxm.GetPrototypeProxy("sources", "TopoRootImageStackReader")
 check(reader is not None and reader.GetXMLLabel() == "TopoRoot Image Stack Reader",
       "reader proxy is registered")
+for name, label in (("TopoRootTopologicalSimplification", "TopoRoot Topological Simplification"),
+                    ("TopoRootHollowStemFill", "TopoRoot Hollow Stem Fill")):
+    p = pxm.GetPrototypeProxy("filters", name)
+    check(p is not None and p.GetXMLLabel() == label, "%s is registered as '%s'" % (name, label))
+    if p is not None:
+        menu = p.GetHints().FindNestedElementByName("ShowInMenu")
+        check(menu is not None and menu.GetAttribute("category") == "TopoRoot",
+              "%s is in the TopoRoot menu category" % name)
 
 # A torus voxelised by a programmable source, through the plugin's filter.
 source = ProgrammableSource(OutputDataSetType="vtkImageData")
@@ -67,6 +75,45 @@ betti.UpdatePipeline()
 table = servermanager.Fetch(betti)
 values = [table.GetValueByName(0, c).ToInt() for c in ("Beta0", "Beta1", "Beta2")]
 check(values == [1, 1, 0], "torus Betti numbers (6-connected) are 1 1 0, got %s" % values)
+
+# Both root filters on a small crop of the real CT scan (skipped without the data).
+import os  # noqa: E402
+from paraview.simple import ExtractSubset  # noqa: E402
+
+data = os.environ.get("TOPOROOT_DATA_DIR", "")
+ct = os.path.join(data, "ct-maize-root-crown")
+if os.path.isdir(ct):
+    stack = TopoRootImageStackReader(FileName=ct)  # noqa: F821
+    crop = ExtractSubset(Input=stack, VOI=[120, 219, 60, 159, 0, 79])
+    hollow = TopoRootHollowStemFill(Input=crop)  # noqa: F821
+    hollow.Scalars = ["POINTS", "Intensity"]
+    hollow.ShapeThreshold = 15
+    hollow.AutomaticNeighbourhoodThreshold = 0
+    hollow.NeighbourhoodThreshold = 11
+    simplify = TopoRootTopologicalSimplification(Input=hollow)  # noqa: F821
+    simplify.Scalars = ["POINTS", "Intensity"]
+    simplify.ShapeThreshold = 15
+    simplify.AutomaticNeighbourhoodThreshold = 0
+    simplify.NeighbourhoodThreshold = 11
+    simplify.AutomaticKernelThreshold = 0
+    simplify.KernelThreshold = 19
+    simplify.UpdatePipeline()
+    filled = servermanager.Fetch(hollow)
+    check(filled.GetFieldData().GetArray("VoidsFilled") is not None, "hollow fill reports VoidsFilled")
+    seg = servermanager.Fetch(simplify, idx=0)
+    fd = seg.GetFieldData()
+    before = [fd.GetArray("BettiBefore").GetComponent(0, i) for i in range(3)]
+    after = [fd.GetArray("BettiAfter").GetComponent(0, i) for i in range(3)]
+    print("CT crop: Betti before", before, "after", after,
+          "cost", fd.GetArray("GeometricCost").GetValue(0))
+    check(sum(after) < sum(before), "the crop's topology is simplified")
+    check(seg.GetPointData().GetArray("Label") is not None, "segmentation has Label")
+    check(seg.GetPointData().GetArray("Edit") is not None, "segmentation has Edit")
+    check(fd.GetAbstractArray("Mode").GetValue(0) == "global", "field data records the mode")
+    candidates = servermanager.Fetch(simplify, idx=1)
+    check(candidates.GetPointData().GetArray("Candidate") is not None, "candidate map output")
+else:
+    print("SKIPPED part: real CT data not found at", ct)
 
 if failures:
     sys.exit(1)
