@@ -178,8 +178,9 @@ void writeImage(vtkImageData* image, const std::string& path)
   writer->SetInputData(image);
   writer->SetFileName(path.c_str());
   writer->SetCompressorTypeToLZ4();
-  writer->SetDataModeToAppended();
-  writer->EncodeAppendedDataOff();
+  // Inline binary, not appended: Debian 12's expat (2.5.0 with the 2.6
+  // reparse-deferral backport) breaks VTK's reader of appended data.
+  writer->SetDataModeToBinary();
   const int ok = writer->Write();
   const std::string error = captureWindow->TakeError();
   if (!ok || !error.empty())

@@ -23,7 +23,7 @@ void runPipeline(vtkAlgorithm* algorithm, bool showProgress);
 /// Throws UsageError unless `output` is a .vti path that is not the input.
 void checkOutputPath(const std::string& input, const std::string& output, const char* option);
 
-/// Writes an image as VTK XML (.vti, LZ4-compressed). Throws RunError on failure.
+/// Writes an image as VTK XML (.vti, LZ4-compressed, inline binary). Throws RunError on failure.
 void writeImage(vtkImageData* image, const std::string& path);
 
 /// Component `c` of a numeric field-data array of `data`, or NaN when absent.

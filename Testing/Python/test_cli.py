@@ -36,6 +36,13 @@ class CliTest(unittest.TestCase):
         writer.SetInputData(toporoot.image_from_array(torus))
         writer.SetFileName(cls.torus)
         writer.Write()
+        # The same ring, dimmer on one side: only the bright half is kernel.
+        cls.halfring = os.path.join(cls.tmp, "halfring.mha")
+        dim = numpy.where((torus == 200) & (x >= 15), 120, torus).astype(numpy.uint8)
+        writer = vtkMetaImageWriter()
+        writer.SetInputData(toporoot.image_from_array(dim))
+        writer.SetFileName(cls.halfring)
+        writer.Write()
         cls.slice = os.path.join(cls.tmp, "slice.png")
         png = vtkPNGWriter()
         png.SetInputData(toporoot.image_from_array(torus[:, :, 5:6]))
@@ -117,6 +124,64 @@ class CliTest(unittest.TestCase):
     def test_unreadable_png(self):
         code, _, err = run("betti", self.broken, "--threshold", "1")
         self.assertOneSentenceError(code, err, "0001.png")
+
+    def test_simplify(self):
+        out = os.path.join(self.tmp, "seg.vti")
+        candidates = os.path.join(self.tmp, "candidates.vti")
+        before = digest(self.halfring)
+        code, stdout, err = run("simplify", self.halfring, "--S", "100", "--N", "30", "--K", "150",
+                                "--out", out, "--candidates", candidates, "--format", "json")
+        self.assertEqual(code, 0, err)
+        row = json.loads(stdout)
+        self.assertEqual(row["betti_before"], "1/1/0")
+        # Nothing lies between N and S, so no fill exists: the dim half is cut.
+        self.assertEqual(row["betti_after"], "1/0/0")
+        self.assertGreater(row["voxels_cut"], 0)
+        self.assertEqual(digest(self.halfring), before)
+        from vtkmodules.vtkIOXML import vtkXMLImageDataReader
+        reader = vtkXMLImageDataReader()
+        reader.SetFileName(out)
+        reader.Update()
+        self.assertIsNotNone(reader.GetOutput().GetPointData().GetArray("Label"))
+        self.assertIsNotNone(reader.GetOutput().GetPointData().GetArray("Edit"))
+        self.assertTrue(os.path.exists(candidates))
+
+    def test_simplify_bad_input(self):
+        out = os.path.join(self.tmp, "seg2.vti")
+        code, _, err = run("simplify", self.torus, "--S", "100", "--N", "150", "--out", out)
+        self.assertOneSentenceError(code, err, "N <= S <= K")
+        code, _, err = run("simplify", self.torus, "--S", "100", "--out", self.torus)
+        self.assertOneSentenceError(code, err, "must name a .vti file", expected_code=2)
+        same = os.path.join(self.tmp, "input.vti")
+        code, _, err = run("simplify", same, "--S", "1", "--out", same)
+        self.assertOneSentenceError(code, err, "refusing to overwrite", expected_code=2)
+        code, _, err = run("simplify", self.torus, "--S", "100", "--out", out, "--mode", "magic")
+        self.assertOneSentenceError(code, err, "must be one of", expected_code=2)
+        code, _, err = run("simplify", self.slice, "--S", "100", "--out", out)
+        self.assertOneSentenceError(code, err, "3D image")
+        self.assertFalse(os.path.exists(out))
+
+    def test_fill_hollow(self):
+        x, y, z = numpy.mgrid[0:21, 0:21, 0:24]
+        r = numpy.hypot(x - 10, y - 10)
+        tube = numpy.zeros(x.shape, numpy.uint8)
+        tube[(r <= 7.5) & (z >= 2) & (z < 22)] = 100
+        tube[(r <= 4.5) & (z >= 4) & (z < 20)] = 40
+        tube[(r <= 4.5) & ((z == 2) | (z == 3) | (z == 20) | (z == 21))] = 60
+        path = os.path.join(self.tmp, "tube.mha")
+        writer = vtkMetaImageWriter()
+        writer.SetInputData(toporoot.image_from_array(tube))
+        writer.SetFileName(path)
+        writer.Write()
+        out = os.path.join(self.tmp, "filled.vti")
+        code, stdout, err = run("fill-hollow", path, "--S", "80", "--N", "50", "--out", out,
+                                "--format", "json")
+        self.assertEqual(code, 0, err)
+        row = json.loads(stdout)
+        self.assertEqual(row["voids_filled"], 1)
+        self.assertGreater(row["voxels_changed"], 0)
+        code, _, err = run("fill-hollow", path, "--S", "80", "--N", "90", "--out", out)
+        self.assertOneSentenceError(code, err, "must not exceed")
 
     def test_usage_errors(self):
         code, _, err = run("betti", self.torus)
