@@ -247,6 +247,8 @@ int main(int argc, char** argv)
         simplification(ctImage, 11, 15, 19, mode);
       simplification(ctImage, automatic, 15, automatic, SolverMode::Global);
     }
+    // Free the CT so that the peak memory of the small volumes is their own.
+    ctImage.values = std::vector<float>();
     const struct
     {
       const char* path;

@@ -131,7 +131,7 @@ std::string CommandLine::usage() const
       s << " (default " << a.defaultValue << ")";
     s << "\n";
   }
-  s << "  -h, --help                show this help\n";
+  s << "  -h, --help" << std::string(26 - 12, ' ') << "show this help\n";
   return s.str();
 }
 
