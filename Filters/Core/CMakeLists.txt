@@ -3,6 +3,7 @@
 add_library(TopoRootCore STATIC
   BettiNumbers.cpp
   ConnectedComponents.cpp
+  CurveSkeleton.cpp
   DistanceTransform.cpp
   FileSeries.cpp
   GeometricCost.cpp
@@ -34,7 +35,7 @@ if(NOT TOPOROOT_CORE_ONLY)
   install(TARGETS TopoRootCore EXPORT TopoRoot
     ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
   install(FILES
-    AnalyticShapes.h BettiNumbers.h ConnectedComponents.h DistanceTransform.h FileSeries.h
+    AnalyticShapes.h BettiNumbers.h ConnectedComponents.h CurveSkeleton.h DistanceTransform.h FileSeries.h
     GeometricCost.h Grid.h Histogram.h HollowStemFill.h LabellingSolver.h Morphology.h
     Parallel.h Progress.h SimplePoint.h SimplificationCandidates.h TopologicalSimplification.h
     TopologyGraph.h TopologyPreservingFront.h UnionFind.h

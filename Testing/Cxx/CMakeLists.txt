@@ -5,6 +5,7 @@ include(GoogleTest)
 
 add_executable(TopoRootCoreTests
   TestBettiNumbers.cpp
+  TestCurveSkeleton.cpp
   TestFileSeries.cpp
   TestSimplification.cpp
   TestSimplePoint.cpp)

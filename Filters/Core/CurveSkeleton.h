@@ -1,0 +1,77 @@
+// Curve skeleton with thickness of a binary shape (thesis 3.4.2, first half).
+//
+// Distance-ordered homotopic thinning: boundary voxels are deleted in order of
+// increasing distance to the background, only when they are simple points and
+// not curve end points, so what remains is a one-voxel-thin set of curves in
+// the middle of the shape with exactly the shape's topology (for shapes
+// without cavities; a cavity leaves a closed surface around it). The voxels
+// become a graph of ends, junctions (clusters of adjacent junction voxels
+// collapsed to one) and branches; end branches that are short for the radius
+// where they attach are pruned (never changing the topology), and branch
+// points may be smoothed with ends and junctions fixed.
+#pragma once
+
+#include "Grid.h"
+#include "Progress.h"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace toporoot
+{
+
+struct SkeletonParameters
+{
+  Connectivity connectivity = Connectivity::TwentySix;
+  /// An end branch is pruned when it reaches less than pruneRatio times the
+  /// radius R of its junction beyond the junction's ball (or less than
+  /// minimumLength): reach = max over its points p of |p - junction| + r(p),
+  /// protrusion = reach - R. A spur grown from a bump of the surface
+  /// protrudes by about the bump height, a real branch by about its length.
+  /// Default 0.75: the smallest ratio that left no spurious branch on tubes
+  /// of radius 5 with random +-1 voxel bumps (20 tubes each of bump sizes 2
+  /// and 3 voxels: 0.5 left 3 spurs, 0.75 none); it prunes side branches
+  /// shorter than about 1.75 R - r_branch.
+  double pruneRatio = 0.75;
+  double minimumLength = 0.0; // world units
+  /// Passes of (1, 2, 1)/4 smoothing of branch points (ends and junctions fixed).
+  int smoothingIterations = 3;
+};
+
+enum class SkeletonPointType : uint8_t
+{
+  Branch = 0,   // inside a branch
+  End = 1,      // a branch end of degree 1 (or an isolated point)
+  Junction = 2, // where three or more branches meet (or a cycle's anchor)
+};
+
+struct Skeleton
+{
+  std::vector<std::array<double, 3>> points; // world coordinates
+  std::vector<float> radius;                  // world units
+  std::vector<SkeletonPointType> type;
+  /// Point ids of each branch, from one node point to another; node points
+  /// are shared by all the branches that meet there.
+  std::vector<std::vector<int32_t>> branches;
+  std::vector<double> branchLength;
+  std::vector<int32_t> isolatedPoints; // components made of a single point
+
+  int64_t junctions = 0, ends = 0, components = 0, cycles = 0;
+  int64_t skeletonVoxels = 0, prunedBranches = 0;
+  double totalLength = 0;
+};
+
+/// Thins `mask` (nonzero = shape) in place to one-voxel-thin curves.
+/// `distance2` (squared distance to the background) orders the deletions.
+void thinToCurves(std::vector<uint8_t>& mask, const std::vector<float>& distance2,
+  const GridDims& dims, Connectivity connectivity, const ProgressRange& progress);
+
+/// The whole pipeline: distance transform, thinning, graph, pruning, smoothing.
+/// Radius = distance from the voxel centre to the nearest background voxel
+/// centre (the border counts as background).
+/// Throws std::invalid_argument for an empty mask, Aborted on request.
+Skeleton computeCurveSkeleton(const uint8_t* mask, const GridDims& dims, const double spacing[3],
+  const double origin[3], const SkeletonParameters& parameters, ProgressSink* progress);
+
+} // namespace toporoot
