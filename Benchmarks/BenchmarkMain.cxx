@@ -3,7 +3,10 @@
 #include "Measurement.h"
 
 #include "BettiNumbers.h"
+#include "CurveSkeleton.h"
 #include "Histogram.h"
+#include "HollowStemFill.h"
+#include "RootPhantom.h"
 #include "SimplePoint.h"
 #include "TopologicalSimplification.h"
 
@@ -197,6 +200,63 @@ void bettiOf(const LoadedMask& mask, Connectivity c)
   m.set("euler", b.euler);
   m.finish();
 }
+void skeletonOf(const std::string& input, const std::vector<uint8_t>& mask, const GridDims& dims,
+  const double spacing[3], double groundTruthLength)
+{
+  const double origin[3] = { 0, 0, 0 };
+  Measurement m("skeleton", input, dims.voxelCount());
+  const Skeleton s = computeCurveSkeleton(mask.data(), dims, spacing, origin, SkeletonParameters{}, nullptr);
+  m.set("branches", static_cast<double>(s.branches.size()));
+  m.set("junctions", static_cast<double>(s.junctions));
+  m.set("ends", static_cast<double>(s.ends));
+  m.set("components", static_cast<double>(s.components));
+  m.set("cycles", static_cast<double>(s.cycles));
+  m.set("skeleton_voxels", static_cast<double>(s.skeletonVoxels));
+  m.set("total_length", s.totalLength);
+  if (groundTruthLength > 0)
+  {
+    m.set("ground_truth_length", groundTruthLength);
+    m.set("length_error_percent", 100.0 * (s.totalLength / groundTruthLength - 1.0));
+  }
+  m.finish();
+}
+
+// The CT crown as the pipeline sees it: hollow stems filled, simplified at
+// 11 / 15 / 19, then skeletonised.
+void ctSkeleton(const LoadedImage& ct)
+{
+  std::vector<float> filled = ct.values;
+  const HollowFillResult hollow =
+    findHollowFill(filled.data(), ct.dims, 11, 15, Connectivity::TwentySix, ProgressRange(nullptr, 0, 1));
+  for (int64_t i : hollow.voxels)
+    filled[i] = 15;
+  SimplificationParameters p;
+  p.shapeThreshold = 15;
+  p.neighbourhoodThreshold = 11;
+  p.kernelThreshold = 19;
+  const SimplificationResult r =
+    simplifyTopology(filled.data(), ct.dims, ct.spacing, p, nullptr, nullptr, nullptr);
+  filled = std::vector<float>();
+  std::cerr << "toporoot-bench: CT crown segmented to " << r.after.toString() << "\n";
+  skeletonOf(ct.name + " (filled, simplified 11/15/19: " + std::to_string(r.after.b0) + "/" +
+      std::to_string(r.after.b1) + "/" + std::to_string(r.after.b2) + ")",
+    r.label, ct.dims, ct.spacing, 0);
+}
+
+void phantomSkeleton(int64_t size)
+{
+  RootPhantomParameters p;
+  p.size = size;
+  p.seed = 7;
+  p.nodalRoots = 16;
+  p.lateralsPerNodal = 8;
+  const RootPhantom phantom = makeRootPhantom(p);
+  const double spacing[3] = { 1, 1, 1 };
+  const BettiNumbers b = computeBettiNumbers(phantom.mask.data(), phantom.dims, Connectivity::TwentySix);
+  skeletonOf("synthetic root " + phantom.dims.toString() + " (" + std::to_string(phantom.roots.size()) +
+      " roots, Betti " + std::to_string(b.b0) + "/" + std::to_string(b.b1) + "/" + std::to_string(b.b2) + ")",
+    phantom.mask, phantom.dims, spacing, phantom.totalLength());
+}
 } // namespace
 
 int main(int argc, char** argv)
@@ -222,7 +282,8 @@ int main(int argc, char** argv)
       simplePointRate("simple-point/random", "2^20 random neighbourhoods", codes, c);
   }
   LoadedImage ctImage;
-  const bool needCt = wanted(o, "betti") || wanted(o, "simple-point") || wanted(o, "simplify");
+  const bool needCt =
+    wanted(o, "betti") || wanted(o, "simple-point") || wanted(o, "simplify") || wanted(o, "skeleton");
   if (needCt && loadImage(o, "ct-maize-root-crown", ctImage))
   {
     const LoadedMask ct = thresholded(ctImage, 15);
@@ -247,8 +308,18 @@ int main(int argc, char** argv)
         simplification(ctImage, 11, 15, 19, mode);
       simplification(ctImage, automatic, 15, automatic, SolverMode::Global);
     }
-    // Free the CT so that the peak memory of the small volumes is their own.
-    ctImage.values = std::vector<float>();
+  }
+  if (wanted(o, "skeleton"))
+  {
+    if (!ctImage.values.empty())
+      ctSkeleton(ctImage);
+  }
+  // Free the CT so that the peak memory of what follows is its own.
+  ctImage.values = std::vector<float>();
+  if (wanted(o, "skeleton"))
+    phantomSkeleton(512);
+  if (wanted(o, "simplify"))
+  {
     const struct
     {
       const char* path;

@@ -5,6 +5,7 @@ add_executable(toporoot
   Pipeline.cxx
   ResultTable.cxx
   SimplifyCommand.cxx
+  SkeletonCommand.cxx
   main.cxx)
 target_link_libraries(toporoot PRIVATE
   toporoot::Core

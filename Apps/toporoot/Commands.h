@@ -13,5 +13,6 @@ int runBetti(const Arguments& args);
 int runDemo(const Arguments& args);
 int runFillHollow(const Arguments& args);
 int runSimplify(const Arguments& args);
+int runSkeleton(const Arguments& args);
 
 } // namespace toporootcli

@@ -7,7 +7,10 @@
 #include "vtkDataObject.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 #include "vtkXMLImageDataWriter.h"
+#include "vtkXMLPolyDataWriter.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkExecutive.h"
@@ -157,11 +160,13 @@ void runPipeline(vtkAlgorithm* algorithm, bool showProgress)
     throw RunError(error.empty() ? std::string("the computation failed.") : error);
 }
 
-void checkOutputPath(const std::string& input, const std::string& output, const char* option)
+void checkOutputPath(
+  const std::string& input, const std::string& output, const char* option, const char* extension)
 {
   namespace fs = std::filesystem;
-  if (fs::path(output).extension() != ".vti")
-    throw UsageError(std::string("--") + option + " must name a .vti file, not '" + output + "'.");
+  if (fs::path(output).extension() != extension)
+    throw UsageError(std::string("--") + option + " must name a " + extension + " file, not '" +
+      output + "'.");
   std::error_code ec;
   const fs::path a = fs::weakly_canonical(input, ec), b = fs::weakly_canonical(output, ec);
   if (!ec && a == b)
@@ -171,11 +176,17 @@ void checkOutputPath(const std::string& input, const std::string& output, const 
     throw UsageError(std::string("the folder of --") + option + " ('" + parent.string() + "') does not exist.");
 }
 
-void writeImage(vtkImageData* image, const std::string& path)
+void writeData(vtkDataObject* data, const std::string& path)
 {
   captureWindow->TakeError();
-  vtkNew<vtkXMLImageDataWriter> writer;
-  writer->SetInputData(image);
+  vtkSmartPointer<vtkXMLWriter> writer;
+  if (vtkImageData::SafeDownCast(data))
+    writer = vtkSmartPointer<vtkXMLImageDataWriter>::New();
+  else if (vtkPolyData::SafeDownCast(data))
+    writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
+  else
+    throw RunError("cannot write a " + std::string(data->GetClassName()) + ".");
+  writer->SetInputDataObject(data);
   writer->SetFileName(path.c_str());
   writer->SetCompressorTypeToLZ4();
   // Inline binary, not appended: Debian 12's expat (2.5.0 with the 2.6

@@ -20,11 +20,14 @@ void installMessageCapture();
 /// with the first VTK error message if any stage fails.
 void runPipeline(vtkAlgorithm* algorithm, bool showProgress);
 
-/// Throws UsageError unless `output` is a .vti path that is not the input.
-void checkOutputPath(const std::string& input, const std::string& output, const char* option);
+/// Throws UsageError unless `output` ends with `extension` (".vti", ".vtp"),
+/// is not the input and its folder exists.
+void checkOutputPath(const std::string& input, const std::string& output, const char* option,
+  const char* extension = ".vti");
 
-/// Writes an image as VTK XML (.vti, LZ4-compressed, inline binary). Throws RunError on failure.
-void writeImage(vtkImageData* image, const std::string& path);
+/// Writes an image (.vti) or polydata (.vtp) as VTK XML, LZ4-compressed,
+/// inline binary. Throws RunError on failure.
+void writeData(vtkDataObject* data, const std::string& path);
 
 /// Component `c` of a numeric field-data array of `data`, or NaN when absent.
 double fieldValue(vtkDataObject* data, const char* name, int c = 0);

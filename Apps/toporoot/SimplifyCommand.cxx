@@ -127,9 +127,9 @@ int runSimplify(const Arguments& args)
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   vtkImageData* segmentation = simplify->GetOutput(0);
-  writeImage(segmentation, out);
+  writeData(segmentation, out);
   if (cl.has("candidates"))
-    writeImage(vtkImageData::SafeDownCast(simplify->GetOutputDataObject(1)), cl.text("candidates"));
+    writeData(simplify->GetOutputDataObject(1), cl.text("candidates"));
 
   ResultTable table({ "input", "S", "N", "K", "mode", "betti_before", "betti_after",
     "geometric_cost", "voxels_cut", "voxels_filled", "seconds" });
@@ -184,7 +184,7 @@ int runFillHollow(const Arguments& args)
   }
   runPipeline(hollow, !cl.has("no-progress"));
   vtkImageData* filled = hollow->GetOutput();
-  writeImage(filled, out);
+  writeData(filled, out);
   ResultTable table({ "input", "S", "N", "voids_filled", "voxels_changed" });
   table.addRow({ input, numberText(cl.number("S")),
     numberText(fieldValue(filled, "NeighbourhoodThreshold")),

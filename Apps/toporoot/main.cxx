@@ -22,6 +22,7 @@ const Command kCommands[] = {
   { "betti", "Betti numbers of a thresholded 3D image", toporootcli::runBetti },
   { "fill-hollow", "fill the hollow inside of stems and thick roots", toporootcli::runFillHollow },
   { "simplify", "remove islands, handles and cavities with the least change", toporootcli::runSimplify },
+  { "skeleton", "curve skeleton with radius of a binary segmentation", toporootcli::runSkeleton },
 };
 
 void printUsage(std::ostream& out)

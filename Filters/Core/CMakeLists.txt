@@ -12,6 +12,7 @@ add_library(TopoRootCore STATIC
   HollowStemFill.cpp
   LabellingSolver.cpp
   Morphology.cpp
+  RootPhantom.cpp
   SimplePoint.cpp
   SimplificationCandidates.cpp
   TopologicalSimplification.cpp
@@ -37,7 +38,7 @@ if(NOT TOPOROOT_CORE_ONLY)
   install(FILES
     AnalyticShapes.h BettiNumbers.h ConnectedComponents.h CurveSkeleton.h DistanceTransform.h FileSeries.h
     GeometricCost.h Grid.h Histogram.h HollowStemFill.h LabellingSolver.h Morphology.h
-    Parallel.h Progress.h SimplePoint.h SimplificationCandidates.h TopologicalSimplification.h
+    Parallel.h Progress.h RootPhantom.h SimplePoint.h SimplificationCandidates.h TopologicalSimplification.h
     TopologyGraph.h TopologyPreservingFront.h UnionFind.h
     "${CMAKE_CURRENT_BINARY_DIR}/Version.h"
     DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/toporoot")

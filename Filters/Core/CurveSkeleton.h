@@ -35,8 +35,12 @@ struct SkeletonParameters
   /// shorter than about 1.75 R - r_branch.
   double pruneRatio = 0.75;
   double minimumLength = 0.0; // world units
-  /// Passes of (1, 2, 1)/4 smoothing of branch points (ends and junctions fixed).
-  int smoothingIterations = 3;
+  /// Passes of (1, 2, 1)/4 smoothing of branch points (ends and junctions
+  /// fixed). Voxel staircases make raw lengths 5-15 % too long; measured on
+  /// tubes along (1, .4, .2), (1, 1, 0), (1, .7, .35) and a helix, the length
+  /// error is +14/+5/+10/+10 % with 0 passes, +1.2/+3.3/+0.1/-0.6 % with 2
+  /// (the default) and -3 % on the helix with 10 (smoothing shrinks curves).
+  int smoothingIterations = 2;
 };
 
 enum class SkeletonPointType : uint8_t

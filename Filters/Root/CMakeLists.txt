@@ -1,4 +1,5 @@
 vtk_module_add_module(TopoRoot::FiltersRoot
   CLASSES
-    vtkHollowStemFill)
+    vtkHollowStemFill
+    vtkRootSkeleton)
 vtk_module_link(TopoRoot::FiltersRoot PRIVATE toporoot::Core)

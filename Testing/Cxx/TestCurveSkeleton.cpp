@@ -3,6 +3,7 @@
 #include "BettiNumbers.h"
 #include "ConnectedComponents.h"
 #include "CurveSkeleton.h"
+#include "RootPhantom.h"
 #include "SimplePoint.h"
 
 #include <gtest/gtest.h>
@@ -252,4 +253,23 @@ TEST(CurveSkeleton, ThinningKeepsTopologyAndLeavesCurves)
         const int neighbours = __builtin_popcount(code & neighbourhood::kPunctured26);
         EXPECT_TRUE(neighbours <= 1 || !isSimple26(code));
       }
+}
+
+TEST(CurveSkeleton, SyntheticRootLengthAndTopology)
+{
+  RootPhantomParameters p;
+  p.size = 160;
+  p.seed = 3;
+  p.nodalRoots = 8;
+  p.lateralsPerNodal = 3;
+  const RootPhantom phantom = makeRootPhantom(p);
+  ASSERT_GT(phantom.roots.size(), 10u);
+  const BettiNumbers b = computeBettiNumbers(phantom.mask.data(), phantom.dims, Connectivity::TwentySix);
+  const Skeleton s = computeCurveSkeleton(phantom.mask.data(), phantom.dims, kUnit, kZero, {}, nullptr);
+  if (b.b2 == 0)
+  {
+    EXPECT_EQ(s.components, b.b0);
+    EXPECT_EQ(s.cycles, b.b1);
+  }
+  EXPECT_NEAR(s.totalLength, phantom.totalLength(), 0.05 * phantom.totalLength());
 }

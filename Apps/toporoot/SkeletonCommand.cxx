@@ -1,0 +1,87 @@
+// toporoot skeleton <seg.vti> --out skel.vtp
+#include "CommandLine.h"
+#include "Commands.h"
+#include "Pipeline.h"
+#include "ResultTable.h"
+
+#include "vtkDataObject.h"
+#include "vtkImageStackReader.h"
+#include "vtkNew.h"
+#include "vtkImageData.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkRootSkeleton.h"
+
+#include <chrono>
+#include <cmath>
+#include <iostream>
+
+namespace toporootcli
+{
+
+int runSkeleton(const Arguments& args)
+{
+  CommandLine cl("skeleton",
+    "Curve skeleton with thickness of a binary segmentation (e.g. the output of\n"
+    "'toporoot simplify'): one polyline per branch, Radius at every point. Spurious end\n"
+    "branches (reaching less than ratio x R beyond the junction's ball) are pruned.");
+  cl.addPositional("input", "binary mask: .vti from 'toporoot simplify', or any 3D image file");
+  cl.addOption("array", "name", "mask array (default: Label if present, else the active scalars)");
+  cl.addOption("prune-ratio", "r", "pruning ratio (0 keeps every branch)", "0.75");
+  cl.addOption("min-length", "l", "also prune end branches protruding less than l (world units)", "0");
+  cl.addOption("smoothing", "n", "smoothing passes over branch points", "2");
+  cl.addOption("connectivity", "26|6", "connectivity of the shape", "26");
+  cl.addOption("out", "skel.vtp", "where to write the skeleton");
+  cl.addOption("format", "table|csv|json", "format of the summary on stdout", "table");
+  cl.addFlag("no-progress", "do not draw a progress bar");
+  cl.parse(args);
+  if (cl.helpRequested())
+  {
+    std::cout << cl.usage();
+    return 0;
+  }
+  const std::string input = cl.text("input");
+  const std::string out = cl.text("out");
+  checkOutputPath(input, out, "out", ".vtp");
+  const std::string format = cl.choice("format", ResultTable::formats());
+  const double ratio = cl.number("prune-ratio"), minimum = cl.number("min-length");
+  const int smoothing = cl.integer("smoothing");
+  if (ratio < 0 || minimum < 0 || smoothing < 0)
+    throw UsageError("--prune-ratio, --min-length and --smoothing must not be negative.");
+
+  vtkNew<vtkImageStackReader> reader;
+  reader->SetFileName(input.c_str());
+  vtkNew<vtkRootSkeleton> skeleton;
+  skeleton->SetInputConnection(reader->GetOutputPort());
+  skeleton->SetPruneRatio(ratio);
+  skeleton->SetMinimumLength(minimum);
+  skeleton->SetSmoothingIterations(smoothing);
+  skeleton->SetConnectivity(std::stoi(cl.choice("connectivity", { "26", "6" })));
+  // The mask array: explicit, else Label when the file has one, else the scalars.
+  runPipeline(reader, !cl.has("no-progress"));
+  vtkPointData* pd = reader->GetOutput()->GetPointData();
+  const std::string array = cl.has("array") ? cl.text("array") : (pd->GetArray("Label") ? "Label" : "");
+  if (!array.empty())
+  {
+    if (!pd->GetArray(array.c_str()))
+      throw RunError("'" + input + "' has no point array '" + array + "'.");
+    skeleton->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, array.c_str());
+  }
+  const auto start = std::chrono::steady_clock::now();
+  runPipeline(skeleton, !cl.has("no-progress"));
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  vtkPolyData* result = skeleton->GetOutput();
+  writeData(result, out);
+  ResultTable table({ "input", "branches", "junctions", "ends", "components", "cycles",
+    "total_length", "pruned", "seconds" });
+  table.addRow({ input, numberText(fieldValue(result, "Branches")),
+    numberText(fieldValue(result, "Junctions")), numberText(fieldValue(result, "Ends")),
+    numberText(fieldValue(result, "Components")), numberText(fieldValue(result, "Cycles")),
+    numberText(std::round(fieldValue(result, "TotalLength") * 100) / 100),
+    numberText(fieldValue(result, "PrunedBranches")), numberText(std::round(seconds * 100) / 100) });
+  table.print(std::cout, format);
+  return 0;
+}
+
+} // namespace toporootcli
