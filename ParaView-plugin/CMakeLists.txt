@@ -7,4 +7,5 @@ paraview_add_plugin(TopoRoot
     BettiNumbers.xml
     HollowStemFill.xml
     ImageStackReader.xml
+    RootSkeleton.xml
     TopologicalSimplification.xml)

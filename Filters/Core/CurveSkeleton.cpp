@@ -159,7 +159,7 @@ public:
 };
 
 // Builds the graph of a thinned voxel set.
-SkeletonGraph buildGraph(const std::vector<uint8_t>& skeleton, const std::vector<float>& radius,
+SkeletonGraph buildGraph(const std::vector<uint8_t>& skeleton, const std::vector<float>& distance2,
   const GridDims& d, const double spacing[3], const double origin[3], Connectivity connectivity)
 {
   std::vector<int64_t> voxels;
@@ -183,7 +183,7 @@ SkeletonGraph buildGraph(const std::vector<uint8_t>& skeleton, const std::vector
     const Coordinates c = coordinatesOf(voxels[k], d);
     return Sample{ { origin[0] + c.x * spacing[0], origin[1] + c.y * spacing[1],
                      origin[2] + c.z * spacing[2] },
-      radius[voxels[k]] };
+      std::sqrt(distance2[voxels[k]]) };
   };
 
   // Junction voxels (degree >= 3) in adjacent clusters form one junction.
@@ -520,15 +520,9 @@ Skeleton computeCurveSkeleton(const uint8_t* input, const GridDims& d, const dou
   // digitised cylinders of radius 1.5 to 12 with random axis offsets it is
   // 0.2 voxel below the true radius on average (the skeleton voxel sits up to
   // half a voxel off the axis), closer than any fixed correction.
-  std::vector<float> radius(mask.size(), 0.f);
   Skeleton s;
-  for (size_t i = 0; i < mask.size(); ++i)
-    if (mask[i])
-    {
-      radius[i] = std::sqrt(distance2[i]);
-      ++s.skeletonVoxels;
-    }
-  SkeletonGraph g = buildGraph(mask, radius, d, spacing, origin, p.connectivity);
+  s.skeletonVoxels = std::count(mask.begin(), mask.end(), uint8_t(1));
+  SkeletonGraph g = buildGraph(mask, distance2, d, spacing, origin, p.connectivity);
   progress.update(0.9);
   // Junction clusters of two branches (artefacts of the voxel graph) merge first.
   for (size_t n = 0; n < g.nodes.size(); ++n)

@@ -34,7 +34,8 @@ reader = pxm.GetPrototypeProxy("sources", "TopoRootImageStackReader")
 check(reader is not None and reader.GetXMLLabel() == "TopoRoot Image Stack Reader",
       "reader proxy is registered")
 for name, label in (("TopoRootTopologicalSimplification", "TopoRoot Topological Simplification"),
-                    ("TopoRootHollowStemFill", "TopoRoot Hollow Stem Fill")):
+                    ("TopoRootHollowStemFill", "TopoRoot Hollow Stem Fill"),
+                    ("TopoRootRootSkeleton", "TopoRoot Root Skeleton")):
     p = pxm.GetPrototypeProxy("filters", name)
     check(p is not None and p.GetXMLLabel() == label, "%s is registered as '%s'" % (name, label))
     if p is not None:
@@ -78,7 +79,7 @@ check(values == [1, 1, 0], "torus Betti numbers (6-connected) are 1 1 0, got %s"
 
 # Both root filters on a small crop of the real CT scan (skipped without the data).
 import os  # noqa: E402
-from paraview.simple import ExtractSubset  # noqa: E402
+from paraview.simple import ExtractSubset, OutputPort  # noqa: E402
 
 data = os.environ.get("TOPOROOT_DATA_DIR", "")
 ct = os.path.join(data, "ct-maize-root-crown")
@@ -112,6 +113,15 @@ if os.path.isdir(ct):
     check(fd.GetAbstractArray("Mode").GetValue(0) == "global", "field data records the mode")
     candidates = servermanager.Fetch(simplify, idx=1)
     check(candidates.GetPointData().GetArray("Candidate") is not None, "candidate map output")
+    skeleton = TopoRootRootSkeleton(Input=OutputPort(simplify, 0))  # noqa: F821
+    skeleton.Mask = ["POINTS", "Label"]
+    skeleton.UpdatePipeline()
+    lines = servermanager.Fetch(skeleton)
+    sfd = lines.GetFieldData()
+    print("CT crop skeleton: branches", sfd.GetArray("Branches").GetValue(0),
+          "components", sfd.GetArray("Components").GetValue(0), "cycles", sfd.GetArray("Cycles").GetValue(0))
+    check(sfd.GetArray("Components").GetValue(0) == after[0], "skeleton components = b0 of the segmentation")
+    check(lines.GetPointData().GetArray("Radius") is not None, "skeleton has Radius")
 else:
     print("SKIPPED part: real CT data not found at", ct)
 
