@@ -21,21 +21,16 @@ int runBetti(const Arguments& args)
   CommandLine cl("betti",
     "Betti numbers (components, handles, cavities) and Euler characteristic of the shape\n"
     "{voxels >= threshold} of a 3D image. The image border counts as background.");
-  cl.addPositional("input", "directory of PNG/TIFF slices, wildcard pattern, or 3D image file");
+  cl.addImageInput();
   cl.addOption("threshold", "T", "voxels with value >= T form the shape");
-  cl.addOption("connectivity", "26|6", "connectivity of the shape (background takes the other)", "26");
-  cl.addOption("format", "table|csv|json", "output format", "table");
-  cl.addFlag("no-progress", "do not draw a progress bar");
-  cl.parse(args);
-  if (cl.helpRequested())
-  {
-    std::cout << cl.usage();
+  cl.addConnectivity();
+  cl.addSummaryOptions();
+  if (cl.parseOrHelp(args))
     return 0;
-  }
   const double threshold = cl.number("threshold");
   const std::string connectivity = cl.choice("connectivity", { "26", "6" });
-  const std::string format = cl.choice("format", ResultTable::formats());
-  const bool progress = !cl.has("no-progress");
+  const std::string format = cl.format();
+  const bool progress = cl.progress();
 
   vtkNew<vtkImageStackReader> reader;
   reader->SetFileName(cl.text("input").c_str());

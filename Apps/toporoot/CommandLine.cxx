@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <iostream>
 #include <sstream>
 
 namespace toporootcli
@@ -42,6 +43,37 @@ void CommandLine::addFlag(const std::string& name, const std::string& help)
   a.help = help;
   a.flag = true;
   this->Arguments.push_back(a);
+}
+
+void CommandLine::addImageInput()
+{
+  this->addPositional("input", "directory of PNG/TIFF slices, wildcard pattern, or 3D image file");
+}
+
+void CommandLine::addConnectivity()
+{
+  this->addOption("connectivity", "26|6", "connectivity of the shape (the background takes the other)", "26");
+}
+
+int CommandLine::connectivity() const
+{
+  return std::stoi(this->choice("connectivity", { "26", "6" }));
+}
+
+void CommandLine::addSummaryOptions()
+{
+  this->addOption("format", "table|csv|json", "format of the results on stdout", "table");
+  this->addFlag("no-progress", "do not draw a progress bar");
+}
+
+std::string CommandLine::format() const
+{
+  return this->choice("format", { "table", "csv", "json" });
+}
+
+bool CommandLine::progress() const
+{
+  return !this->has("no-progress");
 }
 
 const CommandLine::Argument& CommandLine::find(const std::string& name) const
@@ -109,6 +141,14 @@ void CommandLine::parse(const std::vector<std::string>& args)
   for (const Argument* p : positionals)
     if (p->required && !this->Values.count(p->name))
       throw UsageError("missing argument <" + p->name + "> for '" + this->Command + "'.");
+}
+
+bool CommandLine::parseOrHelp(const std::vector<std::string>& args)
+{
+  this->parse(args);
+  if (this->Help)
+    std::cout << this->usage();
+  return this->Help;
 }
 
 std::string CommandLine::usage() const

@@ -34,8 +34,22 @@ public:
     const std::string& defaultValue = "");
   void addFlag(const std::string& name, const std::string& help);
 
+  // Arguments most commands share.
+  /// <input>: a slice directory, wildcard pattern or 3D image file.
+  void addImageInput();
+  /// --connectivity 26|6 (read back with connectivity()).
+  void addConnectivity();
+  int connectivity() const;
+  /// --format table|csv|json and --no-progress (read back with format(), progress()).
+  void addSummaryOptions();
+  std::string format() const;
+  bool progress() const;
+
   /// Parses the arguments after the command name. Throws UsageError.
   void parse(const std::vector<std::string>& args);
+  /// parse(), then prints the usage on stdout if --help was given; returns
+  /// true in that case (the command is done).
+  bool parseOrHelp(const std::vector<std::string>& args);
 
   bool helpRequested() const { return this->Help; }
   std::string usage() const;

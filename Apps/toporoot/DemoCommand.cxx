@@ -85,13 +85,9 @@ int runDemo(const Arguments& args)
     "Runs the TopoRoot pipeline on generated shapes whose topology is known, and prints\n"
     "what each step finds next to what it should find. Needs no input data.");
   cl.addOption("format", "table|csv|json", "output format", "table");
-  cl.parse(args);
-  if (cl.helpRequested())
-  {
-    std::cout << cl.usage();
+  if (cl.parseOrHelp(args))
     return 0;
-  }
-  const std::string format = cl.choice("format", ResultTable::formats());
+  const std::string format = cl.format();
 
   ResultTable table(
     { "shape", "voxels", "connectivity", "beta0", "beta1", "beta2", "euler", "expected", "check" });

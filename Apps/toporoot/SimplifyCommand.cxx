@@ -24,7 +24,7 @@ int runSimplify(const Arguments& args)
     "{voxels >= S} with the least geometric change, choosing globally among candidate cuts\n"
     "(inside the shape, outside the kernel {>= K}) and fills (outside the shape, inside the\n"
     "neighbourhood {>= N}). Writes the segmentation (arrays Label and Edit) as .vti.");
-  cl.addPositional("input", "directory of PNG/TIFF slices, wildcard pattern, or 3D image file");
+  cl.addImageInput();
   cl.addOption("S", "value", "shape threshold");
   cl.addOption("N", "value", "neighbourhood threshold, <= S (default: from the histogram)");
   cl.addOption("K", "value", "kernel threshold, >= S (default: from the histogram)");
@@ -32,21 +32,16 @@ int runSimplify(const Arguments& args)
     "solver, or morphological candidates (opening/closing)", "global");
   cl.addOption("radius", "r", "ball radius of the morphological mode, in world units", "1");
   cl.addOption("cost", "unit|intensity|gradient", "geometric cost of a voxel", "intensity");
-  cl.addOption("connectivity", "26|6", "connectivity of the shape", "26");
+  cl.addConnectivity();
   cl.addFlag("fill-hollow", "fill hollow stems first (thesis 3.4.1, with the same N and S)");
   cl.addOption("time-limit", "seconds", "for the local search in large pieces", "60");
   cl.addOption("window", "n", "free nodes re-optimised at once by the local search", "12");
   cl.addOption("exact-limit", "n", "pieces up to this many free nodes are solved exactly", "20");
   cl.addOption("out", "seg.vti", "where to write the segmentation");
   cl.addOption("candidates", "map.vti", "also write the candidate map (arrays Candidate, NodeId)");
-  cl.addOption("format", "table|csv|json", "format of the summary on stdout", "table");
-  cl.addFlag("no-progress", "do not draw a progress bar");
-  cl.parse(args);
-  if (cl.helpRequested())
-  {
-    std::cout << cl.usage();
+  cl.addSummaryOptions();
+  if (cl.parseOrHelp(args))
     return 0;
-  }
   const std::string input = cl.text("input");
   const std::string out = cl.text("out");
   checkOutputPath(input, out, "out");
@@ -55,10 +50,10 @@ int runSimplify(const Arguments& args)
   const std::string mode =
     cl.choice("mode", { "global", "cut", "fill", "greedy", "morphological" });
   const std::string cost = cl.choice("cost", { "unit", "intensity", "gradient" });
-  const std::string format = cl.choice("format", ResultTable::formats());
-  const int connectivity = std::stoi(cl.choice("connectivity", { "26", "6" }));
+  const std::string format = cl.format();
+  const int connectivity = cl.connectivity();
   const double s = cl.number("S");
-  const bool progress = !cl.has("no-progress");
+  const bool progress = cl.progress();
 
   vtkNew<vtkImageStackReader> reader;
   reader->SetFileName(input.c_str());
@@ -154,35 +149,30 @@ int runFillHollow(const Arguments& args)
     "Fills the hollow inside of stems and thick roots (thesis 3.4.1): {I >= N} is eroded\n"
     "towards {I >= S} keeping its topology, and the cavities left, with the voxels that\n"
     "close them, are raised to S. Writes the image I' as .vti.");
-  cl.addPositional("input", "directory of PNG/TIFF slices, wildcard pattern, or 3D image file");
+  cl.addImageInput();
   cl.addOption("S", "value", "shape threshold");
   cl.addOption("N", "value", "lower threshold that closes the hollows (default: from the histogram)");
-  cl.addOption("connectivity", "26|6", "connectivity of the shape", "26");
+  cl.addConnectivity();
   cl.addOption("out", "filled.vti", "where to write the filled image");
-  cl.addOption("format", "table|csv|json", "format of the summary on stdout", "table");
-  cl.addFlag("no-progress", "do not draw a progress bar");
-  cl.parse(args);
-  if (cl.helpRequested())
-  {
-    std::cout << cl.usage();
+  cl.addSummaryOptions();
+  if (cl.parseOrHelp(args))
     return 0;
-  }
   const std::string input = cl.text("input");
   const std::string out = cl.text("out");
   checkOutputPath(input, out, "out");
-  const std::string format = cl.choice("format", ResultTable::formats());
+  const std::string format = cl.format();
   vtkNew<vtkImageStackReader> reader;
   reader->SetFileName(input.c_str());
   vtkNew<vtkHollowStemFill> hollow;
   hollow->SetInputConnection(reader->GetOutputPort());
   hollow->SetShapeThreshold(cl.number("S"));
-  hollow->SetConnectivity(std::stoi(cl.choice("connectivity", { "26", "6" })));
+  hollow->SetConnectivity(cl.connectivity());
   if (cl.has("N"))
   {
     hollow->AutomaticNeighbourhoodThresholdOff();
     hollow->SetNeighbourhoodThreshold(cl.number("N"));
   }
-  runPipeline(hollow, !cl.has("no-progress"));
+  runPipeline(hollow, cl.progress());
   vtkImageData* filled = hollow->GetOutput();
   writeData(filled, out);
   ResultTable table({ "input", "S", "N", "voids_filled", "voxels_changed" });

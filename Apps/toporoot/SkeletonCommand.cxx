@@ -30,20 +30,15 @@ int runSkeleton(const Arguments& args)
   cl.addOption("prune-ratio", "r", "pruning ratio (0 keeps every branch)", "0.75");
   cl.addOption("min-length", "l", "also prune end branches protruding less than l (world units)", "0");
   cl.addOption("smoothing", "n", "smoothing passes over branch points", "2");
-  cl.addOption("connectivity", "26|6", "connectivity of the shape", "26");
+  cl.addConnectivity();
   cl.addOption("out", "skel.vtp", "where to write the skeleton");
-  cl.addOption("format", "table|csv|json", "format of the summary on stdout", "table");
-  cl.addFlag("no-progress", "do not draw a progress bar");
-  cl.parse(args);
-  if (cl.helpRequested())
-  {
-    std::cout << cl.usage();
+  cl.addSummaryOptions();
+  if (cl.parseOrHelp(args))
     return 0;
-  }
   const std::string input = cl.text("input");
   const std::string out = cl.text("out");
   checkOutputPath(input, out, "out", ".vtp");
-  const std::string format = cl.choice("format", ResultTable::formats());
+  const std::string format = cl.format();
   const double ratio = cl.number("prune-ratio"), minimum = cl.number("min-length");
   const int smoothing = cl.integer("smoothing");
   if (ratio < 0 || minimum < 0 || smoothing < 0)
@@ -56,9 +51,9 @@ int runSkeleton(const Arguments& args)
   skeleton->SetPruneRatio(ratio);
   skeleton->SetMinimumLength(minimum);
   skeleton->SetSmoothingIterations(smoothing);
-  skeleton->SetConnectivity(std::stoi(cl.choice("connectivity", { "26", "6" })));
+  skeleton->SetConnectivity(cl.connectivity());
   // The mask array: explicit, else Label when the file has one, else the scalars.
-  runPipeline(reader, !cl.has("no-progress"));
+  runPipeline(reader, cl.progress());
   vtkPointData* pd = reader->GetOutput()->GetPointData();
   const std::string array = cl.has("array") ? cl.text("array") : (pd->GetArray("Label") ? "Label" : "");
   if (!array.empty())
@@ -68,7 +63,7 @@ int runSkeleton(const Arguments& args)
     skeleton->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, array.c_str());
   }
   const auto start = std::chrono::steady_clock::now();
-  runPipeline(skeleton, !cl.has("no-progress"));
+  runPipeline(skeleton, cl.progress());
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   vtkPolyData* result = skeleton->GetOutput();

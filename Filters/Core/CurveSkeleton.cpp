@@ -284,10 +284,9 @@ SkeletonGraph buildGraph(const std::vector<uint8_t>& skeleton, const std::vector
     g.nodes[b].branches.push_back(id);
   };
   std::vector<uint8_t> visited(count, 0);
-  // Walks from node voxel `start` into neighbour `first` along degree-2 voxels.
+  // Walks from node voxel `start` into neighbour `first` along degree-2
+  // voxels until it reaches a node voxel (a chain next to a node is a path).
   auto walk = [&](int start, int first) {
-    // A chain of degree-2 voxels that starts next to a node is a path, so it
-    // ends at a node.
     std::vector<Sample> interior;
     int previous = start, current = first;
     while (nodeOf[current] < 0)
@@ -335,18 +334,7 @@ SkeletonGraph buildGraph(const std::vector<uint8_t>& skeleton, const std::vector
     visited[k] = 1;
     nodeOf[k] = static_cast<int>(g.nodes.size());
     g.nodes.push_back({ sampleOf(k), true, {}, true });
-    std::vector<Sample> interior;
-    int previous = k, current = neighbours[k][0];
-    while (current != k)
-    {
-      visited[current] = 1;
-      interior.push_back(sampleOf(current));
-      const auto& n = neighbours[current];
-      const int next = n[0] == previous ? n[1] : n[0];
-      previous = current;
-      current = next;
-    }
-    addBranch(nodeOf[k], nodeOf[k], std::move(interior));
+    walk(k, neighbours[k][0]); // around the ring, back to the anchor
   }
   return g;
 }
@@ -482,20 +470,13 @@ void thinToCurves(std::vector<uint8_t>& mask, const std::vector<float>& distance
       continue;
     mask[e.index] = 0;
     // Neighbours may have become deletable (26 of them: simplicity looks at all).
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx)
-        {
-          const int64_t xx = c.x + dx, yy = c.y + dy, zz = c.z + dz;
-          if (!d.contains(xx, yy, zz))
-            continue;
-          const int64_t j = d.index(xx, yy, zz);
-          if (mask[j] && !queued[j])
-          {
-            queued[j] = 1;
-            queue.push({ distance2[j], j });
-          }
-        }
+    d.forEachNeighbour26(c.x, c.y, c.z, [&](int64_t j) {
+      if (mask[j] && !queued[j])
+      {
+        queued[j] = 1;
+        queue.push({ distance2[j], j });
+      }
+    });
   }
   progress.update(1.0);
 }

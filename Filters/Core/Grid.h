@@ -26,6 +26,17 @@ struct GridDims
     return x == 0 || y == 0 || z == 0 || x == nx - 1 || y == ny - 1 || z == nz - 1;
   }
   bool operator==(const GridDims& o) const { return nx == o.nx && ny == o.ny && nz == o.nz; }
+
+  /// Calls visit(index) for each of the (up to 26) neighbours of (x, y, z) in the grid.
+  template <typename Visit>
+  void forEachNeighbour26(int64_t x, int64_t y, int64_t z, Visit&& visit) const
+  {
+    for (int64_t dz = -1; dz <= 1; ++dz)
+      for (int64_t dy = -1; dy <= 1; ++dy)
+        for (int64_t dx = -1; dx <= 1; ++dx)
+          if ((dx || dy || dz) && this->contains(x + dx, y + dy, z + dz))
+            visit(this->index(x + dx, y + dy, z + dz));
+  }
   std::string toString() const;
 };
 

@@ -48,10 +48,7 @@ HollowFillResult findHollowFill(const float* intensity, const GridDims& d,
         if (!low[i] || intensity[i] >= shapeThreshold)
           continue;
         bool lid = false;
-        for (int dz = -1; dz <= 1 && !lid; ++dz)
-          for (int dy = -1; dy <= 1 && !lid; ++dy)
-            for (int dx = -1; dx <= 1 && !lid; ++dx)
-              lid = d.contains(x + dx, y + dy, z + dz) && labels[d.index(x + dx, y + dy, z + dz)] > 0;
+        d.forEachNeighbour26(x, y, z, [&](int64_t j) { lid = lid || labels[j] > 0; });
         if (lid)
           r.voxels.push_back(i);
       }

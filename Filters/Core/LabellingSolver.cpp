@@ -79,6 +79,23 @@ struct Piece
 
   int size() const { return static_cast<int>(this->nodes.size()); }
 
+  /// The unmodified labelling: cuts 1, fills 0.
+  std::vector<uint8_t> originalLabels() const
+  {
+    return std::vector<uint8_t>(this->isCut.begin(), this->isCut.end());
+  }
+
+  /// Free nodes by increasing geometric cost (ties by index).
+  std::vector<int> cheapestFirst() const
+  {
+    std::vector<int> order(this->nodes.size());
+    for (size_t i = 0; i < order.size(); ++i)
+      order[i] = static_cast<int>(i);
+    std::stable_sort(
+      order.begin(), order.end(), [&](int a, int b) { return this->cost[a] < this->cost[b]; });
+    return order;
+  }
+
   bool proper(const std::vector<uint8_t>& l) const
   {
     for (int c = 0; c < this->size(); ++c)
@@ -937,14 +954,8 @@ std::vector<uint8_t> solveHeuristically(
   const Piece& p, int windowSize, Clock::time_point deadline, bool& timedOut)
 {
   const int n = p.size();
-  std::vector<uint8_t> start(n);
-  for (int i = 0; i < n; ++i)
-    start[i] = p.isCut[i];
-  PieceState state(p, start);
-  std::vector<int> order(n);
-  for (int i = 0; i < n; ++i)
-    order[i] = i;
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return p.cost[a] < p.cost[b]; });
+  PieceState state(p, p.originalLabels());
+  const std::vector<int> order = p.cheapestFirst();
   descend(state, order, deadline, timedOut);
   std::vector<int> window, queueIndex(n, -1);
   for (bool improved = true; improved && !timedOut;)
@@ -982,16 +993,8 @@ std::vector<uint8_t> solveHeuristically(
 // The greedy baseline: single flips while they help, cheapest nodes first.
 std::vector<uint8_t> solveGreedily(const Piece& p, Clock::time_point deadline, bool& timedOut)
 {
-  const int n = p.size();
-  std::vector<uint8_t> start(n);
-  for (int i = 0; i < n; ++i)
-    start[i] = p.isCut[i];
-  PieceState state(p, start);
-  std::vector<int> order(n);
-  for (int i = 0; i < n; ++i)
-    order[i] = i;
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return p.cost[a] < p.cost[b]; });
-  descend(state, order, deadline, timedOut);
+  PieceState state(p, p.originalLabels());
+  descend(state, p.cheapestFirst(), deadline, timedOut);
   return state.labels();
 }
 } // namespace

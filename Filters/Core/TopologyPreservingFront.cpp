@@ -44,19 +44,6 @@ FrontStatistics run(std::vector<uint8_t>& mask, const std::vector<uint8_t>& regi
   std::vector<uint8_t> queued(static_cast<size_t>(n), 0);
   std::priority_queue<Entry, std::vector<Entry>, Order> queue;
 
-  auto visitNeighbours = [&](int64_t x, int64_t y, int64_t z, auto&& visit) {
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx)
-        {
-          if (!dx && !dy && !dz)
-            continue;
-          const int64_t xx = x + dx, yy = y + dy, zz = z + dz;
-          if (d.contains(xx, yy, zz))
-            visit(d.index(xx, yy, zz));
-        }
-  };
-
   // Initial front: eligible voxels touching the other side (or the border,
   // which is background).
   for (int64_t z = 0; z < d.nz; ++z)
@@ -67,7 +54,7 @@ FrontStatistics run(std::vector<uint8_t>& mask, const std::vector<uint8_t>& regi
         if (!eligible(i))
           continue;
         bool touches = !grow && d.onBorder(x, y, z);
-        visitNeighbours(x, y, z, [&](int64_t j) { touches = touches || ((mask[j] != 0) == grow); });
+        d.forEachNeighbour26(x, y, z, [&](int64_t j) { touches = touches || ((mask[j] != 0) == grow); });
         if (touches)
         {
           queued[i] = 1;
@@ -94,7 +81,7 @@ FrontStatistics run(std::vector<uint8_t>& mask, const std::vector<uint8_t>& regi
       continue;
     mask[e.index] = grow ? 1 : 0;
     ++stats.changed;
-    visitNeighbours(x, y, z, [&](int64_t j) {
+    d.forEachNeighbour26(x, y, z, [&](int64_t j) {
       if (!queued[j] && eligible(j))
       {
         queued[j] = 1;

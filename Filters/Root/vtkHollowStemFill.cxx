@@ -42,14 +42,9 @@ int vtkHollowStemFill::RequestData(
 {
   vtkImageData* image = vtkImageData::GetData(inputVector[0]);
   vtkImageData* output = vtkImageData::GetData(outputVector);
-  if (this->Connectivity != 6 && this->Connectivity != 26)
-  {
-    vtkErrorMacro("Connectivity must be 6 or 26, not " << this->Connectivity << ".");
-    return 0;
-  }
   int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
   vtkDataArray* scalars = this->GetInputArrayToProcess(0, inputVector, association);
-  const vtkTopoRootImageInput input(image, scalars, association);
+  const vtkTopoRootImageInput input(image, scalars, association, this->Connectivity);
   if (!input.IsValid())
   {
     vtkErrorMacro(<< input.GetError());
@@ -80,7 +75,7 @@ int vtkHollowStemFill::RequestData(
   try
   {
     fill = toporoot::findHollowFill(intensity.data(), input.GetDims(), n, this->ShapeThreshold,
-      toporoot::connectivityFromInt(this->Connectivity),
+      input.GetConnectivity(),
       toporoot::ProgressRange(&progress, 0.0, 1.0));
   }
   catch (const toporoot::Aborted&)

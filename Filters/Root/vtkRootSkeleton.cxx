@@ -53,14 +53,9 @@ int vtkRootSkeleton::RequestData(
 {
   vtkImageData* image = vtkImageData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  if (this->Connectivity != 6 && this->Connectivity != 26)
-  {
-    vtkErrorMacro("Connectivity must be 6 or 26, not " << this->Connectivity << ".");
-    return 0;
-  }
   int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
   vtkDataArray* scalars = this->GetInputArrayToProcess(0, inputVector, association);
-  const vtkTopoRootImageInput input(image, scalars, association);
+  const vtkTopoRootImageInput input(image, scalars, association, this->Connectivity);
   if (!input.IsValid())
   {
     vtkErrorMacro(<< input.GetError());
@@ -99,7 +94,7 @@ int vtkRootSkeleton::RequestData(
     for (int a = 0; a < 3; ++a)
       origin[a] += 0.5 * spacing[a]; // cell centres
   toporoot::SkeletonParameters p;
-  p.connectivity = toporoot::connectivityFromInt(this->Connectivity);
+  p.connectivity = input.GetConnectivity();
   p.pruneRatio = this->PruneRatio;
   p.minimumLength = this->MinimumLength;
   p.smoothingIterations = this->SmoothingIterations;

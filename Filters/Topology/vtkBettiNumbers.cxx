@@ -47,14 +47,9 @@ int vtkBettiNumbers::RequestData(
   vtkImageData* image = vtkImageData::GetData(inputVector[0]);
   vtkTable* output = vtkTable::GetData(outputVector);
 
-  if (this->Connectivity != 6 && this->Connectivity != 26)
-  {
-    vtkErrorMacro("Connectivity must be 6 or 26, not " << this->Connectivity << ".");
-    return 0;
-  }
   int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
   vtkDataArray* scalars = this->GetInputArrayToProcess(0, inputVector, association);
-  const vtkTopoRootImageInput input(image, scalars, association);
+  const vtkTopoRootImageInput input(image, scalars, association, this->Connectivity);
   if (!input.IsValid())
   {
     vtkErrorMacro(<< input.GetError());
@@ -74,7 +69,7 @@ int vtkBettiNumbers::RequestData(
   try
   {
     betti = toporoot::computeBettiNumbers(
-      mask.data(), input.GetDims(), toporoot::connectivityFromInt(this->Connectivity), &progress);
+      mask.data(), input.GetDims(), input.GetConnectivity(), &progress);
   }
   catch (const toporoot::Aborted&)
   {

@@ -42,9 +42,15 @@ void forEachValue(vtkDataArray* array, Visit&& visit)
 } // namespace
 
 vtkTopoRootImageInput::vtkTopoRootImageInput(
-  vtkImageData* image, vtkDataArray* scalars, int association)
+  vtkImageData* image, vtkDataArray* scalars, int association, int connectivity)
   : Scalars(scalars)
 {
+  if (connectivity != 6 && connectivity != 26)
+  {
+    this->Error = "Connectivity must be 6 or 26, not " + std::to_string(connectivity) + ".";
+    return;
+  }
+  this->Connectivity = toporoot::connectivityFromInt(connectivity);
   if (!image)
   {
     this->Error = "The input is not an image (vtkImageData).";

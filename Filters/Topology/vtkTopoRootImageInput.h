@@ -27,13 +27,16 @@ public:
   /// `association` is vtkDataObject::FIELD_ASSOCIATION_POINTS or _CELLS.
   /// When `scalars` is null (no array selected, or the selected one is
   /// missing) the image's active point scalars are used, or its only point array.
-  vtkTopoRootImageInput(vtkImageData* image, vtkDataArray* scalars, int association);
+  /// `connectivity` (a filter's Connectivity property) must be 6 or 26.
+  vtkTopoRootImageInput(vtkImageData* image, vtkDataArray* scalars, int association,
+    int connectivity = 26);
 
   /// False when the input cannot be processed; GetError() says why.
   bool IsValid() const { return this->Error.empty(); }
   const std::string& GetError() const { return this->Error; }
 
   toporoot::GridDims GetDims() const { return this->Dims; }
+  toporoot::Connectivity GetConnectivity() const { return this->Connectivity; }
   /// Smallest and largest value of the array (valid inputs only).
   double GetMinimum() const { return this->Minimum; }
   double GetMaximum() const { return this->Maximum; }
@@ -52,6 +55,7 @@ private:
 
   vtkDataArray* Scalars = nullptr;
   toporoot::GridDims Dims;
+  toporoot::Connectivity Connectivity = toporoot::Connectivity::TwentySix;
   double Minimum = 0.0;
   double Maximum = 0.0;
   std::string Error;

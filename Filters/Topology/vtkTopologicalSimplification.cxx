@@ -127,14 +127,9 @@ int vtkTopologicalSimplification::RequestData(
   vtkImageData* segmentation = vtkImageData::GetData(outputVector, 0);
   vtkImageData* candidates = vtkImageData::GetData(outputVector, 1);
 
-  if (this->Connectivity != 6 && this->Connectivity != 26)
-  {
-    vtkErrorMacro("Connectivity must be 6 or 26, not " << this->Connectivity << ".");
-    return 0;
-  }
   int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
   vtkDataArray* scalars = this->GetInputArrayToProcess(0, inputVector, association);
-  const vtkTopoRootImageInput input(image, scalars, association);
+  const vtkTopoRootImageInput input(image, scalars, association, this->Connectivity);
   if (!input.IsValid())
   {
     vtkErrorMacro(<< input.GetError());
@@ -151,7 +146,7 @@ int vtkTopologicalSimplification::RequestData(
 
   toporoot::SimplificationParameters p;
   p.shapeThreshold = this->ShapeThreshold;
-  p.connectivity = toporoot::connectivityFromInt(this->Connectivity);
+  p.connectivity = input.GetConnectivity();
   p.cost = static_cast<toporoot::GeometricCostType>(this->GeometricCost);
   p.solver.mode = static_cast<toporoot::SolverMode>(this->Mode);
   p.solver.exactLimit = this->ExactLimit;
