@@ -6,7 +6,7 @@
         to one-voxel-thin curves in the middle of the shape, keeping its topology, and turns
         them into one polyline per branch with the local radius (distance to the background)
         at every point. End branches that reach less than PruneRatio times the junction
-        radius beyond the junction's ball, or less than MinimumLength, are pruned. Junctions,
+        radius beyond the junction's ball, or less than MinimumLength or NoiseVoxels voxels, are pruned. Junctions,
         ends, branches, components, cycles and the total length are in the field data.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
@@ -37,6 +37,10 @@
       <DoubleVectorProperty name="MinimumLength" command="SetMinimumLength" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>End branches protruding less than this (world units) are pruned too.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="NoiseVoxels" command="SetNoiseVoxels" number_of_elements="1" default_values="3">
+        <DoubleRangeDomain name="range" min="0" max="20"/>
+        <Documentation>End branches protruding less than this many voxels are surface noise and pruned.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="SmoothingIterations" command="SetSmoothingIterations" number_of_elements="1" default_values="2">
         <IntRangeDomain name="range" min="0" max="50"/>

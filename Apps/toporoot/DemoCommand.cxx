@@ -5,9 +5,15 @@
 #include "ResultTable.h"
 
 #include "AnalyticShapes.h"
+#include "RootPhantom.h"
 
 #include "vtkBettiNumbers.h"
+#include "vtkFloatArray.h"
+#include "vtkHollowStemFill.h"
 #include "vtkImageData.h"
+#include "vtkPolyData.h"
+#include "vtkRootSkeleton.h"
+#include "vtkTopologicalSimplification.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkTable.h"
@@ -15,8 +21,10 @@
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <iostream>
+#include <random>
 
 namespace toporootcli
 {
@@ -77,13 +85,131 @@ vtkSmartPointer<vtkImageData> toImage(const BinaryVolume& v)
   image->GetPointData()->SetScalars(mask);
   return image;
 }
+// A synthetic root crown imaged badly: bright roots (120) on a dark
+// background (20), a stem whose core is dark (hollow at S, closed at N), and
+// noise that breaks thin roots, merges touching ones and speckles the soil.
+vtkSmartPointer<vtkImageData> noisyRootImage(const toporoot::RootPhantom& phantom)
+{
+  const toporoot::GridDims& d = phantom.dims;
+  std::vector<float> values(phantom.mask.size());
+  const toporoot::PhantomRoot& stem = phantom.roots.front();
+  const auto& top = stem.centreline.front();
+  const double stemLength = stem.length();
+  for (int64_t z = 0; z < d.nz; ++z)
+    for (int64_t y = 0; y < d.ny; ++y)
+      for (int64_t x = 0; x < d.nx; ++x)
+      {
+        const int64_t i = d.index(x, y, z);
+        float v = phantom.mask[i] ? 120.f : 20.f;
+        const double r = std::hypot(x - top[0], y - top[1]);
+        if (phantom.mask[i] && z > top[2] + 2 && z < top[2] + stemLength - 2 && r < 0.55 * stem.radius)
+          v = 60.f; // hollow stem: below S = 70, above N = 50
+        values[i] = v;
+      }
+  // Smooth (3x3x3 box), then add noise.
+  std::vector<float> smooth(values.size());
+  for (int64_t z = 0; z < d.nz; ++z)
+    for (int64_t y = 0; y < d.ny; ++y)
+      for (int64_t x = 0; x < d.nx; ++x)
+      {
+        float sum = 0;
+        int count = 0;
+        d.forEachNeighbour26(x, y, z, [&](int64_t j) {
+          sum += values[j];
+          ++count;
+        });
+        smooth[d.index(x, y, z)] = (sum + values[d.index(x, y, z)]) / (count + 1);
+      }
+  std::mt19937 rng(11);
+  std::normal_distribution<float> noise(0.f, 14.f);
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(int(d.nx), int(d.ny), int(d.nz));
+  vtkNew<vtkFloatArray> intensity;
+  intensity->SetName("Intensity");
+  intensity->SetNumberOfTuples(d.voxelCount());
+  for (int64_t i = 0; i < d.voxelCount(); ++i)
+    intensity->SetValue(i, smooth[i] + noise(rng));
+  image->GetPointData()->SetScalars(intensity);
+  return image;
+}
+
+std::string betti(vtkDataObject* data, const char* name)
+{
+  return bettiText(data, name);
+}
+
+void rootPipeline(ResultTable& table)
+{
+  toporoot::RootPhantomParameters p;
+  p.size = 160;
+  p.seed = 5;
+  p.nodalRoots = 10;
+  p.lateralsPerNodal = 4;
+  p.stemRadius = 0.035;    // 5.6 voxels
+  p.nodalRadius = 0.016;   // 2.6 voxels
+  p.lateralRadius = 0.010; // 1.6 voxels
+  const toporoot::RootPhantom phantom = toporoot::makeRootPhantom(p);
+  vtkNew<vtkTrivialProducer> source;
+  source->SetOutput(noisyRootImage(phantom));
+  const double s = 70, n = 50, k = 90;
+
+  vtkNew<vtkBettiNumbers> raw;
+  raw->SetInputConnection(source->GetOutputPort());
+  raw->SetThreshold(s);
+  vtkNew<vtkHollowStemFill> hollow;
+  hollow->SetInputConnection(source->GetOutputPort());
+  hollow->SetShapeThreshold(s);
+  hollow->AutomaticNeighbourhoodThresholdOff();
+  hollow->SetNeighbourhoodThreshold(n);
+  vtkNew<vtkTopologicalSimplification> simplify;
+  simplify->SetInputConnection(hollow->GetOutputPort());
+  simplify->SetShapeThreshold(s);
+  simplify->AutomaticNeighbourhoodThresholdOff();
+  simplify->SetNeighbourhoodThreshold(n);
+  simplify->AutomaticKernelThresholdOff();
+  simplify->SetKernelThreshold(k);
+  vtkNew<vtkRootSkeleton> skeleton;
+  skeleton->SetInputConnection(simplify->GetOutputPort(0));
+  runPipeline(raw, false);
+  runPipeline(skeleton, false);
+
+  vtkTable* r = raw->GetOutput();
+  const std::string rawBetti = r->GetValueByName(0, "Beta0").ToString() + "/" +
+    r->GetValueByName(0, "Beta1").ToString() + "/" + r->GetValueByName(0, "Beta2").ToString();
+  vtkDataObject* seg = simplify->GetOutputDataObject(0);
+  vtkPolyData* skel = skeleton->GetOutput();
+  const double length = fieldValue(skel, "TotalLength"), truth = phantom.totalLength();
+  const std::string after = betti(seg, "BettiAfter");
+  const bool consistent = numberText(fieldValue(skel, "Components")) + "/" +
+      numberText(fieldValue(skel, "Cycles")) ==
+    numberText(fieldValue(seg, "BettiAfter", 0)) + "/" + numberText(fieldValue(seg, "BettiAfter", 1));
+  table.addRow({ "noisy image, thresholded at S = 70", rawBetti,
+    std::to_string(phantom.roots.size()) + " roots, " + phantom.dims.toString() });
+  table.addRow({ "hollow stem filled (N = 50)", betti(seg, "BettiBefore"),
+    numberText(fieldValue(hollow->GetOutputDataObject(0), "VoidsFilled")) + " voids, " +
+      numberText(fieldValue(hollow->GetOutputDataObject(0), "VoxelsChanged")) + " voxels" });
+  table.addRow({ "topologically simplified (K = 90)", after,
+    numberText(fieldValue(seg, "VoxelsCut")) + " voxels cut, " +
+      numberText(fieldValue(seg, "VoxelsFilled")) + " filled" });
+  table.addRow({ "curve skeleton",
+    numberText(fieldValue(skel, "Components")) + "/" + numberText(fieldValue(skel, "Cycles")) +
+      " comp./cycles",
+    numberText(fieldValue(skel, "Branches")) + " branches, length " +
+      numberText(std::round(length)) + " (truth " + numberText(std::round(truth)) + ", " +
+      (length >= truth ? "+" : "") + numberText(std::round(1000 * (length / truth - 1)) / 10) + " %)" +
+      (consistent ? "" : " TOPOLOGY MISMATCH") });
+  if (!consistent)
+    throw RunError("the skeleton's topology differs from its segmentation's.");
+}
 } // namespace
 
 int runDemo(const Arguments& args)
 {
   CommandLine cl("demo",
-    "Runs the TopoRoot pipeline on generated shapes whose topology is known, and prints\n"
-    "what each step finds next to what it should find. Needs no input data.");
+    "Runs the TopoRoot pipeline on generated data and prints what each step finds next to\n"
+    "what it should find: Betti numbers of shapes with known topology, then a synthetic\n"
+    "root system imaged with noise and a hollow stem, through hollow filling, topological\n"
+    "simplification and the skeleton. Needs no input data.");
   cl.addOption("format", "table|csv|json", "output format", "table");
   if (cl.parseOrHelp(args))
     return 0;
@@ -115,6 +241,10 @@ int runDemo(const Arguments& args)
     }
   }
   table.print(std::cout, format);
+  ResultTable pipeline({ "root pipeline step", "betti", "details" });
+  rootPipeline(pipeline);
+  std::cout << "\n";
+  pipeline.print(std::cout, format);
   if (failures)
     throw RunError(std::to_string(failures) + " result(s) differ from the known topology.");
   return 0;

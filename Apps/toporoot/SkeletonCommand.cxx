@@ -29,6 +29,7 @@ int runSkeleton(const Arguments& args)
   cl.addOption("array", "name", "mask array (default: Label if present, else the active scalars)");
   cl.addOption("prune-ratio", "r", "pruning ratio (0 keeps every branch)", "0.75");
   cl.addOption("min-length", "l", "also prune end branches protruding less than l (world units)", "0");
+  cl.addOption("noise-voxels", "v", "and those protruding less than v voxels (surface noise)", "3");
   cl.addOption("smoothing", "n", "smoothing passes over branch points", "2");
   cl.addConnectivity();
   cl.addOption("out", "skel.vtp", "where to write the skeleton");
@@ -39,10 +40,12 @@ int runSkeleton(const Arguments& args)
   const std::string out = cl.text("out");
   checkOutputPath(input, out, "out", ".vtp");
   const std::string format = cl.format();
-  const double ratio = cl.number("prune-ratio"), minimum = cl.number("min-length");
+  const double ratio = cl.number("prune-ratio"), minimum = cl.number("min-length"),
+               noise = cl.number("noise-voxels");
   const int smoothing = cl.integer("smoothing");
-  if (ratio < 0 || minimum < 0 || smoothing < 0)
-    throw UsageError("--prune-ratio, --min-length and --smoothing must not be negative.");
+  if (ratio < 0 || minimum < 0 || noise < 0 || smoothing < 0)
+    throw UsageError(
+      "--prune-ratio, --min-length, --noise-voxels and --smoothing must not be negative.");
 
   vtkNew<vtkImageStackReader> reader;
   reader->SetFileName(input.c_str());
@@ -50,6 +53,7 @@ int runSkeleton(const Arguments& args)
   skeleton->SetInputConnection(reader->GetOutputPort());
   skeleton->SetPruneRatio(ratio);
   skeleton->SetMinimumLength(minimum);
+  skeleton->SetNoiseVoxels(noise);
   skeleton->SetSmoothingIterations(smoothing);
   skeleton->SetConnectivity(cl.connectivity());
   // The mask array: explicit, else Label when the file has one, else the scalars.

@@ -339,8 +339,9 @@ SkeletonGraph buildGraph(const std::vector<uint8_t>& skeleton, const std::vector
   return g;
 }
 
-void prune(SkeletonGraph& g, const SkeletonParameters& p, int64_t& pruned)
+void prune(SkeletonGraph& g, const SkeletonParameters& p, double voxelSize, int64_t& pruned)
 {
+  const double floor = std::max(p.minimumLength, p.noiseVoxels * voxelSize);
   for (bool changed = true; changed;)
   {
     changed = false;
@@ -371,7 +372,7 @@ void prune(SkeletonGraph& g, const SkeletonParameters& p, int64_t& pruned)
       for (const Sample& sample : b.interior)
         reach = std::max(reach, sample.radius + distance(sample.position, centre.position));
       const double protrusion = reach - centre.radius;
-      const double limit = std::max(p.minimumLength, p.pruneRatio * centre.radius);
+      const double limit = std::max(floor, p.pruneRatio * centre.radius);
       if (protrusion < limit)
         candidates.push_back({ protrusion / std::max(limit, 1e-12), static_cast<int>(id), junction });
     }
@@ -490,8 +491,10 @@ Skeleton computeCurveSkeleton(const uint8_t* input, const GridDims& d, const dou
     v = v != 0;
   if (std::find(mask.begin(), mask.end(), uint8_t(1)) == mask.end())
     throw std::invalid_argument("the mask is empty: there is no shape to skeletonise");
-  if (!(p.pruneRatio >= 0) || !(p.minimumLength >= 0) || p.smoothingIterations < 0)
-    throw std::invalid_argument("pruning ratio, minimum length and smoothing must not be negative");
+  if (!(p.pruneRatio >= 0) || !(p.minimumLength >= 0) || !(p.noiseVoxels >= 0) ||
+    p.smoothingIterations < 0)
+    throw std::invalid_argument(
+      "pruning ratio, minimum length, noise length and smoothing must not be negative");
 
   const std::vector<float> distance2 = squaredDistanceTransform(mask.data(), d, spacing, false, true);
   progress.update(0.15);
@@ -509,7 +512,7 @@ Skeleton computeCurveSkeleton(const uint8_t* input, const GridDims& d, const dou
   for (size_t n = 0; n < g.nodes.size(); ++n)
     if (g.nodes[n].alive && g.nodes[n].junction && g.degree(static_cast<int>(n)) == 2)
       g.mergeThrough(static_cast<int>(n));
-  prune(g, p, s.prunedBranches);
+  prune(g, p, (spacing[0] + spacing[1] + spacing[2]) / 3.0, s.prunedBranches);
 
   // Export: node points first (as they are used), then interiors.
   std::vector<int32_t> pointOfNode(g.nodes.size(), -1);

@@ -26,7 +26,7 @@ struct SkeletonParameters
   Connectivity connectivity = Connectivity::TwentySix;
   /// An end branch is pruned when it reaches less than pruneRatio times the
   /// radius R of its junction beyond the junction's ball (or less than
-  /// minimumLength): reach = max over its points p of |p - junction| + r(p),
+  /// minimumLength, or less than noiseVoxels voxels): reach = max over its points p of |p - junction| + r(p),
   /// protrusion = reach - R. A spur grown from a bump of the surface
   /// protrudes by about the bump height, a real branch by about its length.
   /// Default 0.75: the smallest ratio that left no spurious branch on tubes
@@ -35,6 +35,13 @@ struct SkeletonParameters
   /// shorter than about 1.75 R - r_branch.
   double pruneRatio = 0.75;
   double minimumLength = 0.0; // world units
+  /// End branches protruding less than this many voxels (mean spacing) are
+  /// pruned whatever the radius: segmentation noise makes one- and
+  /// two-voxel hairs on the surface, which become spurs of about that
+  /// protrusion. Default 3: on a noisy synthetic root (the demo, 51 roots) 0
+  /// left 337 branches and +21 % length, 2 left 187 and +10 %, 3 left 107
+  /// and +2.3 %.
+  double noiseVoxels = 3.0;
   /// Passes of (1, 2, 1)/4 smoothing of branch points (ends and junctions
   /// fixed). Voxel staircases make raw lengths 5-15 % too long; measured on
   /// tubes along (1, .4, .2), (1, 1, 0), (1, .7, .35) and a helix, the length

@@ -38,6 +38,7 @@ void vtkRootSkeleton::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "PruneRatio: " << this->PruneRatio << "\n";
   os << indent << "MinimumLength: " << this->MinimumLength << "\n";
+  os << indent << "NoiseVoxels: " << this->NoiseVoxels << "\n";
   os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
   os << indent << "Connectivity: " << this->Connectivity << "\n";
 }
@@ -97,6 +98,7 @@ int vtkRootSkeleton::RequestData(
   p.connectivity = input.GetConnectivity();
   p.pruneRatio = this->PruneRatio;
   p.minimumLength = this->MinimumLength;
+  p.noiseVoxels = this->NoiseVoxels;
   p.smoothingIterations = this->SmoothingIterations;
   vtkTopoRootProgress progress(this);
   toporoot::Skeleton s;
@@ -171,6 +173,7 @@ int vtkRootSkeleton::RequestData(
   F::SetIntegers(fd, "SkeletonVoxels", { s.skeletonVoxels });
   F::SetNumber(fd, "PruneRatio", this->PruneRatio);
   F::SetNumber(fd, "MinimumLength", this->MinimumLength);
+  F::SetNumber(fd, "NoiseVoxels", this->NoiseVoxels);
   F::SetIntegers(fd, "SmoothingIterations", { this->SmoothingIterations });
   F::SetIntegers(fd, "Connectivity", { this->Connectivity });
   F::SetVersion(fd);

@@ -9,7 +9,8 @@
  * exactly its topology (for shapes without cavities). The curves become a
  * graph: ends, junctions (adjacent junction voxels collapsed into one point)
  * and branches. End branches that reach less than PruneRatio x R beyond the
- * ball of radius R at their junction (or less than MinimumLength) are pruned,
+ * ball of radius R at their junction (or less than MinimumLength, or less than
+ * NoiseVoxels voxels) are pruned,
  * which never changes the topology; branch points are then smoothed
  * SmoothingIterations times with ends and junctions fixed.
  *
@@ -47,6 +48,13 @@ public:
   ///@}
 
   ///@{
+  /// End branches protruding less than this many voxels are segmentation
+  /// noise and pruned. Default 3.
+  vtkSetClampMacro(NoiseVoxels, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(NoiseVoxels, double);
+  ///@}
+
+  ///@{
   /// Passes of smoothing of branch points. Default 2.
   vtkSetClampMacro(SmoothingIterations, int, 0, 1000);
   vtkGetMacro(SmoothingIterations, int);
@@ -68,6 +76,7 @@ protected:
 
   double PruneRatio = 0.75;
   double MinimumLength = 0.0;
+  double NoiseVoxels = 3.0;
   int SmoothingIterations = 2;
   int Connectivity = 26;
 
