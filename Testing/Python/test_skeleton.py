@@ -13,7 +13,7 @@ from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
 import toporoot
 from gudhi_oracle import betti as oracle
-from toporoot_testing import ErrorCatcher, cli, run_tests
+from toporoot_testing import ErrorCatcher, cli, require_data, run_tests
 
 
 def skeleton_of(values, **properties):
@@ -43,6 +43,45 @@ class SkeletonTest(unittest.TestCase):
             out, errors = skeleton_of(mask.astype(numpy.uint8))
             self.assertEqual(errors, [])
             self.assertEqual((field(out, "Components"), field(out, "Cycles")), (b0, b1), trial)
+
+    def test_topology_on_real_crops(self):
+        reader = toporoot.vtkImageStackReader()
+        reader.SetFileName(require_data("ct-maize-root-crown"))
+        reader.Update()
+        image = reader.GetOutput()
+        nx, ny, nz = image.GetDimensions()
+        values = numpy_support.vtk_to_numpy(image.GetPointData().GetScalars()).reshape(nz, ny, nx)
+        values = values.transpose(2, 1, 0)
+        for window in ((slice(120, 220), slice(60, 160), slice(0, 80)),
+                       (slice(150, 230), slice(100, 180), slice(200, 280))):
+            crop = toporoot.image_from_array(values[window].astype(numpy.float32))
+            simplify = toporoot.vtkTopologicalSimplification()
+            simplify.SetInputData(crop)
+            simplify.SetShapeThreshold(15)
+            simplify.AutomaticNeighbourhoodThresholdOff()
+            simplify.SetNeighbourhoodThreshold(11)
+            simplify.AutomaticKernelThresholdOff()
+            simplify.SetKernelThreshold(19)
+            skeleton = toporoot.vtkRootSkeleton()
+            skeleton.SetInputConnection(simplify.GetOutputPort(0))
+            skeleton.SetInputArrayToProcess(0, 0, 0, 0, "Label")
+            skeleton.Update()
+            seg = simplify.GetOutput(0)
+            label = numpy_support.vtk_to_numpy(seg.GetPointData().GetArray("Label"))
+            label = label.reshape(seg.GetDimensions()[::-1]).transpose(2, 1, 0).astype(bool)
+            b0, b1, b2 = oracle(label, 26)
+            out = skeleton.GetOutput()
+            self.assertEqual(field(out, "Components"), b0, window)
+            if b2 == 0:  # cycles equal handles for shapes without cavities
+                self.assertEqual(field(out, "Cycles"), b1, window)
+            # The raw threshold, full of handles (cavities filled first).
+            raw = ndimage.binary_fill_holes(values[window] >= 15)
+            b0, b1, b2 = oracle(raw, 26)
+            self.assertEqual(b2, 0)
+            self.assertGreater(b1, 0)
+            out, errors = skeleton_of(raw.astype(numpy.uint8))
+            self.assertEqual(errors, [])
+            self.assertEqual((field(out, "Components"), field(out, "Cycles")), (b0, b1), window)
 
     def test_polylines_radius_and_shared_junctions(self):
         x, y, z = numpy.mgrid[0:60, 0:60, 0:16]
