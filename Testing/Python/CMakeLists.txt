@@ -1,7 +1,6 @@
 # Python tests: the `toporoot` package under Debian's system python3 (which
 # sees ParaView's VTK), the CLI driven from Python, and the plugin in pvpython.
 # Tests needing ../shared/data exit with 77 and show as skipped without it.
-find_program(TOPOROOT_PVPYTHON pvpython REQUIRED)
 set(_pythonpath "${CMAKE_BINARY_DIR}/${TOPOROOT_PYTHON_DESTINATION}:${CMAKE_CURRENT_SOURCE_DIR}")
 set(_environment
   "PYTHONPATH=${_pythonpath}"
@@ -18,6 +17,7 @@ foreach(_name betti_oracle filters reader real_data cli simplify_oracle skeleton
 endforeach()
 
 if(TOPOROOT_USE_PARAVIEW)
+  find_program(TOPOROOT_PVPYTHON pvpython REQUIRED)
   add_test(NAME pvpython.plugin
     COMMAND "${TOPOROOT_PVPYTHON}" --force-offscreen-rendering
       "${CMAKE_CURRENT_SOURCE_DIR}/test_plugin.py" "${TOPOROOT_PLUGIN_FILE}")
