@@ -1,0 +1,36 @@
+"""The Python examples run as the README says (on the real data when present)."""
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+from toporoot_testing import require_data, run_tests
+
+EXAMPLES = os.path.join(os.path.dirname(__file__), "..", "..", "Examples", "Python")
+
+
+class ExamplesTest(unittest.TestCase):
+    def run_example(self, *args):
+        p = subprocess.run([sys.executable, os.path.join(EXAMPLES, args[0]), *args[1:]],
+                           capture_output=True, text=True, timeout=600)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        return p.stdout
+
+    def test_betti_of_image(self):
+        out = self.run_example("betti_of_image.py", require_data("volumes", "ironProt.vtk"), "128")
+        self.assertIn("Beta0 = 19", out)
+
+    def test_root_pipeline(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            prefix = os.path.join(tmp, "iron")
+            out = self.run_example("root_pipeline.py", require_data("volumes", "ironProt.vtk"),
+                                   "128", "101", "132", prefix)
+            self.assertIn("simplification: Betti 19/2/0 -> 19/0/0", out)
+            self.assertIn("skeleton:", out)
+            self.assertTrue(os.path.exists(prefix + "-segmentation.vti"))
+            self.assertTrue(os.path.exists(prefix + "-skeleton.vtp"))
+
+
+if __name__ == "__main__":
+    run_tests()
