@@ -1082,7 +1082,12 @@ LabellingResult solveLabelling(
     const Piece& p = pieces[order[k]];
     std::vector<uint8_t> local;
     bool timedOut = false;
-    const bool exact = options.mode != SolverMode::Greedy && p.size() <= options.exactLimit;
+    // Past the deadline even small pieces get the (fast) local search, so that
+    // many near-limit pieces cannot run away with the time.
+    const bool exact = options.mode != SolverMode::Greedy && p.size() <= options.exactLimit &&
+      (p.size() <= 12 || Clock::now() < deadline);
+    stats.timeLimitReached = stats.timeLimitReached || (!exact && p.size() <= options.exactLimit &&
+      options.mode != SolverMode::Greedy);
     if (options.mode == SolverMode::Greedy)
       local = solveGreedily(p, deadline, timedOut);
     else if (exact)

@@ -58,7 +58,8 @@ struct LabellingOptions
   SolverMode mode = SolverMode::Global;
   int exactLimit = 20;            // free nodes of a piece solved exhaustively
   int windowSize = 12;            // free nodes re-optimised exactly at once in large pieces
-  double timeLimitSeconds = 60.0; // for all heuristic pieces together
+  double timeLimitSeconds = 60.0; // for the whole solve; past it, pieces of more than 12 free
+                                  // nodes get the local search even when below exactLimit
 };
 
 struct LabellingStatistics
