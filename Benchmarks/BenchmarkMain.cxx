@@ -98,16 +98,19 @@ LoadedMask thresholded(const LoadedImage& image, double threshold)
 }
 
 // One simplification run: thresholds (NaN = automatic), mode; one JSON line.
-void simplification(const LoadedImage& image, double n, double s, double k, SolverMode mode)
+void simplification(
+  const LoadedImage& image, double n, double s, double k, SolverMode mode, int bridgeRounds = 2)
 {
   SimplificationParameters p;
+  p.bridgeRounds = bridgeRounds;
   p.shapeThreshold = s;
   const Histogram histogram(image.values.data(), image.dims.voxelCount());
   const bool autoN = std::isnan(n), autoK = std::isnan(k);
   p.neighbourhoodThreshold = autoN ? autoNeighbourhoodThreshold(histogram, s) : n;
   p.kernelThreshold = autoK ? autoKernelThreshold(histogram, s) : k;
   p.solver.mode = mode;
-  Measurement m("simplify/" + std::string(solverModeName(mode)), image.name, image.dims.voxelCount());
+  Measurement m("simplify/" + std::string(solverModeName(mode)) + (bridgeRounds ? "" : " (no bridges)"),
+    image.name, image.dims.voxelCount());
   const SimplificationResult r =
     simplifyTopology(image.values.data(), image.dims, image.spacing, p, nullptr, nullptr, nullptr);
   m.set("N", p.neighbourhoodThreshold);
@@ -133,6 +136,7 @@ void simplification(const LoadedImage& image, double n, double s, double k, Solv
   m.set("seconds_graph", r.seconds.graph);
   m.set("seconds_solve", r.seconds.solve);
   m.set("seconds_betti", r.seconds.betti);
+  m.set("bridge_voxels", static_cast<double>(r.bridgeVoxels));
   m.finish();
 }
 
@@ -304,6 +308,7 @@ int main(int argc, char** argv)
   {
     if (!ctImage.values.empty())
     {
+      simplification(ctImage, 11, 15, 19, SolverMode::Global, 0);
       for (SolverMode mode : modes)
         simplification(ctImage, 11, 15, 19, mode);
       simplification(ctImage, automatic, 15, automatic, SolverMode::Global);

@@ -144,6 +144,11 @@
         <IntRangeDomain name="range" min="0" max="30"/>
         <Documentation>Pieces of the labelling problem with at most this many cuts and fills are solved exactly.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="BridgeRounds" command="SetBridgeRounds" number_of_elements="1"
+                         default_values="2" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="10"/>
+        <Documentation>Rounds of bridge refinement: rejected fills that touch two components give up their cheapest path between them as a candidate of its own (0 disables).</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="WindowSize" command="SetWindowSize" number_of_elements="1"
                          default_values="12" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" max="20"/>

@@ -37,6 +37,7 @@ int runSimplify(const Arguments& args)
   cl.addOption("time-limit", "seconds", "for the local search in large pieces", "60");
   cl.addOption("window", "n", "free nodes re-optimised at once by the local search", "12");
   cl.addOption("exact-limit", "n", "pieces up to this many free nodes are solved exactly", "20");
+  cl.addOption("bridge-rounds", "n", "rounds of bridge refinement (0 disables)", "2");
   cl.addOption("out", "seg.vti", "where to write the segmentation");
   cl.addOption("candidates", "map.vti", "also write the candidate map (arrays Candidate, NodeId)");
   cl.addSummaryOptions();
@@ -116,6 +117,10 @@ int runSimplify(const Arguments& args)
     throw UsageError("--exact-limit must be between 0 and 30.");
   simplify->SetWindowSize(window);
   simplify->SetExactLimit(exact);
+  const int bridges = cl.integer("bridge-rounds");
+  if (bridges < 0 || bridges > 10)
+    throw UsageError("--bridge-rounds must be between 0 and 10.");
+  simplify->SetBridgeRounds(bridges);
 
   const auto start = std::chrono::steady_clock::now();
   runPipeline(simplify, progress);

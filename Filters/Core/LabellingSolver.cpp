@@ -49,9 +49,9 @@ bool isFree(VoxelClass c, SolverMode mode)
     case SolverMode::CutOnly:
       return c == VoxelClass::Cut;
     case SolverMode::FillOnly:
-      return c == VoxelClass::Fill;
+      return isFillLike(c);
     default:
-      return c == VoxelClass::Cut || c == VoxelClass::Fill;
+      return c == VoxelClass::Cut || isFillLike(c);
   }
 }
 
@@ -63,8 +63,9 @@ using Clock = std::chrono::steady_clock;
 // joined by fixed-fixed edges, which are always connected to each other).
 struct Piece
 {
-  std::vector<int32_t> nodes; // graph node of each free node
-  std::vector<uint8_t> isCut;
+  std::vector<int32_t> nodes;    // graph node of each free node
+  std::vector<uint8_t> original; // its label in the unmodified shape
+  std::vector<uint8_t> rank;     // its class (VoxelClass order)
   std::vector<int64_t> euler;
   std::vector<double> cost;
   int fixedOnes = 0;  // local ids n .. n + fixedOnes - 1
@@ -74,16 +75,16 @@ struct Piece
   std::vector<std::pair<int, int>> oneEdges;  // (free, local id of a fixed-1 group)
   std::vector<std::pair<int, int>> zeroEdges; // (free, local id of a fixed-0 group)
   std::vector<std::vector<int>> freeNeighbours;
-  std::vector<std::vector<int>> cutFillConflicts; // for a cut: adjacent free fills
+  // Properness: a node labelled 1 needs its higher-class neighbours at 1; a
+  // node labelled 0 needs its lower-class neighbours at 0.
+  std::vector<std::vector<int>> higher;
+  std::vector<std::vector<int>> lower;
   std::vector<int8_t> forced; // empty, or per free node -1 (free), 0 or 1
 
   int size() const { return static_cast<int>(this->nodes.size()); }
 
   /// The unmodified labelling: cuts 1, fills 0.
-  std::vector<uint8_t> originalLabels() const
-  {
-    return std::vector<uint8_t>(this->isCut.begin(), this->isCut.end());
-  }
+  std::vector<uint8_t> originalLabels() const { return this->original; }
 
   /// Free nodes by increasing geometric cost (ties by index).
   std::vector<int> cheapestFirst() const
@@ -98,10 +99,10 @@ struct Piece
 
   bool proper(const std::vector<uint8_t>& l) const
   {
-    for (int c = 0; c < this->size(); ++c)
-      if (this->isCut[c] && !l[c])
-        for (int f : this->cutFillConflicts[c])
-          if (l[f])
+    for (int v = 0; v < this->size(); ++v)
+      if (l[v])
+        for (int h : this->higher[v])
+          if (!l[h])
             return false;
     return true;
   }
@@ -120,7 +121,7 @@ struct Piece
       (one ? components1 : components0)++;
       if (one)
         e.topology -= this->euler[i];
-      if (one != (this->isCut[i] != 0))
+      if (l[i] != this->original[i])
         e.geometry += this->cost[i];
     }
     for (const auto& [a, b] : this->freeEdges)
@@ -183,7 +184,8 @@ public:
         Piece& p = out[pieceOf[s]];
         localOf[s] = p.size();
         p.nodes.push_back(s);
-        p.isCut.push_back(this->G.type[s] == VoxelClass::Cut);
+        p.original.push_back(TopologyGraph::originalLabel(this->G.type[s]));
+        p.rank.push_back(static_cast<uint8_t>(this->G.type[s]));
         p.euler.push_back(this->G.euler[s]);
         p.cost.push_back(this->G.cost[s]);
       }
@@ -193,7 +195,8 @@ public:
     {
       const int size = p.size();
       p.freeNeighbours.assign(size, {});
-      p.cutFillConflicts.assign(size, {});
+      p.higher.assign(size, {});
+      p.lower.assign(size, {});
       std::vector<std::pair<int32_t, int>> ones, zeros; // (group root, free)
       for (int i = 0; i < size; ++i)
       {
@@ -207,8 +210,10 @@ public:
             p.freeNeighbours[i].push_back(j);
             if (i < j)
               p.freeEdges.push_back({ i, j });
-            if (p.isCut[i] && !p.isCut[j])
-              p.cutFillConflicts[i].push_back(j);
+            if (p.rank[j] > p.rank[i])
+              p.higher[i].push_back(j);
+            else if (p.rank[j] < p.rank[i])
+              p.lower[i].push_back(j);
           }
           else
           {
@@ -441,16 +446,15 @@ std::vector<uint8_t> solveExactly(const Piece& p)
   std::vector<int> position(n);
   for (int i = 0; i < n; ++i)
     position[order[i]] = i;
-  // A node conflicts with an already assigned neighbour: cut 0 next to fill 1.
+  // A node conflicts with an already assigned neighbour when the lower-class
+  // one is 1 and the higher-class one 0.
   auto consistent = [&](int v) {
-    for (int t : p.freeNeighbours[v])
-    {
-      if (position[t] > position[v])
-        continue;
-      const int cut = p.isCut[v] ? v : t, fill = p.isCut[v] ? t : v;
-      if (p.isCut[cut] && !p.isCut[fill] && !l[cut] && l[fill])
+    for (int h : p.higher[v])
+      if (position[h] < position[v] && l[v] && !l[h])
         return false;
-    }
+    for (int w : p.lower[v])
+      if (position[w] < position[v] && l[w] && !l[v])
+        return false;
     return true;
   };
   std::vector<int> value(n, -1);
@@ -544,19 +548,15 @@ public:
 
   bool flipIsProper(int v) const
   {
-    if (this->P.isCut[v])
+    if (!this->L[v])
     {
-      if (!this->L[v])
-        return true; // a cut coming back is always allowed
-      for (int f : this->P.cutFillConflicts[v])
-        if (this->L[f])
+      for (int h : this->P.higher[v]) // going to 1: higher neighbours must be 1
+        if (!this->L[h])
           return false;
       return true;
     }
-    if (this->L[v])
-      return true; // a fill going away is always allowed
-    for (int t : this->P.freeNeighbours[v])
-      if (this->P.isCut[t] && !this->L[t])
+    for (int w : this->P.lower[v]) // going to 0: lower neighbours must be 0
+      if (this->L[w])
         return false;
     return true;
   }
@@ -590,7 +590,7 @@ public:
     const int joining = 1 - distinct;
     Energy d;
     d.topology = 2 * (leaving + joining) - (to ? this->P.euler[v] : -this->P.euler[v]);
-    const bool changedAfter = (to != 0) != (this->P.isCut[v] != 0);
+    const bool changedAfter = to != this->P.original[v];
     d.geometry = changedAfter ? this->P.cost[v] : -this->P.cost[v];
     return d;
   }
@@ -674,7 +674,7 @@ public:
     {
       if (this->L[i])
         e.topology -= this->P.euler[i];
-      if ((this->L[i] != 0) != (this->P.isCut[i] != 0))
+      if (this->L[i] != this->P.original[i])
         e.geometry += this->P.cost[i];
     }
     this->Current = e;
@@ -749,12 +749,14 @@ bool improveWindow(PieceState& state, const Piece& p, const std::vector<int>& wi
   for (int v : window)
   {
     sub.nodes.push_back(p.nodes[v]);
-    sub.isCut.push_back(p.isCut[v]);
+    sub.original.push_back(p.original[v]);
+    sub.rank.push_back(p.rank[v]);
     sub.euler.push_back(p.euler[v]);
     sub.cost.push_back(p.cost[v]);
   }
   sub.freeNeighbours.assign(k, {});
-  sub.cutFillConflicts.assign(k, {});
+  sub.higher.assign(k, {});
+  sub.lower.assign(k, {});
   std::vector<std::pair<int, int>> ones, zeros; // (outside root, window index)
   auto outside = [&](int wi, int u) {
     (label(u) ? ones : zeros).push_back({ uf.find(u), wi });
@@ -770,15 +772,17 @@ bool improveWindow(PieceState& state, const Piece& p, const std::vector<int>& wi
         sub.freeNeighbours[i].push_back(j);
         if (i < j)
           sub.freeEdges.push_back({ i, j });
-        if (p.isCut[v] && !p.isCut[t])
-          sub.cutFillConflicts[i].push_back(j);
+        if (p.rank[t] > p.rank[v])
+          sub.higher[i].push_back(j);
+        else if (p.rank[t] < p.rank[v])
+          sub.lower[i].push_back(j);
         continue;
       }
       outside(i, t);
       // Properness with fixed outside neighbours.
-      if (p.isCut[v] && !p.isCut[t] && label(t))
+      if (p.rank[t] < p.rank[v] && label(t))
         sub.forced[i] = 1;
-      if (!p.isCut[v] && p.isCut[t] && !label(t))
+      if (p.rank[t] > p.rank[v] && !label(t))
         sub.forced[i] = 0;
     }
   }
@@ -822,21 +826,23 @@ bool improveWindow(PieceState& state, const Piece& p, const std::vector<int>& wi
   return true;
 }
 
-// Sets l[v] = value and whatever properness then forces (a cut going to 0
-// takes its adjacent fills to 0; a fill going to 1 takes its adjacent cuts to 1).
+// Sets l[v] = value and whatever properness then forces, transitively: a
+// node going to 1 takes its higher-class neighbours to 1, a node going to 0
+// its lower-class neighbours to 0.
 void assignWithForced(const Piece& p, std::vector<uint8_t>& l, int v, uint8_t value)
 {
+  std::vector<int> stack{ v };
   l[v] = value;
-  if (p.isCut[v] && !value)
+  while (!stack.empty())
   {
-    for (int f : p.cutFillConflicts[v])
-      l[f] = 0;
-  }
-  else if (!p.isCut[v] && value)
-  {
-    for (int t : p.freeNeighbours[v])
-      if (p.isCut[t])
-        l[t] = 1;
+    const int u = stack.back();
+    stack.pop_back();
+    for (int w : value ? p.higher[u] : p.lower[u])
+      if (l[w] != value)
+      {
+        l[w] = value;
+        stack.push_back(w);
+      }
   }
 }
 
@@ -1013,12 +1019,12 @@ bool isProper(const TopologyGraph& g, const std::vector<uint8_t>& labels)
 {
   for (int32_t s = 0; s < g.nodeCount(); ++s)
   {
-    if (g.type[s] != VoxelClass::Cut || labels[s])
+    if (!labels[s])
       continue;
     for (int64_t e = g.offsets[s]; e < g.offsets[s + 1]; ++e)
     {
       const int32_t t = g.adjacency[e];
-      if (g.type[t] == VoxelClass::Fill && labels[t])
+      if (g.type[t] > g.type[s] && !labels[t])
         return false;
     }
   }

@@ -13,14 +13,24 @@ namespace toporoot
 
 /// What each voxel is for the labelling problem. The numeric order is the
 /// rank order of a 26-connected shape (thesis 2.5); a 6-connected shape uses
-/// the reverse order.
+/// the reverse order. Bridge is our refinement: the cheapest path through a
+/// fill between two components, ranked above the rest of its fill so that it
+/// can be added alone (see simplifyTopology).
 enum class VoxelClass : uint8_t
 {
   Neighbourhood = 0, // always background
   Fill = 1,          // background now, may be filled in
-  Cut = 2,           // shape now, may be cut away
-  Kernel = 3         // always shape
+  Bridge = 2,        // background now, may be filled in; part of a former fill
+  Cut = 3,           // shape now, may be cut away
+  Kernel = 4         // always shape
 };
+constexpr int kTopRank = 4;
+
+/// Background in the unmodified shape, may change.
+inline bool isFillLike(VoxelClass c)
+{
+  return c == VoxelClass::Fill || c == VoxelClass::Bridge;
+}
 
 struct CandidateStatistics
 {

@@ -1,10 +1,13 @@
 #include "TopologicalSimplification.h"
 
 #include "TopologyGraph.h"
+#include "UnionFind.h"
 
 #include <chrono>
+#include <queue>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 
 namespace toporoot
 {
@@ -14,6 +17,129 @@ using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t)
 {
   return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+// Bridge refinement (see SimplificationParameters::bridgeRounds): for every
+// fill labelled 0 whose shape neighbours lie in two or more components of
+// the result, the cheapest path of its voxels from one component to another
+// becomes Bridge voxels. Returns the number of voxels reclassified.
+int64_t carveBridges(const TopologyGraph& g, const std::vector<uint8_t>& labels,
+  std::vector<uint8_t>& classes, const GridDims& d, Connectivity c, const GeometricCost& cost)
+{
+  const int32_t n = g.nodeCount();
+  UnionFind shape(static_cast<size_t>(n));
+  for (int32_t s = 0; s < n; ++s)
+    if (labels[s])
+      for (int64_t e = g.offsets[s]; e < g.offsets[s + 1]; ++e)
+        if (labels[g.adjacency[e]])
+          shape.unite(s, g.adjacency[e]);
+  // Candidate fills and the component each path starts from.
+  std::vector<int32_t> startOf(static_cast<size_t>(n), -1);
+  std::vector<int32_t> candidates;
+  for (int32_t s = 0; s < n; ++s)
+  {
+    if (g.type[s] != VoxelClass::Fill || labels[s])
+      continue;
+    int32_t first = -1;
+    bool several = false;
+    for (int64_t e = g.offsets[s]; e < g.offsets[s + 1]; ++e)
+    {
+      const int32_t t = g.adjacency[e];
+      if (!labels[t])
+        continue;
+      const int32_t comp = shape.find(t);
+      if (first < 0)
+        first = comp;
+      else if (comp != first)
+        several = true;
+    }
+    if (several)
+    {
+      startOf[s] = first;
+      candidates.push_back(s);
+    }
+  }
+  if (candidates.empty())
+    return 0;
+  std::vector<int32_t> slot(static_cast<size_t>(n), -1);
+  for (size_t k = 0; k < candidates.size(); ++k)
+    slot[candidates[k]] = static_cast<int32_t>(k);
+  std::vector<std::vector<int64_t>> voxelsOf(candidates.size());
+  for (int64_t i = 0; i < d.voxelCount(); ++i)
+  {
+    const int32_t k = slot[g.nodeOfVoxel[i]];
+    if (k >= 0)
+      voxelsOf[k].push_back(i);
+  }
+  const bool faces = c == Connectivity::Six;
+  auto forEachAdjacent = [&](int64_t i, auto&& visit) {
+    const int64_t x = i % d.nx, y = (i / d.nx) % d.ny, z = i / (d.nx * d.ny);
+    d.forEachNeighbour26(x, y, z, [&](int64_t j) {
+      if (!faces || std::abs(j - i) == 1 || std::abs(j - i) == d.nx || std::abs(j - i) == d.nx * d.ny)
+        visit(j);
+    });
+  };
+  int64_t carved = 0;
+  for (size_t k = 0; k < candidates.size(); ++k)
+  {
+    const int32_t node = candidates[k];
+    const std::vector<int64_t>& voxels = voxelsOf[k];
+    const int32_t from = startOf[node];
+    auto componentOf = [&](int64_t j) {
+      const int32_t t = g.nodeOfVoxel[j];
+      return labels[t] ? shape.find(t) : -1;
+    };
+    std::unordered_map<int64_t, double> dist;
+    std::unordered_map<int64_t, int64_t> previous;
+    using Item = std::pair<double, int64_t>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+    for (int64_t i : voxels)
+    {
+      bool touches = false;
+      forEachAdjacent(i, [&](int64_t j) { touches = touches || componentOf(j) == from; });
+      if (touches)
+      {
+        dist[i] = cost.at(i) + 1e-6;
+        queue.push({ dist[i], i });
+      }
+    }
+    int64_t target = -1;
+    while (!queue.empty() && target < 0)
+    {
+      const auto [du, u] = queue.top();
+      queue.pop();
+      if (du > dist[u])
+        continue;
+      forEachAdjacent(u, [&](int64_t j) {
+        if (target >= 0)
+          return;
+        const int32_t comp = componentOf(j);
+        if (comp >= 0 && comp != from)
+        {
+          target = u;
+          return;
+        }
+        if (g.nodeOfVoxel[j] != node)
+          return;
+        const double dj = du + cost.at(j) + 1e-6;
+        const auto it = dist.find(j);
+        if (it == dist.end() || dj < it->second)
+        {
+          dist[j] = dj;
+          previous[j] = u;
+          queue.push({ dj, j });
+        }
+      });
+    }
+    for (int64_t v = target; v >= 0;)
+    {
+      classes[v] = static_cast<uint8_t>(VoxelClass::Bridge);
+      ++carved;
+      const auto it = previous.find(v);
+      v = it == previous.end() ? -1 : it->second;
+    }
+  }
+  return carved;
 }
 } // namespace
 
@@ -74,12 +200,7 @@ SimplificationResult simplifyTopology(const float* intensity, const GridDims& di
     p.method == CandidateMethod::Morphological ? GeometricCostType::Unit : p.cost;
   const GeometricCost cost(costType, intensity, dims, spacing, p.shapeThreshold);
   TopologyGraph graph =
-    buildTopologyGraph(classes, dims, p.connectivity, cost, progress.sub(0.45, 0.7));
-  r.kernelNodes = graph.count(VoxelClass::Kernel);
-  r.cutNodes = graph.count(VoxelClass::Cut);
-  r.fillNodes = graph.count(VoxelClass::Fill);
-  r.neighbourhoodNodes = graph.count(VoxelClass::Neighbourhood);
-  r.edges = graph.edgeCount();
+    buildTopologyGraph(classes, dims, p.connectivity, cost, progress.sub(0.45, 0.6));
   r.seconds.graph = since(t);
 
   // The graph must see the unmodified shape as it is (Proposition 1).
@@ -90,9 +211,50 @@ SimplificationResult simplifyTopology(const float* intensity, const GridDims& di
       std::to_string(original.b2) + ", voxels " + r.before.toString() + ")");
 
   t = Clock::now();
-  const LabellingResult solution = solveLabelling(graph, p.solver, progress.sub(0.7, 0.95));
-  r.solver = solution.statistics;
+  LabellingResult solution = solveLabelling(graph, p.solver, progress.sub(0.6, 0.75));
   r.seconds.solve = since(t);
+  const bool fillsMayChange = p.solver.mode != SolverMode::CutOnly;
+  for (int round = 0; fillsMayChange && round < p.bridgeRounds; ++round)
+  {
+    t = Clock::now();
+    const int64_t carved =
+      carveBridges(graph, solution.labels, classes, dims, p.connectivity, cost);
+    if (carved == 0)
+      break;
+    r.bridgeVoxels += carved;
+    std::vector<uint8_t> voxelLabel(n);
+    for (size_t i = 0; i < n; ++i)
+      voxelLabel[i] = solution.labels[graph.nodeOfVoxel[i]];
+    graph = buildTopologyGraph(classes, dims, p.connectivity, cost, ProgressRange(sink, 0.75, 0.75),
+      std::move(graph.nodeOfVoxel));
+    r.seconds.graph += since(t);
+    t = Clock::now();
+    // The previous solution, carried over (bridges are parts of fills it left
+    // at 0, so it is a proper labelling of the new graph with the same energy).
+    std::vector<uint8_t> carried(static_cast<size_t>(graph.nodeCount()), 0);
+    for (size_t i = 0; i < n; ++i)
+      carried[graph.nodeOfVoxel[i]] = voxelLabel[i];
+    LabellingResult refined = solveLabelling(graph, p.solver, ProgressRange(sink, 0.75, 0.75));
+    if (isProper(graph, carried))
+    {
+      LabellingResult previous = evaluateLabelling(graph, carried);
+      if (!(refined.energy < previous.energy))
+      {
+        previous.statistics = refined.statistics;
+        refined = std::move(previous);
+      }
+    }
+    solution = std::move(refined);
+    r.seconds.solve += since(t);
+  }
+  progress.update(0.95);
+  r.kernelNodes = graph.count(VoxelClass::Kernel);
+  r.cutNodes = graph.count(VoxelClass::Cut);
+  r.bridgeNodes = graph.count(VoxelClass::Bridge);
+  r.fillNodes = graph.count(VoxelClass::Fill) + r.bridgeNodes;
+  r.neighbourhoodNodes = graph.count(VoxelClass::Neighbourhood);
+  r.edges = graph.edgeCount();
+  r.solver = solution.statistics;
 
   t = Clock::now();
   r.label.resize(n);
@@ -113,6 +275,7 @@ SimplificationResult simplifyTopology(const float* intensity, const GridDims& di
         code = l ? CandidateCode::CutKept : CandidateCode::CutRemoved;
         break;
       case VoxelClass::Fill:
+      case VoxelClass::Bridge:
         code = l ? CandidateCode::FillAdded : CandidateCode::FillRejected;
         break;
       case VoxelClass::Neighbourhood:
@@ -130,7 +293,7 @@ SimplificationResult simplifyTopology(const float* intensity, const GridDims& di
   {
     if (graph.type[s] == VoxelClass::Cut && !solution.labels[s])
       ++r.cutsRemoved;
-    if (graph.type[s] == VoxelClass::Fill && solution.labels[s])
+    if (isFillLike(graph.type[s]) && solution.labels[s])
       ++r.fillsAdded;
   }
   r.nodeOfVoxel = std::move(graph.nodeOfVoxel);

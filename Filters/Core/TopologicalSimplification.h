@@ -43,6 +43,12 @@ struct SimplificationParameters
   Connectivity connectivity = Connectivity::TwentySix;
   GeometricCostType cost = GeometricCostType::IntensityDistance;
   LabellingOptions solver;
+  /// Rounds of bridge refinement: after a solve, a rejected fill that touches
+  /// two components of the result gives up its cheapest path between them as
+  /// a node of its own (a Bridge), and the problem is solved again. Whole
+  /// fills often touch a component twice, so adding them would join two
+  /// components but open a handle; the bridge joins them alone. 0 disables.
+  int bridgeRounds = 2;
 };
 
 struct SimplificationTimings
@@ -62,6 +68,7 @@ struct SimplificationResult
   int64_t voxelsCut = 0, voxelsFilled = 0;
   int64_t cutsRemoved = 0, fillsAdded = 0;
   int64_t kernelNodes = 0, cutNodes = 0, fillNodes = 0, neighbourhoodNodes = 0, edges = 0;
+  int64_t bridgeNodes = 0, bridgeVoxels = 0; // fill nodes include the bridges
   CandidateStatistics candidates;
   LabellingStatistics solver;
   SimplificationTimings seconds;

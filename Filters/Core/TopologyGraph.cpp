@@ -24,23 +24,24 @@ struct Ranks
     : reversed(c == Connectivity::Six)
   {
   }
-  int of(uint8_t voxelClass) const { return reversed ? 3 - voxelClass : voxelClass; }
+  int of(uint8_t voxelClass) const { return reversed ? kTopRank - voxelClass : voxelClass; }
   bool reversed;
 };
 
-// Nodes of a middle-ranked class (cut or fill), found by breadth-first search
-// over R-connected voxels of that class.
+// Nodes of a middle-ranked class (cut, bridge or fill), found by depth-first
+// search over R-connected voxels of that class. `voxels` lists the voxels of
+// the middle classes in index order; their node is -1 until labelled.
 void labelByRConnectivity(const std::vector<uint8_t>& classes, const GridDims& d,
-  const Ranks& ranks, uint8_t voxelClass, int32_t firstNode, std::vector<int32_t>& node,
-  int32_t& nodes)
+  const Ranks& ranks, uint8_t voxelClass, const std::vector<int64_t>& voxels,
+  std::vector<int32_t>& node, int32_t& nodes)
 {
   const int rank = ranks.of(voxelClass);
   auto rankAt = [&](int64_t x, int64_t y, int64_t z) {
     return d.contains(x, y, z) ? ranks.of(classes[d.index(x, y, z)]) : ranks.of(kNeighbourhood);
   };
   std::vector<int64_t> stack;
-  int32_t next = firstNode;
-  for (int64_t start = 0; start < d.voxelCount(); ++start)
+  int32_t next = nodes;
+  for (int64_t start : voxels)
   {
     if (classes[start] != voxelClass || node[start] >= 0)
       continue;
@@ -116,14 +117,31 @@ private:
 } // namespace
 
 TopologyGraph buildTopologyGraph(const std::vector<uint8_t>& classes, const GridDims& d,
-  Connectivity connectivity, const GeometricCost& cost, const ProgressRange& progress)
+  Connectivity connectivity, const GeometricCost& cost, const ProgressRange& progress,
+  std::vector<int32_t> reuse)
 {
   if (classes.size() != static_cast<size_t>(d.voxelCount()))
     throw std::invalid_argument("voxel classes must cover the grid");
   const Ranks ranks(connectivity);
   TopologyGraph g;
   g.connectivity = connectivity;
-  g.nodeOfVoxel.assign(classes.size(), -1);
+  // Every voxel gets its node below (kernel and neighbourhood by runs, the
+  // middle classes by search), so a reused buffer needs no clearing.
+  g.nodeOfVoxel = std::move(reuse);
+  g.nodeOfVoxel.resize(classes.size());
+  std::vector<int64_t> middle, nonNeighbourhood;
+  for (size_t i = 0; i < classes.size(); ++i)
+  {
+    const uint8_t c = classes[i];
+    if (c == kNeighbourhood)
+      continue;
+    nonNeighbourhood.push_back(static_cast<int64_t>(i));
+    if (c != static_cast<uint8_t>(VoxelClass::Kernel))
+    {
+      middle.push_back(static_cast<int64_t>(i));
+      g.nodeOfVoxel[i] = -1;
+    }
+  }
 
   // Highest rank: 26-components; lowest rank: 6-components (a diagonal
   // contact there is always bridged through a face). The neighbourhood
@@ -138,10 +156,10 @@ TopologyGraph buildTopologyGraph(const std::vector<uint8_t>& classes, const Grid
     nodes += static_cast<int32_t>(kernels.count());
   }
   progress.update(0.15);
-  for (VoxelClass c : { VoxelClass::Cut, VoxelClass::Fill })
+  for (VoxelClass c : { VoxelClass::Cut, VoxelClass::Bridge, VoxelClass::Fill })
   {
     const int32_t first = nodes;
-    labelByRConnectivity(classes, d, ranks, static_cast<uint8_t>(c), first, g.nodeOfVoxel, nodes);
+    labelByRConnectivity(classes, d, ranks, static_cast<uint8_t>(c), middle, g.nodeOfVoxel, nodes);
     g.type.insert(g.type.end(), nodes - first, c);
   }
   progress.update(0.3);
@@ -158,18 +176,8 @@ TopologyGraph buildTopologyGraph(const std::vector<uint8_t>& classes, const Grid
   const size_t nodeCount = static_cast<size_t>(nodes);
   g.euler.assign(nodeCount, 0);
   g.cost.assign(nodeCount, 0.0);
-  g.voxels.assign(nodeCount, 0);
-  g.firstVoxel.assign(nodeCount, -1);
-  for (int64_t i = 0; i < d.voxelCount(); ++i)
-  {
-    const int32_t s = g.nodeOfVoxel[i];
-    if (g.firstVoxel[s] < 0)
-      g.firstVoxel[s] = i;
-    ++g.voxels[s];
-    const uint8_t c = classes[i];
-    if (c == static_cast<uint8_t>(VoxelClass::Cut) || c == static_cast<uint8_t>(VoxelClass::Fill))
-      g.cost[s] += cost.at(i);
-  }
+  for (int64_t i : middle)
+    g.cost[g.nodeOfVoxel[i]] += cost.at(i);
   progress.update(0.55);
 
   // One pass over the 2x2x2 blocks around lattice vertices that hold a
@@ -212,12 +220,10 @@ TopologyGraph buildTopologyGraph(const std::vector<uint8_t>& classes, const Grid
   EdgeCollector edges;
   const int64_t rankSign = ranks.reversed ? -1 : 1;
   int64_t processed = 0;
-  for (int64_t v = 0; v < d.voxelCount(); ++v)
+  for (int64_t v : nonNeighbourhood)
   {
-    if (classes[v] == kNeighbourhood)
-      continue;
     if ((++processed & 0xfffff) == 0)
-      progress.update(0.55 + 0.4 * static_cast<double>(v) / d.voxelCount());
+      progress.update(0.55 + 0.4 * static_cast<double>(processed) / nonNeighbourhood.size());
     const int64_t x = v % d.nx, y = (v / d.nx) % d.ny, z = v / (d.nx * d.ny);
     for (int corner = 0; corner < 8; ++corner)
     {

@@ -14,24 +14,23 @@ namespace toporoot
 
 /// Nodes are the R-connected components of the voxels of each class; two
 /// nodes are adjacent when some of their voxels are R-connected. Ranks are
-/// kernel > cut > fill > neighbourhood for a 26-connected shape and the
-/// reverse for a 6-connected one; two voxels are R-connected when they share a
+/// kernel > cut > bridge > fill > neighbourhood for a 26-connected shape and
+/// the reverse for a 6-connected one; two voxels are R-connected when they share a
 /// face, edge or vertex that no voxel of higher rank than both contains.
 ///
 /// Every cell of the cubical complex belongs to the highest-ranked voxels that
 /// contain it; `euler` sums those cells per node with signs (thesis App. A.1).
 /// For a 26-connected shape euler(s) = chi(omega_s); for a 6-connected one
 /// euler(s) = -chi(omega_s) of the complement's complex. Either way, for a
-/// proper labelling L, chi(result) = sum of euler over nodes labelled 1,
+/// proper labelling L (for adjacent nodes of classes a < b: L(a) = 1 implies
+/// L(b) = 1), chi(result) = sum of euler over nodes labelled 1,
 /// b0(result) = b0(G_1) and b2(result) = b0(G_0) - 1.
 struct TopologyGraph
 {
   Connectivity connectivity = Connectivity::TwentySix;
   std::vector<VoxelClass> type;
   std::vector<int64_t> euler;
-  std::vector<double> cost;   // geometric cost of changing the node's label
-  std::vector<int64_t> voxels; // voxel count
-  std::vector<int64_t> firstVoxel;
+  std::vector<double> cost; // geometric cost of changing the node's label
   // Adjacency in compressed rows: neighbours of s are adjacency[offsets[s] .. offsets[s+1]).
   std::vector<int64_t> offsets;
   std::vector<int32_t> adjacency;
@@ -49,7 +48,10 @@ struct TopologyGraph
   }
 };
 
+/// `reuse` may pass the nodeOfVoxel buffer of a previous graph of the same
+/// grid: rebuilding then touches no new memory.
 TopologyGraph buildTopologyGraph(const std::vector<uint8_t>& classes, const GridDims& dims,
-  Connectivity connectivity, const GeometricCost& cost, const ProgressRange& progress);
+  Connectivity connectivity, const GeometricCost& cost, const ProgressRange& progress,
+  std::vector<int32_t> reuse = {});
 
 } // namespace toporoot

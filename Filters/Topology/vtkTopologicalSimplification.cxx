@@ -102,6 +102,7 @@ void vtkTopologicalSimplification::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ExactLimit: " << this->ExactLimit << "\n";
   os << indent << "TimeLimit: " << this->TimeLimit << "\n";
   os << indent << "WindowSize: " << this->WindowSize << "\n";
+  os << indent << "BridgeRounds: " << this->BridgeRounds << "\n";
 }
 
 int vtkTopologicalSimplification::FillInputPortInformation(int, vtkInformation* info)
@@ -152,6 +153,7 @@ int vtkTopologicalSimplification::RequestData(
   p.solver.exactLimit = this->ExactLimit;
   p.solver.timeLimitSeconds = this->TimeLimit;
   p.solver.windowSize = this->WindowSize;
+  p.bridgeRounds = this->BridgeRounds;
   p.morphologicalRadius = this->MorphologicalRadius;
   p.method = static_cast<toporoot::CandidateMethod>(this->CandidateMethod);
 
@@ -260,6 +262,7 @@ int vtkTopologicalSimplification::RequestData(
       { r.candidates.kernelVoxels, r.candidates.cutVoxels, r.candidates.fillVoxels });
     F::SetIntegers(fd, "Nodes", { r.kernelNodes, r.cutNodes, r.fillNodes, r.neighbourhoodNodes });
     F::SetIntegers(fd, "Edges", { r.edges });
+    F::SetIntegers(fd, "Bridges", { r.bridgeNodes, r.bridgeVoxels });
     F::SetIntegers(fd, "Pieces", { r.solver.pieces });
     F::SetIntegers(fd, "PiecesSolved", { r.solver.exactPieces, r.solver.heuristicPieces });
     F::SetIntegers(fd, "FreeNodesSolved", { r.solver.exactFreeNodes, r.solver.heuristicFreeNodes });
@@ -287,6 +290,7 @@ int vtkTopologicalSimplification::RequestData(
     F::SetIntegers(fd, "ExactLimit", { this->ExactLimit });
     F::SetNumber(fd, "TimeLimit", this->TimeLimit);
     F::SetIntegers(fd, "WindowSize", { this->WindowSize });
+    F::SetIntegers(fd, "BridgeRounds", { this->BridgeRounds });
     F::SetVersion(fd);
   }
   return 1;

@@ -15,7 +15,8 @@
  *   shape, with a ball of MorphologicalRadius (world units); unit costs.
  * A labelling of the candidates minimising (b0 + b1 + b2, geometric cost)
  * lexicographically is then found (Mode: Global, or the CutOnly, FillOnly and
- * Greedy baselines). The topology reported is recomputed from the output voxels.
+ * Greedy baselines), refined by bridges (BridgeRounds). The topology reported
+ * is recomputed from the output voxels.
  *
  * Output 0: the segmentation, point arrays Label (uint8, 1 = shape) and Edit
  * (int8: +1 filled, -1 cut, 0 unchanged); field data BettiBefore, BettiAfter,
@@ -128,6 +129,14 @@ public:
   ///@}
 
   ///@{
+  /// Rounds of bridge refinement (default 2, 0 disables): a rejected fill that
+  /// touches two components of the result gives up its cheapest path between
+  /// them as a node of its own, and the labelling is solved again.
+  vtkSetClampMacro(BridgeRounds, int, 0, 10);
+  vtkGetMacro(BridgeRounds, int);
+  ///@}
+
+  ///@{
   /// Local search in large pieces re-optimises this many free nodes at a
   /// time, exactly (default 12, 1 to 20; larger is slower and better).
   vtkSetClampMacro(WindowSize, int, 1, 20);
@@ -159,6 +168,7 @@ protected:
   int ExactLimit = 20;
   double TimeLimit = 60.0;
   int WindowSize = 12;
+  int BridgeRounds = 2;
 
 private:
   vtkTopologicalSimplification(const vtkTopologicalSimplification&) = delete;

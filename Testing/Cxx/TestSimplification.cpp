@@ -56,8 +56,18 @@ std::vector<float> smoothNoise(const GridDims& d, std::mt19937& rng)
   return out;
 }
 
-Instance makeInstance(
-  std::mt19937& rng, GridDims dims, Connectivity c, double n, double s, double k)
+// Turns a random part of every fill component into Bridge voxels, so that the
+// tests also cover graphs with five ranks.
+void addRandomBridges(std::vector<uint8_t>& classes, const GridDims& d, std::mt19937& rng)
+{
+  for (size_t i = 0; i < classes.size(); ++i)
+    if (classes[i] == static_cast<uint8_t>(VoxelClass::Fill) && rng() % 3 == 0)
+      classes[i] = static_cast<uint8_t>(VoxelClass::Bridge);
+  (void)d;
+}
+
+Instance makeInstance(std::mt19937& rng, GridDims dims, Connectivity c, double n, double s,
+  double k, bool bridges = false)
 {
   Instance inst;
   inst.dims = dims;
@@ -71,6 +81,8 @@ Instance makeInstance(
   }
   inst.classes = inflationDeflationCandidates(inst.intensity.data(), dims, shape, seed, nbhd, c,
     ProgressRange(nullptr, 0, 1));
+  if (bridges)
+    addRandomBridges(inst.classes, dims, rng);
   const GeometricCost cost(
     GeometricCostType::IntensityDistance, inst.intensity.data(), dims, kUnitSpacing, s);
   inst.graph = buildTopologyGraph(inst.classes, dims, c, cost, ProgressRange(nullptr, 0, 1));
@@ -79,7 +91,7 @@ Instance makeInstance(
 
 int64_t freeCount(const TopologyGraph& g)
 {
-  return g.count(VoxelClass::Cut) + g.count(VoxelClass::Fill);
+  return g.count(VoxelClass::Cut) + g.count(VoxelClass::Fill) + g.count(VoxelClass::Bridge);
 }
 
 std::vector<uint8_t> voxelsOf(const TopologyGraph& g, const std::vector<uint8_t>& labels)
@@ -102,20 +114,22 @@ TEST(Simplification, GraphTopologyMatchesVoxelsForProperLabellings)
     for (int trial = 0; trial < 60; ++trial)
     {
       const GridDims dims{ 7 + int(rng() % 6), 7 + int(rng() % 6), 6 + int(rng() % 5) };
-      Instance inst = makeInstance(rng, dims, c, 0.45, 0.5, 0.56);
+      Instance inst = makeInstance(rng, dims, c, 0.45, 0.5, 0.56, trial % 2 == 1);
       const TopologyGraph& g = inst.graph;
       for (int l = 0; l < 20; ++l)
       {
         std::vector<uint8_t> labels = originalLabels(g);
         for (int32_t s = 0; s < g.nodeCount(); ++s)
-          if (g.type[s] == VoxelClass::Cut || g.type[s] == VoxelClass::Fill)
+          if (g.type[s] == VoxelClass::Cut || isFillLike(g.type[s]))
             labels[s] = rng() & 1;
-        // Repair to a proper labelling: a removed cut takes adjacent fills out.
-        for (int32_t s = 0; s < g.nodeCount(); ++s)
-          if (g.type[s] == VoxelClass::Cut && !labels[s])
-            for (int64_t e = g.offsets[s]; e < g.offsets[s + 1]; ++e)
-              if (g.type[g.adjacency[e]] == VoxelClass::Fill)
-                labels[g.adjacency[e]] = 0;
+        // Repair to a proper labelling: a node at 0 takes its lower-class
+        // neighbours to 0, down the ranks (bridges before fills).
+        for (VoxelClass level : { VoxelClass::Cut, VoxelClass::Bridge })
+          for (int32_t s = 0; s < g.nodeCount(); ++s)
+            if (g.type[s] == level && !labels[s])
+              for (int64_t e = g.offsets[s]; e < g.offsets[s + 1]; ++e)
+                if (g.type[g.adjacency[e]] < level)
+                  labels[g.adjacency[e]] = 0;
         ASSERT_TRUE(isProper(g, labels));
         const LabellingResult predicted = evaluateLabelling(g, labels);
         const std::vector<uint8_t> voxels = voxelsOf(g, labels);
@@ -143,7 +157,7 @@ TEST(Simplification, SolverIsExactOnSmallGraphs)
       const GridDims dims{ 8 + int(rng() % 6), 8 + int(rng() % 6), 6 + int(rng() % 5) };
       const double s = 0.5, n = s - 0.02 - 0.04 * (rng() % 100) / 100.0,
                    k = s + 0.02 + 0.04 * (rng() % 100) / 100.0;
-      Instance inst = makeInstance(rng, dims, c, n, s, k);
+      Instance inst = makeInstance(rng, dims, c, n, s, k, trial % 3 == 2);
       const int64_t free = freeCount(inst.graph);
       if (free > 20 || free < 2)
         continue;
@@ -353,6 +367,41 @@ TEST(Simplification, GlobalNeverLosesToBaselines)
         EXPECT_LE(g.geometricCost, b.geometricCost + 1e-6) << solverModeName(m);
     }
   }
+}
+
+// Two kernel blocks with, between them, a ring of fill voxels around a pillar
+// of background. Adding the whole ring joins the blocks but opens a handle
+// around the pillar (no gain); the bridge refinement adds one side only.
+TEST(Simplification, BridgesJoinWithoutHandles)
+{
+  const GridDims dims{ 17, 17, 15 };
+  std::vector<float> image(dims.voxelCount(), 0.1f);
+  for (int64_t z = 0; z < dims.nz; ++z)
+    for (int64_t y = 0; y < dims.ny; ++y)
+      for (int64_t x = 0; x < dims.nx; ++x)
+      {
+        const double r = std::hypot(x - 8.0, y - 8.0);
+        float& v = image[dims.index(x, y, z)];
+        if ((z >= 1 && z <= 5) || (z >= 9 && z <= 13))
+          v = (x >= 2 && x <= 14 && y >= 2 && y <= 14) ? 1.f : 0.1f;
+        else if (z >= 6 && z <= 8 && r >= 2.5 && r <= 5.5)
+          v = 0.45f;
+      }
+  SimplificationParameters p;
+  p.shapeThreshold = 0.5;
+  p.neighbourhoodThreshold = 0.4;
+  p.kernelThreshold = 0.9;
+  p.bridgeRounds = 0;
+  const SimplificationResult plain =
+    simplifyTopology(image.data(), dims, kUnitSpacing, p, nullptr, nullptr, nullptr);
+  p.bridgeRounds = 2;
+  const SimplificationResult bridged =
+    simplifyTopology(image.data(), dims, kUnitSpacing, p, nullptr, nullptr, nullptr);
+  EXPECT_EQ(plain.before.b0, 2);
+  EXPECT_EQ(plain.after.b0 + plain.after.b1, 2); // joining would cost a handle
+  EXPECT_EQ(bridged.after, (BettiNumbers{ 1, 0, 0, 1 }));
+  EXPECT_GT(bridged.bridgeVoxels, 0);
+  EXPECT_LT(bridged.voxelsFilled, plain.voxelsFilled + 30);
 }
 
 TEST(Simplification, MorphologicalCandidates)
