@@ -3,6 +3,7 @@
 #include "TopologyGraph.h"
 #include "UnionFind.h"
 
+#include <algorithm>
 #include <chrono>
 #include <queue>
 #include <stdexcept>
@@ -141,6 +142,57 @@ int64_t carveBridges(const TopologyGraph& g, const std::vector<uint8_t>& labels,
   }
   return carved;
 }
+
+// The labelling, then bridge refinement rounds: carve bridges from the
+// rejected fills, rebuild the graph, solve again, and keep the better of the
+// new solution and the previous one carried over.
+LabellingResult solveWithBridges(TopologyGraph& graph, std::vector<uint8_t>& classes,
+  const GridDims& dims, const SimplificationParameters& p, const GeometricCost& cost,
+  SimplificationResult& r, const ProgressRange& progress)
+{
+  const size_t n = static_cast<size_t>(dims.voxelCount());
+  Clock::time_point t = Clock::now();
+  LabellingResult solution = solveLabelling(graph, p.solver, progress.sub(0.0, 0.5));
+  r.seconds.solve = since(t);
+  const bool fillsMayChange = p.solver.mode != SolverMode::CutOnly;
+  const double share = 0.5 / std::max(1, p.bridgeRounds); // of this phase, per round
+  for (int round = 0; fillsMayChange && round < p.bridgeRounds; ++round)
+  {
+    const double from = 0.5 + share * round;
+    t = Clock::now();
+    const int64_t carved =
+      carveBridges(graph, solution.labels, classes, dims, p.connectivity, cost);
+    if (carved == 0)
+      break;
+    r.bridgeVoxels += carved;
+    std::vector<uint8_t> voxelLabel(n);
+    for (size_t i = 0; i < n; ++i)
+      voxelLabel[i] = solution.labels[graph.nodeOfVoxel[i]];
+    graph = buildTopologyGraph(classes, dims, p.connectivity, cost,
+      progress.sub(from, from + 0.5 * share), std::move(graph.nodeOfVoxel));
+    r.seconds.graph += since(t);
+    t = Clock::now();
+    // The previous solution, carried over (bridges are parts of fills it left
+    // at 0, so it is a proper labelling of the new graph with the same energy).
+    std::vector<uint8_t> carried(static_cast<size_t>(graph.nodeCount()), 0);
+    for (size_t i = 0; i < n; ++i)
+      carried[graph.nodeOfVoxel[i]] = voxelLabel[i];
+    LabellingResult refined =
+      solveLabelling(graph, p.solver, progress.sub(from + 0.5 * share, from + share));
+    if (isProper(graph, carried))
+    {
+      LabellingResult previous = evaluateLabelling(graph, carried);
+      if (!(refined.energy < previous.energy))
+      {
+        previous.statistics = refined.statistics;
+        refined = std::move(previous);
+      }
+    }
+    solution = std::move(refined);
+    r.seconds.solve += since(t);
+  }
+  return solution;
+}
 } // namespace
 
 SimplificationResult simplifyTopology(const float* intensity, const GridDims& dims,
@@ -210,43 +262,8 @@ SimplificationResult simplifyTopology(const float* intensity, const GridDims& di
       std::to_string(original.b0) + "/" + std::to_string(original.b1) + "/" +
       std::to_string(original.b2) + ", voxels " + r.before.toString() + ")");
 
-  t = Clock::now();
-  LabellingResult solution = solveLabelling(graph, p.solver, progress.sub(0.6, 0.75));
-  r.seconds.solve = since(t);
-  const bool fillsMayChange = p.solver.mode != SolverMode::CutOnly;
-  for (int round = 0; fillsMayChange && round < p.bridgeRounds; ++round)
-  {
-    t = Clock::now();
-    const int64_t carved =
-      carveBridges(graph, solution.labels, classes, dims, p.connectivity, cost);
-    if (carved == 0)
-      break;
-    r.bridgeVoxels += carved;
-    std::vector<uint8_t> voxelLabel(n);
-    for (size_t i = 0; i < n; ++i)
-      voxelLabel[i] = solution.labels[graph.nodeOfVoxel[i]];
-    graph = buildTopologyGraph(classes, dims, p.connectivity, cost, ProgressRange(sink, 0.75, 0.75),
-      std::move(graph.nodeOfVoxel));
-    r.seconds.graph += since(t);
-    t = Clock::now();
-    // The previous solution, carried over (bridges are parts of fills it left
-    // at 0, so it is a proper labelling of the new graph with the same energy).
-    std::vector<uint8_t> carried(static_cast<size_t>(graph.nodeCount()), 0);
-    for (size_t i = 0; i < n; ++i)
-      carried[graph.nodeOfVoxel[i]] = voxelLabel[i];
-    LabellingResult refined = solveLabelling(graph, p.solver, ProgressRange(sink, 0.75, 0.75));
-    if (isProper(graph, carried))
-    {
-      LabellingResult previous = evaluateLabelling(graph, carried);
-      if (!(refined.energy < previous.energy))
-      {
-        previous.statistics = refined.statistics;
-        refined = std::move(previous);
-      }
-    }
-    solution = std::move(refined);
-    r.seconds.solve += since(t);
-  }
+  const LabellingResult solution =
+    solveWithBridges(graph, classes, dims, p, cost, r, progress.sub(0.6, 0.95));
   progress.update(0.95);
   r.kernelNodes = graph.count(VoxelClass::Kernel);
   r.cutNodes = graph.count(VoxelClass::Cut);
