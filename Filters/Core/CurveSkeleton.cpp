@@ -2,12 +2,11 @@
 
 #include "BettiNumbers.h"
 #include "DistanceTransform.h"
-#include "SimplePoint.h"
+#include "TopologyPreservingFront.h"
 #include "UnionFind.h"
 
 #include <algorithm>
 #include <cmath>
-#include <queue>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -419,67 +418,17 @@ void smooth(std::vector<Sample>& line, const Sample& a, const Sample& b, int ite
 void thinToCurves(std::vector<uint8_t>& mask, const std::vector<float>& distance2,
   const GridDims& d, Connectivity connectivity, const ProgressRange& progress)
 {
+  // Distance-ordered deletion of simple points is a shrinking front keyed by
+  // the distance; curve ends (and isolated voxels) are held back, and left to
+  // the pruning to judge.
   const Offsets adjacency(connectivity);
-  struct Entry
-  {
-    float key;
-    int64_t index;
-    bool operator<(const Entry& o) const // inverted: the priority queue pops the smallest
-    {
-      return key > o.key || (key == o.key && index > o.index);
-    }
-  };
-  std::priority_queue<Entry> queue;
-  std::vector<uint8_t> queued(mask.size(), 0);
-  auto countNeighbours = [&](int64_t x, int64_t y, int64_t z) {
-    int n = 0;
-    forEachNeighbour(mask, d, adjacency, x, y, z, [&](int64_t) { ++n; });
-    return n;
-  };
-  const Offsets faces(Connectivity::Six);
-  for (int64_t z = 0; z < d.nz; ++z)
-    for (int64_t y = 0; y < d.ny; ++y)
-      for (int64_t x = 0; x < d.nx; ++x)
-      {
-        const int64_t i = d.index(x, y, z);
-        if (!mask[i])
-          continue;
-        bool boundary = d.onBorder(x, y, z);
-        for (const auto& o : faces.list)
-          boundary = boundary || !mask[d.index(x + o[0], y + o[1], z + o[2])];
-        if (boundary)
-        {
-          queued[i] = 1;
-          queue.push({ distance2[i], i });
-        }
-      }
-  const double initial = static_cast<double>(queue.size()) + 1;
-  int64_t pops = 0;
-  while (!queue.empty())
-  {
-    const Entry e = queue.top();
-    queue.pop();
-    queued[e.index] = 0;
-    if ((++pops & 0xffff) == 0)
-      progress.update(std::min(0.99, pops / (3.0 * initial)));
-    if (!mask[e.index])
-      continue;
-    const Coordinates c = coordinatesOf(e.index, d);
-    if (countNeighbours(c.x, c.y, c.z) <= 1)
-      continue; // an end point (or isolated): kept; pruning judges it later
-    if (!isSimplePoint(neighbourhoodCode(mask.data(), d, c.x, c.y, c.z), connectivity))
-      continue;
-    mask[e.index] = 0;
-    // Neighbours may have become deletable (26 of them: simplicity looks at all).
-    d.forEachNeighbour26(c.x, c.y, c.z, [&](int64_t j) {
-      if (mask[j] && !queued[j])
-      {
-        queued[j] = 1;
-        queue.push({ distance2[j], j });
-      }
+  propagateFront(mask, nullptr, distance2.data(), d, connectivity, FrontDirection::Shrink, progress,
+    [&](int64_t i) {
+      const Coordinates c = coordinatesOf(i, d);
+      int neighbours = 0;
+      forEachNeighbour(mask, d, adjacency, c.x, c.y, c.z, [&](int64_t) { ++neighbours; });
+      return neighbours <= 1;
     });
-  }
-  progress.update(1.0);
 }
 
 Skeleton computeCurveSkeleton(const uint8_t* input, const GridDims& d, const double spacing[3],

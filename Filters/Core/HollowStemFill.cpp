@@ -23,7 +23,7 @@ HollowFillResult findHollowFill(const float* intensity, const GridDims& d,
     low[i] = intensity[i] >= neighbourhoodThreshold;
     erodible[i] = low[i] && intensity[i] < shapeThreshold;
   }
-  propagateFront(low, erodible, intensity, d, connectivity, FrontDirection::Shrink,
+  propagateFront(low, erodible.data(), intensity, d, connectivity, FrontDirection::Shrink,
     progress.sub(0.0, 0.8));
 
   // Cavities: background components (dual connectivity) away from the border.

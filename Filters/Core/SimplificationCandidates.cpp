@@ -99,15 +99,15 @@ std::vector<uint8_t> inflationDeflationCandidates(const float* key, const GridDi
     stats.kernelSeedVoxels += kernel[i];
   }
   progress.update(0.02);
-  stats.growth = propagateFront(kernel, shape, key, dims, connectivity, FrontDirection::Grow,
-    progress.sub(0.02, 0.4));
+  stats.growth = propagateFront(kernel, shape.data(), key, dims, connectivity,
+    FrontDirection::Grow, progress.sub(0.02, 0.4));
   progress.update(0.4);
 
   keepComponentsWithShape(neighbourhood, shape, dims, connectivity);
   std::vector<uint8_t> shrinkable(n);
   for (size_t i = 0; i < n; ++i)
     shrinkable[i] = neighbourhood[i] && !shape[i];
-  stats.shrinking = propagateFront(neighbourhood, shrinkable, key, dims, connectivity,
+  stats.shrinking = propagateFront(neighbourhood, shrinkable.data(), key, dims, connectivity,
     FrontDirection::Shrink, progress.sub(0.45, 0.9));
   progress.update(0.9);
 

@@ -32,15 +32,15 @@ struct ShrinkOrder // lowest key first, then lowest index
 };
 
 template <typename Order>
-FrontStatistics run(std::vector<uint8_t>& mask, const std::vector<uint8_t>& region,
-  const float* key, const GridDims& d, Connectivity connectivity, bool grow,
-  const ProgressRange& progress)
+FrontStatistics run(std::vector<uint8_t>& mask, const uint8_t* region, const float* key,
+  const GridDims& d, Connectivity connectivity, bool grow, const ProgressRange& progress,
+  const std::function<bool(int64_t)>& keep)
 {
   FrontStatistics stats;
   const int64_t n = d.voxelCount();
   // A voxel can change when it is in the region and on the side of the mask
   // that the front moves into.
-  auto eligible = [&](int64_t i) { return region[i] != 0 && (mask[i] != 0) != grow; };
+  auto eligible = [&](int64_t i) { return (!region || region[i] != 0) && (mask[i] != 0) != grow; };
   std::vector<uint8_t> queued(static_cast<size_t>(n), 0);
   std::priority_queue<Entry, std::vector<Entry>, Order> queue;
 
@@ -76,6 +76,8 @@ FrontStatistics run(std::vector<uint8_t>& mask, const std::vector<uint8_t>& regi
     const int64_t x = e.index % d.nx;
     const int64_t y = (e.index / d.nx) % d.ny;
     const int64_t z = e.index / (d.nx * d.ny);
+    if (keep && keep(e.index))
+      continue;
     ++stats.simpleTests;
     if (!isSimplePoint(neighbourhoodCode(mask.data(), d, x, y, z), connectivity))
       continue;
@@ -94,16 +96,15 @@ FrontStatistics run(std::vector<uint8_t>& mask, const std::vector<uint8_t>& regi
 }
 } // namespace
 
-FrontStatistics propagateFront(std::vector<uint8_t>& mask, const std::vector<uint8_t>& region,
-  const float* key, const GridDims& dims, Connectivity connectivity, FrontDirection direction,
-  const ProgressRange& progress)
+FrontStatistics propagateFront(std::vector<uint8_t>& mask, const uint8_t* region, const float* key,
+  const GridDims& dims, Connectivity connectivity, FrontDirection direction,
+  const ProgressRange& progress, const std::function<bool(int64_t)>& keep)
 {
-  const size_t n = static_cast<size_t>(dims.voxelCount());
-  if (mask.size() != n || region.size() != n)
-    throw std::invalid_argument("propagateFront: mask and region must cover the grid");
+  if (mask.size() != static_cast<size_t>(dims.voxelCount()))
+    throw std::invalid_argument("propagateFront: the mask must cover the grid");
   if (direction == FrontDirection::Grow)
-    return run<GrowOrder>(mask, region, key, dims, connectivity, true, progress);
-  return run<ShrinkOrder>(mask, region, key, dims, connectivity, false, progress);
+    return run<GrowOrder>(mask, region, key, dims, connectivity, true, progress, keep);
+  return run<ShrinkOrder>(mask, region, key, dims, connectivity, false, progress, keep);
 }
 
 } // namespace toporoot

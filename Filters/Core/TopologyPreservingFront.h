@@ -11,6 +11,7 @@
 #include "Progress.h"
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace toporoot
@@ -28,15 +29,16 @@ struct FrontStatistics
   int64_t simpleTests = 0; // simple-point tests performed
 };
 
-/// Changes voxels of `region` in `mask` (nonzero = in the mask) while the
-/// change keeps the topology of the mask: a voxel changes only when it is a
-/// simple point of the current mask. Voxels are taken in order of `key`
-/// (highest first when growing, lowest first when shrinking; ties by index),
-/// and a voxel that was not simple is tested again whenever one of its 26
-/// neighbours changes, so at the end no voxel of the region can change.
-/// Voxels outside `region` never change. Throws Aborted on request.
-FrontStatistics propagateFront(std::vector<uint8_t>& mask, const std::vector<uint8_t>& region,
-  const float* key, const GridDims& dims, Connectivity connectivity, FrontDirection direction,
-  const ProgressRange& progress);
+/// Changes voxels of `region` (null: every voxel) in `mask` (nonzero = in the
+/// mask) while the change keeps the topology of the mask: a voxel changes
+/// only when it is a simple point of the current mask and `keep` (if given)
+/// does not hold it back. Voxels are taken in order of `key` (highest first
+/// when growing, lowest first when shrinking; ties by index), and a voxel
+/// that did not change is tested again whenever one of its 26 neighbours
+/// changes, so at the end no voxel of the region can change. Voxels outside
+/// `region` never change. Throws Aborted on request.
+FrontStatistics propagateFront(std::vector<uint8_t>& mask, const uint8_t* region, const float* key,
+  const GridDims& dims, Connectivity connectivity, FrontDirection direction,
+  const ProgressRange& progress, const std::function<bool(int64_t index)>& keep = {});
 
 } // namespace toporoot
