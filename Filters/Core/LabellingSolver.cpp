@@ -1060,8 +1060,9 @@ LabellingResult evaluateLabelling(const TopologyGraph& g, const std::vector<uint
   return r;
 }
 
-LabellingResult solveLabelling(
-  const TopologyGraph& g, const LabellingOptions& options, const ProgressRange& progress)
+LabellingResult solveLabelling(const TopologyGraph& g, const LabellingOptions& options,
+  const ProgressRange& progress, const std::vector<uint8_t>* previous,
+  const std::vector<uint8_t>* changed)
 {
   if (options.exactLimit < 0 || options.exactLimit > 30)
     throw std::invalid_argument("the exact limit must be between 0 and 30 free nodes");
@@ -1094,7 +1095,15 @@ LabellingResult solveLabelling(
       (p.size() <= 12 || Clock::now() < deadline);
     stats.timeLimitReached = stats.timeLimitReached || (!exact && p.size() <= options.exactLimit &&
       options.mode != SolverMode::Greedy);
-    if (options.mode == SolverMode::Greedy)
+    const bool unchanged = previous && changed &&
+      std::none_of(p.nodes.begin(), p.nodes.end(), [&](int32_t s) { return (*changed)[s] != 0; });
+    if (unchanged)
+    {
+      local.resize(p.nodes.size());
+      for (size_t i = 0; i < p.nodes.size(); ++i)
+        local[i] = (*previous)[p.nodes[i]];
+    }
+    else if (options.mode == SolverMode::Greedy)
       local = solveGreedily(p, deadline, timedOut);
     else if (exact)
       local = solveExactly(p);

@@ -90,8 +90,12 @@ bool isProper(const TopologyGraph& g, const std::vector<uint8_t>& labels);
 /// Energy and Betti numbers of a proper labelling, from the graph (Prop. 1).
 LabellingResult evaluateLabelling(const TopologyGraph& g, const std::vector<uint8_t>& labels);
 
-LabellingResult solveLabelling(
-  const TopologyGraph& g, const LabellingOptions& options, const ProgressRange& progress);
+/// With `previous` and `changed` (per node of g): pieces holding no changed
+/// node take their labels from `previous` instead of being solved again (the
+/// solver is deterministic, so an unchanged piece would get them anyway).
+LabellingResult solveLabelling(const TopologyGraph& g, const LabellingOptions& options,
+  const ProgressRange& progress, const std::vector<uint8_t>* previous = nullptr,
+  const std::vector<uint8_t>* changed = nullptr);
 
 /// Exhaustive search over all proper labellings of the free nodes of the
 /// whole graph (no decomposition). For tests: at most ~24 free nodes.

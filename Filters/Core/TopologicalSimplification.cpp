@@ -23,9 +23,11 @@ double since(Clock::time_point t)
 // Bridge refinement (see SimplificationParameters::bridgeRounds): for every
 // fill labelled 0 whose shape neighbours lie in two or more components of
 // the result, the cheapest path of its voxels from one component to another
-// becomes Bridge voxels. Returns the number of voxels reclassified.
+// becomes Bridge voxels. Returns the number of voxels reclassified; the fills
+// that were considered are marked in `considered` (per node of g).
 int64_t carveBridges(const TopologyGraph& g, const std::vector<uint8_t>& labels,
-  std::vector<uint8_t>& classes, const GridDims& d, Connectivity c, const GeometricCost& cost)
+  std::vector<uint8_t>& classes, const GridDims& d, Connectivity c, const GeometricCost& cost,
+  std::vector<uint8_t>& considered)
 {
   const int32_t n = g.nodeCount();
   UnionFind shape(static_cast<size_t>(n));
@@ -60,6 +62,9 @@ int64_t carveBridges(const TopologyGraph& g, const std::vector<uint8_t>& labels,
       candidates.push_back(s);
     }
   }
+  considered.assign(static_cast<size_t>(n), 0);
+  for (int32_t s : candidates)
+    considered[s] = 1;
   if (candidates.empty())
     return 0;
   std::vector<int32_t> slot(static_cast<size_t>(n), -1);
@@ -160,25 +165,35 @@ LabellingResult solveWithBridges(TopologyGraph& graph, std::vector<uint8_t>& cla
   {
     const double from = 0.5 + share * round;
     t = Clock::now();
+    std::vector<uint8_t> considered;
     const int64_t carved =
-      carveBridges(graph, solution.labels, classes, dims, p.connectivity, cost);
+      carveBridges(graph, solution.labels, classes, dims, p.connectivity, cost, considered);
     if (carved == 0)
       break;
     r.bridgeVoxels += carved;
+    // Per voxel: its label (bit 0) and whether its fill was carved (bit 1).
     std::vector<uint8_t> voxelLabel(n);
     for (size_t i = 0; i < n; ++i)
-      voxelLabel[i] = solution.labels[graph.nodeOfVoxel[i]];
+    {
+      const int32_t s = graph.nodeOfVoxel[i];
+      voxelLabel[i] = static_cast<uint8_t>(solution.labels[s] | (considered[s] << 1));
+    }
     graph = buildTopologyGraph(classes, dims, p.connectivity, cost,
       progress.sub(from, from + 0.5 * share), std::move(graph.nodeOfVoxel));
     r.seconds.graph += since(t);
     t = Clock::now();
     // The previous solution, carried over (bridges are parts of fills it left
     // at 0, so it is a proper labelling of the new graph with the same energy).
+    // Only the pieces around the carved fills need solving again.
     std::vector<uint8_t> carried(static_cast<size_t>(graph.nodeCount()), 0);
+    std::vector<uint8_t> changed(static_cast<size_t>(graph.nodeCount()), 0);
     for (size_t i = 0; i < n; ++i)
-      carried[graph.nodeOfVoxel[i]] = voxelLabel[i];
-    LabellingResult refined =
-      solveLabelling(graph, p.solver, progress.sub(from + 0.5 * share, from + share));
+    {
+      carried[graph.nodeOfVoxel[i]] = voxelLabel[i] & 1;
+      changed[graph.nodeOfVoxel[i]] |= voxelLabel[i] >> 1;
+    }
+    LabellingResult refined = solveLabelling(graph, p.solver,
+      progress.sub(from + 0.5 * share, from + share), &carried, &changed);
     if (isProper(graph, carried))
     {
       LabellingResult previous = evaluateLabelling(graph, carried);
