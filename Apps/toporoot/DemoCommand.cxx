@@ -133,11 +133,6 @@ vtkSmartPointer<vtkImageData> noisyRootImage(const toporoot::RootPhantom& phanto
   return image;
 }
 
-std::string betti(vtkDataObject* data, const char* name)
-{
-  return bettiText(data, name);
-}
-
 void rootPipeline(ResultTable& table)
 {
   toporoot::RootPhantomParameters p;
@@ -179,13 +174,13 @@ void rootPipeline(ResultTable& table)
   vtkDataObject* seg = simplify->GetOutputDataObject(0);
   vtkPolyData* skel = skeleton->GetOutput();
   const double length = fieldValue(skel, "TotalLength"), truth = phantom.totalLength();
-  const std::string after = betti(seg, "BettiAfter");
+  const std::string after = bettiText(seg, "BettiAfter");
   const bool consistent = numberText(fieldValue(skel, "Components")) + "/" +
       numberText(fieldValue(skel, "Cycles")) ==
     numberText(fieldValue(seg, "BettiAfter", 0)) + "/" + numberText(fieldValue(seg, "BettiAfter", 1));
   table.addRow({ "noisy image, thresholded at S = 70", rawBetti,
     std::to_string(phantom.roots.size()) + " roots, " + phantom.dims.toString() });
-  table.addRow({ "hollow stem filled (N = 50)", betti(seg, "BettiBefore"),
+  table.addRow({ "hollow stem filled (N = 50)", bettiText(seg, "BettiBefore"),
     numberText(fieldValue(hollow->GetOutputDataObject(0), "VoidsFilled")) + " voids, " +
       numberText(fieldValue(hollow->GetOutputDataObject(0), "VoxelsChanged")) + " voxels" });
   table.addRow({ "topologically simplified (K = 90)", after,

@@ -55,12 +55,6 @@ void ResultTable::addRow(std::vector<std::string> cells)
   this->Rows.push_back(std::move(cells));
 }
 
-const std::vector<std::string>& ResultTable::formats()
-{
-  static const std::vector<std::string> f = { "table", "csv", "json" };
-  return f;
-}
-
 void ResultTable::print(std::ostream& out, const std::string& format) const
 {
   const size_t n = this->Columns.size();

@@ -16,8 +16,6 @@ public:
   /// format: "table" (aligned, for people), "csv" or "json" (one object per line).
   void print(std::ostream& out, const std::string& format) const;
 
-  static const std::vector<std::string>& formats();
-
 private:
   std::vector<std::string> Columns;
   std::vector<std::vector<std::string>> Rows;

@@ -14,40 +14,6 @@ namespace toporoot
 {
 namespace
 {
-struct Offsets
-{
-  explicit Offsets(Connectivity c)
-  {
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx)
-        {
-          const int n = (dx != 0) + (dy != 0) + (dz != 0);
-          if (n == 0 || (c == Connectivity::Six && n > 1))
-            continue;
-          list.push_back({ dx, dy, dz });
-        }
-  }
-  std::vector<std::array<int, 3>> list;
-};
-
-// Neighbours of voxel (x, y, z) in the mask, under the given offsets.
-template <typename Visit>
-void forEachNeighbour(const std::vector<uint8_t>& mask, const GridDims& d, const Offsets& offsets,
-  int64_t x, int64_t y, int64_t z, Visit&& visit)
-{
-  for (const auto& o : offsets.list)
-  {
-    const int64_t xx = x + o[0], yy = y + o[1], zz = z + o[2];
-    if (d.contains(xx, yy, zz))
-    {
-      const int64_t j = d.index(xx, yy, zz);
-      if (mask[j])
-        visit(j);
-    }
-  }
-}
-
 struct Coordinates
 {
   int64_t x, y, z;
@@ -165,7 +131,6 @@ SkeletonGraph buildGraph(const std::vector<uint8_t>& skeleton, const std::vector
   for (int64_t i = 0; i < d.voxelCount(); ++i)
     if (skeleton[i])
       voxels.push_back(i);
-  const Offsets offsets(connectivity);
   std::unordered_map<int64_t, int> local;
   local.reserve(voxels.size() * 2);
   for (size_t k = 0; k < voxels.size(); ++k)
@@ -175,8 +140,10 @@ SkeletonGraph buildGraph(const std::vector<uint8_t>& skeleton, const std::vector
   for (int k = 0; k < count; ++k)
   {
     const Coordinates c = coordinatesOf(voxels[k], d);
-    forEachNeighbour(skeleton, d, offsets, c.x, c.y, c.z,
-      [&](int64_t j) { neighbours[k].push_back(local.at(j)); });
+    d.forEachNeighbour(c.x, c.y, c.z, connectivity, [&](int64_t j) {
+      if (skeleton[j])
+        neighbours[k].push_back(local.at(j));
+    });
   }
   auto sampleOf = [&](int k) {
     const Coordinates c = coordinatesOf(voxels[k], d);
@@ -421,12 +388,11 @@ void thinToCurves(std::vector<uint8_t>& mask, const std::vector<float>& distance
   // Distance-ordered deletion of simple points is a shrinking front keyed by
   // the distance; curve ends (and isolated voxels) are held back, and left to
   // the pruning to judge.
-  const Offsets adjacency(connectivity);
   propagateFront(mask, nullptr, distance2.data(), d, connectivity, FrontDirection::Shrink, progress,
     [&](int64_t i) {
       const Coordinates c = coordinatesOf(i, d);
       int neighbours = 0;
-      forEachNeighbour(mask, d, adjacency, c.x, c.y, c.z, [&](int64_t) { ++neighbours; });
+      d.forEachNeighbour(c.x, c.y, c.z, connectivity, [&](int64_t j) { neighbours += mask[j] != 0; });
       return neighbours <= 1;
     });
 }

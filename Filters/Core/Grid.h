@@ -7,6 +7,23 @@
 namespace toporoot
 {
 
+/// Digital connectivity of the shape. The background always takes the dual one
+/// (26 for the shape means 6 for the background and vice versa) so that the
+/// Jordan-Brouwer separation holds and Betti numbers are well defined.
+///  - TwentySix: the shape is the union of closed voxel cubes.
+///  - Six: the shape is the cubical complex on voxel centres (cells spanned by
+///    voxels that are all in the shape).
+enum class Connectivity : int
+{
+  Six = 6,
+  TwentySix = 26
+};
+
+inline Connectivity dualConnectivity(Connectivity c)
+{
+  return c == Connectivity::Six ? Connectivity::TwentySix : Connectivity::Six;
+}
+
 /// Number of voxels along each axis. Voxel (x, y, z) is stored at index
 /// x + nx * (y + ny * z), the order of vtkImageData point data.
 struct GridDims
@@ -27,35 +44,30 @@ struct GridDims
   }
   bool operator==(const GridDims& o) const { return nx == o.nx && ny == o.ny && nz == o.nz; }
 
-  /// Calls visit(index) for each of the (up to 26) neighbours of (x, y, z) in the grid.
+  /// Calls visit(index) for each neighbour of (x, y, z) in the grid under
+  /// `adjacency` (the 6 face neighbours, or all 26).
   template <typename Visit>
-  void forEachNeighbour26(int64_t x, int64_t y, int64_t z, Visit&& visit) const
+  void forEachNeighbour(int64_t x, int64_t y, int64_t z, Connectivity adjacency, Visit&& visit) const
   {
+    const bool faces = adjacency == Connectivity::Six;
     for (int64_t dz = -1; dz <= 1; ++dz)
       for (int64_t dy = -1; dy <= 1; ++dy)
         for (int64_t dx = -1; dx <= 1; ++dx)
-          if ((dx || dy || dz) && this->contains(x + dx, y + dy, z + dz))
-            visit(this->index(x + dx, y + dy, z + dz));
+        {
+          const int n = (dx != 0) + (dy != 0) + (dz != 0);
+          if (n == 0 || (faces && n > 1) || !this->contains(x + dx, y + dy, z + dz))
+            continue;
+          visit(this->index(x + dx, y + dy, z + dz));
+        }
+  }
+
+  template <typename Visit>
+  void forEachNeighbour26(int64_t x, int64_t y, int64_t z, Visit&& visit) const
+  {
+    this->forEachNeighbour(x, y, z, Connectivity::TwentySix, visit);
   }
   std::string toString() const;
 };
-
-/// Digital connectivity of the shape. The background always takes the dual one
-/// (26 for the shape means 6 for the background and vice versa) so that the
-/// Jordan-Brouwer separation holds and Betti numbers are well defined.
-///  - TwentySix: the shape is the union of closed voxel cubes.
-///  - Six: the shape is the cubical complex on voxel centres (cells spanned by
-///    voxels that are all in the shape).
-enum class Connectivity : int
-{
-  Six = 6,
-  TwentySix = 26
-};
-
-inline Connectivity dualConnectivity(Connectivity c)
-{
-  return c == Connectivity::Six ? Connectivity::TwentySix : Connectivity::Six;
-}
 
 /// Accepts 6 or 26; throws std::invalid_argument otherwise.
 Connectivity connectivityFromInt(int value);

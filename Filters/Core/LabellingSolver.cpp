@@ -246,7 +246,6 @@ public:
     return out;
   }
 
-  const std::vector<uint8_t>& freeMask() const { return this->Free; }
 
 private:
   // Fixed nodes of one label joined by an edge are in the same group.

@@ -77,13 +77,8 @@ int64_t carveBridges(const TopologyGraph& g, const std::vector<uint8_t>& labels,
     if (k >= 0)
       voxelsOf[k].push_back(i);
   }
-  const bool faces = c == Connectivity::Six;
   auto forEachAdjacent = [&](int64_t i, auto&& visit) {
-    const int64_t x = i % d.nx, y = (i / d.nx) % d.ny, z = i / (d.nx * d.ny);
-    d.forEachNeighbour26(x, y, z, [&](int64_t j) {
-      if (!faces || std::abs(j - i) == 1 || std::abs(j - i) == d.nx || std::abs(j - i) == d.nx * d.ny)
-        visit(j);
-    });
+    d.forEachNeighbour(i % d.nx, (i / d.nx) % d.ny, i / (d.nx * d.ny), c, visit);
   };
   int64_t carved = 0;
   for (size_t k = 0; k < candidates.size(); ++k)
