@@ -10,3 +10,4 @@ target_link_libraries(toporoot-bench PRIVATE
   VTK::CommonDataModel)
 target_compile_definitions(toporoot-bench PRIVATE
   TOPOROOT_DEFAULT_DATA_DIR="${TOPOROOT_DATA_DIR}")
+toporoot_use_popcnt(toporoot-bench)

@@ -2,16 +2,22 @@
 # tested alone and linked into the VTK modules, the CLI and the benchmarks.
 add_library(TopoRootCore STATIC
   BettiNumbers.cpp
+  BridgeCandidates.cpp
   ConnectedComponents.cpp
   CurveSkeleton.cpp
   DistanceTransform.cpp
   FileSeries.cpp
   GeometricCost.cpp
   Grid.cpp
+  ExactSolver.cpp
   Histogram.cpp
   HollowStemFill.cpp
+  LabellingProblem.cpp
   LabellingSolver.cpp
+  LocalSearch.cpp
   Morphology.cpp
+  PieceDecomposition.cpp
+  PieceState.cpp
   RootPhantom.cpp
   SimplePoint.cpp
   SimplificationCandidates.cpp
@@ -35,19 +41,27 @@ if(NOT TOPOROOT_CORE_ONLY)
   # Same export set as the VTK modules, which link it.
   install(TARGETS TopoRootCore EXPORT TopoRoot
     ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
+  # The public interface: algorithms and what their declarations need. Test
+  # fixtures (AnalyticShapes.h) and the demo's phantom (RootPhantom.h) stay
+  # out, as do the solver's internal units.
   install(FILES
-    AnalyticShapes.h BettiNumbers.h ConnectedComponents.h CurveSkeleton.h DistanceTransform.h FileSeries.h
-    GeometricCost.h Grid.h Histogram.h HollowStemFill.h LabellingSolver.h Morphology.h
-    Parallel.h Progress.h RootPhantom.h SimplePoint.h SimplificationCandidates.h TopologicalSimplification.h
-    TopologyGraph.h TopologyPreservingFront.h UnionFind.h
+    BettiNumbers.h ConnectedComponents.h CurveSkeleton.h DistanceTransform.h FileSeries.h
+    GeometricCost.h Grid.h Histogram.h HollowStemFill.h LabellingProblem.h LabellingSolver.h
+    Morphology.h Parallel.h Progress.h SimplePoint.h SimplificationCandidates.h
+    TopologicalSimplification.h TopologyGraph.h TopologyPreservingFront.h UnionFind.h
     "${CMAKE_CURRENT_BINARY_DIR}/Version.h"
     DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/toporoot")
 endif()
 
 # The simple-point test counts bits; every x86-64 CPU of the last 15 years has
-# POPCNT, and without the flag GCC calls a slow generic routine.
+# POPCNT, and without the flag GCC calls a slow generic routine. Private: our
+# own targets that inline SimplePoint.h (tests, benchmarks) add it themselves
+# (toporoot_use_popcnt), and installed headers make no demand on consumers.
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag(-mpopcnt TOPOROOT_HAVE_MPOPCNT)
-if(TOPOROOT_HAVE_MPOPCNT)
-  target_compile_options(TopoRootCore PUBLIC -mpopcnt)
-endif()
+function(toporoot_use_popcnt target)
+  if(TOPOROOT_HAVE_MPOPCNT)
+    target_compile_options(${target} PRIVATE -mpopcnt)
+  endif()
+endfunction()
+toporoot_use_popcnt(TopoRootCore)

@@ -48,9 +48,15 @@ public:
   {
     if (!this->Sink)
       return;
-    if (this->Sink->abortRequested())
-      throw Aborted();
+    this->checkAbort();
     this->Sink->update(this->Begin + (this->End - this->Begin) * fraction);
+  }
+
+  /// Throws Aborted when the sink asks to stop; reports nothing.
+  void checkAbort() const
+  {
+    if (this->Sink && this->Sink->abortRequested())
+      throw Aborted();
   }
 
 private:

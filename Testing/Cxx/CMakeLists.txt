@@ -7,9 +7,11 @@ add_executable(TopoRootCoreTests
   TestBettiNumbers.cpp
   TestCurveSkeleton.cpp
   TestFileSeries.cpp
+  TestLabellingSolver.cpp
   TestSimplification.cpp
   TestSimplePoint.cpp)
 target_link_libraries(TopoRootCoreTests PRIVATE toporoot::Core GTest::gtest_main)
+toporoot_use_popcnt(TopoRootCoreTests)
 gtest_discover_tests(TopoRootCoreTests
   TEST_PREFIX "core."
   DISCOVERY_TIMEOUT 120

@@ -1,0 +1,27 @@
+// Exhaustive search of one piece of the labelling problem.
+#pragma once
+
+#include "LabellingProblem.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace toporoot
+{
+
+struct ExactSearchResult
+{
+  std::vector<uint8_t> labels; // the best proper labelling found (empty if none was reached)
+  bool complete = false;       // false when the budget ran out first
+  int64_t leaves = 0;          // complete labellings evaluated
+};
+
+/// Depth-first search over all labellings of the free nodes of `p` (that
+/// respect p.forced), pruning improper partial labellings; returns the one of
+/// least energy (the first found among equals). Cost: up to 2^n leaves of
+/// O(size of the piece) each. Checks the budget every 65536 steps: past the
+/// deadline it returns what it has with complete = false, and an abort
+/// request throws Aborted.
+ExactSearchResult solveExactly(const Piece& p, const SearchBudget& budget);
+
+} // namespace toporoot
