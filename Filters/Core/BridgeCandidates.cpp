@@ -60,9 +60,7 @@ int64_t carveBridges(const TopologyGraph& g, const std::vector<uint8_t>& labels,
     if (k >= 0)
       voxelsOf[k].push_back(i);
   }
-  auto forEachAdjacent = [&](int64_t i, auto&& visit) {
-    d.forEachNeighbour(i % d.nx, (i / d.nx) % d.ny, i / (d.nx * d.ny), c, visit);
-  };
+  auto forEachAdjacent = [&](int64_t i, auto&& visit) { d.forEachNeighbourOf(i, c, visit); };
   int64_t carved = 0;
   for (size_t k = 0; k < candidates.size(); ++k)
   {

@@ -21,9 +21,11 @@ add_library(TopoRootCore STATIC
   RootPhantom.cpp
   SimplePoint.cpp
   SimplificationCandidates.cpp
+  SkeletonGraph.cpp
   TopologicalSimplification.cpp
   TopologyGraph.cpp
   TopologyPreservingFront.cpp
+  VoxelCycles.cpp
 )
 add_library(toporoot::Core ALIAS TopoRootCore)
 configure_file(Version.h.in "${CMAKE_CURRENT_BINARY_DIR}/Version.h" @ONLY)

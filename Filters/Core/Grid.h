@@ -1,6 +1,7 @@
 // Voxel grid geometry shared by every core algorithm.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 
@@ -43,6 +44,11 @@ struct GridDims
     return x == 0 || y == 0 || z == 0 || x == nx - 1 || y == ny - 1 || z == nz - 1;
   }
   bool operator==(const GridDims& o) const { return nx == o.nx && ny == o.ny && nz == o.nz; }
+  /// (x, y, z) of the voxel at `index`.
+  std::array<int64_t, 3> coordinates(int64_t index) const
+  {
+    return { index % nx, (index / nx) % ny, index / (nx * ny) };
+  }
 
   /// Calls visit(index) for each neighbour of (x, y, z) in the grid under
   /// `adjacency` (the 6 face neighbours, or all 26).
@@ -59,6 +65,14 @@ struct GridDims
             continue;
           visit(this->index(x + dx, y + dy, z + dz));
         }
+  }
+
+  /// The same for the voxel at `index`.
+  template <typename Visit>
+  void forEachNeighbourOf(int64_t index, Connectivity adjacency, Visit&& visit) const
+  {
+    const std::array<int64_t, 3> c = this->coordinates(index);
+    this->forEachNeighbour(c[0], c[1], c[2], adjacency, visit);
   }
 
   template <typename Visit>
