@@ -24,6 +24,7 @@
 #include <filesystem>
 #include <sstream>
 #include <iostream>
+#include <fcntl.h>
 #include <unistd.h>
 #include <vector>
 
@@ -174,6 +175,23 @@ void checkOutputPath(
   const fs::path parent = fs::path(output).parent_path();
   if (!parent.empty() && !fs::is_directory(parent, ec))
     throw UsageError(std::string("the folder of --") + option + " ('" + parent.string() + "') does not exist.");
+  // Before any computing: a file can be created there (and an existing
+  // output replaced), or the run stops now rather than after minutes.
+  const fs::path folder = parent.empty() ? fs::path(".") : parent;
+  const fs::path probe = folder / (".toporoot-write-test-" + std::to_string(getpid()));
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0600);
+  if (fd < 0 || (fs::exists(output, ec) && ::access(output.c_str(), W_OK) != 0))
+  {
+    if (fd >= 0)
+    {
+      ::close(fd);
+      ::unlink(probe.c_str());
+    }
+    throw RunError(std::string("cannot write --") + option + " '" + output + "': " +
+      (fd < 0 ? "its folder is not writable" : "the file is not writable") + ".");
+  }
+  ::close(fd);
+  ::unlink(probe.c_str());
 }
 
 void writeData(vtkDataObject* data, const std::string& path)
@@ -202,7 +220,8 @@ double fieldValue(vtkDataObject* data, const char* name, int c)
 {
   vtkDataArray* a = data->GetFieldData()->GetArray(name);
   if (!a || c >= a->GetNumberOfComponents() || a->GetNumberOfTuples() < 1)
-    return std::nan("");
+    throw RunError(std::string("the result lacks its field '") + name +
+      "' (a bug: please report it).");
   return a->GetComponent(0, c);
 }
 

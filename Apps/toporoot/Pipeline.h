@@ -21,7 +21,8 @@ void installMessageCapture();
 void runPipeline(vtkAlgorithm* algorithm, bool showProgress);
 
 /// Throws UsageError unless `output` ends with `extension` (".vti", ".vtp"),
-/// is not the input and its folder exists.
+/// is not the input and its folder exists, and RunError unless a file can be
+/// written there (checked by creating and removing a probe file).
 void checkOutputPath(const std::string& input, const std::string& output, const char* option,
   const char* extension = ".vti");
 
@@ -29,7 +30,8 @@ void checkOutputPath(const std::string& input, const std::string& output, const 
 /// inline binary. Throws RunError on failure.
 void writeData(vtkDataObject* data, const std::string& path);
 
-/// Component `c` of a numeric field-data array of `data`, or NaN when absent.
+/// Component `c` of a numeric field-data array of `data`; throws RunError
+/// when absent (our filters always write the fields the CLI prints).
 double fieldValue(vtkDataObject* data, const char* name, int c = 0);
 /// "b0/b1/b2" from a 3-component field-data array.
 std::string bettiText(vtkDataObject* data, const char* name);

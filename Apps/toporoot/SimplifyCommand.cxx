@@ -33,7 +33,9 @@ int runSimplify(const Arguments& args)
   cl.addOption("radius", "r", "ball radius of the morphological mode, in world units", "1");
   cl.addOption("cost", "unit|intensity|gradient", "geometric cost of a voxel", "intensity");
   cl.addConnectivity();
-  cl.addFlag("fill-hollow", "fill hollow stems first (thesis 3.4.1, with the same N and S)");
+  cl.addFlag("fill-hollow",
+    "fill hollow stems first (thesis 3.4.1), with the same S and N; an automatic N is\n"
+    "computed once, from the histogram of the input as read, and used by both steps");
   cl.addOption("time-limit", "seconds", "for the local search in large pieces", "60");
   cl.addOption("window", "n", "free nodes re-optimised at once by the local search", "12");
   cl.addOption("exact-limit", "n", "pieces up to this many free nodes are solved exactly", "20");
@@ -123,6 +125,13 @@ int runSimplify(const Arguments& args)
   simplify->SetBridgeRounds(bridges);
 
   const auto start = std::chrono::steady_clock::now();
+  if (cl.has("fill-hollow") && !cl.has("N"))
+  {
+    // One N for both steps: the fill's, from the histogram of the scan.
+    runPipeline(hollow, progress);
+    simplify->AutomaticNeighbourhoodThresholdOff();
+    simplify->SetNeighbourhoodThreshold(fieldValue(hollow->GetOutput(), "NeighbourhoodThreshold"));
+  }
   runPipeline(simplify, progress);
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

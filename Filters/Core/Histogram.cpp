@@ -28,13 +28,21 @@ Histogram::Histogram(const float* values, int64_t count)
   }
   else
   {
-    bins = 4096;
+    // Like an 8-bit scan of the same range: 256 levels, the minimum at the
+    // lower edge of the first and the maximum at the lower edge of the last.
+    bins = 256;
     this->Width = span > 0 ? span / (bins - 1) : 1.0;
   }
+  this->Level = this->Width;
   this->Minimum = lo;
   this->Counts.assign(static_cast<size_t>(bins), 0);
+  this->Smallest.assign(static_cast<size_t>(bins), hi);
   for (int64_t i = 0; i < count; ++i)
-    ++this->Counts[this->binOf(values[i])];
+  {
+    const int64_t b = this->binOf(values[i]);
+    ++this->Counts[b];
+    this->Smallest[b] = std::min(this->Smallest[b], values[i]);
+  }
   this->Cumulative.resize(this->Counts.size());
   int64_t running = 0;
   for (size_t b = 0; b < this->Counts.size(); ++b)
@@ -46,7 +54,9 @@ Histogram::Histogram(const float* values, int64_t count)
 
 int64_t Histogram::binOf(double value) const
 {
-  const double b = std::floor((value - this->Minimum) / this->Width + 1e-9);
+  // Float data on a lattice (a scan divided by 255) sits at bin edges up to
+  // rounding; a ten-thousandth of a bin keeps each value in its own bin.
+  const double b = std::floor((value - this->Minimum) / this->Width + 1e-4);
   return std::clamp<int64_t>(static_cast<int64_t>(b), 0, this->binCount() - 1);
 }
 
@@ -63,7 +73,7 @@ double autoNeighbourhoodThreshold(const Histogram& h, double shapeThreshold)
   int64_t b = s - 1;
   while (b > 0 && h.cdf(b) >= target)
     --b;
-  const double n = std::max(h.binValue(std::max<int64_t>(b, 0)), h.mode() + 3);
+  const double n = std::max(h.binValue(std::max<int64_t>(b, 0)), h.mode() + 3 * h.level());
   return std::min(n, shapeThreshold);
 }
 

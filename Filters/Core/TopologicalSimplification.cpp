@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -16,6 +17,13 @@ using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t)
 {
   return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+std::string text(double value)
+{
+  std::ostringstream s;
+  s << value;
+  return s.str();
 }
 
 // The labelling, then bridge refinement rounds: carve bridges from the
@@ -90,8 +98,8 @@ SimplificationResult simplifyTopology(const float* intensity, const GridDims& di
     !(p.neighbourhoodThreshold <= p.shapeThreshold && p.shapeThreshold <= p.kernelThreshold))
   {
     throw std::invalid_argument("the thresholds must satisfy N <= S <= K (got N = " +
-      std::to_string(p.neighbourhoodThreshold) + ", S = " + std::to_string(p.shapeThreshold) +
-      ", K = " + std::to_string(p.kernelThreshold) + ")");
+      text(p.neighbourhoodThreshold) + ", S = " + text(p.shapeThreshold) + ", K = " +
+      text(p.kernelThreshold) + ")");
   }
   if (p.method == CandidateMethod::Masks && (!kernelMask || !neighbourhoodMask))
     throw std::invalid_argument("the mask method needs a kernel mask and a neighbourhood mask");
@@ -126,6 +134,16 @@ SimplificationResult simplifyTopology(const float* intensity, const GridDims& di
         neighbourhood[i] = intensity[i] >= p.neighbourhoodThreshold;
       }
     }
+    int64_t protectedVoxels = 0;
+    for (size_t i = 0; i < n; ++i)
+      protectedVoxels += seed[i] && shape[i];
+    if (protectedVoxels == 0)
+      throw std::invalid_argument(p.method == CandidateMethod::Masks
+          ? "no shape voxel is in the kernel mask: with nothing protected the optimum would be "
+            "the empty shape"
+          : "no shape voxel is in the kernel (K = " + text(p.kernelThreshold) +
+            "): with nothing protected the optimum would be the empty shape; lower the kernel "
+            "threshold");
     classes = inflationDeflationCandidates(intensity, dims, shape, std::move(seed),
       std::move(neighbourhood), p.connectivity, candidatePhase, &r.candidates);
   }

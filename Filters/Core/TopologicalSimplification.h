@@ -77,7 +77,7 @@ struct SimplificationResult
 /// `intensity` is the grayscale image. For CandidateMethod::Masks,
 /// `kernelMask` and `neighbourhoodMask` (nonzero = in) must be given; they
 /// are ignored otherwise. Throws std::invalid_argument on bad parameters
-/// (thresholds out of order), Aborted on request, and std::logic_error if the
+/// (thresholds out of order, no shape voxel in the kernel), Aborted on request, and std::logic_error if the
 /// topology of the result disagrees with what the graph predicted (a bug).
 SimplificationResult simplifyTopology(const float* intensity, const GridDims& dims,
   const double spacing[3], const SimplificationParameters& parameters,

@@ -84,7 +84,7 @@ int vtkHollowStemFill::RequestData(
   }
   catch (const std::exception& e)
   {
-    vtkErrorMacro(<< e.what());
+    vtkErrorMacro(<< vtkTopoRootProgress::Sentence(e));
     return 0;
   }
 

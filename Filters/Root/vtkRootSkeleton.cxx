@@ -112,7 +112,7 @@ int vtkRootSkeleton::RequestData(
   }
   catch (const std::exception& e)
   {
-    vtkErrorMacro(<< e.what());
+    vtkErrorMacro(<< vtkTopoRootProgress::Sentence(e));
     return 0;
   }
 

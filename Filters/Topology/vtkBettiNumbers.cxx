@@ -77,7 +77,7 @@ int vtkBettiNumbers::RequestData(
   }
   catch (const std::exception& e)
   {
-    vtkErrorMacro(<< e.what());
+    vtkErrorMacro(<< vtkTopoRootProgress::Sentence(e));
     return 0;
   }
   const int64_t shapeVoxels = std::count(mask.begin(), mask.end(), uint8_t(1));

@@ -17,7 +17,9 @@ std::string arrayName(vtkDataArray* a)
 }
 
 // Applies `visit(index, value)` to every value, reading the buffer directly
-// when the array is a plain contiguous one (all arrays our readers make).
+// when the array is a plain contiguous one of a numeric type (all arrays our
+// readers make), and through GetComponent otherwise (bit arrays, implicit
+// and structure-of-arrays layouts), so that no array is silently skipped.
 template <typename Visit>
 void forEachValue(vtkDataArray* array, Visit&& visit)
 {
@@ -30,11 +32,11 @@ void forEachValue(vtkDataArray* array, Visit&& visit)
         const auto* values = static_cast<const VTK_TT*>(array->GetVoidPointer(0));
         for (vtkIdType i = 0; i < n; ++i)
           visit(i, static_cast<double>(values[i]));
+        return;
       });
       default:
         break;
     }
-    return;
   }
   for (vtkIdType i = 0; i < n; ++i)
     visit(i, array->GetComponent(i, 0));

@@ -18,3 +18,13 @@ bool vtkTopoRootProgress::abortRequested()
 {
   return this->Algorithm->CheckAbort();
 }
+
+std::string vtkTopoRootProgress::Sentence(const std::exception& e)
+{
+  std::string s = e.what();
+  if (!s.empty() && s[0] >= 'a' && s[0] <= 'z')
+    s[0] = static_cast<char>(s[0] - 'a' + 'A');
+  if (!s.empty() && s.back() != '.')
+    s += '.';
+  return s;
+}

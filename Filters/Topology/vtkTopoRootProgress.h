@@ -12,6 +12,9 @@
 #include "Progress.h"
 #include "TopoRootFiltersTopologyModule.h" // for export macro
 
+#include <exception>
+#include <string>
+
 class vtkAlgorithm;
 
 class TOPOROOTFILTERSTOPOLOGY_EXPORT vtkTopoRootProgress : public toporoot::ProgressSink
@@ -21,6 +24,10 @@ public:
   explicit vtkTopoRootProgress(vtkAlgorithm* algorithm, double begin = 0.0, double end = 1.0);
   void update(double fraction) override;
   bool abortRequested() override;
+
+  /// A core exception's message as the sentence a filter reports: capital
+  /// first letter, final period ("the mask is empty" -> "The mask is empty.").
+  static std::string Sentence(const std::exception& e);
 
 private:
   vtkAlgorithm* Algorithm;

@@ -158,7 +158,6 @@ int vtkTopologicalSimplification::RequestData(
   p.method = static_cast<toporoot::CandidateMethod>(this->CandidateMethod);
 
   std::vector<uint8_t> kernelMask, neighbourhoodMask;
-  int64_t kernelSeed = 0;
   if (p.method == toporoot::CandidateMethod::Masks)
   {
     if (!maskFromArray(image, association, this->KernelArrayName, "kernel", kernelMask, error) ||
@@ -168,8 +167,6 @@ int vtkTopologicalSimplification::RequestData(
       vtkErrorMacro(<< error);
       return 0;
     }
-    for (size_t i = 0; i < kernelMask.size(); ++i)
-      kernelSeed += kernelMask[i] && intensity[i] >= p.shapeThreshold;
   }
   else if (p.method == toporoot::CandidateMethod::Thresholds)
   {
@@ -180,22 +177,9 @@ int vtkTopologicalSimplification::RequestData(
     p.kernelThreshold = this->AutomaticKernelThreshold
       ? toporoot::autoKernelThreshold(histogram, p.shapeThreshold)
       : this->KernelThreshold;
-    if (!(p.neighbourhoodThreshold <= p.shapeThreshold && p.shapeThreshold <= p.kernelThreshold))
-    {
-      vtkErrorMacro("The thresholds must satisfy N <= S <= K, but N = "
-        << p.neighbourhoodThreshold << ", S = " << p.shapeThreshold << ", K = "
-        << p.kernelThreshold << ".");
-      return 0;
-    }
-    for (float v : intensity)
-      kernelSeed += v >= p.kernelThreshold;
-  }
-  if (p.method != toporoot::CandidateMethod::Morphological && kernelSeed == 0)
-  {
-    vtkErrorMacro("No shape voxel is in the kernel (K = "
-      << p.kernelThreshold << "): with nothing protected the optimum would be the empty shape. "
-      << "Lower the kernel threshold.");
-    return 0;
+    if (this->AutomaticNeighbourhoodThreshold && p.neighbourhoodThreshold >= p.shapeThreshold)
+      vtkWarningMacro("The automatic neighbourhood threshold equals S = "
+        << p.shapeThreshold << ": no voxel can be filled. Set N below S to allow fills.");
   }
 
   double spacing[3];
@@ -214,7 +198,7 @@ int vtkTopologicalSimplification::RequestData(
   }
   catch (const std::exception& e)
   {
-    vtkErrorMacro(<< e.what());
+    vtkErrorMacro(<< vtkTopoRootProgress::Sentence(e));
     return 0;
   }
   if (p.method == toporoot::CandidateMethod::Morphological && r.candidates.kernelVoxels == 0 &&

@@ -2,6 +2,7 @@
 // the solver against exhaustive search, and the synthetic cases of the thesis.
 #include "AnalyticShapes.h"
 #include "BettiNumbers.h"
+#include "Histogram.h"
 #include "HollowStemFill.h"
 #include "LabellingSolver.h"
 #include "TopologicalSimplification.h"
@@ -9,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <random>
@@ -515,4 +517,74 @@ TEST(HollowStemFill, CountsSeveralVoids)
   EXPECT_THROW(findHollowFill(image.data(), d, 90, 80, Connectivity::TwentySix,
                  ProgressRange(nullptr, 0, 1)),
     std::invalid_argument);
+}
+
+// Automatic thresholds on non-integer data (a [0, 1] map): the same
+// segmentations as on the 8-bit image spanning 0..255 it was scaled from, and
+// the same again after any affine rescaling. Before, "mode + 3" was read in
+// value units, which made N = S on [0, 1] data: no fills at all.
+TEST(Histogram, AutomaticThresholdsAreScaleInvariant)
+{
+  std::mt19937 rng(4);
+  const GridDims dims{ 40, 36, 30 };
+  const std::vector<float> noise = smoothNoise(dims, rng);
+  const auto [lo, hi] = std::minmax_element(noise.begin(), noise.end());
+  std::vector<float> bytes(noise.size()), unit(noise.size()), affine(noise.size());
+  for (size_t i = 0; i < noise.size(); ++i)
+  {
+    // Most voxels are dark background (the mode), the rest spread over 0..255.
+    const float v = std::round(255.f * (noise[i] - *lo) / (*hi - *lo));
+    bytes[i] = v < 100.f ? 12.f : v;
+    if (noise[i] == *lo)
+      bytes[i] = 0.f;
+    unit[i] = bytes[i] / 255.f;
+    affine[i] = 1000.f * unit[i] - 7.25f;
+  }
+  const Histogram integral(bytes.data(), dims.voxelCount()), fraction(unit.data(), dims.voxelCount()),
+    shifted(affine.data(), dims.voxelCount());
+  EXPECT_EQ(integral.level(), 1.0);
+  EXPECT_NEAR(fraction.level(), 1.0 / 255.0, 1e-7);
+  for (double s : { 120.0, 150.0, 180.0 })
+  {
+    const double ni = autoNeighbourhoodThreshold(integral, s), ki = autoKernelThreshold(integral, s);
+    const double nf = autoNeighbourhoodThreshold(fraction, s / 255), kf = autoKernelThreshold(fraction, s / 255);
+    const double sa = 1000 * (s / 255) - 7.25;
+    const double na = autoNeighbourhoodThreshold(shifted, sa), ka = autoKernelThreshold(shifted, sa);
+    ASSERT_LT(ni, s);
+    EXPECT_LT(nf, s / 255) << "S = " << s;
+    int64_t differentN = 0, differentK = 0;
+    for (size_t i = 0; i < bytes.size(); ++i)
+    {
+      differentN += ((bytes[i] >= ni) != (unit[i] >= nf)) + ((bytes[i] >= ni) != (affine[i] >= na));
+      differentK += ((bytes[i] >= ki) != (unit[i] >= kf)) + ((bytes[i] >= ki) != (affine[i] >= ka));
+    }
+    EXPECT_EQ(differentN, 0) << "S = " << s << ": N " << ni << " vs " << nf * 255;
+    EXPECT_EQ(differentK, 0) << "S = " << s << ": K " << ki << " vs " << kf * 255;
+  }
+}
+
+// The empty-kernel guard lives in core: with nothing protected the optimum
+// would be the empty shape, which is no answer.
+TEST(Simplification, RejectsAnEmptyKernel)
+{
+  const GridDims dims{ 12, 12, 12 };
+  std::vector<float> image(dims.voxelCount(), 0.f);
+  for (int64_t z = 3; z < 9; ++z)
+    for (int64_t y = 3; y < 9; ++y)
+      for (int64_t x = 3; x < 9; ++x)
+        image[dims.index(x, y, z)] = 0.6f;
+  SimplificationParameters p;
+  p.shapeThreshold = 0.5;
+  p.neighbourhoodThreshold = 0.4;
+  p.kernelThreshold = 0.9; // above every value
+  EXPECT_THROW(simplifyTopology(image.data(), dims, kUnitSpacing, p, nullptr, nullptr, nullptr),
+    std::invalid_argument);
+  p.method = CandidateMethod::Masks;
+  const std::vector<uint8_t> nothing(image.size(), 0), everything(image.size(), 1);
+  EXPECT_THROW(simplifyTopology(image.data(), dims, kUnitSpacing, p, nothing.data(), everything.data(), nullptr),
+    std::invalid_argument);
+  p.kernelThreshold = 0.55; // the box is its own kernel: fine
+  p.method = CandidateMethod::Thresholds;
+  EXPECT_EQ(simplifyTopology(image.data(), dims, kUnitSpacing, p, nullptr, nullptr, nullptr).after,
+    (BettiNumbers{ 1, 0, 0, 1 }));
 }

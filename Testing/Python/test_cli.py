@@ -161,7 +161,8 @@ class CliTest(unittest.TestCase):
         self.assertOneSentenceError(code, err, "3D image")
         self.assertFalse(os.path.exists(out))
 
-    def test_fill_hollow(self):
+    def tube(self):
+        """A tube with a dark core closed by caps at 60 (between N and S)."""
         x, y, z = numpy.mgrid[0:21, 0:21, 0:24]
         r = numpy.hypot(x - 10, y - 10)
         tube = numpy.zeros(x.shape, numpy.uint8)
@@ -173,6 +174,10 @@ class CliTest(unittest.TestCase):
         writer.SetInputData(toporoot.image_from_array(tube))
         writer.SetFileName(path)
         writer.Write()
+        return path
+
+    def test_fill_hollow(self):
+        path = self.tube()
         out = os.path.join(self.tmp, "filled.vti")
         code, stdout, err = run("fill-hollow", path, "--S", "80", "--N", "50", "--out", out,
                                 "--format", "json")
@@ -182,6 +187,32 @@ class CliTest(unittest.TestCase):
         self.assertGreater(row["voxels_changed"], 0)
         code, _, err = run("fill-hollow", path, "--S", "80", "--N", "90", "--out", out)
         self.assertOneSentenceError(code, err, "must not exceed")
+
+    def test_unwritable_output_fails_before_computing(self):
+        code, _, err = run("simplify", self.torus, "--S", "100", "--out", "/proc/x.vti")
+        self.assertOneSentenceError(code, err, "not writable")
+        code, _, err = run("skeleton", self.torus, "--out", "/proc/x.vtp")
+        self.assertOneSentenceError(code, err, "not writable")
+        code, _, err = run("fill-hollow", self.torus, "--S", "100", "--out", "/proc/x.vti")
+        self.assertOneSentenceError(code, err, "not writable")
+        self.assertEqual([f for f in os.listdir(self.tmp) if f.startswith(".toporoot")], [])
+
+    def test_fill_hollow_and_simplify_share_one_automatic_n(self):
+        path = self.tube()
+        code, stdout, err = run("fill-hollow", path, "--S", "80", "--out",
+                                os.path.join(self.tmp, "f.vti"), "--format", "json")
+        self.assertEqual(code, 0, err)
+        n_fill = json.loads(stdout)["N"]
+        code, stdout, err = run("simplify", path, "--S", "80", "--K", "100", "--fill-hollow",
+                                "--out", os.path.join(self.tmp, "s.vti"), "--format", "json")
+        self.assertEqual(code, 0, err)
+        self.assertEqual(json.loads(stdout)["N"], n_fill)
+        # From the filled image's own histogram N would have been different:
+        # the proof that the rule matters on this input.
+        code, stdout, err = run("simplify", os.path.join(self.tmp, "f.vti"), "--S", "80", "--K", "100",
+                                "--out", os.path.join(self.tmp, "s2.vti"), "--format", "json")
+        self.assertEqual(code, 0, err)
+        self.assertNotEqual(json.loads(stdout)["N"], n_fill)
 
     def test_usage_errors(self):
         code, _, err = run("betti", self.torus)

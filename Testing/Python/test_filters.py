@@ -39,6 +39,26 @@ class BettiFilterTest(unittest.TestCase):
         self.assertEqual(fd.GetArray("Threshold").GetValue(0), 50)
         self.assertEqual(fd.GetAbstractArray("TopoRootVersion").GetValue(0), toporoot.__version__)
 
+    def test_bit_array_mask(self):
+        """A vtkBitArray (outside vtkTemplateMacro's types) is read, not skipped."""
+        from vtkmodules.vtkCommonCore import vtkBitArray
+        image = torus_image()
+        values = image.GetPointData().GetScalars()
+        bits = vtkBitArray()
+        bits.SetName("mask")
+        bits.SetNumberOfTuples(values.GetNumberOfTuples())
+        for i in range(values.GetNumberOfTuples()):
+            bits.SetValue(i, 1 if values.GetValue(i) > 50 else 0)
+        mask = vtkImageData()
+        mask.CopyStructure(image)
+        mask.GetPointData().SetScalars(bits)
+        f = betti_filter(mask, 0.5)
+        errors = ErrorCatcher(f)
+        f.Update()
+        self.assertEqual(errors.messages, [])
+        row = toporoot.table_row(f.GetOutput())
+        self.assertEqual((row["Beta0"], row["Beta1"], row["Beta2"]), (1, 1, 0))
+
     def test_threshold_selects_shape(self):
         # Below the background value every voxel is in the shape: reported, not computed.
         f = betti_filter(torus_image(), 5)

@@ -131,6 +131,26 @@ class SimplifyOracleTest(unittest.TestCase):
         self.assertFalse((label & (values < 0.45)).any())
 
 
+class AutomaticThresholdTest(unittest.TestCase):
+    def test_float_data_gets_fills(self):
+        """On a [0, 1] float volume the automatic N lies below S (a level is
+        1/255 of the range there), so fills exist; before, N was S."""
+        values = smooth_volume(9, (30, 28, 26))
+        values = numpy.where(values < 0.47, 0.0, values)  # a dark background, the mode, as in CT
+        values = (values / values.max()).astype(numpy.float32)
+        s = float(numpy.quantile(values[values > 0], 0.5))
+        f, errors = simplify(toporoot.image_from_array(values), s)
+        self.assertEqual(errors, [])
+        out = f.GetOutput()
+        n = out.GetFieldData().GetArray("NeighbourhoodThreshold").GetValue(0)
+        self.assertLess(n, s)
+        self.assertGreater(field(out, "CandidateVoxels")[2], 0)  # fill voxels
+        # The same segmentation as the volume scaled by 1000 (any scale).
+        g, errors = simplify(toporoot.image_from_array((values * 1000).astype(numpy.float32)), s * 1000)
+        self.assertEqual(errors, [])
+        numpy.testing.assert_array_equal(as_array(out, "Label"), as_array(g.GetOutput(), "Label"))
+
+
 class BadInputTest(unittest.TestCase):
     def assertError(self, image, fragment, **kwargs):
         f, errors = simplify(image, **kwargs)
