@@ -193,6 +193,37 @@ void simplePointRate(const std::string& name, const std::string& input,
   m.finish();
 }
 
+// What a caller pays: reading the 27-voxel neighbourhood out of the mask
+// and testing it, over the voxels a thinning would test.
+void simplePointRateFromMask(const LoadedMask& mask, Connectivity c)
+{
+  std::vector<int64_t> positions;
+  const GridDims& d = mask.dims;
+  for (int64_t z = 1; z + 1 < d.nz; ++z)
+    for (int64_t y = 1; y + 1 < d.ny; ++y)
+      for (int64_t x = 1; x + 1 < d.nx; ++x)
+      {
+        const NeighbourhoodCode code = interiorNeighbourhoodCode(mask.mask.data(), d, d.index(x, y, z));
+        if (code != 0 && code != neighbourhood::kAll)
+          positions.push_back(d.index(x, y, z));
+      }
+  Measurement m("simple-point/ct-boundary-from-mask", "ct-maize-root-crown boundary voxels", 0);
+  int64_t tests = 0, simple = 0;
+  do
+  {
+    for (int64_t i : positions)
+      simple += isSimplePoint(interiorNeighbourhoodCode(mask.mask.data(), d, i), c);
+    tests += static_cast<int64_t>(positions.size());
+  } while (m.seconds() < 0.5);
+  const double seconds = m.seconds();
+  m.set("connectivity", static_cast<int>(c));
+  m.set("tests", static_cast<double>(tests));
+  m.set("simple_fraction", static_cast<double>(simple) / tests);
+  m.set("tests_per_second", tests / seconds);
+  m.set("includes", std::string("neighbourhood extraction from the mask"));
+  m.finish();
+}
+
 void bettiOf(const LoadedMask& mask, Connectivity c)
 {
   Measurement m("betti", mask.name + " (threshold 15)", mask.dims.voxelCount());
@@ -296,6 +327,8 @@ int main(int argc, char** argv)
       const auto codes = boundaryCodes(ct);
       for (Connectivity c : { Connectivity::TwentySix, Connectivity::Six })
         simplePointRate("simple-point/ct-boundary", "ct-maize-root-crown boundary voxels", codes, c);
+      for (Connectivity c : { Connectivity::TwentySix, Connectivity::Six })
+        simplePointRateFromMask(ct, c);
     }
     if (wanted(o, "betti"))
       for (Connectivity c : { Connectivity::TwentySix, Connectivity::Six })

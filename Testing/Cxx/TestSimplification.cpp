@@ -340,10 +340,15 @@ TEST(Simplification, ChainGreedyIsSuboptimal)
   EXPECT_LT(global.after.total(), greedy.after.total());
 }
 
+// Where every piece is solved exactly, the global optimum is at least as good
+// as each baseline's labelling of the same graph (they are feasible for it).
+// Bridges off: bridge rounds carve different candidates after different
+// solutions, and then the baselines no longer solve the same problem.
 TEST(Simplification, GlobalNeverLosesToBaselines)
 {
   std::mt19937 rng(31);
-  for (int trial = 0; trial < 12; ++trial)
+  int compared = 0;
+  for (int trial = 0; trial < 24; ++trial)
   {
     const GridDims dims{ 20, 18, 16 };
     const std::vector<float> image = smoothNoise(dims, rng);
@@ -351,6 +356,7 @@ TEST(Simplification, GlobalNeverLosesToBaselines)
     p.shapeThreshold = 0.5;
     p.neighbourhoodThreshold = 0.47;
     p.kernelThreshold = 0.53;
+    p.bridgeRounds = 0;
     p.solver.exactLimit = 24; // every piece exact on these sizes
     std::map<SolverMode, SimplificationResult> r;
     for (SolverMode m : { SolverMode::Global, SolverMode::CutOnly, SolverMode::FillOnly, SolverMode::Greedy })
@@ -361,6 +367,7 @@ TEST(Simplification, GlobalNeverLosesToBaselines)
     const SimplificationResult& g = r.at(SolverMode::Global);
     if (g.solver.heuristicPieces)
       continue;
+    ++compared;
     for (SolverMode m : { SolverMode::CutOnly, SolverMode::FillOnly, SolverMode::Greedy })
     {
       const SimplificationResult& b = r.at(m);
@@ -369,6 +376,44 @@ TEST(Simplification, GlobalNeverLosesToBaselines)
         EXPECT_LE(g.geometricCost, b.geometricCost + 1e-6) << solverModeName(m);
     }
   }
+  EXPECT_GE(compared, 12); // of 24 (the others have a piece of more than 24 free nodes)
+}
+
+// Large pieces (local search): global is never worse than greedy, whose
+// descent is the local search's first phase, nor than the unmodified shape.
+// With bridges on, cut-only (which never carves bridges) still loses.
+TEST(Simplification, GlobalNeverLosesToGreedyOnLargePieces)
+{
+  std::mt19937 rng(41);
+  int heuristic = 0;
+  for (int trial = 0; trial < 4; ++trial)
+  {
+    const GridDims dims{ 44, 40, 36 };
+    const std::vector<float> image = smoothNoise(dims, rng);
+    SimplificationParameters p;
+    p.shapeThreshold = 0.5;
+    p.neighbourhoodThreshold = 0.46;
+    p.kernelThreshold = 0.54;
+    p.bridgeRounds = 0;
+    p.solver.timeLimitSeconds = 1e6;
+    p.solver.mode = SolverMode::Global;
+    const SimplificationResult g = simplifyTopology(image.data(), dims, kUnitSpacing, p, nullptr, nullptr, nullptr);
+    p.solver.mode = SolverMode::Greedy;
+    const SimplificationResult greedy = simplifyTopology(image.data(), dims, kUnitSpacing, p, nullptr, nullptr, nullptr);
+    heuristic += g.solver.heuristicPieces > 0;
+    EXPECT_LE(g.after.total(), greedy.after.total()) << "trial " << trial;
+    if (g.after.total() == greedy.after.total())
+      EXPECT_LE(g.geometricCost, greedy.geometricCost + 1e-6) << "trial " << trial;
+    EXPECT_LE(g.after.total(), g.before.total());
+    p.bridgeRounds = 2;
+    p.solver.mode = SolverMode::Global;
+    const SimplificationResult bridged = simplifyTopology(image.data(), dims, kUnitSpacing, p, nullptr, nullptr, nullptr);
+    p.solver.mode = SolverMode::CutOnly;
+    const SimplificationResult cut = simplifyTopology(image.data(), dims, kUnitSpacing, p, nullptr, nullptr, nullptr);
+    EXPECT_LE(bridged.after.total(), g.after.total()) << "trial " << trial;
+    EXPECT_LE(bridged.after.total(), cut.after.total()) << "trial " << trial;
+  }
+  EXPECT_GE(heuristic, 3); // the trials do reach the local search
 }
 
 // Two kernel blocks with, between them, a ring of fill voxels around a pillar

@@ -21,7 +21,11 @@ if(TOPOROOT_USE_PARAVIEW)
   add_test(NAME pvpython.plugin
     COMMAND "${TOPOROOT_PVPYTHON}" --force-offscreen-rendering
       "${CMAKE_CURRENT_SOURCE_DIR}/test_plugin.py" "${TOPOROOT_PLUGIN_FILE}")
-  set_tests_properties(pvpython.plugin PROPERTIES
+  add_test(NAME pvpython.plugin_real_data
+    COMMAND "${TOPOROOT_PVPYTHON}" --force-offscreen-rendering
+      "${CMAKE_CURRENT_SOURCE_DIR}/test_plugin.py" "${TOPOROOT_PLUGIN_FILE}" --real-data)
+  set_tests_properties(pvpython.plugin pvpython.plugin_real_data PROPERTIES
     ENVIRONMENT "${_environment}"
+    SKIP_RETURN_CODE 77
     TIMEOUT 600)
 endif()

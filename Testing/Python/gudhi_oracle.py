@@ -26,6 +26,37 @@ def gudhi_betti_closed_cubes(mask):
     return tuple(int(x) for x in b[:3])
 
 
+def euler(mask, connectivity):
+    """Euler characteristic by counting the cells of the shape's cubical complex
+    directly (numpy, independent of the library under test):
+    26: the union of closed voxel cubes; a cell (vertex, edge, square, cube of
+    the voxel grid's corner lattice) belongs to it when one of the voxels
+    around it does. 6: the complex on voxel centres; a cell belongs to it when
+    all its corner voxels do."""
+    m = numpy.asarray(mask, dtype=bool)
+    chi = 0
+    for offsets in ((0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1),
+                    (1, 1, 0), (1, 0, 1), (0, 1, 1), (1, 1, 1)):
+        # Cells spanned along the axes where offsets is 1 ...
+        dim = sum(offsets)
+        if connectivity == 26:
+            # ... around which the voxels of a 2 x ... block (the axes where
+            # offsets is 0) are OR-ed: a corner lattice cell touches them.
+            p = numpy.pad(m, 1)
+            cell = numpy.zeros(tuple(n - 1 + o for n, o in zip(p.shape, offsets)), dtype=bool)
+            for shift in numpy.ndindex(*(2 - o for o in offsets)):
+                sl = tuple(slice(s_, s_ + c) for s_, c in zip(shift, cell.shape))
+                cell |= p[sl]
+        else:
+            # ... whose 2^dim voxels all belong to the shape.
+            cell = numpy.ones(tuple(n - o for n, o in zip(m.shape, offsets)), dtype=bool)
+            for shift in numpy.ndindex(*(o + 1 for o in offsets)):
+                sl = tuple(slice(s_, s_ + c) for s_, c in zip(shift, cell.shape))
+                cell &= m[sl]
+        chi += (-1) ** dim * int(numpy.count_nonzero(cell))
+    return chi
+
+
 def betti(mask, connectivity):
     if connectivity == 26:
         return gudhi_betti_closed_cubes(mask)

@@ -8,6 +8,7 @@ import numpy
 
 import toporoot
 from gudhi_oracle import betti as oracle
+from gudhi_oracle import euler as euler_by_cell_count
 from toporoot_testing import run_tests
 
 CASES_PER_CONNECTIVITY = 250
@@ -46,7 +47,12 @@ class OracleTest(unittest.TestCase):
             self.assertEqual(got, expected,
                              "case %d shape %s density %.2f connectivity %d"
                              % (case, shape, density, connectivity))
-            self.assertEqual(euler, got[0] - got[1] + got[2])
+            # Our chi (2 x 2 x 2 block table) against a direct count of the
+            # complex's cells, and GUDHI's Betti numbers against that count
+            # (Euler-Poincare: a check of the oracle itself).
+            counted = euler_by_cell_count(mask, connectivity)
+            self.assertEqual(euler, counted, "case %d connectivity %d" % (case, connectivity))
+            self.assertEqual(expected[0] - expected[1] + expected[2], counted)
             for i in range(3):
                 nontrivial[i] += expected[i] > (1 if i == 0 else 0)
         # The random cases must exercise islands, handles and cavities.

@@ -108,11 +108,25 @@ class BettiFilterTest(unittest.TestCase):
         self.assertTrue(any("no scalar array" in m for m in errors.messages), errors.messages)
 
     def test_input_is_not_modified(self):
+        """Every filter leaves every value of its input as it was."""
+        from vtkmodules.util import numpy_support
         image = torus_image()
-        before = image.GetPointData().GetScalars().GetValue(0)
+        before = numpy_support.vtk_to_numpy(image.GetPointData().GetScalars()).copy()
         mtime = image.GetMTime()
-        betti_filter(image, 50).Update()
-        self.assertEqual(image.GetPointData().GetScalars().GetValue(0), before)
+        filters = [betti_filter(image, 50)]
+        for make in (toporoot.vtkTopologicalSimplification, toporoot.vtkHollowStemFill):
+            f = make()
+            f.SetInputData(image)
+            f.SetShapeThreshold(50)
+            filters.append(f)
+        skeleton = toporoot.vtkRootSkeleton()
+        skeleton.SetInputData(image)
+        filters.append(skeleton)
+        for f in filters:
+            f.Update()
+            after = numpy_support.vtk_to_numpy(image.GetPointData().GetScalars())
+            self.assertTrue(numpy.array_equal(before, after), f.GetClassName())
+            self.assertEqual(image.GetPointData().GetNumberOfArrays(), 1, f.GetClassName())
         self.assertEqual(image.GetMTime(), mtime)
 
     def test_cell_data_scalars(self):

@@ -1,11 +1,14 @@
-"""The ParaView plugin in pvpython: proxy definitions and a run on a torus.
+"""The ParaView plugin in pvpython: proxy definitions, and every filter run
+through its proxy on generated images; with --real-data, the root filters on a
+crop of the CT scan instead (exit code 77, skipped, without the data).
 
-usage: pvpython test_plugin.py <path to TopoRoot.so>
+usage: pvpython test_plugin.py <path to TopoRoot.so> [--real-data]
 """
+import os
 import sys
 
 from paraview import servermanager
-from paraview.simple import LoadPlugin, ProgrammableSource
+from paraview.simple import ExtractSubset, LoadPlugin, OutputPort, ProgrammableSource
 
 plugin = sys.argv[1]
 LoadPlugin(plugin, remote=False, ns=globals())
@@ -43,47 +46,101 @@ for name, label in (("TopoRootTopologicalSimplification", "TopoRoot Topological 
         check(menu is not None and menu.GetAttribute("category") == "TopoRoot",
               "%s is in the TopoRoot menu category" % name)
 
-# A torus voxelised by a programmable source, through the plugin's filter.
-source = ProgrammableSource(OutputDataSetType="vtkImageData")
-source.ScriptRequestInformation = """
+
+
+def programmable_image(expression, name, extent):
+    """A vtkImageData source computing `expression` (numpy, on x, y, z) as point array `name`."""
+    source = ProgrammableSource(OutputDataSetType="vtkImageData")
+    source.ScriptRequestInformation = """
 from paraview import util
-util.SetOutputWholeExtent(self, [0, 39, 0, 39, 0, 15])
-"""
-source.Script = """
+util.SetOutputWholeExtent(self, [0, %d, 0, %d, 0, %d])
+""" % tuple(n - 1 for n in extent)
+    source.Script = """
 import numpy
 from vtkmodules.util import numpy_support
-x, y, z = numpy.mgrid[0:40, 0:40, 0:16]
-rho = numpy.hypot(x - 19.5, y - 19.5) - 12
-mask = (rho ** 2 + (z - 7.5) ** 2 <= 4.5 ** 2).astype(numpy.uint8)
+x, y, z = numpy.mgrid[0:%d, 0:%d, 0:%d]
+values = %s
 out = self.GetOutput()
-out.SetDimensions(40, 40, 16)
-a = numpy_support.numpy_to_vtk(mask.transpose(2, 1, 0).ravel(), deep=True)
-a.SetName("Mask")
+out.SetDimensions(%d, %d, %d)
+a = numpy_support.numpy_to_vtk(values.transpose(2, 1, 0).ravel(), deep=True)
+a.SetName("%s")
 out.GetPointData().SetScalars(a)
-"""
-betti = TopoRootBettiNumbers(Input=source)  # noqa: F821 (defined by LoadPlugin)
-betti.Scalars = ["POINTS", "Mask"]
-betti.Threshold = 0.5
-betti.Connectivity = 26
-betti.UpdatePipeline()
-table = servermanager.Fetch(betti)
-values = [table.GetValueByName(0, c).ToInt() for c in ("Beta0", "Beta1", "Beta2")]
-check(values == [1, 1, 0], "torus Betti numbers are 1 1 0, got %s" % values)
-check(table.GetFieldData().GetArray("BettiNumbers") is not None, "field data holds BettiNumbers")
+""" % (tuple(extent) + (expression,) + tuple(extent) + (name,))
+    return source
 
-betti.Connectivity = 6
-betti.UpdatePipeline()
-table = servermanager.Fetch(betti)
-values = [table.GetValueByName(0, c).ToInt() for c in ("Beta0", "Beta1", "Beta2")]
-check(values == [1, 1, 0], "torus Betti numbers (6-connected) are 1 1 0, got %s" % values)
 
-# Both root filters on a small crop of the real CT scan (skipped without the data).
-import os  # noqa: E402
-from paraview.simple import ExtractSubset, OutputPort  # noqa: E402
+def run_generated():
+    # A torus through the Betti filter, both connectivities.
+    source = programmable_image(
+        "(((numpy.hypot(x - 19.5, y - 19.5) - 12) ** 2 + (z - 7.5) ** 2 <= 4.5 ** 2)).astype(numpy.uint8)",
+        "Mask", (40, 40, 16))
+    betti = TopoRootBettiNumbers(Input=source)  # noqa: F821 (defined by LoadPlugin)
+    betti.Scalars = ["POINTS", "Mask"]
+    betti.Threshold = 0.5
+    betti.Connectivity = 26
+    betti.UpdatePipeline()
+    table = servermanager.Fetch(betti)
+    values = [table.GetValueByName(0, c).ToInt() for c in ("Beta0", "Beta1", "Beta2")]
+    check(values == [1, 1, 0], "torus Betti numbers are 1 1 0, got %s" % values)
+    check(table.GetFieldData().GetArray("BettiNumbers") is not None, "field data holds BettiNumbers")
+    betti.Connectivity = 6
+    betti.UpdatePipeline()
+    table = servermanager.Fetch(betti)
+    values = [table.GetValueByName(0, c).ToInt() for c in ("Beta0", "Beta1", "Beta2")]
+    check(values == [1, 1, 0], "torus Betti numbers (6-connected) are 1 1 0, got %s" % values)
 
-data = os.environ.get("TOPOROOT_DATA_DIR", "")
-ct = os.path.join(data, "ct-maize-root-crown")
-if os.path.isdir(ct):
+    # A grayscale tube (wall 100) with a dark core (40) closed by caps at 60,
+    # and beside it a bar (100) joined to the wall by a dim connector (60):
+    # hollow fill, simplification (joins the bar) and skeleton by their proxies.
+    r = "numpy.hypot(x - 12, y - 12)"
+    bar = "(abs(y - 12) <= 1) & (abs(z - 20) <= 1)"
+    tube = ("numpy.select([({r} <= 3.5) & (z >= 4) & (z < 36),"
+            " ({r} <= 6.5) & (z >= 2) & (z < 38) & ({r} > 3.5),"
+            " ({r} <= 3.5) & (z >= 2) & (z < 38),"
+            " (x >= 20) & (x <= 27) & {bar},"
+            " (x >= 18) & (x <= 19) & {bar}],"
+            " [40, 100, 60, 100, 60], 5).astype(numpy.uint8)").format(r=r, bar=bar)
+    gray = programmable_image(tube, "Intensity", (32, 24, 40))
+    hollow = TopoRootHollowStemFill(Input=gray)  # noqa: F821
+    hollow.Scalars = ["POINTS", "Intensity"]
+    hollow.ShapeThreshold = 80
+    hollow.AutomaticNeighbourhoodThreshold = 0
+    hollow.NeighbourhoodThreshold = 50
+    hollow.UpdatePipeline()
+    filled = servermanager.Fetch(hollow)
+    check(filled.GetFieldData().GetArray("VoidsFilled").GetValue(0) == 1, "the tube's hollow is filled")
+    simplify = TopoRootTopologicalSimplification(Input=hollow)  # noqa: F821
+    simplify.Scalars = ["POINTS", "Intensity"]
+    simplify.ShapeThreshold = 80
+    simplify.AutomaticNeighbourhoodThreshold = 0
+    simplify.NeighbourhoodThreshold = 50
+    simplify.AutomaticKernelThreshold = 0
+    simplify.KernelThreshold = 90
+    simplify.UpdatePipeline()
+    seg = servermanager.Fetch(simplify, idx=0)
+    fd = seg.GetFieldData()
+    before = [int(fd.GetArray("BettiBefore").GetComponent(0, i)) for i in range(3)]
+    after = [int(fd.GetArray("BettiAfter").GetComponent(0, i)) for i in range(3)]
+    print("generated tube: Betti before", before, "after", after)
+    check(before == [2, 0, 0], "tube and bridge arm are two components, got %s" % before)
+    check(after == [1, 0, 0], "simplified to one component without handles, got %s" % after)
+    check(seg.GetPointData().GetArray("Label") is not None, "segmentation has Label")
+    check(fd.GetAbstractArray("Mode").GetValue(0) == "global", "field data records the mode")
+    candidates = servermanager.Fetch(simplify, idx=1)
+    check(candidates.GetPointData().GetArray("Candidate") is not None, "candidate map output")
+    skeleton = TopoRootRootSkeleton(Input=OutputPort(simplify, 0))  # noqa: F821
+    skeleton.Mask = ["POINTS", "Label"]
+    skeleton.UpdatePipeline()
+    lines = servermanager.Fetch(skeleton)
+    sfd = lines.GetFieldData()
+    check(sfd.GetArray("Components").GetValue(0) == 1, "skeleton of the tube is connected")
+    check(sfd.GetArray("Cycles").GetValue(0) == 0, "skeleton has no cycle")
+    check(lines.GetNumberOfCells() >= 1 and lines.GetPointData().GetArray("Radius") is not None,
+          "skeleton has branches with Radius")
+
+
+def run_real_data(ct):
+    """The root filters on a small crop of the real CT scan."""
     stack = TopoRootImageStackReader(FileName=ct)  # noqa: F821
     crop = ExtractSubset(Input=stack, VOI=[120, 219, 60, 159, 0, 79])
     hollow = TopoRootHollowStemFill(Input=crop)  # noqa: F821
@@ -122,9 +179,16 @@ if os.path.isdir(ct):
           "components", sfd.GetArray("Components").GetValue(0), "cycles", sfd.GetArray("Cycles").GetValue(0))
     check(sfd.GetArray("Components").GetValue(0) == after[0], "skeleton components = b0 of the segmentation")
     check(lines.GetPointData().GetArray("Radius") is not None, "skeleton has Radius")
-else:
-    print("SKIPPED part: real CT data not found at", ct)
 
+
+if "--real-data" in sys.argv:
+    ct = os.path.join(os.environ.get("TOPOROOT_DATA_DIR", ""), "ct-maize-root-crown")
+    if not os.path.isdir(ct):
+        print("SKIPPED: real CT data not found at", ct)
+        sys.exit(77)
+    run_real_data(ct)
+else:
+    run_generated()
 if failures:
     sys.exit(1)
 print("plugin test passed")

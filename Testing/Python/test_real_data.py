@@ -1,4 +1,6 @@
 """Reading the real data of ../shared/data (skipped where it is absent)."""
+import os
+import sys
 import unittest
 
 import toporoot
@@ -18,6 +20,28 @@ class RealDataTest(unittest.TestCase):
         lo, hi = image.GetPointData().GetScalars().GetRange()
         self.assertLess(lo, 15)
         self.assertGreater(hi, 15)
+
+    def test_components_lower_bound(self):
+        """The README's bound b0 >= 16 for the crown at N = 11, K = 19
+        (Benchmarks/lower_bound.py, scipy) and the kernel test behind it."""
+        import numpy
+        from vtkmodules.util import numpy_support
+        sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "Benchmarks"))
+        from lower_bound import components_lower_bound
+        reader = toporoot.vtkImageStackReader()
+        reader.SetFileName(require_data("ct-maize-root-crown"))
+        reader.Update()
+        image = reader.GetOutput()
+        nx, ny, nz = image.GetDimensions()
+        values = numpy_support.vtk_to_numpy(image.GetPointData().GetScalars()).reshape(nz, ny, nx)
+        self.assertEqual(components_lower_bound(values, 11, 19), 16)
+        # Two kernels in separate neighbourhood components stay apart; one
+        # kernel-free component does not count.
+        toy = numpy.zeros((5, 5, 9))
+        toy[1:4, 1:4, 0:2] = 20
+        toy[1:4, 1:4, 3:5] = 20
+        toy[1:4, 1:4, 6:8] = 12
+        self.assertEqual(components_lower_bound(toy, 11, 19), 2)
 
     def test_volumes(self):
         expected = {
