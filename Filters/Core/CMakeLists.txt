@@ -4,6 +4,8 @@ add_library(TopoRootCore STATIC
   BettiNumbers.cpp
   BridgeCandidates.cpp
   ConnectedComponents.cpp
+  ConvexHull.cpp
+  CycleBreaking.cpp
   CurveSkeleton.cpp
   DistanceTransform.cpp
   FileSeries.cpp
@@ -18,10 +20,16 @@ add_library(TopoRootCore STATIC
   Morphology.cpp
   PieceDecomposition.cpp
   PieceState.cpp
+  PointGraph.cpp
+  RootHierarchy.cpp
   RootPhantom.cpp
+  RootSkeleton.cpp
+  RootTraits.cpp
   SimplePoint.cpp
   SimplificationCandidates.cpp
+  SkeletonBranches.cpp
   SkeletonGraph.cpp
+  StemDetection.cpp
   TopologicalSimplification.cpp
   TopologyGraph.cpp
   TopologyPreservingFront.cpp
@@ -47,7 +55,9 @@ if(NOT TOPOROOT_CORE_ONLY)
   # fixtures (AnalyticShapes.h) and the demo's phantom (RootPhantom.h) stay
   # out, as do the solver's internal units.
   install(FILES
-    BettiNumbers.h ConnectedComponents.h CurveSkeleton.h DistanceTransform.h FileSeries.h
+    BettiNumbers.h ConnectedComponents.h ConvexHull.h CurveSkeleton.h CycleBreaking.h
+    DistanceTransform.h FileSeries.h PointGraph.h RootHierarchy.h RootSkeleton.h RootTraits.h
+    SkeletonBranches.h StemDetection.h
     GeometricCost.h Grid.h Histogram.h HollowStemFill.h LabellingProblem.h LabellingSolver.h
     Morphology.h Parallel.h Progress.h SimplePoint.h SimplificationCandidates.h
     TopologicalSimplification.h TopologyGraph.h TopologyPreservingFront.h UnionFind.h

@@ -1,6 +1,7 @@
 // Disjoint sets over 0..n-1 with path halving; the smaller index becomes the root.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <numeric>
 #include <vector>

@@ -8,6 +8,7 @@ add_executable(TopoRootCoreTests
   TestCurveSkeleton.cpp
   TestFileSeries.cpp
   TestLabellingSolver.cpp
+  TestRootArchitecture.cpp
   TestSimplification.cpp
   TestSimplePoint.cpp)
 target_link_libraries(TopoRootCoreTests PRIVATE toporoot::Core GTest::gtest_main)

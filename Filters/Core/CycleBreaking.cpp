@@ -1,0 +1,227 @@
+#include "CycleBreaking.h"
+
+#include "PointGraph.h"
+#include "SkeletonBranches.h"
+#include "UnionFind.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+
+namespace toporoot
+{
+namespace
+{
+struct Arc
+{
+  int32_t junction;  // point id
+  int32_t branch;    // index
+  bool atFront;      // which end of the branch
+  Point3 tangent;    // unit, along the branch towards the junction
+  double weight = 0;
+  bool forced = false; // on the stem path
+};
+
+// Unit direction, along the branch, into its end (front or back): from the
+// point about `reach` away along the branch to the end point.
+Point3 tangentInto(const RootSkeleton& s, const std::vector<int32_t>& branch, bool front, double reach)
+{
+  const int32_t end = front ? branch.front() : branch.back();
+  int32_t from = end;
+  double along = 0;
+  for (size_t k = 1; k < branch.size(); ++k)
+  {
+    const int32_t a = front ? branch[k - 1] : branch[branch.size() - k];
+    const int32_t b = front ? branch[k] : branch[branch.size() - 1 - k];
+    along += distance(s.points[a], s.points[b]);
+    from = b;
+    if (along >= reach)
+      break;
+  }
+  Point3 t{ s.points[end][0] - s.points[from][0], s.points[end][1] - s.points[from][1],
+    s.points[end][2] - s.points[from][2] };
+  const double norm = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
+  if (norm > 0)
+    for (double& c : t)
+      c /= norm;
+  return t;
+}
+
+double medianEdgeLength(const RootSkeleton& s)
+{
+  std::vector<double> lengths;
+  for (const auto& line : s.polylines)
+    for (size_t i = 1; i < line.size(); ++i)
+      lengths.push_back(distance(s.points[line[i - 1]], s.points[line[i]]));
+  if (lengths.empty())
+    return 0;
+  std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
+  return lengths[lengths.size() / 2];
+}
+} // namespace
+
+CycleBreakingResult breakCycles(const RootSkeleton& s, const CycleBreakingParameters& p)
+{
+  validateSkeleton(s);
+  if (!(p.lambda >= 0) || !std::isfinite(p.lambda))
+    throw std::invalid_argument("lambda (the weight of the distance to the stem) must be a number >= 0");
+  CycleBreakingResult r;
+  const int32_t n = s.pointCount();
+  const PointGraph g(s);
+  int32_t count = 0;
+  const std::vector<int32_t> component = g.components(count);
+  r.components = count;
+  // The longest component.
+  std::vector<double> length(count, 0);
+  for (int32_t a = 0; a < n; ++a)
+    g.forEachNeighbour(a, [&](int32_t b, double l) {
+      if (a < b)
+        length[component[a]] += l;
+    });
+  const int32_t kept = static_cast<int32_t>(std::max_element(length.begin(), length.end()) - length.begin());
+  std::vector<uint8_t> inKept(n, 0);
+  int64_t keptPoints = 0, keptEdges = 0;
+  for (int32_t a = 0; a < n; ++a)
+    if (component[a] == kept)
+    {
+      inKept[a] = 1;
+      ++keptPoints;
+      keptEdges += g.degree(a);
+    }
+  keptEdges /= 2;
+  r.lengthKept = length[kept];
+  r.lengthDropped = std::accumulate(length.begin(), length.end(), 0.0) - length[kept];
+  r.componentsDropped = count - 1;
+  r.cyclesBefore = keptEdges - keptPoints + 1;
+
+  const std::vector<std::vector<int32_t>> branches = splitIntoBranches(g, inKept);
+  r.branches = static_cast<int64_t>(branches.size());
+  if (!p.taproot)
+    r.stem = detectStems(s, g, inKept, p.stem);
+
+  // Stem-path points, and each junction's distance to the nearest of them.
+  std::vector<uint8_t> onStem(n, 0);
+  std::vector<int32_t> stemPoints;
+  for (const auto& path : r.stem.paths)
+    for (int32_t q : path)
+    {
+      onStem[q] = 1;
+      stemPoints.push_back(q);
+    }
+  std::vector<int32_t> junctionOf(n, -1); // point -> junction index
+  std::vector<int32_t> junctionPoints;
+  for (int32_t a = 0; a < n; ++a)
+    if (inKept[a] && g.degree(a) >= 3)
+    {
+      junctionOf[a] = static_cast<int32_t>(junctionPoints.size());
+      junctionPoints.push_back(a);
+    }
+  // A ring without junctions has an anchor (degree 2) at both ends of its branch.
+  for (const auto& b : branches)
+    for (int32_t end : { b.front(), b.back() })
+      if (junctionOf[end] < 0 && g.degree(end) >= 2)
+      {
+        junctionOf[end] = static_cast<int32_t>(junctionPoints.size());
+        junctionPoints.push_back(end);
+      }
+  r.junctions = static_cast<int64_t>(junctionPoints.size());
+  std::vector<double> stemDistance(junctionPoints.size(), 0);
+  double farthest = 0;
+  if (!stemPoints.empty())
+    for (size_t j = 0; j < junctionPoints.size(); ++j)
+    {
+      double d = std::numeric_limits<double>::infinity();
+      for (int32_t q : stemPoints)
+        d = std::min(d, distance(s.points[junctionPoints[j]], s.points[q]));
+      stemDistance[j] = d;
+      farthest = std::max(farthest, d);
+    }
+
+  // Arcs and their weights (Eq. 3.2, 3.3).
+  const double spacing = medianEdgeLength(s);
+  std::vector<Arc> arcs;
+  std::vector<std::vector<int>> arcsAt(junctionPoints.size());
+  for (size_t b = 0; b < branches.size(); ++b)
+  {
+    const auto& branch = branches[b];
+    bool branchOnStem = true;
+    for (int32_t q : branch)
+      branchOnStem = branchOnStem && onStem[q];
+    for (bool front : { true, false })
+    {
+      const int32_t end = front ? branch.front() : branch.back();
+      if (junctionOf[end] < 0)
+        continue;
+      Arc a;
+      a.junction = end;
+      a.branch = static_cast<int32_t>(b);
+      a.atFront = front;
+      a.tangent = tangentInto(s, branch, front, 2 * s.radius[end] + 2 * spacing);
+      a.forced = branchOnStem && onStem[end];
+      arcsAt[junctionOf[end]].push_back(static_cast<int>(arcs.size()));
+      arcs.push_back(a);
+    }
+  }
+  for (Arc& a : arcs)
+  {
+    const int32_t j = junctionOf[a.junction];
+    double angle = 2;
+    for (int other : arcsAt[j])
+    {
+      const Arc& o = arcs[other];
+      if (&o == &a)
+        continue;
+      angle = std::min(angle,
+        1 + a.tangent[0] * o.tangent[0] + a.tangent[1] * o.tangent[1] + a.tangent[2] * o.tangent[2]);
+    }
+    const double dis = farthest > 0 ? stemDistance[j] / farthest : 0;
+    a.weight = a.forced ? -1 : std::max(0.0, angle) + p.lambda * dis;
+  }
+  r.arcs = static_cast<int64_t>(arcs.size());
+
+  // Kruskal over the bipartite graph: junctions 0..J-1, branches J.. .
+  std::vector<int> order(arcs.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return arcs[x].weight < arcs[y].weight; });
+  const int32_t J = static_cast<int32_t>(junctionPoints.size());
+  UnionFind uf(static_cast<size_t>(J) + branches.size());
+  std::vector<uint8_t> keep(arcs.size(), 0);
+  for (int k : order)
+    keep[k] = uf.unite(junctionOf[arcs[k].junction], J + arcs[k].branch);
+
+  // The tree: detached ends get a copy of their junction point.
+  r.tree.points = s.points;
+  r.tree.radius = s.radius;
+  r.sourcePoint.resize(n);
+  std::iota(r.sourcePoint.begin(), r.sourcePoint.end(), 0);
+  r.tree.polylines = branches;
+  for (size_t k = 0; k < arcs.size(); ++k)
+  {
+    if (keep[k])
+      continue;
+    const Arc& a = arcs[k];
+    const int32_t copy = r.tree.pointCount();
+    r.tree.points.push_back(s.points[a.junction]);
+    r.tree.radius.push_back(s.radius[a.junction]);
+    r.sourcePoint.push_back(a.junction);
+    auto& line = r.tree.polylines[a.branch];
+    (a.atFront ? line.front() : line.back()) = copy;
+    ++r.arcsDetached;
+  }
+
+  // The promise, checked: one component, no cycle.
+  const PointGraph tree(r.tree);
+  int32_t treeComponents = 0;
+  tree.components(treeComponents);
+  int64_t used = 0;
+  for (int32_t a = 0; a < tree.pointCount(); ++a)
+    used += tree.degree(a) > 0;
+  if (treeComponents != 1 || tree.edgeCount() != used - 1)
+    throw std::logic_error("cycle breaking left " + std::to_string(treeComponents) + " components and " +
+      std::to_string(tree.edgeCount() - used + treeComponents) + " cycles");
+  return r;
+}
+
+} // namespace toporoot

@@ -1,0 +1,306 @@
+#include "RootHierarchy.h"
+
+#include "PointGraph.h"
+#include "SkeletonBranches.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace toporoot
+{
+namespace
+{
+struct Branch
+{
+  std::vector<int32_t> points; // from its start (base or junction) to its end
+  int parent = -1;             // branch index, or -1 when it starts on the base set
+  std::vector<int> children;
+  double length = 0;
+  int depth = 0;          // d(b) of the thesis
+  double reach = 0;       // l(b)
+  int associated = -1;    // the child continuing the same root
+  int level = 0;
+  int root = -1;
+};
+
+Point3 unit(Point3 v)
+{
+  const double norm = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  if (norm > 0)
+    for (double& c : v)
+      c /= norm;
+  return v;
+}
+
+double dot(const Point3& a, const Point3& b)
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+// The primary root of a taproot system: from the end point nearest the
+// thickest point (geodesically) to the point farthest from it.
+std::vector<int32_t> primaryRoot(const RootSkeleton& s, const PointGraph& g)
+{
+  int32_t thickest = -1;
+  for (int32_t q = 0; q < s.pointCount(); ++q)
+    if (g.degree(q) > 0 && (thickest < 0 || s.radius[q] > s.radius[thickest]))
+      thickest = q;
+  const std::vector<double> fromThickest = g.distancesFrom({ thickest }, {});
+  int32_t top = -1;
+  for (int32_t q = 0; q < s.pointCount(); ++q)
+    if (g.degree(q) == 1 && (top < 0 || fromThickest[q] < fromThickest[top]))
+      top = q;
+  if (top < 0)
+    top = thickest;
+  std::vector<int32_t> previous;
+  const std::vector<double> fromTop = g.distancesFrom({ top }, {}, &previous);
+  int32_t tip = top;
+  for (int32_t q = 0; q < s.pointCount(); ++q)
+    if (std::isfinite(fromTop[q]) && fromTop[q] > fromTop[tip])
+      tip = q;
+  std::vector<int32_t> path;
+  for (int32_t q = tip; q >= 0; q = previous[q])
+    path.push_back(q);
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+} // namespace
+
+HierarchyResult computeHierarchy(const RootSkeleton& s, const HierarchyParameters& p)
+{
+  validateSkeleton(s);
+  const int32_t n = s.pointCount();
+  const PointGraph g(s);
+  int32_t components = 0;
+  g.components(components);
+  int64_t used = 0;
+  for (int32_t q = 0; q < n; ++q)
+    used += g.degree(q) > 0;
+  const int64_t cycles = g.edgeCount() - used + components;
+  if (components != 1 || cycles != 0)
+    throw std::invalid_argument("the skeleton is not a tree (" + std::to_string(components) + " components, " +
+      std::to_string(cycles) + " cycles): break its cycles first");
+
+  HierarchyResult r;
+  r.level.assign(n, -1);
+  r.rootId.assign(n, -1);
+  // The base set: stem regions, or the primary root.
+  std::vector<int32_t> baseOf(n, -1); // the base root (stem or primary) a point belongs to
+  if (p.taproot)
+  {
+    HierarchyRoot primary;
+    primary.id = 0;
+    primary.level = 1;
+    primary.points = primaryRoot(s, g);
+    for (int32_t q : primary.points)
+      baseOf[q] = 0;
+    r.roots.push_back(std::move(primary));
+  }
+  else
+  {
+    const StemResult stems = detectStems(s, g, {}, p.stem);
+    baseOf = stems.stemOf;
+    for (size_t k = 0; k < stems.paths.size(); ++k)
+    {
+      HierarchyRoot stem;
+      stem.id = static_cast<int32_t>(k);
+      stem.level = 0;
+      stem.points = stems.paths[k];
+      r.roots.push_back(std::move(stem));
+    }
+    r.stems = static_cast<int32_t>(stems.paths.size());
+  }
+  const int baseLevel = p.taproot ? 1 : 0;
+  for (int32_t q = 0; q < n; ++q)
+    if (baseOf[q] >= 0)
+    {
+      r.level[q] = baseLevel;
+      r.rootId[q] = baseOf[q];
+    }
+  // Growth direction.
+  const bool given = p.growth[0] != 0 || p.growth[1] != 0 || p.growth[2] != 0;
+  if (given)
+  {
+    r.growth = unit(p.growth);
+    r.growthFromSkeleton = false;
+  }
+  else
+  {
+    const auto& first = r.roots[0].points;
+    const Point3& a = s.points[first.front()];
+    const Point3& b = s.points[first.back()];
+    r.growth = unit({ b[0] - a[0], b[1] - a[1], b[2] - a[2] });
+  }
+
+  // Branches of the forest hanging off the base set, parents before children.
+  std::vector<Branch> branches;
+  std::vector<uint8_t> seen(n, 0);
+  for (int32_t q = 0; q < n; ++q)
+    seen[q] = baseOf[q] >= 0;
+  struct Start
+  {
+    int32_t from, first;
+    int parent;
+  };
+  std::vector<Start> stack;
+  for (int32_t q = n - 1; q >= 0; --q)
+    if (baseOf[q] >= 0)
+      g.forEachNeighbour(q, [&](int32_t t, double) {
+        if (baseOf[t] < 0)
+          stack.push_back({ q, t, -1 });
+      });
+  std::reverse(stack.begin(), stack.end());
+  for (size_t next = 0; next < stack.size(); ++next)
+  {
+    const Start start = stack[next];
+    Branch b;
+    b.parent = start.parent;
+    b.points = { start.from };
+    int32_t previous = start.from, current = start.first;
+    for (;;)
+    {
+      seen[current] = 1;
+      b.length += distance(s.points[previous], s.points[current]);
+      b.points.push_back(current);
+      std::vector<int32_t> children;
+      g.forEachNeighbour(current, [&](int32_t t, double) {
+        if (t != previous && !seen[t])
+          children.push_back(t);
+      });
+      if (children.size() != 1)
+      {
+        const int id = static_cast<int>(branches.size());
+        for (int32_t c : children)
+          stack.push_back({ current, c, id });
+        break;
+      }
+      previous = current;
+      current = children[0];
+    }
+    if (b.parent >= 0)
+      branches[b.parent].children.push_back(static_cast<int>(branches.size()));
+    branches.push_back(std::move(b));
+  }
+
+  // Bottom-up: each parent continues into its deepest child (ties: the one
+  // reaching farthest, then the first).
+  for (int k = static_cast<int>(branches.size()) - 1; k >= 0; --k)
+  {
+    Branch& b = branches[k];
+    if (b.children.empty())
+    {
+      b.depth = 0;
+      b.reach = b.length;
+      continue;
+    }
+    int best = -1;
+    for (int c : b.children)
+      if (best < 0 || branches[c].depth > branches[best].depth ||
+        (branches[c].depth == branches[best].depth && branches[c].reach > branches[best].reach))
+        best = c;
+    b.associated = best;
+    b.depth = branches[best].depth + 1;
+    b.reach = branches[best].reach + b.length;
+  }
+  // Top-down: levels, and roots as chains of associated branches.
+  for (size_t k = 0; k < branches.size(); ++k)
+  {
+    Branch& b = branches[k];
+    if (b.parent < 0)
+      b.level = baseLevel + 1;
+    const bool continues = b.parent >= 0 && branches[b.parent].associated == static_cast<int>(k);
+    if (continues)
+    {
+      b.root = branches[b.parent].root;
+      auto& points = r.roots[b.root].points;
+      points.insert(points.end(), b.points.begin() + 1, b.points.end());
+    }
+    else
+    {
+      HierarchyRoot root;
+      root.id = static_cast<int32_t>(r.roots.size());
+      root.level = b.level;
+      root.parent = b.parent >= 0 ? branches[b.parent].root : baseOf[b.points.front()];
+      root.points = b.points;
+      b.root = root.id;
+      r.roots.push_back(std::move(root));
+    }
+    for (int c : b.children)
+      branches[c].level = c == b.associated ? b.level : b.level + 1;
+    for (size_t i = 1; i < b.points.size(); ++i)
+    {
+      r.level[b.points[i]] = b.level;
+      r.rootId[b.points[i]] = b.root;
+    }
+    r.levels = std::max(r.levels, b.level);
+  }
+  r.levels = std::max(r.levels, baseLevel);
+
+  // Renumber the non-base roots by (level, parent, base position along the
+  // growth direction), so that ids read like the hierarchy.
+  const int32_t bases = static_cast<int32_t>(p.taproot ? 1 : r.stems);
+  std::vector<int32_t> order;
+  for (int32_t k = bases; k < static_cast<int32_t>(r.roots.size()); ++k)
+    order.push_back(k);
+  // Parents must be renumbered before children are sorted by them: sort by
+  // level first, then by the parent's new id, level by level.
+  std::vector<int32_t> newId(r.roots.size(), -1);
+  for (int32_t k = 0; k < bases; ++k)
+    newId[k] = k;
+  std::stable_sort(order.begin(), order.end(),
+    [&](int32_t a, int32_t b) { return r.roots[a].level < r.roots[b].level; });
+  int32_t assigned = bases;
+  for (size_t i = 0; i < order.size();)
+  {
+    size_t j = i;
+    while (j < order.size() && r.roots[order[j]].level == r.roots[order[i]].level)
+      ++j;
+    std::stable_sort(order.begin() + i, order.begin() + j, [&](int32_t a, int32_t b) {
+      const int32_t pa = newId[r.roots[a].parent], pb = newId[r.roots[b].parent];
+      if (pa != pb)
+        return pa < pb;
+      return dot(s.points[r.roots[a].points.front()], r.growth) <
+        dot(s.points[r.roots[b].points.front()], r.growth);
+    });
+    for (size_t k = i; k < j; ++k)
+      newId[order[k]] = assigned++;
+    i = j;
+  }
+  std::vector<HierarchyRoot> renumbered(r.roots.size());
+  for (size_t k = 0; k < r.roots.size(); ++k)
+  {
+    HierarchyRoot root = std::move(r.roots[k]);
+    root.id = newId[k];
+    root.parent = root.parent >= 0 ? newId[root.parent] : -1;
+    renumbered[newId[k]] = std::move(root);
+  }
+  r.roots = std::move(renumbered);
+  for (int32_t q = 0; q < n; ++q)
+    if (r.rootId[q] >= 0)
+      r.rootId[q] = newId[r.rootId[q]];
+
+  // The stem region off the stem paths.
+  if (!p.taproot)
+  {
+    std::vector<uint8_t> inRegion(n, 0), onPath(n, 0);
+    for (int32_t q = 0; q < n; ++q)
+      inRegion[q] = baseOf[q] >= 0;
+    for (int32_t k = 0; k < r.stems; ++k)
+      for (int32_t q : r.roots[k].points)
+        onPath[q] = 1;
+    for (auto& b : splitIntoBranches(g, inRegion))
+    {
+      bool off = false;
+      for (size_t i = 1; i < b.size(); ++i)
+        off = off || !onPath[b[i]] || !onPath[b[i - 1]];
+      if (off)
+        r.stemRegion.push_back(std::move(b));
+    }
+  }
+  return r;
+}
+
+} // namespace toporoot

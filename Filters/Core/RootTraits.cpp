@@ -1,0 +1,210 @@
+#include "RootTraits.h"
+
+#include "ConvexHull.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace toporoot
+{
+namespace
+{
+constexpr double kDegrees = 180.0 / 3.14159265358979323846;
+
+double angleTo(const Point3& growth, const Point3& from, const Point3& to)
+{
+  const Point3 v{ to[0] - from[0], to[1] - from[1], to[2] - from[2] };
+  const double norm = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  if (!(norm > 0))
+    return 0;
+  const double c = (v[0] * growth[0] + v[1] * growth[1] + v[2] * growth[2]) / norm;
+  return std::acos(std::clamp(c, -1.0, 1.0)) * kDegrees;
+}
+
+// The point at arc length `at` along the polyline.
+Point3 pointAlong(const RootSkeleton& s, const std::vector<int32_t>& ids, double at)
+{
+  double walked = 0;
+  for (size_t i = 1; i < ids.size(); ++i)
+  {
+    const Point3& a = s.points[ids[i - 1]];
+    const Point3& b = s.points[ids[i]];
+    const double l = distance(a, b);
+    if (walked + l >= at && l > 0)
+    {
+      const double t = (at - walked) / l;
+      return { a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2]) };
+    }
+    walked += l;
+  }
+  return s.points[ids.back()];
+}
+
+// Mean radius by length over the polyline's points from `first` on.
+double meanRadius(const RootSkeleton& s, const std::vector<int32_t>& ids, size_t first)
+{
+  double weighted = 0, total = 0;
+  for (size_t i = first + 1; i < ids.size(); ++i)
+  {
+    const double l = distance(s.points[ids[i - 1]], s.points[ids[i]]);
+    weighted += l * 0.5 * (s.radius[ids[i - 1]] + s.radius[ids[i]]);
+    total += l;
+  }
+  if (total > 0)
+    return weighted / total;
+  return s.radius[ids[std::min(first, ids.size() - 1)]];
+}
+
+LevelTraitRow summarise(const std::string& name, int32_t level, const std::vector<const RootTraitRow*>& rows)
+{
+  LevelTraitRow g;
+  g.group = name;
+  g.level = level;
+  g.count = static_cast<int64_t>(rows.size());
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (rows.empty())
+  {
+    g.averageLength = g.averageRadius = g.averageTortuosity = nan;
+    g.averageEmergenceAngle = g.averageMidpointAngle = g.averageTipAngle = g.averageChildren = nan;
+    return g;
+  }
+  for (const RootTraitRow* r : rows)
+  {
+    g.totalLength += r->length;
+    g.averageRadius += r->radius;
+    g.averageTortuosity += r->tortuosity;
+    g.averageEmergenceAngle += r->emergenceAngle;
+    g.averageMidpointAngle += r->midpointAngle;
+    g.averageTipAngle += r->tipAngle;
+    g.averageChildren += r->children;
+  }
+  const double n = static_cast<double>(rows.size());
+  g.averageLength = g.totalLength / n;
+  g.averageRadius /= n;
+  g.averageTortuosity /= n;
+  g.averageEmergenceAngle /= n;
+  g.averageMidpointAngle /= n;
+  g.averageTipAngle /= n;
+  g.averageChildren /= n;
+  return g;
+}
+} // namespace
+
+TraitsResult computeRootTraits(const RootSkeleton& s, const HierarchyResult& h, const TraitParameters& p)
+{
+  TraitsResult t;
+  t.global.growth = h.growth;
+  for (const HierarchyRoot& root : h.roots)
+  {
+    RootTraitRow r;
+    r.id = root.id;
+    r.parent = root.parent;
+    r.level = root.level;
+    const auto& ids = root.points;
+    r.base = s.points[ids.front()];
+    r.tip = s.points[ids.back()];
+    r.length = polylineLength(s, ids);
+    const double chord = distance(r.base, r.tip);
+    r.tortuosity = chord > 0 ? r.length / chord : 1.0;
+    // A root's base point lies on its parent; stems (and a primary root) own theirs.
+    r.radius = meanRadius(s, ids, root.parent >= 0 ? 1 : 0);
+    r.emergenceAngle = angleTo(h.growth, r.base, pointAlong(s, ids, p.emergenceFraction * r.length));
+    r.midpointAngle = angleTo(h.growth, r.base, pointAlong(s, ids, p.midpointFraction * r.length));
+    r.tipAngle = angleTo(h.growth, r.base, r.tip);
+    t.roots.push_back(r);
+  }
+  for (const HierarchyRoot& root : h.roots)
+    if (root.parent >= 0)
+      ++t.roots[root.parent].children;
+
+  // Groups.
+  std::vector<const RootTraitRow*> stems, laterals, all;
+  std::vector<std::vector<const RootTraitRow*>> byLevel(static_cast<size_t>(h.levels) + 1);
+  for (const RootTraitRow& r : t.roots)
+  {
+    byLevel[r.level].push_back(&r);
+    if (r.level == 0)
+      stems.push_back(&r);
+    if (r.level >= 1)
+      all.push_back(&r);
+    if (r.level >= 2)
+      laterals.push_back(&r);
+  }
+  t.levels.push_back(summarise("stem", 0, stems));
+  for (int32_t level = 1; level <= h.levels; ++level)
+    t.levels.push_back(summarise("level " + std::to_string(level), level, byLevel[level]));
+  t.levels.push_back(summarise("laterals", -1, laterals));
+  t.levels.push_back(summarise("all roots", -1, all));
+
+  // The whole system.
+  GlobalTraits& g = t.global;
+  double stemRadiusWeighted = 0;
+  for (const RootTraitRow* r : stems)
+  {
+    g.stemLength += r->length;
+    stemRadiusWeighted += r->radius * r->length;
+  }
+  g.stemRadius = g.stemLength > 0 ? stemRadiusWeighted / g.stemLength : 0;
+  g.rootCount = static_cast<int64_t>(all.size());
+  for (const RootTraitRow* r : all)
+    g.totalLength += r->length;
+  g.averageLength = g.rootCount ? g.totalLength / g.rootCount : 0;
+  std::vector<uint8_t> used(s.points.size(), 0);
+  for (const auto& line : s.polylines)
+    for (int32_t q : line)
+      used[q] = 1;
+  std::vector<Point3> points;
+  for (size_t q = 0; q < s.points.size(); ++q)
+    if (used[q])
+      points.push_back(s.points[q]);
+  // Depth along the growth direction; width across it (an orthonormal u, v).
+  const Point3& z = h.growth;
+  Point3 u = std::abs(z[0]) < 0.9 ? Point3{ 1, 0, 0 } : Point3{ 0, 1, 0 };
+  const double d = u[0] * z[0] + u[1] * z[1] + u[2] * z[2];
+  u = { u[0] - d * z[0], u[1] - d * z[1], u[2] - d * z[2] };
+  const double nu = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+  for (double& c : u)
+    c /= nu;
+  const Point3 v{ z[1] * u[2] - z[2] * u[1], z[2] * u[0] - z[0] * u[2], z[0] * u[1] - z[1] * u[0] };
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  std::vector<std::array<double, 2>> across;
+  for (const Point3& q : points)
+  {
+    const double along = q[0] * z[0] + q[1] * z[1] + q[2] * z[2];
+    lo = std::min(lo, along);
+    hi = std::max(hi, along);
+    across.push_back({ q[0] * u[0] + q[1] * u[1] + q[2] * u[2], q[0] * v[0] + q[1] * v[1] + q[2] * v[2] });
+  }
+  g.depth = points.empty() ? 0 : hi - lo;
+  g.width = diameter2D(std::move(across));
+  g.convexHullVolume = convexHullVolume(points);
+  return t;
+}
+
+void measureSegmentation(const uint8_t* mask, const GridDims& d, const double spacing[3], GlobalTraits& out)
+{
+  int64_t voxels = 0, faces[3] = { 0, 0, 0 };
+  for (int64_t z = 0; z < d.nz; ++z)
+    for (int64_t y = 0; y < d.ny; ++y)
+      for (int64_t x = 0; x < d.nx; ++x)
+      {
+        const bool in = mask[d.index(x, y, z)] != 0;
+        voxels += in;
+        // Faces between this voxel and its lower neighbour (or the border).
+        const bool lx = x > 0 && mask[d.index(x - 1, y, z)];
+        const bool ly = y > 0 && mask[d.index(x, y - 1, z)];
+        const bool lz = z > 0 && mask[d.index(x, y, z - 1)];
+        faces[0] += in != lx;
+        faces[1] += in != ly;
+        faces[2] += in != lz;
+        faces[0] += in && x == d.nx - 1;
+        faces[1] += in && y == d.ny - 1;
+        faces[2] += in && z == d.nz - 1;
+      }
+  out.volume = static_cast<double>(voxels) * spacing[0] * spacing[1] * spacing[2];
+  out.surfaceArea = (2.0 / 3.0) *
+    (faces[0] * spacing[1] * spacing[2] + faces[1] * spacing[0] * spacing[2] + faces[2] * spacing[0] * spacing[1]);
+}
+
+} // namespace toporoot
