@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 
 namespace toporoot
 {
@@ -114,15 +115,26 @@ TraitsResult computeRootTraits(const RootSkeleton& s, const HierarchyResult& h, 
     r.tipAngle = angleTo(h.growth, r.base, r.tip);
     t.roots.push_back(r);
   }
+  std::map<int32_t, size_t> indexOf; // ids need not be positions (roots read from RSML)
+  for (size_t k = 0; k < h.roots.size(); ++k)
+    indexOf[h.roots[k].id] = k;
   for (const HierarchyRoot& root : h.roots)
-    if (root.parent >= 0)
-      ++t.roots[root.parent].children;
+  {
+    const auto parent = indexOf.find(root.parent);
+    if (parent != indexOf.end())
+      ++t.roots[parent->second].children;
+  }
 
   // Groups.
   std::vector<const RootTraitRow*> stems, laterals, all;
-  std::vector<std::vector<const RootTraitRow*>> byLevel(static_cast<size_t>(h.levels) + 1);
+  int32_t levels = h.levels;
+  for (const RootTraitRow& r : t.roots)
+    levels = std::max(levels, r.level);
+  std::vector<std::vector<const RootTraitRow*>> byLevel(static_cast<size_t>(levels) + 1);
   for (const RootTraitRow& r : t.roots)
   {
+    if (r.level < 0)
+      continue; // unassigned
     byLevel[r.level].push_back(&r);
     if (r.level == 0)
       stems.push_back(&r);
@@ -132,7 +144,7 @@ TraitsResult computeRootTraits(const RootSkeleton& s, const HierarchyResult& h, 
       laterals.push_back(&r);
   }
   t.levels.push_back(summarise("stem", 0, stems));
-  for (int32_t level = 1; level <= h.levels; ++level)
+  for (int32_t level = 1; level <= levels; ++level)
     t.levels.push_back(summarise("level " + std::to_string(level), level, byLevel[level]));
   t.levels.push_back(summarise("laterals", -1, laterals));
   t.levels.push_back(summarise("all roots", -1, all));

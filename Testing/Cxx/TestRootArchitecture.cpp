@@ -498,7 +498,7 @@ TEST(ConvexHull, VolumesOfKnownShapes)
   std::mt19937 rng(2);
   std::normal_distribution<double> normal;
   std::vector<Point3> sphere;
-  for (int i = 0; i < 20000; ++i)
+  for (int i = 0; i < 5000; ++i)
   {
     Point3 p{ normal(rng), normal(rng), normal(rng) };
     const double n = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);

@@ -1,0 +1,78 @@
+/**
+ * @class   vtkRootCycleBreaking
+ * @brief   Turns a root skeleton into a tree by a minimum spanning tree (thesis 3.4.2).
+ *
+ * The input is a skeleton (polylines with a point array Radius: the output of
+ * vtkRootSkeleton, or another tool's skeleton as single edges). The longest
+ * component is kept; its stem path is found (unless Taproot); the graph of
+ * junctions and branches, with one arc per branch end at a junction, gets the
+ * weights w = w_angle + Lambda w_dis of the thesis (Eq. 3.2, 3.3: w_angle =
+ * min over the other branches b' at the junction of 1 + b.b', both tangents
+ * pointing into the junction, 0 for a straight continuation, 2 for a branch
+ * doubling back; w_dis = distance of the junction to the stem path over the
+ * largest such distance, 0..1). The arcs outside the minimum spanning tree are
+ * detached: the branch end gets its own copy of the junction point, so no
+ * branch is broken in the middle. Arcs along the stem path are never detached.
+ *
+ * Output: the tree as polydata. Points: the input's (same ids, point data
+ * copied), then one copy per detached end (point data Detached = 1). One
+ * polyline per branch; cell data BranchId and Length. Field data: Components,
+ * ComponentsDropped, LengthKept, LengthDropped, CyclesBefore, Junctions,
+ * Branches, Arcs, ArcsDetached, StemPathPoints, the parameters and the version.
+ * The result is checked to be a tree (one component, no cycle).
+ */
+#ifndef vtkRootCycleBreaking_h
+#define vtkRootCycleBreaking_h
+
+#include "TopoRootFiltersRootModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class TOPOROOTFILTERSROOT_EXPORT vtkRootCycleBreaking : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkRootCycleBreaking* New();
+  vtkTypeMacro(vtkRootCycleBreaking, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Weight of the distance-to-stem term. Default 1: detaching at the
+  /// junction farthest from the stem weighs like a right-angle kink.
+  vtkSetClampMacro(Lambda, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(Lambda, double);
+  ///@}
+
+  ///@{
+  /// Stem thickness thresholds, fractions of the thickest point's radius: a
+  /// stem runs through points at least StemLowerFraction thick and reaches
+  /// StemUpperFraction somewhere. Defaults 0.2 and 0.9.
+  vtkSetClampMacro(StemLowerFraction, double, 0.0, 1.0);
+  vtkGetMacro(StemLowerFraction, double);
+  vtkSetClampMacro(StemUpperFraction, double, 0.0, 1.0);
+  vtkGetMacro(StemUpperFraction, double);
+  ///@}
+
+  ///@{
+  /// Taproot systems: no stem, no distance term. Default off.
+  vtkSetMacro(Taproot, bool);
+  vtkGetMacro(Taproot, bool);
+  vtkBooleanMacro(Taproot, bool);
+  ///@}
+
+protected:
+  vtkRootCycleBreaking() = default;
+  ~vtkRootCycleBreaking() override = default;
+
+  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+
+  double Lambda = 1.0;
+  double StemLowerFraction = 0.2;
+  double StemUpperFraction = 0.9;
+  bool Taproot = false;
+
+private:
+  vtkRootCycleBreaking(const vtkRootCycleBreaking&) = delete;
+  void operator=(const vtkRootCycleBreaking&) = delete;
+};
+
+#endif

@@ -1,0 +1,48 @@
+/**
+ * @class   vtkRootSkeletonData
+ * @brief   Moves skeletons between vtkPolyData and the core's RootSkeleton.
+ *
+ * The architecture filters read polylines (our skeleton's branches, another
+ * tool's single edges, a hierarchy's roots) with a point array Radius, and
+ * write their results back as polydata with the input's points first, so a
+ * point keeps its id from the skeleton to the hierarchy.
+ */
+#ifndef vtkRootSkeletonData_h
+#define vtkRootSkeletonData_h
+
+#include "TopoRootFiltersRootModule.h" // for export macro
+
+#include "RootHierarchy.h"
+#include "RootSkeleton.h"
+
+#include <string>
+#include <vector>
+
+class vtkPolyData;
+class vtkPointData;
+
+class TOPOROOTFILTERSROOT_EXPORT vtkRootSkeletonData
+{
+public:
+  /// Points, the point array Radius (zero radii when absent and
+  /// `requireRadius` is false) and every line/polyline cell. Returns false
+  /// with a sentence in `error` for input that is not a skeleton.
+  static bool ToCore(vtkPolyData* input, toporoot::RootSkeleton& out, std::string& error,
+    bool requireRadius = true);
+
+  /// A hierarchy as vtkRootHierarchy or vtkRSMLReader write it: one polyline
+  /// per root with cell data Level, RootId, ParentRootId (cells with
+  /// StemRegion = 1 are left out), point data Radius (zero when absent), and
+  /// field data GrowthDirection (else taken from the stem, base to end, or
+  /// from the first root without parent). Returns false with a sentence in
+  /// `error` for anything else.
+  static bool HierarchyToCore(vtkPolyData* input, toporoot::RootSkeleton& skeleton,
+    toporoot::HierarchyResult& hierarchy, std::string& error);
+
+  /// Points of `s` into `output`; point data of `input` copied through
+  /// `sourcePoint` (output point i takes input point sourcePoint[i]; identity when empty).
+  static void CopyPoints(const toporoot::RootSkeleton& s, vtkPolyData* input,
+    const std::vector<int32_t>& sourcePoint, vtkPolyData* output);
+};
+
+#endif
