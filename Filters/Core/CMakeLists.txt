@@ -31,6 +31,7 @@ add_library(TopoRootCore STATIC
   SkeletonGraph.cpp
   StemDetection.cpp
   TopologicalSimplification.cpp
+  TopoRootPly.cpp
   TopologyGraph.cpp
   TopologyPreservingFront.cpp
   VoxelCycles.cpp
@@ -57,7 +58,7 @@ if(NOT TOPOROOT_CORE_ONLY)
   install(FILES
     BettiNumbers.h ConnectedComponents.h ConvexHull.h CurveSkeleton.h CycleBreaking.h
     DistanceTransform.h FileSeries.h PointGraph.h RootHierarchy.h RootSkeleton.h RootTraits.h
-    SkeletonBranches.h StemDetection.h
+    SkeletonBranches.h StemDetection.h TopoRootPly.h
     GeometricCost.h Grid.h Histogram.h HollowStemFill.h LabellingProblem.h LabellingSolver.h
     Morphology.h Parallel.h Progress.h SimplePoint.h SimplificationCandidates.h
     TopologicalSimplification.h TopologyGraph.h TopologyPreservingFront.h UnionFind.h

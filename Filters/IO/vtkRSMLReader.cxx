@@ -1,0 +1,265 @@
+#include "vtkRSMLReader.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCommand.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkStringArray.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkXMLDataElement.h"
+#include "vtkXMLDataParser.h"
+
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <strings.h>
+#include <vector>
+
+vtkStandardNewMacro(vtkRSMLReader);
+
+vtkRSMLReader::vtkRSMLReader()
+{
+  this->SetNumberOfInputPorts(0);
+}
+
+void vtkRSMLReader::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << this->FileName << "\n";
+}
+
+bool vtkRSMLReader::CanReadFile(const char* path)
+{
+  std::ifstream in(path ? path : "");
+  std::string head(512, '\0');
+  in.read(&head[0], 512);
+  return in.gcount() > 0 && head.find("<rsml") != std::string::npos;
+}
+
+namespace
+{
+// The local name of an element ("rsml:root" -> "root").
+std::string localName(vtkXMLDataElement* e)
+{
+  const char* name = e->GetName() ? e->GetName() : "";
+  const char* colon = std::strrchr(name, ':');
+  return colon ? colon + 1 : name;
+}
+
+vtkXMLDataElement* child(vtkXMLDataElement* e, const char* name)
+{
+  for (int i = 0; i < e->GetNumberOfNestedElements(); ++i)
+    if (localName(e->GetNestedElement(i)) == name)
+      return e->GetNestedElement(i);
+  return nullptr;
+}
+
+std::string text(vtkXMLDataElement* e)
+{
+  std::string s = e && e->GetCharacterData() ? e->GetCharacterData() : "";
+  const size_t a = s.find_first_not_of(" \t\r\n"), b = s.find_last_not_of(" \t\r\n");
+  return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
+}
+
+struct Reading
+{
+  vtkPoints* points;
+  vtkCellArray* lines;
+  vtkFloatArray* radius;
+  vtkIntArray *pointLevel, *pointRoot, *level, *rootId, *parent;
+  vtkUnsignedCharArray* region;
+  int roots = 0;
+  std::string error;
+};
+
+void readRoot(vtkXMLDataElement* root, int parentId, int depth, Reading& r)
+{
+  const int id = r.roots++;
+  vtkXMLDataElement* geometry = child(root, "geometry");
+  vtkXMLDataElement* polyline = geometry ? child(geometry, "polyline") : nullptr;
+  std::vector<double> coordinates;
+  if (polyline)
+    for (int i = 0; i < polyline->GetNumberOfNestedElements(); ++i)
+    {
+      vtkXMLDataElement* p = polyline->GetNestedElement(i);
+      if (localName(p) != "point")
+        continue;
+      const char* x = p->GetAttribute("x");
+      const char* y = p->GetAttribute("y");
+      const char* z = p->GetAttribute("z");
+      if (!x || !y)
+      {
+        r.error = "a point of root " + std::to_string(id) + " lacks its x or y";
+        return;
+      }
+      coordinates.insert(coordinates.end(), { std::atof(x), std::atof(y), z ? std::atof(z) : 0.0 });
+    }
+  const vtkIdType count = static_cast<vtkIdType>(coordinates.size() / 3);
+  // Level: the "level" property, else the nesting depth.
+  int level = depth;
+  if (vtkXMLDataElement* properties = child(root, "properties"))
+    if (vtkXMLDataElement* l = child(properties, "level"))
+    {
+      const std::string value = text(l).empty() && l->GetAttribute("value") ? l->GetAttribute("value") : text(l);
+      if (!value.empty())
+        level = std::atoi(value.c_str());
+    }
+  // Diameter samples, one per point.
+  std::vector<double> diameter;
+  if (vtkXMLDataElement* functions = child(root, "functions"))
+    for (int i = 0; i < functions->GetNumberOfNestedElements(); ++i)
+    {
+      vtkXMLDataElement* f = functions->GetNestedElement(i);
+      const char* name = f->GetAttribute("name");
+      if (localName(f) != "function" || !name || (strcasecmp(name, "diameter") && strcasecmp(name, "diameters")))
+        continue;
+      for (int k = 0; k < f->GetNumberOfNestedElements(); ++k)
+      {
+        vtkXMLDataElement* sample = f->GetNestedElement(k);
+        const char* value = sample->GetAttribute("value");
+        const std::string content = text(sample);
+        diameter.push_back(value ? std::atof(value) : std::atof(content.c_str()));
+      }
+    }
+  if (count >= 2)
+  {
+    r.lines->InsertNextCell(count);
+    for (vtkIdType k = 0; k < count; ++k)
+    {
+      const vtkIdType p = r.points->InsertNextPoint(&coordinates[3 * k]);
+      r.lines->InsertCellPoint(p);
+      r.radius->InsertNextValue(
+        static_cast<float>(diameter.size() == static_cast<size_t>(count) ? 0.5 * diameter[k] : 0.0));
+      r.pointLevel->InsertNextValue(level);
+      r.pointRoot->InsertNextValue(id);
+    }
+    r.level->InsertNextValue(level);
+    r.rootId->InsertNextValue(id);
+    r.parent->InsertNextValue(parentId);
+    r.region->InsertNextValue(0);
+  }
+  for (int i = 0; i < root->GetNumberOfNestedElements() && r.error.empty(); ++i)
+    if (localName(root->GetNestedElement(i)) == "root")
+      readRoot(root->GetNestedElement(i), count >= 2 ? id : parentId, depth + 1, r);
+}
+} // namespace
+
+int vtkRSMLReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  if (this->FileName.empty())
+  {
+    vtkErrorMacro("No file name: set FileName to an .rsml file.");
+    return 0;
+  }
+  if (!std::ifstream(this->FileName))
+  {
+    vtkErrorMacro("Cannot open '" << this->FileName << "'.");
+    return 0;
+  }
+  vtkNew<vtkXMLDataParser> parser;
+  parser->SetFileName(this->FileName.c_str());
+  parser->SetIgnoreCharacterData(0);
+  // The parser's own messages are collected, and reported as one sentence of ours.
+  std::string parserMessage;
+  vtkNew<vtkCallbackCommand> quiet;
+  quiet->SetClientData(&parserMessage);
+  quiet->SetCallback([](vtkObject*, unsigned long, void* clientData, void* callData) {
+    auto* message = static_cast<std::string*>(clientData);
+    if (message->empty() && callData)
+      *message = static_cast<const char*>(callData);
+  });
+  parser->AddObserver(vtkCommand::ErrorEvent, quiet);
+  parser->AddObserver(vtkCommand::WarningEvent, quiet);
+  vtkXMLDataElement* top = parser->Parse() ? parser->GetRootElement() : nullptr;
+  if (!top)
+  {
+    vtkErrorMacro("'" << this->FileName << "' is not XML, so not RSML"
+                      << (parserMessage.empty() ? "" : " (the XML parser says: ") << parserMessage.substr(0, 200)
+                      << (parserMessage.empty() ? "" : ")") << ".");
+    return 0;
+  }
+  if (localName(top) != "rsml")
+  {
+    vtkErrorMacro("'" << this->FileName << "' is XML but not RSML (its root element is <" << localName(top)
+                      << ">, not <rsml>).");
+    return 0;
+  }
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkFloatArray> radius;
+  radius->SetName("Radius");
+  vtkNew<vtkIntArray> pointLevel, pointRoot, level, rootId, parent;
+  pointLevel->SetName("Level");
+  pointRoot->SetName("RootId");
+  level->SetName("Level");
+  rootId->SetName("RootId");
+  parent->SetName("ParentRootId");
+  vtkNew<vtkUnsignedCharArray> region;
+  region->SetName("StemRegion");
+  Reading r{ points, lines, radius, pointLevel, pointRoot, level, rootId, parent, region };
+  int plants = 0;
+  if (vtkXMLDataElement* scene = child(top, "scene"))
+    for (int i = 0; i < scene->GetNumberOfNestedElements() && r.error.empty(); ++i)
+    {
+      vtkXMLDataElement* plant = scene->GetNestedElement(i);
+      if (localName(plant) != "plant")
+        continue;
+      ++plants;
+      for (int k = 0; k < plant->GetNumberOfNestedElements() && r.error.empty(); ++k)
+        if (localName(plant->GetNestedElement(k)) == "root")
+          readRoot(plant->GetNestedElement(k), -1, 1, r);
+    }
+  if (!r.error.empty())
+  {
+    vtkErrorMacro("'" << this->FileName << "': " << r.error << ".");
+    return 0;
+  }
+  if (lines->GetNumberOfCells() == 0)
+  {
+    vtkErrorMacro("'" << this->FileName << "' holds no root with a polyline of two points or more.");
+    return 0;
+  }
+  output->SetPoints(points);
+  output->SetLines(lines);
+  output->GetPointData()->AddArray(radius);
+  output->GetPointData()->AddArray(pointLevel);
+  output->GetPointData()->AddArray(pointRoot);
+  output->GetCellData()->AddArray(level);
+  output->GetCellData()->AddArray(rootId);
+  output->GetCellData()->AddArray(parent);
+  output->GetCellData()->AddArray(region);
+  output->GetCellData()->SetActiveScalars("Level");
+  vtkFieldData* fd = output->GetFieldData();
+  vtkXMLDataElement* metadata = child(top, "metadata");
+  for (const char* name : { "unit", "resolution", "software" })
+  {
+    vtkNew<vtkStringArray> a;
+    std::string label = name;
+    label[0] = static_cast<char>(std::toupper(label[0]));
+    a->SetName(label.c_str());
+    a->InsertNextValue(metadata && child(metadata, name) ? text(child(metadata, name)) : "");
+    fd->AddArray(a);
+  }
+  for (const auto& [name, value] : { std::make_pair("Plants", plants), std::make_pair("Roots", r.roots) })
+  {
+    vtkNew<vtkIntArray> a;
+    a->SetName(name);
+    a->InsertNextValue(value);
+    fd->AddArray(a);
+  }
+  return 1;
+}
