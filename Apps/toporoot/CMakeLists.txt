@@ -2,6 +2,7 @@ add_executable(toporoot
   BettiCommand.cxx
   CommandLine.cxx
   DemoCommand.cxx
+  HierarchyCommand.cxx
   Pipeline.cxx
   ResultTable.cxx
   SimplifyCommand.cxx

@@ -12,6 +12,7 @@ using Arguments = std::vector<std::string>;
 int runBetti(const Arguments& args);
 int runDemo(const Arguments& args);
 int runFillHollow(const Arguments& args);
+int runHierarchy(const Arguments& args);
 int runSimplify(const Arguments& args);
 int runSkeleton(const Arguments& args);
 

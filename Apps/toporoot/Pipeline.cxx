@@ -8,6 +8,8 @@
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkPolyData.h"
+#include "vtkTable.h"
+#include "vtkVariant.h"
 #include "vtkSmartPointer.h"
 #include "vtkXMLImageDataWriter.h"
 #include "vtkXMLPolyDataWriter.h"
@@ -22,6 +24,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <iostream>
 #include <fcntl.h>
@@ -204,8 +207,9 @@ void writeData(vtkDataObject* data, const std::string& path)
     writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
   else
     throw RunError("cannot write a " + std::string(data->GetClassName()) + ".");
+  const std::string temporary = temporaryPathFor(path);
   writer->SetInputDataObject(data);
-  writer->SetFileName(path.c_str());
+  writer->SetFileName(temporary.c_str());
   writer->SetCompressorTypeToLZ4();
   // Inline binary, not appended: Debian 12's expat (2.5.0 with the 2.6
   // reparse-deferral backport) breaks VTK's reader of appended data.
@@ -213,7 +217,56 @@ void writeData(vtkDataObject* data, const std::string& path)
   const int ok = writer->Write();
   const std::string error = captureWindow->TakeError();
   if (!ok || !error.empty())
+  {
+    std::remove(temporary.c_str());
     throw RunError("cannot write '" + path + "'" + (error.empty() ? "." : ": " + error));
+  }
+  commitTemporary(temporary, path);
+}
+
+std::string temporaryPathFor(const std::string& path)
+{
+  return path + ".tmp-" + std::to_string(getpid());
+}
+
+void commitTemporary(const std::string& temporary, const std::string& path)
+{
+  if (std::rename(temporary.c_str(), path.c_str()) != 0)
+  {
+    std::remove(temporary.c_str());
+    throw RunError("cannot write '" + path + "'.");
+  }
+}
+
+void writeTableCsv(vtkTable* table, const std::string& path)
+{
+  const std::string temporary = temporaryPathFor(path);
+  {
+    std::ofstream out(temporary);
+    const vtkIdType columns = table->GetNumberOfColumns();
+    for (vtkIdType c = 0; c < columns; ++c)
+      out << (c ? "," : "") << table->GetColumnName(c);
+    out << "\n";
+    for (vtkIdType r = 0; r < table->GetNumberOfRows(); ++r)
+    {
+      for (vtkIdType c = 0; c < columns; ++c)
+      {
+        const vtkVariant v = table->GetValue(r, c);
+        std::string cell = v.IsString() ? v.ToString() : numberText(v.ToDouble());
+        if (cell.find_first_of(",\"") != std::string::npos)
+          cell = "\"" + cell + "\"";
+        out << (c ? "," : "") << cell;
+      }
+      out << "\n";
+    }
+    out.close();
+    if (!out)
+    {
+      std::remove(temporary.c_str());
+      throw RunError("cannot write '" + path + "'.");
+    }
+  }
+  commitTemporary(temporary, path);
 }
 
 double fieldValue(vtkDataObject* data, const char* name, int c)

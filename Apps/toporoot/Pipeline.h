@@ -6,6 +6,7 @@
 class vtkAlgorithm;
 class vtkDataObject;
 class vtkImageData;
+class vtkTable;
 
 namespace toporootcli
 {
@@ -27,8 +28,16 @@ void checkOutputPath(const std::string& input, const std::string& output, const 
   const char* extension = ".vti");
 
 /// Writes an image (.vti) or polydata (.vtp) as VTK XML, LZ4-compressed,
-/// inline binary. Throws RunError on failure.
+/// inline binary, to a temporary name then renamed (no half-written file).
+/// Throws RunError on failure.
 void writeData(vtkDataObject* data, const std::string& path);
+
+/// A table as CSV (header of column names), written the same way.
+void writeTableCsv(vtkTable* table, const std::string& path);
+
+/// "path.tmp-<pid>", and its rename to `path` (RunError on failure).
+std::string temporaryPathFor(const std::string& path);
+void commitTemporary(const std::string& temporary, const std::string& path);
 
 /// Component `c` of a numeric field-data array of `data`; throws RunError
 /// when absent (our filters always write the fields the CLI prints).

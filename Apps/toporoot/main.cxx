@@ -23,6 +23,7 @@ const Command kCommands[] = {
   { "fill-hollow", "fill the hollow inside of stems and thick roots", toporootcli::runFillHollow },
   { "simplify", "remove islands, handles and cavities with the least change", toporootcli::runSimplify },
   { "skeleton", "curve skeleton with radius of a binary segmentation", toporootcli::runSkeleton },
+  { "hierarchy", "stem, nodal roots, laterals and traits from a skeleton", toporootcli::runHierarchy },
 };
 
 void printUsage(std::ostream& out)

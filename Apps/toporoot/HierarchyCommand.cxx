@@ -1,0 +1,197 @@
+// toporoot hierarchy <skel.vtp | original.ply | roots.rsml> --out tree.vtp [--traits ..] [--roots ..] [--rsml ..]
+#include "CommandLine.h"
+#include "Commands.h"
+#include "Pipeline.h"
+#include "ResultTable.h"
+
+#include "vtkImageStackReader.h"
+#include "vtkNew.h"
+#include "vtkPolyData.h"
+#include "vtkRSMLReader.h"
+#include "vtkRSMLWriter.h"
+#include "vtkRootCycleBreaking.h"
+#include "vtkRootHierarchy.h"
+#include "vtkRootTraits.h"
+#include "vtkSmartPointer.h"
+#include "vtkTable.h"
+#include "vtkTopoRootPLYReader.h"
+#include "vtkVariant.h"
+#include "vtkXMLPolyDataReader.h"
+
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+namespace toporootcli
+{
+namespace
+{
+std::string extensionOf(const std::string& path)
+{
+  std::string e = std::filesystem::path(path).extension().string();
+  for (char& c : e)
+    c = static_cast<char>(std::tolower(c));
+  return e;
+}
+
+std::string cell(vtkTable* t, vtkIdType row, const char* column, double scale = 100)
+{
+  const vtkVariant v = t->GetValueByName(row, column);
+  if (v.IsString())
+    return v.ToString();
+  const double x = v.ToDouble();
+  if (std::isnan(x))
+    return "-";
+  return numberText(std::round(x * scale) / scale);
+}
+} // namespace
+
+int runHierarchy(const Arguments& args)
+{
+  CommandLine cl("hierarchy",
+    "Root architecture from a skeleton: keeps its longest component, breaks its cycles by a\n"
+    "minimum spanning tree, finds the stem and labels every root (1 nodal, 2 first-order\n"
+    "lateral, ...), then computes traits per level, per root and for the whole system.\n"
+    "Input: a skeleton from 'toporoot skeleton' (.vtp), a skeleton of the original TopoRoot\n"
+    "(.ply, its levels ignored), or an RSML hierarchy (.rsml: traits only).");
+  cl.addPositional("input", "skeleton (.vtp), original TopoRoot skeleton (.ply) or RSML (.rsml)");
+  cl.addOption("out", "tree.vtp", "where to write the hierarchy (polydata with Level, RootId)");
+  cl.addOption("traits", "traits.csv", "per-level traits (one row per level group)");
+  cl.addOption("roots", "roots.csv", "per-root traits");
+  cl.addOption("system", "system.csv", "whole-system traits (one row)");
+  cl.addOption("rsml", "roots.rsml", "the hierarchy as RSML");
+  cl.addOption("segmentation", "seg.vti", "the segmentation, for volume and surface area");
+  cl.addOption("lambda", "l", "weight of the distance to the stem in cycle breaking", "1");
+  cl.addOption("stem-lower", "f", "stem: thinnest point, as a fraction of the thickest", "0.2");
+  cl.addOption("stem-upper", "f", "stem: it must reach this fraction of the thickest", "0.9");
+  cl.addOption("stem-region", "k", "stem region: within k local radii of the stem path", "1.6");
+  cl.addFlag("tillers", "a stem in every thick part (several tillers, e.g. sorghum)");
+  cl.addFlag("taproot", "a taproot system: the primary root instead of a stem");
+  cl.addOption("growth", "x,y,z", "direction of growth (default: along the stem, from its free end)");
+  cl.addOption("unit", "name", "unit of the coordinates, for RSML", "pixel");
+  cl.addSummaryOptions();
+  if (cl.parseOrHelp(args))
+    return 0;
+  const std::string input = cl.text("input");
+  const std::string ext = extensionOf(input);
+  if (ext != ".vtp" && ext != ".ply" && ext != ".rsml")
+    throw UsageError("the input must be a .vtp skeleton, a .ply of the original TopoRoot or an .rsml file, not '" +
+      input + "'.");
+  if (!std::filesystem::exists(input))
+    throw RunError("'" + input + "' does not exist.");
+  if (!cl.has("out"))
+    throw UsageError("--out is required.");
+  const std::string out = cl.text("out");
+  checkOutputPath(input, out, "out", ".vtp");
+  for (const auto& [option, extension] : { std::make_pair("traits", ".csv"), std::make_pair("roots", ".csv"),
+         std::make_pair("system", ".csv"), std::make_pair("rsml", ".rsml") })
+    if (cl.has(option))
+      checkOutputPath(input, cl.text(option), option, extension);
+  const double lambda = cl.number("lambda"), lower = cl.number("stem-lower"), upper = cl.number("stem-upper"),
+               region = cl.number("stem-region");
+  if (!(lambda >= 0))
+    throw UsageError("--lambda must not be negative.");
+  if (!(lower > 0 && lower <= upper && upper <= 1))
+    throw UsageError("--stem-lower and --stem-upper must satisfy 0 < lower <= upper <= 1.");
+  if (!(region >= 1))
+    throw UsageError("--stem-region must be at least 1.");
+  double growth[3] = { 0, 0, 0 };
+  if (cl.has("growth"))
+  {
+    std::istringstream s(cl.text("growth"));
+    char comma1 = 0, comma2 = 0;
+    if (!(s >> growth[0] >> comma1 >> growth[1] >> comma2 >> growth[2]) || comma1 != ',' || comma2 != ',' ||
+      (growth[0] == 0 && growth[1] == 0 && growth[2] == 0))
+      throw UsageError("--growth must be three numbers x,y,z, not all zero.");
+  }
+  const std::string format = cl.format();
+  const bool progress = cl.progress();
+
+  vtkSmartPointer<vtkAlgorithm> source;
+  if (ext == ".vtp")
+  {
+    auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+    reader->SetFileName(input.c_str());
+    source = reader;
+  }
+  else if (ext == ".ply")
+  {
+    auto reader = vtkSmartPointer<vtkTopoRootPLYReader>::New();
+    reader->SetFileName(input.c_str());
+    source = reader;
+  }
+  else
+  {
+    auto reader = vtkSmartPointer<vtkRSMLReader>::New();
+    reader->SetFileName(input.c_str());
+    source = reader;
+  }
+  vtkNew<vtkRootCycleBreaking> breaking;
+  vtkNew<vtkRootHierarchy> hierarchy;
+  vtkAlgorithm* tree = source;
+  if (ext != ".rsml")
+  {
+    breaking->SetInputConnection(source->GetOutputPort());
+    breaking->SetLambda(lambda);
+    breaking->SetStemLowerFraction(lower);
+    breaking->SetStemUpperFraction(upper);
+    breaking->SetTaproot(cl.has("taproot"));
+    hierarchy->SetInputConnection(breaking->GetOutputPort());
+    hierarchy->SetStemLowerFraction(lower);
+    hierarchy->SetStemUpperFraction(upper);
+    hierarchy->SetStemRegionFactor(region);
+    hierarchy->SetMultipleTillers(cl.has("tillers"));
+    hierarchy->SetTaproot(cl.has("taproot"));
+    hierarchy->SetGrowthDirection(growth);
+    tree = hierarchy;
+  }
+  vtkNew<vtkRootTraits> traits;
+  traits->SetInputConnection(tree->GetOutputPort());
+  vtkNew<vtkImageStackReader> segmentation;
+  if (cl.has("segmentation"))
+  {
+    segmentation->SetFileName(cl.text("segmentation").c_str());
+    traits->SetSegmentationConnection(segmentation->GetOutputPort());
+  }
+  runPipeline(traits, progress);
+
+  vtkPolyData* result = vtkPolyData::SafeDownCast(tree->GetOutputDataObject(0));
+  writeData(result, out);
+  if (cl.has("traits"))
+    writeTableCsv(traits->GetOutput(0), cl.text("traits"));
+  if (cl.has("roots"))
+    writeTableCsv(vtkTable::SafeDownCast(traits->GetOutputDataObject(1)), cl.text("roots"));
+  if (cl.has("system"))
+    writeTableCsv(vtkTable::SafeDownCast(traits->GetOutputDataObject(2)), cl.text("system"));
+  if (cl.has("rsml"))
+  {
+    vtkNew<vtkRSMLWriter> rsml;
+    rsml->SetInputData(result);
+    rsml->SetFileName(cl.text("rsml").c_str());
+    rsml->SetUnit(cl.text("unit").c_str());
+    rsml->Write();
+    if (!rsml->GetSucceeded())
+      throw RunError("cannot write '" + cl.text("rsml") + "'.");
+  }
+  if (ext != ".rsml")
+  {
+    vtkPolyData* broken = breaking->GetOutput();
+    std::cerr << "toporoot hierarchy: kept the longest of " << numberText(fieldValue(broken, "Components"))
+              << " components (" << numberText(fieldValue(broken, "ComponentsDropped")) << " dropped, length "
+              << numberText(std::round(fieldValue(broken, "LengthDropped") * 100) / 100) << "); broke "
+              << numberText(fieldValue(broken, "CyclesBefore")) << " cycles.\n";
+  }
+  vtkTable* levels = traits->GetOutput(0);
+  ResultTable table({ "group", "count", "total_length", "average_length", "average_radius",
+    "average_tortuosity", "emergence_angle", "tip_angle", "children" });
+  for (vtkIdType r = 0; r < levels->GetNumberOfRows(); ++r)
+    table.addRow({ cell(levels, r, "group"), cell(levels, r, "count"), cell(levels, r, "total_length"),
+      cell(levels, r, "average_length"), cell(levels, r, "average_radius"),
+      cell(levels, r, "average_tortuosity", 1000), cell(levels, r, "average_emergence_angle", 10),
+      cell(levels, r, "average_tip_angle", 10), cell(levels, r, "average_children") });
+  table.print(std::cout, format);
+  return 0;
+}
+
+} // namespace toporootcli
