@@ -17,11 +17,42 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <cmath>
 
 vtkStandardNewMacro(vtkRootHierarchy);
+
+namespace
+{
+// The thesis' colours (Fig. 3.9): stem dark blue, nodal light blue, then
+// green, orange, red, dark red for level 5 and beyond; grey when unassigned.
+void levelColour(int level, unsigned char rgb[3])
+{
+  static const unsigned char colours[6][3] = { { 0, 0, 139 }, { 135, 206, 250 }, { 0, 160, 0 },
+    { 255, 140, 0 }, { 220, 0, 0 }, { 139, 0, 0 } };
+  static const unsigned char grey[3] = { 128, 128, 128 };
+  const unsigned char* c = level < 0 ? grey : colours[level < 5 ? level : 5];
+  for (int k = 0; k < 3; ++k)
+    rgb[k] = c[k];
+}
+
+vtkSmartPointer<vtkUnsignedCharArray> coloursOf(vtkIntArray* levels)
+{
+  auto colours = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  colours->SetName("LevelColour");
+  colours->SetNumberOfComponents(3);
+  colours->SetNumberOfTuples(levels->GetNumberOfTuples());
+  for (vtkIdType i = 0; i < levels->GetNumberOfTuples(); ++i)
+  {
+    unsigned char rgb[3];
+    levelColour(levels->GetValue(i), rgb);
+    colours->SetTypedTuple(i, rgb);
+  }
+  return colours;
+}
+} // namespace
 
 void vtkRootHierarchy::PrintSelf(ostream& os, vtkIndent indent)
 {
@@ -91,6 +122,7 @@ int vtkRootHierarchy::RequestData(
   }
   output->GetPointData()->AddArray(pointLevel);
   output->GetPointData()->AddArray(pointRoot);
+  output->GetPointData()->AddArray(coloursOf(pointLevel));
   output->GetPointData()->SetActiveScalars("Level");
 
   vtkNew<vtkCellArray> lines;
@@ -119,6 +151,7 @@ int vtkRootHierarchy::RequestData(
   output->GetCellData()->AddArray(rootId);
   output->GetCellData()->AddArray(parent);
   output->GetCellData()->AddArray(region);
+  output->GetCellData()->AddArray(coloursOf(level));
   output->GetCellData()->SetActiveScalars("Level");
 
   using F = vtkTopoRootFieldData;

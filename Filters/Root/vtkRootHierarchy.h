@@ -17,9 +17,10 @@
  * a stem in every thick part.
  *
  * Output: the input's points (same ids, point data copied) with point data
- * Level (0 stem, 1 nodal, 2 first-order lateral, ...; -1 on no root) and
- * RootId; one polyline per root, stems first (cell data Level, RootId,
- * ParentRootId, StemRegion = 0), then the parts of the stem region off the
+ * Level (0 stem, 1 nodal, 2 first-order lateral, ...; -1 on no root),
+ * RootId and LevelColour (RGB: the thesis' colours, stem dark blue, nodal
+ * light blue, then green, orange, red, dark red from level 5); one polyline per root, stems first (cell data Level, RootId,
+ * ParentRootId, LevelColour, StemRegion = 0), then the parts of the stem region off the
  * stem path (StemRegion = 1, Level 0, RootId of their stem). Field data:
  * GrowthDirection (unit, from the stem's free end towards the root mass unless
  * given), GrowthFromSkeleton, Stems, Levels, RootsPerLevel, the parameters.
