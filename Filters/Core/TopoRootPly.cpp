@@ -1,5 +1,6 @@
 #include "TopoRootPly.h"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -9,7 +10,7 @@ namespace toporoot
 
 const std::vector<double>* TopoRootPly::property(const std::string& name) const
 {
-  for (size_t k = 0; k < this->vertexProperties.size(); ++k)
+  for (size_t k = 0; k < this->vertexProperties.size() && k < this->vertexValues.size(); ++k)
     if (this->vertexProperties[k] == name)
       return &this->vertexValues[k];
   return nullptr;
@@ -81,7 +82,7 @@ TopoRootPly readTopoRootPly(const std::string& path)
   if (!ended || !ascii)
     fail("has no complete PLY header (format ascii 1.0 ... end_header)");
   for (const char* axis : { "x", "y", "z" })
-    if (!ply.property(axis))
+    if (std::find(ply.vertexProperties.begin(), ply.vertexProperties.end(), axis) == ply.vertexProperties.end())
       fail(std::string("has no vertex property ") + axis);
   if (edgeProperties.size() < 2 || edgeProperties[0] != "vertex1" || edgeProperties[1] != "vertex2")
     fail("has no edge element with properties vertex1 and vertex2");

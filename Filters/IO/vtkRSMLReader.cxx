@@ -178,8 +178,13 @@ int vtkRSMLReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInfor
   quiet->SetClientData(&parserMessage);
   quiet->SetCallback([](vtkObject*, unsigned long, void* clientData, void* callData) {
     auto* message = static_cast<std::string*>(clientData);
-    if (message->empty() && callData)
-      *message = static_cast<const char*>(callData);
+    if (!message->empty() || !callData)
+      return;
+    // "ERROR: In file, line N\nvtkXMLDataParser (0x..): Error parsing ...\n" -> "Error parsing ..."
+    std::string text = static_cast<const char*>(callData);
+    const size_t start = text.find("): ");
+    text = start == std::string::npos ? text : text.substr(start + 3);
+    *message = text.substr(0, text.find('\n'));
   });
   parser->AddObserver(vtkCommand::ErrorEvent, quiet);
   parser->AddObserver(vtkCommand::WarningEvent, quiet);

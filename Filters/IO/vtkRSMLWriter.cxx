@@ -103,7 +103,9 @@ void vtkRSMLWriter::WriteData()
   }
 
   std::ostringstream xml;
-  xml.precision(9);
+  // Fixed notation: xs:decimal has no exponents.
+  xml.setf(std::ios::fixed);
+  xml.precision(7);
   char stamp[32];
   const std::time_t now = std::time(nullptr);
   std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%S", std::gmtime(&now));
