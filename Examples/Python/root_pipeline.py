@@ -1,12 +1,13 @@
-"""Example: the TopoRoot pipeline so far, as plain VTK filters from Python.
+"""Example: the TopoRoot pipeline, as plain VTK filters from Python.
 
     PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 \
         Examples/Python/root_pipeline.py <image or slice directory> S N K [out_prefix]
 
 Reads the image, fills hollow stems, simplifies the topology of {I >= S} with
-candidates between N and K, skeletonises the result and prints what each step
-found. With out_prefix, writes <out_prefix>-segmentation.vti and
-<out_prefix>-skeleton.vtp.
+candidates between N and K, skeletonises the result, breaks its cycles, labels
+the hierarchy, computes the traits and prints what each step found. With
+out_prefix, writes <out_prefix>-segmentation.vti, <out_prefix>-skeleton.vtp,
+<out_prefix>-hierarchy.vtp and <out_prefix>.rsml.
 """
 import sys
 
@@ -40,7 +41,20 @@ def main(path, s, n, k, out_prefix=None):
     skeleton = toporoot.vtkRootSkeleton()
     skeleton.SetInputConnection(simplify.GetOutputPort(0))
     skeleton.SetInputArrayToProcess(0, 0, 0, 0, "Label")
-    skeleton.Update()
+
+    breaking = toporoot.vtkRootCycleBreaking()
+    breaking.SetInputConnection(skeleton.GetOutputPort())
+    hierarchy = toporoot.vtkRootHierarchy()
+    hierarchy.SetInputConnection(breaking.GetOutputPort())
+    traits = toporoot.vtkRootTraits()
+    traits.SetInputConnection(hierarchy.GetOutputPort())
+    traits.SetSegmentationConnection(simplify.GetOutputPort(0))
+    # VTK reports a failed step (a shape that is no root system has no stem,
+    # say) through its error event; keep the first message to print it.
+    problems = []
+    for algorithm in (breaking, hierarchy, traits):
+        algorithm.AddObserver("ErrorEvent", lambda caller, event: problems.append(caller.GetClassName()))
+    traits.Update()
 
     seg = simplify.GetOutput(0)
     skel = skeleton.GetOutput()
@@ -51,6 +65,16 @@ def main(path, s, n, k, out_prefix=None):
     print("skeleton: %s branches, %s components, %s cycles, total length %s" % (
         field(skel, "Branches"), field(skel, "Components"), field(skel, "Cycles"),
         field(skel, "TotalLength")))
+    if problems:
+        print("architecture: %s failed (see the message above); is this a root system?" % problems[0])
+        return
+    print("cycle breaking: kept 1 of %s components, broke %s cycles" % (
+        field(breaking.GetOutput(), "Components"), field(breaking.GetOutput(), "CyclesBefore")))
+    levels = traits.GetOutputDataObject(0)
+    for row in range(levels.GetNumberOfRows()):
+        print("  %-10s %4d roots, average length %.1f" % (
+            levels.GetValueByName(row, "group").ToString(), levels.GetValueByName(row, "count").ToInt(),
+            levels.GetValueByName(row, "total_length").ToDouble() / max(1, levels.GetValueByName(row, "count").ToInt())))
 
     if out_prefix:
         from vtkmodules.vtkIOXML import vtkXMLImageDataWriter, vtkXMLPolyDataWriter
@@ -60,6 +84,15 @@ def main(path, s, n, k, out_prefix=None):
             writer.SetFileName(out_prefix + suffix)
             writer.SetDataModeToBinary()  # appended data is unreadable on Debian 12 (expat)
             writer.Write()
+        writer = vtkXMLPolyDataWriter()
+        writer.SetInputConnection(hierarchy.GetOutputPort())
+        writer.SetFileName(out_prefix + "-hierarchy.vtp")
+        writer.SetDataModeToBinary()
+        writer.Write()
+        rsml = toporoot.vtkRSMLWriter()
+        rsml.SetInputConnection(hierarchy.GetOutputPort())
+        rsml.SetFileName(out_prefix + ".rsml")
+        rsml.Write()
 
 
 if __name__ == "__main__":

@@ -30,6 +30,18 @@ class ExamplesTest(unittest.TestCase):
             self.assertIn("skeleton:", out)
             self.assertTrue(os.path.exists(prefix + "-segmentation.vti"))
             self.assertTrue(os.path.exists(prefix + "-skeleton.vtp"))
+            # A protein is no root system: the architecture part says so and stops.
+            self.assertIn("is this a root system?", out)
+
+    def test_root_pipeline_on_the_crown(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            prefix = os.path.join(tmp, "crown")
+            out = self.run_example("root_pipeline.py", require_data("ct-maize-root-crown"),
+                                   "15", "11", "19", prefix)
+            self.assertIn("broke 26 cycles", out)
+            self.assertIn("level 1", out)
+            for suffix in ("-hierarchy.vtp", ".rsml"):
+                self.assertTrue(os.path.exists(prefix + suffix))
 
 
 if __name__ == "__main__":
