@@ -46,6 +46,18 @@ void sweep(BinaryVolume& v, Curve&& curve, int samples, double r)
   }
 }
 
+// Random blobs: 14 balls unioned, 6 smaller ones carved out.
+BinaryVolume randomBlobs(std::mt19937& rng)
+{
+  BinaryVolume v({ 40, 36, 30 });
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int k = 0; k < 14; ++k)
+    v.paint(shapes::ball(4 + 32 * u(rng), 4 + 28 * u(rng), 4 + 22 * u(rng), 2.5 + 4 * u(rng)));
+  for (int k = 0; k < 6; ++k)
+    v.paint(shapes::ball(4 + 32 * u(rng), 4 + 28 * u(rng), 4 + 22 * u(rng), 1.5 + 2 * u(rng)), 0);
+  return v;
+}
+
 // Cavities filled: the skeleton theorem below is for cavity-free shapes.
 void fillCavities(BinaryVolume& v, Connectivity c)
 {
@@ -186,13 +198,7 @@ TEST(CurveSkeleton, TopologyOfRandomBlobs)
   {
     for (int trial = 0; trial < 25; ++trial)
     {
-      // Blobs: random balls, unioned.
-      BinaryVolume v({ 40, 36, 30 });
-      std::uniform_real_distribution<double> u(0, 1);
-      for (int k = 0; k < 14; ++k)
-        v.paint(shapes::ball(4 + 32 * u(rng), 4 + 28 * u(rng), 4 + 22 * u(rng), 2.5 + 4 * u(rng)));
-      for (int k = 0; k < 6; ++k)
-        v.paint(shapes::ball(4 + 32 * u(rng), 4 + 28 * u(rng), 4 + 22 * u(rng), 1.5 + 2 * u(rng)), 0);
+      BinaryVolume v = randomBlobs(rng);
       fillCavities(v, c);
       const BettiNumbers b = computeBettiNumbers(v.data(), v.dims, c);
       ASSERT_EQ(b.b2, 0);
@@ -427,12 +433,7 @@ TEST(CurveSkeleton, NoDegenerateLoopsOnRandomBlobs)
   for (Connectivity c : { Connectivity::TwentySix, Connectivity::Six })
     for (int trial = 0; trial < 40; ++trial)
     {
-      BinaryVolume v({ 40, 36, 30 });
-      std::uniform_real_distribution<double> u(0, 1);
-      for (int k = 0; k < 14; ++k)
-        v.paint(shapes::ball(4 + 32 * u(rng), 4 + 28 * u(rng), 4 + 22 * u(rng), 2.5 + 4 * u(rng)));
-      for (int k = 0; k < 6; ++k)
-        v.paint(shapes::ball(4 + 32 * u(rng), 4 + 28 * u(rng), 4 + 22 * u(rng), 1.5 + 2 * u(rng)), 0);
+      const BinaryVolume v = randomBlobs(rng);
       SkeletonParameters p;
       p.connectivity = c;
       const Skeleton s = skeletonOf(v, p);

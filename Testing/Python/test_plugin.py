@@ -33,12 +33,18 @@ if proto is not None:
           "Betti Numbers is in the TopoRoot menu category")
     for name in ("Threshold", "Connectivity", "SelectInputScalars"):
         check(proto.GetProperty(name) is not None, "property %s exists" % name)
-reader = pxm.GetPrototypeProxy("sources", "TopoRootImageStackReader")
-check(reader is not None and reader.GetXMLLabel() == "TopoRoot Image Stack Reader",
-      "reader proxy is registered")
+for name, label in (("TopoRootImageStackReader", "TopoRoot Image Stack Reader"),
+                    ("TopoRootRSMLReader", "TopoRoot RSML Reader"),
+                    ("TopoRootPLYReader", "TopoRoot PLY Skeleton Reader")):
+    reader = pxm.GetPrototypeProxy("sources", name)
+    check(reader is not None and reader.GetXMLLabel() == label, "reader proxy %s is registered" % name)
+check(pxm.GetPrototypeProxy("writers", "TopoRootRSMLWriter") is not None, "RSML writer is registered")
 for name, label in (("TopoRootTopologicalSimplification", "TopoRoot Topological Simplification"),
                     ("TopoRootHollowStemFill", "TopoRoot Hollow Stem Fill"),
-                    ("TopoRootRootSkeleton", "TopoRoot Root Skeleton")):
+                    ("TopoRootRootSkeleton", "TopoRoot Root Skeleton"),
+                    ("TopoRootRootCycleBreaking", "TopoRoot Root Cycle Breaking"),
+                    ("TopoRootRootHierarchy", "TopoRoot Root Hierarchy"),
+                    ("TopoRootRootTraits", "TopoRoot Root Traits")):
     p = pxm.GetPrototypeProxy("filters", name)
     check(p is not None and p.GetXMLLabel() == label, "%s is registered as '%s'" % (name, label))
     if p is not None:
@@ -67,6 +73,19 @@ a.SetName("%s")
 out.GetPointData().SetScalars(a)
 """ % (tuple(extent) + (expression,) + tuple(extent) + (name,))
     return source
+
+
+def check_segmentation_and_skeleton(simplify, seg):
+    """The simplification's two outputs, then a skeleton proxy on it; returns the skeleton."""
+    check(seg.GetPointData().GetArray("Label") is not None, "segmentation has Label")
+    check(seg.GetPointData().GetArray("Edit") is not None, "segmentation has Edit")
+    check(seg.GetFieldData().GetAbstractArray("Mode").GetValue(0) == "global", "field data records the mode")
+    candidates = servermanager.Fetch(simplify, idx=1)
+    check(candidates.GetPointData().GetArray("Candidate") is not None, "candidate map output")
+    skeleton = TopoRootRootSkeleton(Input=OutputPort(simplify, 0))  # noqa: F821
+    skeleton.Mask = ["POINTS", "Label"]
+    skeleton.UpdatePipeline()
+    return servermanager.Fetch(skeleton)
 
 
 def run_generated():
@@ -124,19 +143,59 @@ def run_generated():
     print("generated tube: Betti before", before, "after", after)
     check(before == [2, 0, 0], "tube and bridge arm are two components, got %s" % before)
     check(after == [1, 0, 0], "simplified to one component without handles, got %s" % after)
-    check(seg.GetPointData().GetArray("Label") is not None, "segmentation has Label")
-    check(fd.GetAbstractArray("Mode").GetValue(0) == "global", "field data records the mode")
-    candidates = servermanager.Fetch(simplify, idx=1)
-    check(candidates.GetPointData().GetArray("Candidate") is not None, "candidate map output")
-    skeleton = TopoRootRootSkeleton(Input=OutputPort(simplify, 0))  # noqa: F821
-    skeleton.Mask = ["POINTS", "Label"]
-    skeleton.UpdatePipeline()
-    lines = servermanager.Fetch(skeleton)
+    lines = check_segmentation_and_skeleton(simplify, seg)
     sfd = lines.GetFieldData()
     check(sfd.GetArray("Components").GetValue(0) == 1, "skeleton of the tube is connected")
     check(sfd.GetArray("Cycles").GetValue(0) == 0, "skeleton has no cycle")
     check(lines.GetNumberOfCells() >= 1 and lines.GetPointData().GetArray("Radius") is not None,
           "skeleton has branches with Radius")
+
+    # The architecture proxies on a skeleton made by a programmable source: a
+    # stem (radius 8) with four nodal roots (1.2), each with two laterals (0.4).
+    skeleton_source = ProgrammableSource(OutputDataSetType="vtkPolyData")
+    skeleton_source.Script = """
+import math
+from vtkmodules.vtkCommonCore import vtkFloatArray, vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkCellArray
+points, radius, lines = vtkPoints(), vtkFloatArray(), vtkCellArray()
+radius.SetName("Radius")
+def add(p, r):
+    radius.InsertNextValue(r)
+    return points.InsertNextPoint(p)
+def line(start, d, n, r):
+    p0 = points.GetPoint(start)
+    ids = [start] + [add([p0[k] + t * d[k] for k in range(3)], r) for t in range(1, n + 1)]
+    lines.InsertNextCell(len(ids))
+    for i in ids:
+        lines.InsertCellPoint(i)
+    return ids
+stem = [add((0, 0, z), 8.0) for z in range(81)]
+lines.InsertNextCell(len(stem))
+for i in stem:
+    lines.InsertCellPoint(i)
+for k in range(4):
+    a = k * math.pi / 2
+    nodal = line(stem[40], (0.866 * math.cos(a), 0.866 * math.sin(a), 0.5), 100, 1.2)
+    for t, side in ((40, 1), (70, -1)):
+        line(nodal[t], (-side * math.sin(a), side * math.cos(a), 0), 20, 0.4)
+out = self.GetOutput()
+out.SetPoints(points)
+out.SetLines(lines)
+out.GetPointData().AddArray(radius)
+"""
+    breaking = TopoRootRootCycleBreaking(Input=skeleton_source)  # noqa: F821
+    hierarchy = TopoRootRootHierarchy(Input=breaking)  # noqa: F821
+    traits = TopoRootRootTraits(Input=hierarchy)  # noqa: F821
+    traits.UpdatePipeline()
+    tree = servermanager.Fetch(hierarchy)
+    per_level = tree.GetFieldData().GetArray("RootsPerLevel")
+    counts = [per_level.GetValue(i) for i in range(per_level.GetNumberOfTuples())] if per_level else None
+    check(counts == [1, 4, 8], "hierarchy of the generated skeleton: roots per level 1 4 8, got %s" % counts)
+    table = servermanager.Fetch(traits, idx=0)
+    groups = [table.GetValueByName(r, "group").ToString() for r in range(table.GetNumberOfRows())]
+    check(groups == ["stem", "level 1", "level 2", "laterals", "all roots"], "traits groups, got %s" % groups)
+    system = servermanager.Fetch(traits, idx=2)
+    check(system.GetValueByName(0, "root_count").ToInt() == 12, "system table counts 12 roots")
 
 
 def run_real_data(ct):
@@ -165,15 +224,7 @@ def run_real_data(ct):
     print("CT crop: Betti before", before, "after", after,
           "cost", fd.GetArray("GeometricCost").GetValue(0))
     check(sum(after) < sum(before), "the crop's topology is simplified")
-    check(seg.GetPointData().GetArray("Label") is not None, "segmentation has Label")
-    check(seg.GetPointData().GetArray("Edit") is not None, "segmentation has Edit")
-    check(fd.GetAbstractArray("Mode").GetValue(0) == "global", "field data records the mode")
-    candidates = servermanager.Fetch(simplify, idx=1)
-    check(candidates.GetPointData().GetArray("Candidate") is not None, "candidate map output")
-    skeleton = TopoRootRootSkeleton(Input=OutputPort(simplify, 0))  # noqa: F821
-    skeleton.Mask = ["POINTS", "Label"]
-    skeleton.UpdatePipeline()
-    lines = servermanager.Fetch(skeleton)
+    lines = check_segmentation_and_skeleton(simplify, seg)
     sfd = lines.GetFieldData()
     print("CT crop skeleton: branches", sfd.GetArray("Branches").GetValue(0),
           "components", sfd.GetArray("Components").GetValue(0), "cycles", sfd.GetArray("Cycles").GetValue(0))
