@@ -13,3 +13,10 @@ paraview_add_plugin(TopoRoot
     RootSkeleton.xml
     RootTraits.xml
     TopologicalSimplification.xml)
+
+# The categorical colour preset of the hierarchy levels, next to the plugin
+# (Color Map Editor -> Choose Preset -> Import).
+configure_file(TopoRootLevels.json
+  "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/TopoRoot/TopoRootLevels.json" COPYONLY)
+install(FILES TopoRootLevels.json
+  DESTINATION "${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/TopoRoot")

@@ -65,6 +65,17 @@ def main(path, s, n, k, out_prefix=None):
     print("skeleton: %s branches, %s components, %s cycles, total length %s" % (
         field(skel, "Branches"), field(skel, "Components"), field(skel, "Cycles"),
         field(skel, "TotalLength")))
+    from vtkmodules.vtkIOXML import vtkXMLImageDataWriter, vtkXMLPolyDataWriter
+
+    def write(writer, data, suffix):
+        if out_prefix:
+            writer.SetInputData(data)
+            writer.SetFileName(out_prefix + suffix)
+            writer.SetDataModeToBinary()  # appended data is unreadable on Debian 12 (expat)
+            writer.Write()
+
+    write(vtkXMLImageDataWriter(), seg, "-segmentation.vti")
+    write(vtkXMLPolyDataWriter(), skel, "-skeleton.vtp")
     if problems:
         print("architecture: %s failed (see the message above); is this a root system?" % problems[0])
         return
@@ -72,28 +83,16 @@ def main(path, s, n, k, out_prefix=None):
         field(breaking.GetOutput(), "Components"), field(breaking.GetOutput(), "CyclesBefore")))
     levels = traits.GetOutputDataObject(0)
     for row in range(levels.GetNumberOfRows()):
+        count = levels.GetValueByName(row, "count").ToInt()
         print("  %-10s %4d roots, average length %.1f" % (
-            levels.GetValueByName(row, "group").ToString(), levels.GetValueByName(row, "count").ToInt(),
-            levels.GetValueByName(row, "total_length").ToDouble() / max(1, levels.GetValueByName(row, "count").ToInt())))
-
+            levels.GetValueByName(row, "group").ToString(), count,
+            levels.GetValueByName(row, "total_length").ToDouble() / max(1, count)))
+    write(vtkXMLPolyDataWriter(), hierarchy.GetOutput(), "-hierarchy.vtp")
     if out_prefix:
-        from vtkmodules.vtkIOXML import vtkXMLImageDataWriter, vtkXMLPolyDataWriter
-        for writer, data, suffix in ((vtkXMLImageDataWriter(), seg, "-segmentation.vti"),
-                                     (vtkXMLPolyDataWriter(), skel, "-skeleton.vtp")):
-            writer.SetInputData(data)
-            writer.SetFileName(out_prefix + suffix)
-            writer.SetDataModeToBinary()  # appended data is unreadable on Debian 12 (expat)
-            writer.Write()
-        writer = vtkXMLPolyDataWriter()
-        writer.SetInputConnection(hierarchy.GetOutputPort())
-        writer.SetFileName(out_prefix + "-hierarchy.vtp")
-        writer.SetDataModeToBinary()
-        writer.Write()
         rsml = toporoot.vtkRSMLWriter()
         rsml.SetInputConnection(hierarchy.GetOutputPort())
         rsml.SetFileName(out_prefix + ".rsml")
         rsml.Write()
-
 
 if __name__ == "__main__":
     if len(sys.argv) not in (5, 6):

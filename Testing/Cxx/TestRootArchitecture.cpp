@@ -531,3 +531,31 @@ TEST(RootTraits, SegmentationVolumeAndAreaOfBalls)
       100 * (g.volume / (4.0 / 3 * kPi * r * r * r) - 1), 100 * (g.surfaceArea / (4 * kPi * r * r) - 1));
   }
 }
+
+// Nor on the orientation of the scan: the crown with its stem along -x (and
+// tilted) gives the same hierarchy and the same angles.
+TEST(RootArchitecture, OrientationInvariance)
+{
+  const Crown crown = makeCrown();
+  RootSkeleton turned = crown.skeleton;
+  // z -> -x, x -> y, y -> z, then a 20 degree tilt about z.
+  const double c = std::cos(0.349), s = std::sin(0.349);
+  for (auto& p : turned.points)
+  {
+    const Point3 q{ -p[2], p[0], p[1] };
+    p = { c * q[0] - s * q[1], s * q[0] + c * q[1], q[2] + 1000 };
+  }
+  const HierarchyResult a = computeHierarchy(crown.skeleton, {}), b = computeHierarchy(turned, {});
+  EXPECT_EQ(a.level, b.level);
+  EXPECT_NEAR(b.growth[0], -c, 1e-9);
+  EXPECT_NEAR(b.growth[1], -s, 1e-9);
+  const TraitsResult ta = computeRootTraits(crown.skeleton, a), tb = computeRootTraits(turned, b);
+  ASSERT_EQ(ta.roots.size(), tb.roots.size());
+  for (size_t k = 0; k < ta.roots.size(); ++k)
+  {
+    EXPECT_NEAR(ta.roots[k].emergenceAngle, tb.roots[k].emergenceAngle, 1e-6);
+    EXPECT_NEAR(ta.roots[k].length, tb.roots[k].length, 1e-9);
+  }
+  EXPECT_NEAR(ta.global.width, tb.global.width, 1e-6);
+  EXPECT_NEAR(ta.global.depth, tb.global.depth, 1e-9);
+}
