@@ -33,6 +33,20 @@ public:
   void compute(int32_t vertices, const Offset* offsets, const int32_t* adjacency, Keep&& keep,
     OnBlock&& onBlock)
   {
+    this->run<true>(vertices, offsets, adjacency, keep, onBlock);
+  }
+
+  /// Components and block counts only (no edge lists: the local search's hot path).
+  template <typename Offset, typename Keep>
+  void compute(int32_t vertices, const Offset* offsets, const int32_t* adjacency, Keep&& keep)
+  {
+    this->run<false>(vertices, offsets, adjacency, keep, [](const Edge*, const Edge*) {});
+  }
+
+private:
+  template <bool ListEdges, typename Offset, typename Keep, typename OnBlock>
+  void run(int32_t vertices, const Offset* offsets, const int32_t* adjacency, Keep&& keep, OnBlock&& onBlock)
+  {
     this->component.assign(vertices, -1);
     this->blocks.assign(vertices, 0);
     this->components = 0;
@@ -40,7 +54,8 @@ public:
     this->Low.assign(vertices, 0);
     this->Parent.assign(vertices, -1);
     this->Cursor.assign(vertices, 0);
-    this->Stamp.assign(vertices, -1);
+    if (ListEdges)
+      this->Stamp.assign(vertices, -1);
     this->Edges.clear();
     int32_t time = 0, blockId = 0;
     for (int32_t root = 0; root < vertices; ++root)
@@ -66,12 +81,14 @@ public:
             this->Discovery[w] = this->Low[w] = time++;
             this->component[w] = id;
             this->Cursor[w] = static_cast<int64_t>(offsets[w]);
-            this->Edges.push_back({ v, w });
+            if (ListEdges)
+              this->Edges.push_back({ v, w });
             this->Calls.push_back(w);
           }
           else if (w != this->Parent[v] && this->Discovery[w] < this->Discovery[v])
           {
-            this->Edges.push_back({ v, w });
+            if (ListEdges)
+              this->Edges.push_back({ v, w });
             this->Low[v] = std::min(this->Low[v], this->Discovery[w]);
           }
           continue;
@@ -83,6 +100,14 @@ public:
         this->Low[p] = std::min(this->Low[p], this->Low[v]);
         if (this->Low[v] < this->Discovery[p])
           continue;
+        if (!ListEdges)
+        {
+          // Counting, not listing: a block closes at the tree edge (p, v), so
+          // p is in one more; every vertex with a parent is also in the block
+          // of its parent edge (added below).
+          ++this->blocks[p];
+          continue;
+        }
         // A block: the edges pushed since the tree edge (p, v), that one included.
         size_t first = this->Edges.size();
         while (this->Edges[first - 1] != Edge{ p, v })
@@ -100,15 +125,12 @@ public:
         this->Edges.resize(first);
       }
     }
+    if (!ListEdges)
+      for (int32_t v = 0; v < vertices; ++v)
+        if (this->Parent[v] >= 0)
+          ++this->blocks[v];
   }
 
-  template <typename Offset, typename Keep>
-  void compute(int32_t vertices, const Offset* offsets, const int32_t* adjacency, Keep&& keep)
-  {
-    this->compute(vertices, offsets, adjacency, keep, [](const Edge*, const Edge*) {});
-  }
-
-private:
   std::vector<int32_t> Discovery, Low, Parent, Calls, Stamp;
   std::vector<int64_t> Cursor;
   std::vector<Edge> Edges;
