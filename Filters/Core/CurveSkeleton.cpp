@@ -16,7 +16,6 @@ namespace
 using skeleton::Branch;
 using skeleton::Sample;
 using skeleton::SkeletonGraph;
-using skeleton::distance;
 
 void prune(SkeletonGraph& g, const SkeletonParameters& p, double voxelSize, int64_t& pruned)
 {

@@ -212,15 +212,10 @@ CycleBreakingResult breakCycles(const RootSkeleton& s, const CycleBreakingParame
   }
 
   // The promise, checked: one component, no cycle.
-  const PointGraph tree(r.tree);
-  int32_t treeComponents = 0;
-  tree.components(treeComponents);
-  int64_t used = 0;
-  for (int32_t a = 0; a < tree.pointCount(); ++a)
-    used += tree.degree(a) > 0;
-  if (treeComponents != 1 || tree.edgeCount() != used - 1)
-    throw std::logic_error("cycle breaking left " + std::to_string(treeComponents) + " components and " +
-      std::to_string(tree.edgeCount() - used + treeComponents) + " cycles");
+  const PointGraph::Topology left = PointGraph(r.tree).topology();
+  if (left.components != 1 || left.cycles != 0)
+    throw std::logic_error("cycle breaking left " + std::to_string(left.components) + " components and " +
+      std::to_string(left.cycles) + " cycles");
   return r;
 }
 

@@ -64,6 +64,17 @@ std::vector<int32_t> PointGraph::components(int32_t& count) const
   return out;
 }
 
+PointGraph::Topology PointGraph::topology() const
+{
+  Topology t;
+  this->components(t.components);
+  int64_t used = 0;
+  for (int32_t p = 0; p < this->pointCount(); ++p)
+    used += this->degree(p) > 0;
+  t.cycles = this->edgeCount() - used + t.components;
+  return t;
+}
+
 std::vector<double> PointGraph::distancesFrom(const std::vector<int32_t>& sources,
   const std::vector<uint8_t>& allowed, std::vector<int32_t>* previous) const
 {

@@ -29,6 +29,15 @@ public:
   /// largest first (ties: smallest point id first).
   std::vector<int32_t> components(int32_t& count) const;
 
+  /// Components and independent cycles (edges - points + components) of
+  /// the points on some polyline: a tree has 1 and 0.
+  struct Topology
+  {
+    int32_t components = 0;
+    int64_t cycles = 0;
+  };
+  Topology topology() const;
+
   /// Geodesic distances from `sources` (each at 0) over points where `allowed`
   /// is nonzero (all when empty); unreached points get +infinity. `previous`
   /// receives each reached point's predecessor (-1 at the sources).

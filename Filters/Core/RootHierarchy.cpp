@@ -74,15 +74,10 @@ HierarchyResult computeHierarchy(const RootSkeleton& s, const HierarchyParameter
   validateSkeleton(s);
   const int32_t n = s.pointCount();
   const PointGraph g(s);
-  int32_t components = 0;
-  g.components(components);
-  int64_t used = 0;
-  for (int32_t q = 0; q < n; ++q)
-    used += g.degree(q) > 0;
-  const int64_t cycles = g.edgeCount() - used + components;
-  if (components != 1 || cycles != 0)
-    throw std::invalid_argument("the skeleton is not a tree (" + std::to_string(components) + " components, " +
-      std::to_string(cycles) + " cycles): break its cycles first");
+  const PointGraph::Topology topology = g.topology();
+  if (topology.components != 1 || topology.cycles != 0)
+    throw std::invalid_argument("the skeleton is not a tree (" + std::to_string(topology.components) +
+      " components, " + std::to_string(topology.cycles) + " cycles): break its cycles first");
 
   HierarchyResult r;
   r.level.assign(n, -1);

@@ -15,12 +15,6 @@ namespace toporoot
 namespace skeleton
 {
 
-double distance(const std::array<double, 3>& p, const std::array<double, 3>& q)
-{
-  return std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
-    (p[2] - q[2]) * (p[2] - q[2]));
-}
-
 double lengthOf(const Branch& b, const std::vector<Node>& nodes)
 {
   double length = 0;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "Grid.h"
+#include "RootSkeleton.h"
 
 #include <array>
 #include <cstdint>
@@ -38,7 +39,6 @@ struct Branch
   bool alive = true;
 };
 
-double distance(const std::array<double, 3>& p, const std::array<double, 3>& q);
 double lengthOf(const Branch& b, const std::vector<Node>& nodes);
 
 class SkeletonGraph

@@ -1,5 +1,7 @@
 #include "vtkRootSkeletonData.h"
 
+#include "vtkTopoRootProgress.h"
+
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
@@ -54,9 +56,7 @@ bool vtkRootSkeletonData::ToCore(
   }
   catch (const std::exception& e)
   {
-    error = e.what();
-    error[0] = static_cast<char>(std::toupper(error[0]));
-    error += ".";
+    error = vtkTopoRootProgress::Sentence(e);
     return false;
   }
   return true;

@@ -132,13 +132,8 @@ Crown makeCrown()
 
 bool isTree(const RootSkeleton& s)
 {
-  const PointGraph g(s);
-  int32_t components = 0;
-  g.components(components);
-  int64_t used = 0;
-  for (int32_t q = 0; q < g.pointCount(); ++q)
-    used += g.degree(q) > 0;
-  return components == 1 && g.edgeCount() == used - 1;
+  const PointGraph::Topology t = PointGraph(s).topology();
+  return t.components == 1 && t.cycles == 0;
 }
 } // namespace
 
