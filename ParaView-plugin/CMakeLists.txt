@@ -3,6 +3,7 @@
 paraview_add_plugin(TopoRoot
   VERSION             "${PROJECT_VERSION}"
   MODULES             TopoRoot::FiltersTopology TopoRoot::FiltersRoot TopoRoot::IO
+                      TopoRoot::FiltersAnalysis
   SERVER_MANAGER_XML
     ArchitectureIO.xml
     BettiNumbers.xml

@@ -2,11 +2,13 @@
 set(TOPOROOT_MODULE_FILES
   "${CMAKE_SOURCE_DIR}/Filters/Topology/vtk.module"
   "${CMAKE_SOURCE_DIR}/Filters/Root/vtk.module"
-  "${CMAKE_SOURCE_DIR}/Filters/IO/vtk.module")
+  "${CMAKE_SOURCE_DIR}/Filters/IO/vtk.module"
+  "${CMAKE_SOURCE_DIR}/Filters/Analysis/vtk.module")
 
 vtk_module_scan(
   MODULE_FILES      ${TOPOROOT_MODULE_FILES}
   REQUEST_MODULES   TopoRoot::FiltersTopology TopoRoot::FiltersRoot TopoRoot::IO
+                    TopoRoot::FiltersAnalysis
   PROVIDES_MODULES  TOPOROOT_MODULES
   ENABLE_TESTS      OFF)
 

@@ -11,6 +11,7 @@ add_executable(toporoot
 target_link_libraries(toporoot PRIVATE
   toporoot::Core
   TopoRoot::FiltersRoot
+  TopoRoot::FiltersAnalysis
   TopoRoot::FiltersTopology
   TopoRoot::IO
   VTK::CommonCore

@@ -23,6 +23,7 @@ add_library(TopoRootCore STATIC
   PointGraph.cpp
   RootHierarchy.cpp
   RootPhantom.cpp
+  RootRasterizer.cpp
   RootSkeleton.cpp
   RootTraits.cpp
   SimplePoint.cpp
@@ -30,6 +31,7 @@ add_library(TopoRootCore STATIC
   SkeletonBranches.cpp
   SkeletonGraph.cpp
   StemDetection.cpp
+  SyntheticRootSystem.cpp
   TopologicalSimplification.cpp
   TopoRootPly.cpp
   TopologyGraph.cpp
@@ -58,7 +60,7 @@ if(NOT TOPOROOT_CORE_ONLY)
   install(FILES
     BettiNumbers.h ConnectedComponents.h ConvexHull.h CurveSkeleton.h CycleBreaking.h
     DistanceTransform.h FileSeries.h PointGraph.h RootHierarchy.h RootSkeleton.h RootTraits.h
-    SkeletonBranches.h StemDetection.h TopoRootPly.h
+    RootRasterizer.h SkeletonBranches.h StemDetection.h SyntheticRootSystem.h TopoRootPly.h
     GeometricCost.h Grid.h Histogram.h HollowStemFill.h LabellingProblem.h LabellingSolver.h
     Morphology.h Parallel.h Progress.h SimplePoint.h SimplificationCandidates.h
     TopologicalSimplification.h TopologyGraph.h TopologyPreservingFront.h UnionFind.h

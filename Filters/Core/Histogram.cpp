@@ -87,4 +87,33 @@ double autoKernelThreshold(const Histogram& h, double shapeThreshold)
   return std::max(h.binValue(std::min(b, h.binCount() - 1)), shapeThreshold);
 }
 
+double autoShapeThreshold(const Histogram& h)
+{
+  const int64_t bins = h.binCount();
+  // Class weights and means from the cumulative distribution; bin centres
+  // are represented by their index (the bins are of equal width).
+  double total = 0;
+  for (int64_t b = 0; b < bins; ++b)
+    total += (h.cdf(b) - (b > 0 ? h.cdf(b - 1) : 0)) * static_cast<double>(b);
+  double weight = 0, sum = 0, best = -1;
+  int64_t split = -1;
+  for (int64_t b = 0; b + 1 < bins; ++b)
+  {
+    const double p = h.cdf(b) - (b > 0 ? h.cdf(b - 1) : 0);
+    weight += p;
+    sum += p * static_cast<double>(b);
+    if (weight <= 0 || weight >= 1)
+      continue;
+    const double between = (total * weight - sum) * (total * weight - sum) / (weight * (1 - weight));
+    if (between > best)
+      best = between, split = b;
+  }
+  if (split < 0)
+    throw std::invalid_argument("the image is constant: there is no threshold to choose");
+  int64_t upper = split + 1;
+  while (upper + 1 < bins && h.cdf(upper) == h.cdf(upper - 1))
+    ++upper; // the first non-empty bin of the upper class
+  return h.binValue(upper);
+}
+
 } // namespace toporoot

@@ -52,4 +52,11 @@ private:
 double autoNeighbourhoodThreshold(const Histogram& h, double shapeThreshold);
 double autoKernelThreshold(const Histogram& h, double shapeThreshold);
 
+/// Otsu's threshold (the split of the histogram into two classes of largest
+/// between-class variance), as the value of the first bin of the upper
+/// class: {I >= S} is the bright class. The automatic S of the one-click
+/// analysis; on the CT root crown it gives 14 (the hand-picked S is 15).
+/// Throws std::invalid_argument for a constant image.
+double autoShapeThreshold(const Histogram& h);
+
 } // namespace toporoot

@@ -7,6 +7,11 @@
 #include "vtkCellData.h"
 #include "vtkFieldData.h"
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkIntArray.h"
+#include "vtkSmartPointer.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkTopoRootFieldData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -166,4 +171,119 @@ bool vtkRootSkeletonData::HierarchyToCore(vtkPolyData* input, toporoot::RootSkel
   for (int a = 0; a < 3; ++a)
     h.growth[a] = g[a] / norm;
   return true;
+}
+
+namespace
+{
+// The thesis' colours (Fig. 3.9): stem dark blue, nodal light blue, then
+// green, orange, red, dark red for level 5 and beyond; grey when unassigned.
+void levelColour(int level, unsigned char rgb[3])
+{
+  static const unsigned char colours[6][3] = { { 0, 0, 139 }, { 135, 206, 250 }, { 0, 160, 0 },
+    { 255, 140, 0 }, { 220, 0, 0 }, { 139, 0, 0 } };
+  static const unsigned char grey[3] = { 128, 128, 128 };
+  const unsigned char* c = level < 0 ? grey : colours[level < 5 ? level : 5];
+  for (int k = 0; k < 3; ++k)
+    rgb[k] = c[k];
+}
+
+vtkSmartPointer<vtkUnsignedCharArray> coloursOf(vtkIntArray* levels)
+{
+  auto colours = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  colours->SetName("LevelColour");
+  colours->SetNumberOfComponents(3);
+  colours->SetNumberOfTuples(levels->GetNumberOfTuples());
+  for (vtkIdType i = 0; i < levels->GetNumberOfTuples(); ++i)
+  {
+    unsigned char rgb[3];
+    levelColour(levels->GetValue(i), rgb);
+    colours->SetTypedTuple(i, rgb);
+  }
+  return colours;
+}
+
+vtkSmartPointer<vtkIntArray> intArray(const char* name)
+{
+  auto a = vtkSmartPointer<vtkIntArray>::New();
+  a->SetName(name);
+  return a;
+}
+} // namespace
+
+void vtkRootSkeletonData::FromCore(const toporoot::RootSkeleton& s, vtkPolyData* output)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(s.pointCount());
+  vtkNew<vtkDoubleArray> radius;
+  radius->SetName("Radius");
+  radius->SetNumberOfTuples(s.pointCount());
+  for (int32_t i = 0; i < s.pointCount(); ++i)
+  {
+    points->SetPoint(i, s.points[i].data());
+    radius->SetValue(i, s.radius[i]);
+  }
+  output->SetPoints(points);
+  output->GetPointData()->AddArray(radius);
+}
+
+void vtkRootSkeletonData::AddHierarchy(const toporoot::HierarchyResult& h, vtkPolyData* output)
+{
+  const vtkIdType n = output->GetNumberOfPoints();
+  auto pointLevel = intArray("Level"), pointRoot = intArray("RootId");
+  pointLevel->SetNumberOfTuples(n);
+  pointRoot->SetNumberOfTuples(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    pointLevel->SetValue(i, h.level[i]);
+    pointRoot->SetValue(i, h.rootId[i]);
+  }
+  output->GetPointData()->AddArray(pointLevel);
+  output->GetPointData()->AddArray(pointRoot);
+  output->GetPointData()->AddArray(coloursOf(pointLevel));
+  output->GetPointData()->SetActiveScalars("Level");
+  vtkNew<vtkCellArray> lines;
+  auto level = intArray("Level"), rootId = intArray("RootId"), parent = intArray("ParentRootId");
+  vtkNew<vtkUnsignedCharArray> region;
+  region->SetName("StemRegion");
+  auto addLine = [&](const std::vector<int32_t>& ids, int lv, int id, int par, bool inRegion) {
+    lines->InsertNextCell(static_cast<vtkIdType>(ids.size()));
+    for (int32_t q : ids)
+      lines->InsertCellPoint(q);
+    level->InsertNextValue(lv);
+    rootId->InsertNextValue(id);
+    parent->InsertNextValue(par);
+    region->InsertNextValue(inRegion ? 1 : 0);
+  };
+  std::vector<int> perLevel(static_cast<size_t>(h.levels) + 1, 0);
+  for (const toporoot::HierarchyRoot& root : h.roots)
+  {
+    addLine(root.points, root.level, root.id, root.parent, false);
+    ++perLevel[root.level];
+  }
+  for (const auto& part : h.stemRegion)
+    addLine(part, 0, h.rootId[part.front()], -1, true);
+  output->SetLines(lines);
+  output->GetCellData()->AddArray(level);
+  output->GetCellData()->AddArray(rootId);
+  output->GetCellData()->AddArray(parent);
+  output->GetCellData()->AddArray(region);
+  output->GetCellData()->AddArray(coloursOf(level));
+  output->GetCellData()->SetActiveScalars("Level");
+  using F = vtkTopoRootFieldData;
+  vtkFieldData* fd = output->GetFieldData();
+  vtkNew<vtkDoubleArray> growth;
+  growth->SetName("GrowthDirection");
+  growth->SetNumberOfComponents(3);
+  growth->InsertNextTuple(h.growth.data());
+  fd->RemoveArray("GrowthDirection");
+  fd->AddArray(growth);
+  F::SetNumber(fd, "GrowthFromSkeleton", h.growthFromSkeleton ? 1 : 0);
+  F::SetNumber(fd, "Stems", h.stems);
+  F::SetNumber(fd, "Levels", h.levels);
+  auto counts = intArray("RootsPerLevel");
+  for (int c : perLevel)
+    counts->InsertNextValue(c);
+  fd->RemoveArray("RootsPerLevel");
+  fd->AddArray(counts);
 }

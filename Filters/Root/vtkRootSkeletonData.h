@@ -43,6 +43,16 @@ public:
   /// `sourcePoint` (output point i takes input point sourcePoint[i]; identity when empty).
   static void CopyPoints(const toporoot::RootSkeleton& s, vtkPolyData* input,
     const std::vector<int32_t>& sourcePoint, vtkPolyData* output);
+
+  /// Writes hierarchy `h` of the points already in `output` as
+  /// vtkRootHierarchy documents it: point data Level, RootId, LevelColour;
+  /// one polyline per root, then the stem region's parts (cell data Level,
+  /// RootId, ParentRootId, StemRegion, LevelColour); field data
+  /// GrowthDirection, GrowthFromSkeleton, Stems, Levels, RootsPerLevel.
+  static void AddHierarchy(const toporoot::HierarchyResult& h, vtkPolyData* output);
+
+  /// Points and the point array Radius of `s` into `output`.
+  static void FromCore(const toporoot::RootSkeleton& s, vtkPolyData* output);
 };
 
 #endif

@@ -16,6 +16,7 @@ pipeline object::
 from .TopoRootFiltersTopology import *  # noqa: F401,F403
 from .TopoRootFiltersRoot import *  # noqa: F401,F403
 from .TopoRootIO import *  # noqa: F401,F403
+from .TopoRootFiltersAnalysis import *  # noqa: F401,F403
 
 from ._helpers import image_from_array, table_row  # noqa: F401
 

@@ -1,0 +1,487 @@
+#include "vtkRootAnalysis.h"
+
+#include "vtkHollowStemFill.h"
+#include "vtkRootCycleBreaking.h"
+#include "vtkRootHierarchy.h"
+#include "vtkRootSkeleton.h"
+#include "vtkRootTraits.h"
+#include "vtkTopoRootFieldData.h"
+#include "vtkTopoRootImageInput.h"
+#include "vtkTopoRootProgress.h"
+#include "vtkTopologicalSimplification.h"
+
+#include "Histogram.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
+#include "vtkTable.h"
+
+#include <chrono>
+#include <string>
+
+#if defined(__unix__) || defined(__APPLE__)
+#include <sys/resource.h>
+#endif
+
+vtkStandardNewMacro(vtkRootAnalysis);
+
+namespace
+{
+double peakMemoryMB()
+{
+#if defined(__unix__) || defined(__APPLE__)
+  rusage usage{};
+  if (getrusage(RUSAGE_SELF, &usage) == 0)
+#if defined(__APPLE__)
+    return usage.ru_maxrss / (1024.0 * 1024.0); // bytes
+#else
+    return usage.ru_maxrss / 1024.0; // kilobytes
+#endif
+#endif
+  return -1;
+}
+
+// Runs one step of the chain: its progress is mapped onto [begin, end] of
+// the analysis', an abort of the analysis aborts it, and its error message
+// (captured, not printed) is returned instead of being shown twice.
+class StepRunner
+{
+public:
+  StepRunner(vtkAlgorithm* owner)
+    : Owner(owner)
+  {
+  }
+
+  bool run(vtkAlgorithm* step, double begin, double end)
+  {
+    this->Begin = begin;
+    this->End = end;
+    this->Error.clear();
+    this->Step = step;
+    vtkNew<vtkCallbackCommand> progress;
+    progress->SetClientData(this);
+    progress->SetCallback([](vtkObject* caller, unsigned long, void* self, void* data) {
+      auto* runner = static_cast<StepRunner*>(self);
+      const double f = *static_cast<double*>(data);
+      runner->Owner->UpdateProgress(runner->Begin + (runner->End - runner->Begin) * f);
+      if (runner->Owner->CheckAbort())
+        static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
+    });
+    vtkNew<vtkCallbackCommand> error;
+    error->SetClientData(this);
+    error->SetCallback([](vtkObject*, unsigned long, void* self, void* data) {
+      auto* runner = static_cast<StepRunner*>(self);
+      if (runner->Error.empty() && data)
+        runner->Error = static_cast<const char*>(data);
+    });
+    const unsigned long p = step->AddObserver(vtkCommand::ProgressEvent, progress);
+    const unsigned long e = step->AddObserver(vtkCommand::ErrorEvent, error);
+    const auto start = std::chrono::steady_clock::now();
+    step->Update();
+    this->Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    step->RemoveObserver(p);
+    step->RemoveObserver(e);
+    if (this->Error.empty() && step->GetAbortExecute())
+      this->Error = "Aborted.";
+    step->SetAbortExecute(0);
+    this->Owner->UpdateProgress(end);
+    return this->Error.empty();
+  }
+
+  // The sentence of a VTK error message: its text after the "file, line" prefix.
+  std::string message() const
+  {
+    const std::string& m = this->Error;
+    const size_t at = m.find("): ");
+    std::string s = at == std::string::npos ? m : m.substr(at + 3);
+    while (!s.empty() && (s.back() == '\n' || s.back() == ' '))
+      s.pop_back();
+    return s;
+  }
+
+  double Seconds = 0;
+
+private:
+  vtkAlgorithm* Owner;
+  vtkAlgorithm* Step = nullptr;
+  double Begin = 0, End = 1;
+  std::string Error;
+};
+
+// Mean of each d x d x d block (a partial block at the far faces is dropped,
+// as in the original tool), as float, spacing x d, origin at the first
+// block's centre.
+vtkSmartPointer<vtkImageData> downsample(vtkImageData* image, vtkDataArray* values, int d)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  const int n[3] = { dims[0] / d, dims[1] / d, dims[2] / d };
+  auto out = vtkSmartPointer<vtkImageData>::New();
+  out->SetDimensions(n);
+  double spacing[3], origin[3];
+  int extent[6];
+  image->GetSpacing(spacing);
+  image->GetOrigin(origin);
+  image->GetExtent(extent);
+  for (int a = 0; a < 3; ++a)
+  {
+    origin[a] += spacing[a] * (extent[2 * a] + (d - 1) / 2.0);
+    spacing[a] *= d;
+  }
+  out->SetSpacing(spacing);
+  out->SetOrigin(origin);
+  vtkNew<vtkFloatArray> mean;
+  mean->SetName(values->GetName() ? values->GetName() : "ImageScalars");
+  mean->SetNumberOfTuples(static_cast<vtkIdType>(n[0]) * n[1] * n[2]);
+  const double scale = 1.0 / (static_cast<double>(d) * d * d);
+  const vtkIdType sliceSize = static_cast<vtkIdType>(dims[0]) * dims[1];
+  for (int z = 0; z < n[2]; ++z)
+    for (int y = 0; y < n[1]; ++y)
+      for (int x = 0; x < n[0]; ++x)
+      {
+        double sum = 0;
+        for (int k = 0; k < d; ++k)
+          for (int j = 0; j < d; ++j)
+          {
+            const vtkIdType row = (static_cast<vtkIdType>(z) * d + k) * sliceSize +
+              (static_cast<vtkIdType>(y) * d + j) * dims[0] + static_cast<vtkIdType>(x) * d;
+            for (int i = 0; i < d; ++i)
+              sum += values->GetComponent(row + i, 0);
+          }
+        mean->SetValue((static_cast<vtkIdType>(z) * n[1] + y) * n[0] + x, static_cast<float>(sum * scale));
+      }
+  out->GetPointData()->SetScalars(mean);
+  return out;
+}
+} // namespace
+
+vtkRootAnalysis::vtkRootAnalysis()
+{
+  this->SetNumberOfOutputPorts(NUMBER_OF_OUTPUTS);
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+}
+
+void vtkRootAnalysis::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "DownsampleFactor: " << this->DownsampleFactor << "\n";
+  os << indent << "ShapeThreshold: " << this->ShapeThreshold
+     << (this->AutomaticShapeThreshold ? " (automatic)" : "") << "\n";
+  os << indent << "NeighbourhoodThreshold: " << this->NeighbourhoodThreshold
+     << (this->AutomaticNeighbourhoodThreshold ? " (automatic)" : "") << "\n";
+  os << indent << "KernelThreshold: " << this->KernelThreshold
+     << (this->AutomaticKernelThreshold ? " (automatic)" : "") << "\n";
+  os << indent << "FillHollow: " << this->FillHollow << "\n";
+  os << indent << "BridgeRounds: " << this->BridgeRounds << "\n";
+  os << indent << "TimeLimit: " << this->TimeLimit << "\n";
+  os << indent << "Connectivity: " << this->Connectivity << "\n";
+  os << indent << "PruneRatio: " << this->PruneRatio << "\n";
+  os << indent << "MinimumLength: " << this->MinimumLength << "\n";
+  os << indent << "NoiseVoxels: " << this->NoiseVoxels << "\n";
+  os << indent << "Lambda: " << this->Lambda << "\n";
+  os << indent << "StemLowerFraction: " << this->StemLowerFraction << "\n";
+  os << indent << "StemUpperFraction: " << this->StemUpperFraction << "\n";
+  os << indent << "StemRegionFactor: " << this->StemRegionFactor << "\n";
+  os << indent << "Taproot: " << this->Taproot << "\n";
+  os << indent << "MultipleTillers: " << this->MultipleTillers << "\n";
+  os << indent << "GrowthDirection: " << this->GrowthDirection[0] << " " << this->GrowthDirection[1] << " "
+     << this->GrowthDirection[2] << "\n";
+}
+
+vtkImageData* vtkRootAnalysis::GetSegmentation()
+{
+  return vtkImageData::SafeDownCast(this->GetOutputDataObject(SEGMENTATION));
+}
+vtkPolyData* vtkRootAnalysis::GetSkeleton()
+{
+  return vtkPolyData::SafeDownCast(this->GetOutputDataObject(SKELETON));
+}
+vtkPolyData* vtkRootAnalysis::GetHierarchy()
+{
+  return vtkPolyData::SafeDownCast(this->GetOutputDataObject(HIERARCHY));
+}
+vtkTable* vtkRootAnalysis::GetLevelTraits()
+{
+  return vtkTable::SafeDownCast(this->GetOutputDataObject(LEVEL_TRAITS));
+}
+vtkTable* vtkRootAnalysis::GetRootTraits()
+{
+  return vtkTable::SafeDownCast(this->GetOutputDataObject(ROOT_TRAITS));
+}
+vtkTable* vtkRootAnalysis::GetSystemTraits()
+{
+  return vtkTable::SafeDownCast(this->GetOutputDataObject(SYSTEM_TRAITS));
+}
+vtkTable* vtkRootAnalysis::GetSteps()
+{
+  return vtkTable::SafeDownCast(this->GetOutputDataObject(STEPS));
+}
+
+int vtkRootAnalysis::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  const char* type = port == SEGMENTATION ? "vtkImageData"
+    : port <= HIERARCHY                   ? "vtkPolyData"
+                                          : "vtkTable";
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), type);
+  return 1;
+}
+
+int vtkRootAnalysis::RequestInformation(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkInformation* in = inputVector[0]->GetInformationObject(0);
+  vtkInformation* out = outputVector->GetInformationObject(SEGMENTATION);
+  int extent[6];
+  double spacing[3] = { 1, 1, 1 }, origin[3] = { 0, 0, 0 };
+  in->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
+  if (in->Has(vtkDataObject::SPACING()))
+    in->Get(vtkDataObject::SPACING(), spacing);
+  if (in->Has(vtkDataObject::ORIGIN()))
+    in->Get(vtkDataObject::ORIGIN(), origin);
+  const int d = this->DownsampleFactor;
+  if (d > 1)
+  {
+    // The downsampled image starts at the origin of the first block's centre.
+    for (int a = 0; a < 3; ++a)
+    {
+      const int count = (extent[2 * a + 1] - extent[2 * a] + 1) / d;
+      origin[a] += spacing[a] * (extent[2 * a] + (d - 1) / 2.0);
+      spacing[a] *= d;
+      extent[2 * a] = 0;
+      extent[2 * a + 1] = count - 1;
+    }
+  }
+  out->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  out->Set(vtkDataObject::SPACING(), spacing, 3);
+  out->Set(vtkDataObject::ORIGIN(), origin, 3);
+  return 1;
+}
+
+int vtkRootAnalysis::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  // The whole image, whatever part of the segmentation is asked for.
+  vtkInformation* in = inputVector[0]->GetInformationObject(0);
+  in->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
+    in->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+  return 1;
+}
+
+int vtkRootAnalysis::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkImageData* input = vtkImageData::GetData(inputVector[0]);
+  int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  vtkDataArray* scalars = this->GetInputArrayToProcess(0, inputVector, association);
+  {
+    const vtkTopoRootImageInput check(input, scalars, association, this->Connectivity);
+    if (!check.IsValid())
+    {
+      vtkErrorMacro(<< check.GetError());
+      return 0;
+    }
+    scalars = check.GetScalars();
+  }
+  vtkNew<vtkTable> steps;
+  vtkNew<vtkStringArray> stepNames;
+  stepNames->SetName("step");
+  vtkNew<vtkDoubleArray> stepSeconds, stepMemory;
+  stepSeconds->SetName("seconds");
+  stepMemory->SetName("peak_memory_mb");
+  auto logStep = [&](const char* name, double seconds) {
+    stepNames->InsertNextValue(name);
+    stepSeconds->InsertNextValue(seconds);
+    stepMemory->InsertNextValue(peakMemoryMB());
+  };
+
+  // The image the chain works on: the input's selected array as the active
+  // scalars of a shallow copy, or its downsampled mean.
+  vtkSmartPointer<vtkImageData> image;
+  if (this->DownsampleFactor > 1)
+  {
+    int dims[3];
+    input->GetDimensions(dims);
+    if (dims[0] / this->DownsampleFactor < 3 || dims[1] / this->DownsampleFactor < 3 ||
+      dims[2] / this->DownsampleFactor < 3)
+    {
+      vtkErrorMacro("Downsampling " << dims[0] << " x " << dims[1] << " x " << dims[2] << " voxels by "
+                                    << this->DownsampleFactor
+                                    << " leaves fewer than 3 voxels along an axis; choose a smaller factor.");
+      return 0;
+    }
+    const auto start = std::chrono::steady_clock::now();
+    image = downsample(input, scalars, this->DownsampleFactor);
+    logStep("downsample", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  else
+  {
+    image = vtkSmartPointer<vtkImageData>::New();
+    image->CopyStructure(input);
+    image->GetPointData()->SetScalars(scalars);
+  }
+  this->UpdateProgress(0.02);
+
+  double s = this->ShapeThreshold;
+  if (this->AutomaticShapeThreshold)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    const vtkTopoRootImageInput view(image, image->GetPointData()->GetScalars(), association, this->Connectivity);
+    try
+    {
+      const std::vector<float> values = view.Intensities();
+      s = toporoot::autoShapeThreshold(toporoot::Histogram(values.data(), static_cast<int64_t>(values.size())));
+    }
+    catch (const std::exception& e)
+    {
+      vtkErrorMacro(<< vtkTopoRootProgress::Sentence(e));
+      return 0;
+    }
+    logStep("shape threshold", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  if (!this->AutomaticNeighbourhoodThreshold && this->NeighbourhoodThreshold > s)
+  {
+    vtkErrorMacro("The thresholds must satisfy N <= S; N = " << this->NeighbourhoodThreshold << " is above S = "
+                                                             << s << ".");
+    return 0;
+  }
+  if (!this->AutomaticKernelThreshold && this->KernelThreshold < s)
+  {
+    vtkErrorMacro("The thresholds must satisfy S <= K; K = " << this->KernelThreshold << " is below S = " << s
+                                                             << ".");
+    return 0;
+  }
+
+  StepRunner runner(this);
+  auto fail = [&](const char* step) {
+    vtkErrorMacro(<< runner.message() << (runner.message().empty() ? "" : " ") << "(step: " << step << ")");
+    return 0;
+  };
+  vtkNew<vtkHollowStemFill> hollow;
+  vtkNew<vtkTopologicalSimplification> simplify;
+  simplify->SetShapeThreshold(s);
+  simplify->SetConnectivity(this->Connectivity);
+  simplify->SetBridgeRounds(this->BridgeRounds);
+  simplify->SetTimeLimit(this->TimeLimit);
+  simplify->SetAutomaticNeighbourhoodThreshold(this->AutomaticNeighbourhoodThreshold);
+  simplify->SetNeighbourhoodThreshold(this->NeighbourhoodThreshold);
+  simplify->SetAutomaticKernelThreshold(this->AutomaticKernelThreshold);
+  simplify->SetKernelThreshold(this->KernelThreshold);
+  if (this->FillHollow)
+  {
+    hollow->SetInputData(image);
+    hollow->SetShapeThreshold(s);
+    hollow->SetConnectivity(this->Connectivity);
+    hollow->SetAutomaticNeighbourhoodThreshold(this->AutomaticNeighbourhoodThreshold);
+    hollow->SetNeighbourhoodThreshold(this->NeighbourhoodThreshold);
+    if (!runner.run(hollow, 0.02, 0.15))
+      return fail("hollow fill");
+    logStep("hollow fill", runner.Seconds);
+    // One N for both steps: the fill's, from the histogram of the scan.
+    vtkDataArray* n = hollow->GetOutput()->GetFieldData()->GetArray("NeighbourhoodThreshold");
+    if (n)
+    {
+      simplify->AutomaticNeighbourhoodThresholdOff();
+      simplify->SetNeighbourhoodThreshold(n->GetComponent(0, 0));
+    }
+    vtkNew<vtkImageData> filled;
+    filled->ShallowCopy(hollow->GetOutput());
+    simplify->SetInputData(filled);
+  }
+  else
+  {
+    simplify->SetInputData(image);
+  }
+  image = nullptr;
+  if (!runner.run(simplify, 0.15, 0.65))
+    return fail("topological simplification");
+  logStep("simplification", runner.Seconds);
+  hollow->SetInputData(nullptr);
+  hollow->GetOutput()->Initialize(); // the filled image is no longer needed
+
+  vtkNew<vtkImageData> segmentation;
+  segmentation->ShallowCopy(simplify->GetOutput(0));
+  simplify->SetInputData(nullptr);
+  simplify->GetOutput(0)->Initialize();
+  simplify->GetOutputDataObject(1)->Initialize();
+  segmentation->GetPointData()->SetActiveScalars("Label");
+
+  vtkNew<vtkRootSkeleton> skeleton;
+  skeleton->SetInputData(segmentation);
+  skeleton->SetPruneRatio(this->PruneRatio);
+  skeleton->SetMinimumLength(this->MinimumLength);
+  skeleton->SetNoiseVoxels(this->NoiseVoxels);
+  skeleton->SetConnectivity(this->Connectivity);
+  if (!runner.run(skeleton, 0.65, 0.85))
+    return fail("skeleton");
+  logStep("skeleton", runner.Seconds);
+
+  vtkNew<vtkRootCycleBreaking> breaking;
+  breaking->SetInputConnection(skeleton->GetOutputPort());
+  breaking->SetLambda(this->Lambda);
+  breaking->SetStemLowerFraction(this->StemLowerFraction);
+  breaking->SetStemUpperFraction(this->StemUpperFraction);
+  breaking->SetTaproot(this->Taproot);
+  if (!runner.run(breaking, 0.85, 0.9))
+    return fail("cycle breaking");
+  logStep("cycle breaking", runner.Seconds);
+
+  vtkNew<vtkRootHierarchy> hierarchy;
+  hierarchy->SetInputConnection(breaking->GetOutputPort());
+  hierarchy->SetStemLowerFraction(this->StemLowerFraction);
+  hierarchy->SetStemUpperFraction(this->StemUpperFraction);
+  hierarchy->SetStemRegionFactor(this->StemRegionFactor);
+  hierarchy->SetTaproot(this->Taproot);
+  hierarchy->SetMultipleTillers(this->MultipleTillers);
+  hierarchy->SetGrowthDirection(this->GrowthDirection);
+  if (!runner.run(hierarchy, 0.9, 0.95))
+    return fail("hierarchy");
+  logStep("hierarchy", runner.Seconds);
+
+  vtkNew<vtkRootTraits> traits;
+  traits->SetInputConnection(hierarchy->GetOutputPort());
+  traits->SetInputData(1, segmentation);
+  if (!runner.run(traits, 0.95, 1.0))
+    return fail("traits");
+  logStep("traits", runner.Seconds);
+
+  vtkImageData::GetData(outputVector, SEGMENTATION)->ShallowCopy(segmentation);
+  vtkPolyData::GetData(outputVector, SKELETON)->ShallowCopy(skeleton->GetOutput());
+  vtkPolyData* tree = vtkPolyData::GetData(outputVector, HIERARCHY);
+  tree->ShallowCopy(hierarchy->GetOutput());
+  vtkTable::GetData(outputVector, LEVEL_TRAITS)->ShallowCopy(traits->GetOutput(0));
+  vtkTable::GetData(outputVector, ROOT_TRAITS)->ShallowCopy(traits->GetOutputDataObject(1));
+  vtkTable::GetData(outputVector, SYSTEM_TRAITS)->ShallowCopy(traits->GetOutputDataObject(2));
+  steps->AddColumn(stepNames);
+  steps->AddColumn(stepSeconds);
+  steps->AddColumn(stepMemory);
+  vtkTable::GetData(outputVector, STEPS)->ShallowCopy(steps);
+
+  // The segmentation records S, N and K; the hierarchy records the chain's
+  // own parameters too, so hierarchy.vtp on disk says how it was made.
+  using F = vtkTopoRootFieldData;
+  vtkFieldData* fd = tree->GetFieldData();
+  F::SetNumber(fd, "ShapeThreshold", s);
+  F::SetNumber(fd, "AutomaticShapeThreshold", this->AutomaticShapeThreshold ? 1 : 0);
+  F::SetNumber(fd, "DownsampleFactor", this->DownsampleFactor);
+  F::SetNumber(fd, "FillHollow", this->FillHollow ? 1 : 0);
+  F::SetVersion(fd);
+  F::SetNumber(vtkImageData::GetData(outputVector, SEGMENTATION)->GetFieldData(), "AutomaticShapeThreshold",
+    this->AutomaticShapeThreshold ? 1 : 0);
+  this->UpdateProgress(1.0);
+  return 1;
+}

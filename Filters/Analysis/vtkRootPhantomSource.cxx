@@ -1,0 +1,251 @@
+#include "vtkRootPhantomSource.h"
+
+#include "vtkRSMLReader.h"
+#include "vtkRootSkeletonData.h"
+#include "vtkTopoRootFieldData.h"
+#include "vtkTopoRootProgress.h"
+
+#include "RootRasterizer.h"
+#include "SyntheticRootSystem.h"
+
+#include "vtkDataObject.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+#include <cmath>
+#include <cstring>
+
+vtkStandardNewMacro(vtkRootPhantomSource);
+
+struct vtkRootPhantomSource::Architecture
+{
+  toporoot::RootSkeleton skeleton; // every root, rendered
+  toporoot::HierarchyResult truth; // roots of at least one voxel
+  toporoot::RasterGrid grid;
+};
+
+namespace
+{
+// The thesis' truth leaves out roots shorter than one voxel. A root with
+// children is kept (its children hang from it); the others are dropped,
+// repeatedly, and the ids renumbered in order.
+toporoot::HierarchyResult withoutShortRoots(
+  const toporoot::RootSkeleton& s, const toporoot::HierarchyResult& h, double shortest)
+{
+  std::vector<char> keep(h.roots.size(), 1);
+  std::vector<int> index(h.roots.size());
+  std::vector<int> byId;
+  for (size_t k = 0; k < h.roots.size(); ++k)
+  {
+    if (h.roots[k].id >= static_cast<int>(byId.size()))
+      byId.resize(static_cast<size_t>(h.roots[k].id) + 1, -1);
+    byId[h.roots[k].id] = static_cast<int>(k);
+  }
+  for (bool changed = true; changed;)
+  {
+    changed = false;
+    std::vector<int> children(h.roots.size(), 0);
+    for (size_t k = 0; k < h.roots.size(); ++k)
+      if (keep[k] && h.roots[k].parent >= 0 && h.roots[k].parent < static_cast<int>(byId.size()) &&
+        byId[h.roots[k].parent] >= 0)
+        ++children[byId[h.roots[k].parent]];
+    for (size_t k = 0; k < h.roots.size(); ++k)
+      if (keep[k] && h.roots[k].level > 0 && children[k] == 0 &&
+        toporoot::polylineLength(s, h.roots[k].points) < shortest)
+        keep[k] = 0, changed = true;
+  }
+  toporoot::HierarchyResult out = h;
+  out.roots.clear();
+  out.levels = 0;
+  std::vector<int> newId(byId.size(), -1);
+  for (size_t k = 0; k < h.roots.size(); ++k)
+    if (keep[k])
+      newId[h.roots[k].id] = static_cast<int>(out.roots.size()), out.roots.push_back(h.roots[k]);
+  std::fill(out.level.begin(), out.level.end(), -1);
+  std::fill(out.rootId.begin(), out.rootId.end(), -1);
+  for (auto& r : out.roots)
+  {
+    r.id = newId[r.id];
+    r.parent = r.parent >= 0 && r.parent < static_cast<int>(newId.size()) ? newId[r.parent] : -1;
+    out.levels = std::max(out.levels, r.level);
+    for (size_t i = r.parent < 0 ? 0 : 1; i < r.points.size(); ++i)
+    {
+      out.level[r.points[i]] = r.level;
+      out.rootId[r.points[i]] = r.id;
+    }
+  }
+  return out;
+}
+} // namespace
+
+vtkRootPhantomSource::vtkRootPhantomSource()
+{
+  this->SetNumberOfInputPorts(0);
+  this->SetNumberOfOutputPorts(2);
+}
+
+vtkRootPhantomSource::~vtkRootPhantomSource() = default;
+
+void vtkRootPhantomSource::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Seed: " << this->Seed << "\n";
+  os << indent << "Whorls: " << this->Whorls << "\n";
+  os << indent << "NodalRoots: " << this->NodalRoots << "\n";
+  os << indent << "MaximumLevel: " << this->MaximumLevel << "\n";
+  os << indent << "StemDiameter: " << this->StemDiameter << "\n";
+  os << indent << "NodalLengthRange: " << this->NodalLengthRange[0] << " " << this->NodalLengthRange[1] << "\n";
+  os << indent << "RSMLFileName: " << this->RSMLFileName << "\n";
+  os << indent << "DefaultRadius: " << this->DefaultRadius << "\n";
+  os << indent << "VoxelSize: " << this->VoxelSize << "\n";
+  os << indent << "Margin: " << this->Margin << "\n";
+  os << indent << "Noise: " << this->Noise << "\n";
+  os << indent << "Band: " << this->Band << "\n";
+  os << indent << "MaximumVoxels: " << this->MaximumVoxels << "\n";
+}
+
+vtkPolyData* vtkRootPhantomSource::GetTruth()
+{
+  return vtkPolyData::SafeDownCast(this->GetOutputDataObject(1));
+}
+
+int vtkRootPhantomSource::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkImageData" : "vtkPolyData");
+  return 1;
+}
+
+bool vtkRootPhantomSource::MakeArchitecture()
+{
+  auto a = std::make_unique<Architecture>();
+  try
+  {
+    if (!this->RSMLFileName.empty())
+    {
+      vtkNew<vtkRSMLReader> reader;
+      reader->SetFileName(this->RSMLFileName.c_str());
+      reader->Update();
+      if (reader->GetErrorCode() || reader->GetOutput()->GetNumberOfPoints() == 0)
+      {
+        vtkErrorMacro("Cannot read the RSML file '" << this->RSMLFileName << "'.");
+        return false;
+      }
+      std::string error;
+      if (!vtkRootSkeletonData::HierarchyToCore(reader->GetOutput(), a->skeleton, a->truth, error))
+      {
+        vtkErrorMacro(<< error);
+        return false;
+      }
+      const double fallback = this->DefaultRadius > 0 ? this->DefaultRadius : this->VoxelSize;
+      for (double& r : a->skeleton.radius)
+        if (!(r > 0))
+          r = fallback;
+      a->skeleton.polylines.clear();
+      for (const auto& root : a->truth.roots)
+        a->skeleton.polylines.push_back(root.points);
+    }
+    else
+    {
+      toporoot::SyntheticRootParameters p;
+      p.seed = static_cast<uint64_t>(this->Seed);
+      p.whorls = this->Whorls;
+      p.nodalRoots = this->NodalRoots;
+      p.maxLevel = this->MaximumLevel;
+      p.stemDiameter = this->StemDiameter;
+      p.nodalLengthMin = this->NodalLengthRange[0];
+      p.nodalLengthMax = this->NodalLengthRange[1];
+      toporoot::SyntheticRootSystem system = toporoot::makeSyntheticRootSystem(p);
+      a->skeleton = std::move(system.skeleton);
+      a->truth = std::move(system.hierarchy);
+    }
+    a->truth = withoutShortRoots(a->skeleton, a->truth, this->VoxelSize);
+    a->grid = toporoot::gridAround(
+      a->skeleton, this->VoxelSize, this->Margin, static_cast<int64_t>(this->MaximumVoxels));
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< vtkTopoRootProgress::Sentence(e));
+    return false;
+  }
+  this->Current = std::move(a);
+  return true;
+}
+
+int vtkRootPhantomSource::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  if (!this->MakeArchitecture())
+    return 0;
+  const toporoot::RasterGrid& g = this->Current->grid;
+  vtkInformation* info = outputVector->GetInformationObject(0);
+  int extent[6] = { 0, static_cast<int>(g.dims.nx) - 1, 0, static_cast<int>(g.dims.ny) - 1, 0,
+    static_cast<int>(g.dims.nz) - 1 };
+  info->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  const double spacing[3] = { g.spacing, g.spacing, g.spacing };
+  info->Set(vtkDataObject::SPACING(), spacing, 3);
+  info->Set(vtkDataObject::ORIGIN(), g.origin.data(), 3);
+  vtkDataObject::SetPointDataActiveScalarInfo(info, VTK_FLOAT, 1);
+  return 1;
+}
+
+int vtkRootPhantomSource::RequestData(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  if (!this->Current && !this->MakeArchitecture())
+    return 0;
+  const Architecture& a = *this->Current;
+  vtkImageData* image = vtkImageData::GetData(outputVector, 0);
+  vtkPolyData* truth = vtkPolyData::GetData(outputVector, 1);
+  toporoot::RasterParameters rp;
+  rp.band = this->Band;
+  rp.noise = this->Noise;
+  rp.seed = static_cast<uint64_t>(this->Seed);
+  std::vector<float> values;
+  try
+  {
+    vtkTopoRootProgress sink(this);
+    values = toporoot::rasterizeSignedDistance(a.skeleton, a.grid, rp, toporoot::ProgressRange(&sink, 0, 0.95));
+  }
+  catch (const toporoot::Aborted&)
+  {
+    return 1; // aborted: an empty output, as VTK filters leave it
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< vtkTopoRootProgress::Sentence(e));
+    return 0;
+  }
+  const toporoot::RasterGrid& g = a.grid;
+  image->SetDimensions(static_cast<int>(g.dims.nx), static_cast<int>(g.dims.ny), static_cast<int>(g.dims.nz));
+  image->SetSpacing(g.spacing, g.spacing, g.spacing);
+  image->SetOrigin(g.origin.data());
+  vtkNew<vtkFloatArray> distance;
+  distance->SetName("SignedDistance");
+  distance->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
+  std::memcpy(distance->GetPointer(0), values.data(), values.size() * sizeof(float));
+  values = std::vector<float>();
+  image->GetPointData()->SetScalars(distance);
+  using F = vtkTopoRootFieldData;
+  for (vtkFieldData* fd : { image->GetFieldData(), truth->GetFieldData() })
+  {
+    F::SetNumber(fd, "VoxelSize", this->VoxelSize);
+    F::SetNumber(fd, "Noise", this->Noise);
+    F::SetNumber(fd, "Seed", this->Seed);
+    F::SetNumber(fd, "Roots", static_cast<double>(a.truth.roots.size()));
+    if (!this->RSMLFileName.empty())
+      F::SetString(fd, "Architecture", this->RSMLFileName);
+    F::SetVersion(fd);
+  }
+  vtkRootSkeletonData::FromCore(a.skeleton, truth);
+  vtkRootSkeletonData::AddHierarchy(a.truth, truth);
+  this->UpdateProgress(1.0);
+  return 1;
+}
