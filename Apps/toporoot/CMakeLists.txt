@@ -1,8 +1,14 @@
 add_executable(toporoot
+  AnalysisOptions.cxx
+  AnalyzeCommand.cxx
+  BatchCommand.cxx
   BettiCommand.cxx
+  CsvTable.cxx
   CommandLine.cxx
   DemoCommand.cxx
   HierarchyCommand.cxx
+  JsonObject.cxx
+  PhantomCommand.cxx
   Pipeline.cxx
   ResultTable.cxx
   SimplifyCommand.cxx

@@ -9,11 +9,17 @@ namespace toporootcli
 
 using Arguments = std::vector<std::string>;
 
+int runAnalyze(const Arguments& args);
+int runBatch(const Arguments& args);
 int runBetti(const Arguments& args);
 int runDemo(const Arguments& args);
 int runFillHollow(const Arguments& args);
 int runHierarchy(const Arguments& args);
+int runPhantom(const Arguments& args);
 int runSimplify(const Arguments& args);
 int runSkeleton(const Arguments& args);
+
+/// The files `analyze` writes into its folder, summary.json last.
+extern const char* const kAnalysisFiles[8];
 
 } // namespace toporootcli

@@ -35,16 +35,6 @@ std::string extensionOf(const std::string& path)
   return e;
 }
 
-std::string cell(vtkTable* t, vtkIdType row, const char* column, double scale = 100)
-{
-  const vtkVariant v = t->GetValueByName(row, column);
-  if (v.IsString())
-    return v.ToString();
-  const double x = v.ToDouble();
-  if (std::isnan(x))
-    return "-";
-  return numberText(std::round(x * scale) / scale);
-}
 } // namespace
 
 int runHierarchy(const Arguments& args)
@@ -182,15 +172,7 @@ int runHierarchy(const Arguments& args)
               << numberText(std::round(fieldValue(broken, "LengthDropped") * 100) / 100) << "); broke "
               << numberText(fieldValue(broken, "CyclesBefore")) << " cycles.\n";
   }
-  vtkTable* levels = traits->GetOutput(0);
-  ResultTable table({ "group", "count", "total_length", "average_length", "average_radius",
-    "average_tortuosity", "emergence_angle", "tip_angle", "children" });
-  for (vtkIdType r = 0; r < levels->GetNumberOfRows(); ++r)
-    table.addRow({ cell(levels, r, "group"), cell(levels, r, "count"), cell(levels, r, "total_length"),
-      cell(levels, r, "average_length"), cell(levels, r, "average_radius"),
-      cell(levels, r, "average_tortuosity", 1000), cell(levels, r, "average_emergence_angle", 10),
-      cell(levels, r, "average_tip_angle", 10), cell(levels, r, "average_children") });
-  table.print(std::cout, format);
+  printLevelTraits(traits->GetOutput(0), std::cout, format);
   return 0;
 }
 

@@ -27,6 +27,7 @@
 #include <fstream>
 #include <sstream>
 #include <iostream>
+#include <algorithm>
 #include <fcntl.h>
 #include <unistd.h>
 #include <vector>
@@ -220,6 +221,48 @@ void writeData(vtkDataObject* data, const std::string& path)
   {
     std::remove(temporary.c_str());
     throw RunError("cannot write '" + path + "'" + (error.empty() ? "." : ": " + error));
+  }
+  commitTemporary(temporary, path);
+}
+
+void prepareOutputFolder(const std::string& input, const std::string& dir)
+{
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path in = input.empty() ? fs::path() : fs::weakly_canonical(input, ec);
+  const fs::path out = fs::weakly_canonical(dir, ec);
+  if (!input.empty() && !ec && fs::is_directory(in, ec))
+  {
+    // A slice directory: results written into it would be read as slices
+    // by the next run.
+    const auto mismatch = std::mismatch(in.begin(), in.end(), out.begin(), out.end());
+    if (mismatch.first == in.end())
+      throw UsageError("--out must not be the input folder or a folder inside it ('" + dir + "').");
+  }
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw UsageError("--out '" + dir + "' is a file, not a folder.");
+  if (!fs::exists(dir, ec))
+  {
+    const fs::path parent = fs::path(dir).parent_path();
+    if (!parent.empty() && !fs::is_directory(parent, ec))
+      throw UsageError("the folder above --out ('" + parent.string() + "') does not exist.");
+    if (!fs::create_directory(dir, ec) || ec)
+      throw RunError("cannot create the folder '" + dir + "': " + ec.message() + ".");
+  }
+}
+
+void writeTextFile(const std::string& path, const std::string& text)
+{
+  const std::string temporary = temporaryPathFor(path);
+  {
+    std::ofstream out(temporary);
+    out << text;
+    out.close();
+    if (!out)
+    {
+      std::remove(temporary.c_str());
+      throw RunError("cannot write '" + path + "'.");
+    }
   }
   commitTemporary(temporary, path);
 }

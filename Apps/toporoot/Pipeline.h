@@ -35,6 +35,14 @@ void writeData(vtkDataObject* data, const std::string& path);
 /// A table as CSV (header of column names), written the same way.
 void writeTableCsv(vtkTable* table, const std::string& path);
 
+/// Makes `dir` (its parent must exist) unless it is there, and refuses the
+/// input itself or a folder inside a slice-directory input (`input` may be
+/// empty). Writability is checked file by file with checkOutputPath.
+void prepareOutputFolder(const std::string& input, const std::string& dir);
+
+/// Writes `text` to `path` atomically (temporary, then rename).
+void writeTextFile(const std::string& path, const std::string& text);
+
 /// "path.tmp-<pid>", and its rename to `path` (RunError on failure).
 std::string temporaryPathFor(const std::string& path);
 void commitTemporary(const std::string& temporary, const std::string& path);

@@ -4,8 +4,35 @@
 #include <cstdlib>
 #include <iomanip>
 
+#include "Pipeline.h"
+
+#include "vtkTable.h"
+#include "vtkVariant.h"
+
+#include <cmath>
+
 namespace toporootcli
 {
+
+std::string jsonString(const std::string& s)
+{
+  std::string out = "\"";
+  for (char c : s)
+  {
+    if (c == '"' || c == '\\')
+      out += '\\';
+    if (c == '\n')
+    {
+      out += "\\n";
+      continue;
+    }
+    if (static_cast<unsigned char>(c) < 0x20)
+      continue;
+    out += c;
+  }
+  return out + "\"";
+}
+
 namespace
 {
 bool looksNumeric(const std::string& s)
@@ -15,18 +42,6 @@ bool looksNumeric(const std::string& s)
   char* end = nullptr;
   std::strtod(s.c_str(), &end);
   return *end == '\0';
-}
-
-std::string jsonString(const std::string& s)
-{
-  std::string out = "\"";
-  for (char c : s)
-  {
-    if (c == '"' || c == '\\')
-      out += '\\';
-    out += c;
-  }
-  return out + "\"";
 }
 
 std::string csvCell(const std::string& s)
@@ -105,6 +120,32 @@ void ResultTable::print(std::ostream& out, const std::string& format) const
   out << "\n";
   for (const auto& row : this->Rows)
     line(row, false);
+}
+
+namespace
+{
+std::string cell(vtkTable* t, vtkIdType row, const char* column, double scale = 100)
+{
+  const vtkVariant v = t->GetValueByName(row, column);
+  if (v.IsString())
+    return v.ToString();
+  const double x = v.ToDouble();
+  if (std::isnan(x))
+    return "-";
+  return numberText(std::round(x * scale) / scale);
+}
+} // namespace
+
+void printLevelTraits(vtkTable* levels, std::ostream& out, const std::string& format)
+{
+  ResultTable table({ "group", "count", "total_length", "average_length", "average_radius",
+    "average_tortuosity", "emergence_angle", "tip_angle", "children" });
+  for (vtkIdType r = 0; r < levels->GetNumberOfRows(); ++r)
+    table.addRow({ cell(levels, r, "group"), cell(levels, r, "count"), cell(levels, r, "total_length"),
+      cell(levels, r, "average_length"), cell(levels, r, "average_radius"),
+      cell(levels, r, "average_tortuosity", 1000), cell(levels, r, "average_emergence_angle", 10),
+      cell(levels, r, "average_tip_angle", 10), cell(levels, r, "average_children") });
+  table.print(out, format);
 }
 
 } // namespace toporootcli

@@ -2,6 +2,8 @@
 #pragma once
 
 #include <ostream>
+
+class vtkTable;
 #include <string>
 #include <vector>
 
@@ -20,5 +22,12 @@ private:
   std::vector<std::string> Columns;
   std::vector<std::vector<std::string>> Rows;
 };
+
+/// The per-level traits of vtkRootTraits (output 0) as a ResultTable: group,
+/// count, lengths, radius, tortuosity, angles, children.
+void printLevelTraits(vtkTable* levels, std::ostream& out, const std::string& format);
+
+/// `s` as a JSON string literal (quotes and escapes).
+std::string jsonString(const std::string& s);
 
 } // namespace toporootcli

@@ -24,6 +24,9 @@ const Command kCommands[] = {
   { "simplify", "remove islands, handles and cavities with the least change", toporootcli::runSimplify },
   { "skeleton", "curve skeleton with radius of a binary segmentation", toporootcli::runSkeleton },
   { "hierarchy", "stem, nodal roots, laterals and traits from a skeleton", toporootcli::runHierarchy },
+  { "analyze", "the whole analysis of one scan: segmentation to traits", toporootcli::runAnalyze },
+  { "batch", "analyze many scans, in parallel, resumable, in shards", toporootcli::runBatch },
+  { "phantom", "a synthetic root system image with its ground truth", toporootcli::runPhantom },
 };
 
 void printUsage(std::ostream& out)

@@ -11,6 +11,7 @@
 #include "vtkTopologicalSimplification.h"
 
 #include "Histogram.h"
+#include "ProcessMemory.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
@@ -33,28 +34,11 @@
 #include <chrono>
 #include <string>
 
-#if defined(__unix__) || defined(__APPLE__)
-#include <sys/resource.h>
-#endif
 
 vtkStandardNewMacro(vtkRootAnalysis);
 
 namespace
 {
-double peakMemoryMB()
-{
-#if defined(__unix__) || defined(__APPLE__)
-  rusage usage{};
-  if (getrusage(RUSAGE_SELF, &usage) == 0)
-#if defined(__APPLE__)
-    return usage.ru_maxrss / (1024.0 * 1024.0); // bytes
-#else
-    return usage.ru_maxrss / 1024.0; // kilobytes
-#endif
-#endif
-  return -1;
-}
-
 // Runs one step of the chain: its progress is mapped onto [begin, end] of
 // the analysis', an abort of the analysis aborts it, and its error message
 // (captured, not printed) is returned instead of being shown twice.
@@ -306,7 +290,7 @@ int vtkRootAnalysis::RequestData(
   auto logStep = [&](const char* name, double seconds) {
     stepNames->InsertNextValue(name);
     stepSeconds->InsertNextValue(seconds);
-    stepMemory->InsertNextValue(peakMemoryMB());
+    stepMemory->InsertNextValue(toporoot::peakMemoryMB());
   };
 
   // The image the chain works on: the input's selected array as the active

@@ -210,7 +210,18 @@ private:
       root.id = newId[k];
       root.parent = d.parent < 0 ? -1 : newId[d.parent];
       root.level = d.level;
-      root.points = d.points;
+      // A root starts where it leaves its parent's surface (the part inside
+      // the parent is the parent); its tube is rendered from the axis.
+      size_t first = 0;
+      if (d.parent >= 0)
+      {
+        const Point3& base = this->Out.skeleton.points[d.points[0]];
+        const double parentRadius = this->Out.skeleton.radius[d.points[0]];
+        while (first + 2 < d.points.size() &&
+          distance(this->Out.skeleton.points[d.points[first]], base) < parentRadius)
+          ++first;
+      }
+      root.points.assign(d.points.begin() + static_cast<std::ptrdiff_t>(first), d.points.end());
       for (size_t i = d.parent < 0 ? 0 : 1; i < d.points.size(); ++i)
       {
         h.level[d.points[i]] = d.level;

@@ -41,8 +41,13 @@ struct SyntheticRootParameters
 
 struct SyntheticRootSystem
 {
-  RootSkeleton skeleton;     // every root's centreline, base point shared with the parent
-  HierarchyResult hierarchy; // the exact hierarchy: stem id 0, levels 1 nodal, 2, 3
+  /// Every root's whole centreline (polylines), from a point of its
+  /// parent's axis: the tubes to render.
+  RootSkeleton skeleton;
+  /// The exact hierarchy (stem id 0, levels 1 nodal, 2, 3), each root from
+  /// where its centreline leaves the parent's surface to its tip: the root
+  /// itself, as a biologist measures it.
+  HierarchyResult hierarchy;
 };
 
 /// Deterministic for a given seed. Throws std::invalid_argument with one

@@ -1,0 +1,108 @@
+#include "AnalysisOptions.h"
+
+#include "CommandLine.h"
+
+#include "vtkRootAnalysis.h"
+
+#include <sstream>
+
+namespace toporootcli
+{
+
+void addAnalysisOptions(CommandLine& cl)
+{
+  cl.addOption("S", "value", "shape threshold (default: Otsu's threshold of the image)");
+  cl.addOption("N", "value", "neighbourhood threshold, <= S (default: from the histogram)");
+  cl.addOption("K", "value", "kernel threshold, >= S (default: from the histogram)");
+  cl.addOption("downsample", "d", "average d x d x d blocks first (the original tool's --d)", "1");
+  cl.addFlag("no-fill-hollow", "do not fill hollow stems before the simplification");
+  cl.addConnectivity();
+  cl.addOption("bridge-rounds", "n", "rounds of bridge refinement in the simplification", "2");
+  cl.addOption("time-limit", "seconds", "for the simplification's local search", "60");
+  cl.addOption("prune-ratio", "r", "skeleton: prune end branches shorter than r x junction radius", "0.75");
+  cl.addOption("min-length", "l", "skeleton: prune end branches shorter than l (world units)", "0");
+  cl.addOption("noise-voxels", "v", "skeleton: prune end branches shorter than v voxels", "3");
+  cl.addOption("lambda", "l", "weight of the distance to the stem in cycle breaking", "1");
+  cl.addOption("stem-lower", "f", "stem: thinnest point, as a fraction of the thickest", "0.2");
+  cl.addOption("stem-upper", "f", "stem: it must reach this fraction of the thickest", "0.9");
+  cl.addOption("stem-region", "k", "stem region: within k local radii of the stem path", "1.6");
+  cl.addFlag("tillers", "a stem in every thick part (several tillers, e.g. sorghum)");
+  cl.addFlag("taproot", "a taproot system: the primary root instead of a stem");
+  cl.addOption("growth", "x,y,z", "direction of growth (default: along the stem, from its free end)");
+  cl.addOption("unit", "name", "unit of the image's spacing, for RSML", "pixel");
+}
+
+void configureAnalysis(const CommandLine& cl, vtkRootAnalysis* a)
+{
+  const bool hasS = cl.has("S");
+  const double s = hasS ? cl.number("S") : 0;
+  if (hasS)
+  {
+    a->AutomaticShapeThresholdOff();
+    a->SetShapeThreshold(s);
+  }
+  if (cl.has("N"))
+  {
+    const double n = cl.number("N");
+    if (hasS && n > s)
+      throw UsageError("the thresholds must satisfy N <= S (N is " + cl.text("N") + ", S " + cl.text("S") + ").");
+    a->AutomaticNeighbourhoodThresholdOff();
+    a->SetNeighbourhoodThreshold(n);
+  }
+  if (cl.has("K"))
+  {
+    const double k = cl.number("K");
+    if (hasS && k < s)
+      throw UsageError("the thresholds must satisfy S <= K (K is " + cl.text("K") + ", S " + cl.text("S") + ").");
+    if (cl.has("N") && k < cl.number("N"))
+      throw UsageError("the thresholds must satisfy N <= K.");
+    a->AutomaticKernelThresholdOff();
+    a->SetKernelThreshold(k);
+  }
+  const int d = cl.integer("downsample");
+  if (d < 1 || d > 64)
+    throw UsageError("--downsample must be an integer from 1 to 64.");
+  a->SetDownsampleFactor(d);
+  a->SetFillHollow(!cl.has("no-fill-hollow"));
+  a->SetConnectivity(cl.connectivity());
+  const int bridges = cl.integer("bridge-rounds");
+  if (bridges < 0 || bridges > 10)
+    throw UsageError("--bridge-rounds must be between 0 and 10.");
+  a->SetBridgeRounds(bridges);
+  const double timeLimit = cl.number("time-limit");
+  if (!(timeLimit >= 0))
+    throw UsageError("--time-limit must not be negative.");
+  a->SetTimeLimit(timeLimit);
+  const double prune = cl.number("prune-ratio"), minLength = cl.number("min-length"),
+               noise = cl.number("noise-voxels");
+  if (!(prune >= 0) || !(minLength >= 0) || !(noise >= 0))
+    throw UsageError("--prune-ratio, --min-length and --noise-voxels must not be negative.");
+  a->SetPruneRatio(prune);
+  a->SetMinimumLength(minLength);
+  a->SetNoiseVoxels(noise);
+  const double lambda = cl.number("lambda"), lower = cl.number("stem-lower"), upper = cl.number("stem-upper"),
+               region = cl.number("stem-region");
+  if (!(lambda >= 0))
+    throw UsageError("--lambda must not be negative.");
+  if (!(lower > 0 && lower <= upper && upper <= 1))
+    throw UsageError("--stem-lower and --stem-upper must satisfy 0 < lower <= upper <= 1.");
+  if (!(region >= 1))
+    throw UsageError("--stem-region must be at least 1.");
+  a->SetLambda(lambda);
+  a->SetStemLowerFraction(lower);
+  a->SetStemUpperFraction(upper);
+  a->SetStemRegionFactor(region);
+  a->SetTaproot(cl.has("taproot"));
+  a->SetMultipleTillers(cl.has("tillers"));
+  if (cl.has("growth"))
+  {
+    double g[3];
+    std::istringstream in(cl.text("growth"));
+    char c1 = 0, c2 = 0;
+    if (!(in >> g[0] >> c1 >> g[1] >> c2 >> g[2]) || c1 != ',' || c2 != ',' || (g[0] == 0 && g[1] == 0 && g[2] == 0))
+      throw UsageError("--growth must be three numbers x,y,z, not all zero.");
+    a->SetGrowthDirection(g);
+  }
+}
+
+} // namespace toporootcli

@@ -1,0 +1,151 @@
+// toporoot analyze <image | slice dir> --out DIR [--S ..] [--N ..] [--K ..] [--downsample d]
+#include "AnalysisOptions.h"
+#include "CommandLine.h"
+#include "Commands.h"
+#include "JsonObject.h"
+#include "Pipeline.h"
+#include "ResultTable.h"
+
+#include "ProcessMemory.h"
+#include "Version.h"
+
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkImageData.h"
+#include "vtkImageStackReader.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkRSMLWriter.h"
+#include "vtkRootAnalysis.h"
+#include "vtkStringArray.h"
+#include "vtkTable.h"
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+namespace toporootcli
+{
+namespace
+{
+double secondsSince(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+JsonObject stepJson(const std::string& name, double seconds, double memory)
+{
+  JsonObject o;
+  o.text("step", name).number("seconds", seconds).number("peak_memory_mb", memory);
+  return o;
+}
+} // namespace
+
+const char* const kAnalysisFiles[] = { "segmentation.vti", "skeleton.vtp", "hierarchy.vtp", "traits.csv",
+  "roots.csv", "system.csv", "roots.rsml", "summary.json" };
+
+int runAnalyze(const Arguments& args)
+{
+  CommandLine cl("analyze",
+    "The whole analysis of one scan: hollow stem filling, topological simplification,\n"
+    "skeleton, cycle breaking, hierarchy and traits. Writes into DIR: segmentation.vti,\n"
+    "skeleton.vtp, hierarchy.vtp, traits.csv (per level), roots.csv (per root), system.csv\n"
+    "(whole system), roots.rsml and summary.json (inputs, parameters, every step's\n"
+    "figures, seconds and peak memory). Every file is written whole or not at all;\n"
+    "summary.json is written last, so its presence means the analysis finished.");
+  cl.addImageInput();
+  cl.addOption("out", "DIR", "folder for the results (created if missing; its parent must exist)");
+  addAnalysisOptions(cl);
+  cl.addSummaryOptions();
+  if (cl.parseOrHelp(args))
+    return 0;
+  const std::string input = cl.text("input");
+  if (!cl.has("out"))
+    throw UsageError("--out DIR is required.");
+  const std::string dir = cl.text("out");
+  vtkNew<vtkRootAnalysis> analysis;
+  configureAnalysis(cl, analysis);
+  const std::string format = cl.format();
+  const bool progress = cl.progress();
+  if (!std::filesystem::exists(input))
+    throw RunError("the input '" + input + "' does not exist.");
+  prepareOutputFolder(input, dir);
+  namespace fs = std::filesystem;
+  auto path = [&](const char* name) { return (fs::path(dir) / name).string(); };
+  for (const char* name : kAnalysisFiles)
+    checkOutputPath(input, path(name), "out", fs::path(name).extension().string().c_str());
+
+  const auto start = std::chrono::steady_clock::now();
+  JsonObject steps;
+  std::vector<JsonObject> stepList;
+  vtkNew<vtkImageStackReader> reader;
+  reader->SetFileName(input.c_str());
+  runPipeline(reader, progress);
+  stepList.push_back(stepJson("read", secondsSince(start), toporoot::peakMemoryMB()));
+  vtkImageData* image = reader->GetOutput();
+
+  analysis->SetInputConnection(reader->GetOutputPort());
+  runPipeline(analysis, progress);
+  vtkTable* log = analysis->GetSteps();
+  for (vtkIdType r = 0; r < log->GetNumberOfRows(); ++r)
+    stepList.push_back(stepJson(log->GetValue(r, 0).ToString(), log->GetValue(r, 1).ToDouble(),
+      log->GetValue(r, 2).ToDouble()));
+
+  const auto writing = std::chrono::steady_clock::now();
+  vtkImageData* segmentation = analysis->GetSegmentation();
+  vtkPolyData* hierarchy = analysis->GetHierarchy();
+  writeData(segmentation, path("segmentation.vti"));
+  writeData(analysis->GetSkeleton(), path("skeleton.vtp"));
+  writeData(hierarchy, path("hierarchy.vtp"));
+  writeTableCsv(analysis->GetLevelTraits(), path("traits.csv"));
+  writeTableCsv(analysis->GetRootTraits(), path("roots.csv"));
+  writeTableCsv(analysis->GetSystemTraits(), path("system.csv"));
+  {
+    vtkNew<vtkRSMLWriter> rsml;
+    rsml->SetInputData(hierarchy);
+    rsml->SetFileName(path("roots.rsml").c_str());
+    rsml->SetUnit(cl.text("unit").c_str());
+    rsml->Write();
+    if (!rsml->GetSucceeded())
+      throw RunError("cannot write '" + path("roots.rsml") + "'.");
+  }
+  stepList.push_back(stepJson("write", secondsSince(writing), toporoot::peakMemoryMB()));
+
+  JsonObject in;
+  int dims[3];
+  double spacing[3];
+  image->GetDimensions(dims);
+  image->GetSpacing(spacing);
+  vtkDataArray* scalars = image->GetPointData()->GetScalars();
+  in.text("path", input)
+    .numbers("dimensions", { double(dims[0]), double(dims[1]), double(dims[2]) })
+    .numbers("spacing", { spacing[0], spacing[1], spacing[2] })
+    .text("type", scalars ? scalars->GetDataTypeAsString() : "none");
+  JsonObject parameters = JsonObject::fromFieldData(hierarchy->GetFieldData());
+  JsonObject summary;
+  summary.text("toporoot_version", toporoot::kVersion)
+    .object("input", in)
+    .number("shape_threshold", fieldValue(segmentation, "ShapeThreshold"))
+    .number("neighbourhood_threshold", fieldValue(segmentation, "NeighbourhoodThreshold"))
+    .number("kernel_threshold", fieldValue(segmentation, "KernelThreshold"))
+    .object("segmentation", JsonObject::fromFieldData(segmentation->GetFieldData()))
+    .object("skeleton", JsonObject::fromFieldData(analysis->GetSkeleton()->GetFieldData()))
+    .object("hierarchy", parameters)
+    .object("system", JsonObject::fromTableRow(analysis->GetSystemTraits(), 0))
+    .objects("steps", stepList)
+    .number("seconds", secondsSince(start))
+    .number("peak_memory_mb", toporoot::peakMemoryMB());
+  writeTextFile(path("summary.json"), summary.str() + "\n");
+
+  std::cerr << "toporoot analyze: S " << numberText(fieldValue(segmentation, "ShapeThreshold")) << ", N "
+            << numberText(fieldValue(segmentation, "NeighbourhoodThreshold")) << ", K "
+            << numberText(fieldValue(segmentation, "KernelThreshold")) << "; Betti "
+            << bettiText(segmentation, "BettiBefore") << " -> " << bettiText(segmentation, "BettiAfter") << "; "
+            << numberText(std::round(secondsSince(start) * 100) / 100) << " s; results in " << dir << "\n";
+  printLevelTraits(analysis->GetLevelTraits(), std::cout, format);
+  return 0;
+}
+
+} // namespace toporootcli
