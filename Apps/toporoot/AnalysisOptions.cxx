@@ -22,6 +22,7 @@ void addAnalysisOptions(CommandLine& cl)
   cl.addOption("prune-ratio", "r", "skeleton: prune end branches shorter than r x junction radius", "0.75");
   cl.addOption("min-length", "l", "skeleton: prune end branches shorter than l (world units)", "0");
   cl.addOption("noise-voxels", "v", "skeleton: prune end branches shorter than v voxels", "3");
+  cl.addOption("min-aspect", "a", "skeleton: prune end branches shorter than a x their own radius", "5");
   cl.addOption("lambda", "l", "weight of the distance to the stem in cycle breaking", "1");
   cl.addOption("stem-lower", "f", "stem: thinnest point, as a fraction of the thickest", "0.2");
   cl.addOption("stem-upper", "f", "stem: it must reach this fraction of the thickest", "0.9");
@@ -74,9 +75,10 @@ void configureAnalysis(const CommandLine& cl, vtkRootAnalysis* a)
     throw UsageError("--time-limit must not be negative.");
   a->SetTimeLimit(timeLimit);
   const double prune = cl.number("prune-ratio"), minLength = cl.number("min-length"),
-               noise = cl.number("noise-voxels");
-  if (!(prune >= 0) || !(minLength >= 0) || !(noise >= 0))
-    throw UsageError("--prune-ratio, --min-length and --noise-voxels must not be negative.");
+               noise = cl.number("noise-voxels"), aspect = cl.number("min-aspect");
+  if (!(prune >= 0) || !(minLength >= 0) || !(noise >= 0) || !(aspect >= 0))
+    throw UsageError("--prune-ratio, --min-length, --noise-voxels and --min-aspect must not be negative.");
+  a->SetMinimumAspectRatio(aspect);
   a->SetPruneRatio(prune);
   a->SetMinimumLength(minLength);
   a->SetNoiseVoxels(noise);

@@ -297,6 +297,7 @@ int runBatch(const Arguments& args)
   cl.addOption("shard", "i/n", "analyse only the i-th of n shares of the samples");
   cl.addFlag("merge", "combine the batch folders given after --merge into --out");
   addAnalysisOptions(cl);
+  cl.addSummaryOptions();
   Arguments rest;
   std::vector<std::string> mergeFolders;
   bool merging = false;

@@ -30,6 +30,7 @@ int runSkeleton(const Arguments& args)
   cl.addOption("prune-ratio", "r", "pruning ratio (0 keeps every branch)", "0.75");
   cl.addOption("min-length", "l", "also prune end branches protruding less than l (world units)", "0");
   cl.addOption("noise-voxels", "v", "and those protruding less than v voxels (surface noise)", "3");
+  cl.addOption("min-aspect", "a", "and those protruding less than a x their own radius (bumps)", "5");
   cl.addOption("smoothing", "n", "smoothing passes over branch points", "2");
   cl.addConnectivity();
   cl.addOption("out", "skel.vtp", "where to write the skeleton");
@@ -41,11 +42,11 @@ int runSkeleton(const Arguments& args)
   checkOutputPath(input, out, "out", ".vtp");
   const std::string format = cl.format();
   const double ratio = cl.number("prune-ratio"), minimum = cl.number("min-length"),
-               noise = cl.number("noise-voxels");
+               noise = cl.number("noise-voxels"), aspect = cl.number("min-aspect");
   const int smoothing = cl.integer("smoothing");
-  if (ratio < 0 || minimum < 0 || noise < 0 || smoothing < 0)
+  if (ratio < 0 || minimum < 0 || noise < 0 || aspect < 0 || smoothing < 0)
     throw UsageError(
-      "--prune-ratio, --min-length, --noise-voxels and --smoothing must not be negative.");
+      "--prune-ratio, --min-length, --noise-voxels, --min-aspect and --smoothing must not be negative.");
 
   vtkNew<vtkImageStackReader> reader;
   reader->SetFileName(input.c_str());
@@ -54,6 +55,7 @@ int runSkeleton(const Arguments& args)
   skeleton->SetPruneRatio(ratio);
   skeleton->SetMinimumLength(minimum);
   skeleton->SetNoiseVoxels(noise);
+  skeleton->SetMinimumAspectRatio(aspect);
   skeleton->SetSmoothingIterations(smoothing);
   skeleton->SetConnectivity(cl.connectivity());
   // The mask array: explicit, else Label when the file has one, else the scalars.

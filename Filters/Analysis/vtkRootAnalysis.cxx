@@ -177,6 +177,7 @@ void vtkRootAnalysis::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PruneRatio: " << this->PruneRatio << "\n";
   os << indent << "MinimumLength: " << this->MinimumLength << "\n";
   os << indent << "NoiseVoxels: " << this->NoiseVoxels << "\n";
+  os << indent << "MinimumAspectRatio: " << this->MinimumAspectRatio << "\n";
   os << indent << "Lambda: " << this->Lambda << "\n";
   os << indent << "StemLowerFraction: " << this->StemLowerFraction << "\n";
   os << indent << "StemUpperFraction: " << this->StemUpperFraction << "\n";
@@ -409,6 +410,7 @@ int vtkRootAnalysis::RequestData(
   skeleton->SetPruneRatio(this->PruneRatio);
   skeleton->SetMinimumLength(this->MinimumLength);
   skeleton->SetNoiseVoxels(this->NoiseVoxels);
+  skeleton->SetMinimumAspectRatio(this->MinimumAspectRatio);
   skeleton->SetConnectivity(this->Connectivity);
   if (!runner.run(skeleton, 0.65, 0.85))
     return fail("skeleton");

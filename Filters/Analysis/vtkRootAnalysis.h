@@ -96,13 +96,16 @@ public:
 
   ///@{
   /// The skeleton's pruning (vtkRootSkeleton): PruneRatio (default 0.75),
-  /// MinimumLength (world units, default 0), NoiseVoxels (default 3).
+  /// MinimumLength (world units, default 0), NoiseVoxels (default 3),
+  /// MinimumAspectRatio (protrusion over own radius, default 5).
   vtkSetClampMacro(PruneRatio, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(PruneRatio, double);
   vtkSetClampMacro(MinimumLength, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(MinimumLength, double);
   vtkSetClampMacro(NoiseVoxels, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(NoiseVoxels, double);
+  vtkSetClampMacro(MinimumAspectRatio, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MinimumAspectRatio, double);
   ///@}
 
   ///@{
@@ -161,6 +164,7 @@ protected:
   double PruneRatio = 0.75;
   double MinimumLength = 0;
   double NoiseVoxels = 3;
+  double MinimumAspectRatio = 5;
   double Lambda = 1;
   double StemLowerFraction = 0.2;
   double StemUpperFraction = 0.9;

@@ -47,10 +47,17 @@ void prune(SkeletonGraph& g, const SkeletonParameters& p, double voxelSize, int6
       const Sample& centre = g.nodes[junction].sample;
       double reach = g.nodes[b.a == junction ? b.b : b.a].sample.radius +
         distance(g.nodes[b.a == junction ? b.b : b.a].sample.position, centre.position);
+      double radiusSum = 0;
       for (const Sample& sample : b.interior)
+      {
         reach = std::max(reach, sample.radius + distance(sample.position, centre.position));
+        radiusSum += sample.radius;
+      }
       const double protrusion = reach - centre.radius;
-      const double limit = std::max(floor, p.pruneRatio * centre.radius);
+      const Sample& end = g.nodes[b.a == junction ? b.b : b.a].sample;
+      const double branchRadius = (radiusSum + end.radius) / static_cast<double>(b.interior.size() + 1);
+      const double limit =
+        std::max({ floor, p.pruneRatio * centre.radius, p.minimumAspectRatio * branchRadius });
       if (protrusion < limit)
         candidates.push_back({ protrusion / std::max(limit, 1e-12), static_cast<int>(id), junction });
     }
@@ -117,7 +124,7 @@ Skeleton computeCurveSkeleton(const uint8_t* input, const GridDims& d, const dou
     v = v != 0;
   if (std::find(mask.begin(), mask.end(), uint8_t(1)) == mask.end())
     throw std::invalid_argument("the mask is empty: there is no shape to skeletonise");
-  if (!(p.pruneRatio >= 0) || !(p.minimumLength >= 0) || !(p.noiseVoxels >= 0) ||
+  if (!(p.pruneRatio >= 0) || !(p.minimumLength >= 0) || !(p.noiseVoxels >= 0) || !(p.minimumAspectRatio >= 0) ||
     p.smoothingIterations < 0)
     throw std::invalid_argument(
       "pruning ratio, minimum length, noise length and smoothing must not be negative");

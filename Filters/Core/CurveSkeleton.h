@@ -42,6 +42,12 @@ struct SkeletonParameters
   /// left 337 branches and +21 % length, 2 left 187 and +10 %, 3 left 107
   /// and +2.3 %.
   double noiseVoxels = 3.0;
+  /// End branches protruding less than this many times their own mean
+  /// radius are pruned: a bump of a noisy surface is about as tall as it is
+  /// wide, a root is many times longer than thick. Relative to the local
+  /// radius, so it means the same at any voxel size. Default 5 (measured on
+  /// the accuracy protocol, Benchmarks/accuracy.py; README "Accuracy").
+  double minimumAspectRatio = 5.0;
   /// Passes of (1, 2, 1)/4 smoothing of branch points (ends and junctions
   /// fixed). Voxel staircases make raw lengths 5-15 % too long; measured on
   /// tubes along (1, .4, .2), (1, 1, 0), (1, .7, .35) and a helix, the length

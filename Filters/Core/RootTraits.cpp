@@ -57,6 +57,64 @@ double meanRadius(const RootSkeleton& s, const std::vector<int32_t>& ids, size_t
   return s.radius[ids[std::min(first, ids.size() - 1)]];
 }
 
+// How much longer a root is from where it leaves its parent's surface than
+// from its base: the signed distance, along the line of its first part,
+// from the base back to the parent's surface (the cylinder of the parent's
+// radius around its axis near the base). Negative for a base on the
+// parent's axis (a skeleton junction: the root starts inside the parent),
+// positive for a base outside it (a nodal root starting at the edge of the
+// stem region). A root along its parent's axis falls back to the radial gap.
+double gapToSurface(const RootSkeleton& s, const std::vector<int32_t>& parent, const std::vector<int32_t>& ids,
+  double length)
+{
+  const Point3& base = s.points[ids.front()];
+  size_t nearest = 0;
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t k = 0; k < parent.size(); ++k)
+  {
+    const double d = distance(s.points[parent[k]], base);
+    if (d < best)
+      best = d, nearest = k;
+  }
+  if (!std::isfinite(best))
+    return 0.0;
+  const double radius = s.radius[parent[nearest]];
+  const Point3& q = s.points[parent[nearest]];
+  const Point3& a0 = s.points[parent[nearest > 0 ? nearest - 1 : nearest]];
+  const Point3& a1 = s.points[parent[nearest + 1 < parent.size() ? nearest + 1 : nearest]];
+  Point3 axis{ a1[0] - a0[0], a1[1] - a0[1], a1[2] - a0[2] };
+  const double axisNorm = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
+  const Point3 ahead = pointAlong(s, ids, std::min(length, 2 * radius));
+  Point3 u{ ahead[0] - base[0], ahead[1] - base[1], ahead[2] - base[2] };
+  const double uNorm = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+  Point3 w{ base[0] - q[0], base[1] - q[1], base[2] - q[2] };
+  if (axisNorm > 0 && uNorm > 0)
+  {
+    auto perpendicular = [&](Point3 v) {
+      const double along = (v[0] * axis[0] + v[1] * axis[1] + v[2] * axis[2]) / (axisNorm * axisNorm);
+      return Point3{ v[0] - along * axis[0], v[1] - along * axis[1], v[2] - along * axis[2] };
+    };
+    const Point3 wp = perpendicular(w);
+    const Point3 up = perpendicular({ u[0] / uNorm, u[1] / uNorm, u[2] / uNorm });
+    // |wp + t up| = radius: the crossing behind an outside base (t < 0) or
+    // ahead of an inside one (t > 0).
+    const double A = up[0] * up[0] + up[1] * up[1] + up[2] * up[2];
+    const double B = 2 * (wp[0] * up[0] + wp[1] * up[1] + wp[2] * up[2]);
+    const double C = wp[0] * wp[0] + wp[1] * wp[1] + wp[2] * wp[2] - radius * radius;
+    const double disc = B * B - 4 * A * C;
+    if (A > 1e-6 && disc >= 0)
+    {
+      const double root = std::sqrt(disc);
+      // Inside: the exit ahead (the positive root); outside, heading away:
+      // the nearer crossing behind (the larger of two negative roots).
+      const double t = (-B + root) / (2 * A);
+      if ((C < 0 && t >= 0) || (C >= 0 && t <= 0))
+        return -t;
+    }
+  }
+  return best - radius;
+}
+
 LevelTraitRow summarise(const std::string& name, int32_t level, const std::vector<const RootTraitRow*>& rows)
 {
   LevelTraitRow g;
@@ -96,6 +154,9 @@ TraitsResult computeRootTraits(const RootSkeleton& s, const HierarchyResult& h, 
 {
   TraitsResult t;
   t.global.growth = h.growth;
+  std::map<int32_t, size_t> indexOf; // ids need not be positions (roots read from RSML)
+  for (size_t k = 0; k < h.roots.size(); ++k)
+    indexOf[h.roots[k].id] = k;
   for (const HierarchyRoot& root : h.roots)
   {
     RootTraitRow r;
@@ -105,19 +166,20 @@ TraitsResult computeRootTraits(const RootSkeleton& s, const HierarchyResult& h, 
     const auto& ids = root.points;
     r.base = s.points[ids.front()];
     r.tip = s.points[ids.back()];
-    r.length = polylineLength(s, ids);
+    const double polyline = polylineLength(s, ids);
     const double chord = distance(r.base, r.tip);
-    r.tortuosity = chord > 0 ? r.length / chord : 1.0;
+    r.tortuosity = chord > 0 ? polyline / chord : 1.0;
+    r.length = polyline;
+    const auto parent = indexOf.find(root.parent);
+    if (parent != indexOf.end())
+      r.length = std::max(0.0, polyline + gapToSurface(s, h.roots[parent->second].points, ids, polyline));
     // A root's base point lies on its parent; stems (and a primary root) own theirs.
     r.radius = meanRadius(s, ids, root.parent >= 0 ? 1 : 0);
-    r.emergenceAngle = angleTo(h.growth, r.base, pointAlong(s, ids, p.emergenceFraction * r.length));
-    r.midpointAngle = angleTo(h.growth, r.base, pointAlong(s, ids, p.midpointFraction * r.length));
+    r.emergenceAngle = angleTo(h.growth, r.base, pointAlong(s, ids, p.emergenceFraction * polyline));
+    r.midpointAngle = angleTo(h.growth, r.base, pointAlong(s, ids, p.midpointFraction * polyline));
     r.tipAngle = angleTo(h.growth, r.base, r.tip);
     t.roots.push_back(r);
   }
-  std::map<int32_t, size_t> indexOf; // ids need not be positions (roots read from RSML)
-  for (size_t k = 0; k < h.roots.size(); ++k)
-    indexOf[h.roots[k].id] = k;
   for (const HierarchyRoot& root : h.roots)
   {
     const auto parent = indexOf.find(root.parent);

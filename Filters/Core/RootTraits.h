@@ -24,14 +24,21 @@ struct TraitParameters
 
 /// One root. Angles are between the growth direction and the chord from the
 /// root's base to its point at emergenceFraction / midpointFraction of its
-/// length / its tip: 0 = growing straight down (along the growth direction),
+/// polyline's length / its tip: 0 = growing straight down (along the growth direction),
 /// 90 = horizontal, 180 = straight up.
 struct RootTraitRow
 {
   int32_t id = -1, parent = -1, level = 0;
-  double length = 0;     // along the polyline, base to tip
+  /// From where the root leaves its parent's surface to its tip: the
+  /// polyline's length plus the distance, along the line of its first part,
+  /// from its base back to the parent's surface (the parent's radius around
+  /// its axis) - negative for a base on the parent's axis (a skeleton
+  /// junction), positive for a nodal root starting at the edge of the stem
+  /// region - so that a skeleton and an exact model measure the same root.
+  double length = 0;
+  /// The polyline's length over the chord from base to tip (1 = straight).
+  double tortuosity = 0;
   double radius = 0;     // mean over the root's own points (its base is on the parent), by length
-  double tortuosity = 0; // length / chord from base to tip (1 = straight)
   double emergenceAngle = 0, midpointAngle = 0, tipAngle = 0;
   int32_t children = 0;  // roots whose parent it is
   Point3 base{ 0, 0, 0 }, tip{ 0, 0, 0 };

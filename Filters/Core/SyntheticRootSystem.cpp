@@ -45,7 +45,10 @@ public:
       throw std::invalid_argument("A root system needs at least one nodal root per whorl.");
     const double stemRadius = this->P.stemDiameter / 2;
     const double whorlSpacing = 0.6;
-    const double stemHeight = 0.6 + whorlSpacing * whorls + 1.5;
+    // The lowest whorl sits a little above the stem's rounded lower end, so
+    // every nodal root leaves the stem through its cylindrical side.
+    const double lowestWhorl = stemRadius + 0.3;
+    const double stemHeight = lowestWhorl + whorlSpacing * whorls + 1.5;
 
     // The stem, top (cut, as excavated) to bottom, so the growth runs along it.
     Draft stem;
@@ -72,7 +75,7 @@ public:
 
     for (int w = 0; w < whorls; ++w)
     {
-      const double z = 0.6 + whorlSpacing * w;
+      const double z = lowestWhorl + whorlSpacing * w;
       const int32_t base = this->Drafts[0].points[this->nearestSample(this->Drafts[0], z)];
       for (int k = 0; k < perWhorl[w]; ++k)
       {
@@ -177,9 +180,15 @@ private:
       const double forward = this->uniform(0.0, 0.5);
       const Point3 direction =
         add(add(scaled(side, std::cos(psi)), scaled(other, std::sin(psi))), scaled(tangent, forward));
+      // Branches develop from the base towards the tip, so the younger ones
+      // near the tip are shorter: at most half of what is left of the parent.
+      const double room = 0.5 * (length - at);
+      if (room < minLength)
+        break;
       const double r = diameter / 2;
       children.push_back(this->grow(parent, level, line[i], direction,
-        this->uniform(minLength, maxLength), fine ? 0.0 : this->P.gravitropism * 0.3, [r](double) { return r; }));
+        std::min(room, this->uniform(minLength, maxLength)), fine ? 0.0 : this->P.gravitropism * 0.3,
+        [r](double) { return r; }));
     }
     if (level + 1 <= this->P.maxLevel)
       for (int c : children)

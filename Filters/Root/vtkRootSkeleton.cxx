@@ -39,6 +39,7 @@ void vtkRootSkeleton::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PruneRatio: " << this->PruneRatio << "\n";
   os << indent << "MinimumLength: " << this->MinimumLength << "\n";
   os << indent << "NoiseVoxels: " << this->NoiseVoxels << "\n";
+  os << indent << "MinimumAspectRatio: " << this->MinimumAspectRatio << "\n";
   os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
   os << indent << "Connectivity: " << this->Connectivity << "\n";
 }
@@ -99,6 +100,7 @@ int vtkRootSkeleton::RequestData(
   p.pruneRatio = this->PruneRatio;
   p.minimumLength = this->MinimumLength;
   p.noiseVoxels = this->NoiseVoxels;
+  p.minimumAspectRatio = this->MinimumAspectRatio;
   p.smoothingIterations = this->SmoothingIterations;
   vtkTopoRootProgress progress(this);
   toporoot::Skeleton s;
@@ -174,6 +176,7 @@ int vtkRootSkeleton::RequestData(
   F::SetNumber(fd, "PruneRatio", this->PruneRatio);
   F::SetNumber(fd, "MinimumLength", this->MinimumLength);
   F::SetNumber(fd, "NoiseVoxels", this->NoiseVoxels);
+  F::SetNumber(fd, "MinimumAspectRatio", this->MinimumAspectRatio);
   F::SetIntegers(fd, "SmoothingIterations", { this->SmoothingIterations });
   F::SetIntegers(fd, "Connectivity", { this->Connectivity });
   F::SetVersion(fd);

@@ -52,6 +52,10 @@ public:
   /// noise and pruned. Default 3.
   vtkSetClampMacro(NoiseVoxels, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(NoiseVoxels, double);
+  /// End branches protruding less than this many times their own mean
+  /// radius are bumps of the surface and pruned. Default 5.
+  vtkSetClampMacro(MinimumAspectRatio, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MinimumAspectRatio, double);
   ///@}
 
   ///@{
@@ -77,6 +81,7 @@ protected:
   double PruneRatio = 0.75;
   double MinimumLength = 0.0;
   double NoiseVoxels = 3.0;
+  double MinimumAspectRatio = 5.0;
   int SmoothingIterations = 2;
   int Connectivity = 26;
 

@@ -85,7 +85,6 @@ Crown makeCrown()
     stem.push_back(b.point({ 0, 0, double(z) }, 10));
   b.s.polylines.push_back(stem);
   const double theta = 60 * kPi / 180;
-  const double tube = 1.6 * 10;
   for (int whorl = 0; whorl < 3; ++whorl)
   {
     const int z0 = 30 + 20 * whorl;
@@ -95,18 +94,9 @@ Crown makeCrown()
       const Point3 d{ std::sin(theta) * std::cos(a), std::sin(theta) * std::sin(a), std::cos(theta) };
       const std::vector<int32_t> nodal = b.line(stem[z0], d, 160, 1.5);
       c.nodal.push_back(nodal);
-      // Its base: the last sample within 1.6 stem radii of a stem point.
-      int base = 0;
-      for (int t = 0; t <= 160; ++t)
-      {
-        const Point3& x = b.s.points[nodal[t]];
-        double nearest = 1e300;
-        for (int32_t q : stem)
-          nearest = std::min(nearest, distance(x, b.s.points[q]));
-        if (nearest <= tube)
-          base = t;
-      }
-      c.truth.push_back({ 1, double(160 - base), 60.0 });
+      // A root is measured from where it leaves its parent's surface: the
+      // nodal root crosses the stem's (radius 10) at 10 / sin 60 along it.
+      c.truth.push_back({ 1, 160 - 10 / std::sin(theta), 60.0 });
       const Point3 h{ -std::sin(a), std::cos(a), 0 };
       int side = 1;
       for (int t : { 40, 70, 100 })
@@ -114,12 +104,12 @@ Crown makeCrown()
         const Point3 lateralDirection{ side * h[0], side * h[1], 0 };
         side = -side;
         const std::vector<int32_t> lateral = b.line(nodal[t], lateralDirection, 30, 0.4);
-        c.truth.push_back({ 2, 30.0, 90.0 });
+        c.truth.push_back({ 2, 30.0 - 1.5, 90.0 }); // perpendicular to a parent of radius 1.5
         if (t != 100)
         {
           const Point3 e = cross(d, lateralDirection);
           b.line(lateral[15], e, 10, 0.2);
-          c.truth.push_back({ 3, 10.0, angleToZ(e) });
+          c.truth.push_back({ 3, 10.0 - 0.4, angleToZ(e) });
         }
       }
     }
@@ -234,8 +224,9 @@ TEST(RootArchitecture, CrownTraitsAgainstConstruction)
   EXPECT_EQ(rows.at("level 3").count, 24);
   EXPECT_EQ(rows.at("laterals").count, 60);
   EXPECT_EQ(rows.at("all roots").count, 72);
-  EXPECT_NEAR(rows.at("level 2").totalLength, 36 * 30.0, 1e-9);
-  EXPECT_NEAR(rows.at("level 3").totalLength, 24 * 10.0, 1e-9);
+  // From the parent's surface: perpendicular to parents of radius 1.5 and 0.4.
+  EXPECT_NEAR(rows.at("level 2").totalLength, 36 * (30.0 - 1.5), 1e-9);
+  EXPECT_NEAR(rows.at("level 3").totalLength, 24 * (10.0 - 0.4), 1e-9);
   EXPECT_NEAR(rows.at("level 1").averageChildren, 3.0, 1e-12);
   EXPECT_NEAR(rows.at("level 2").averageChildren, 24.0 / 36.0, 1e-12);
   EXPECT_NEAR(rows.at("level 1").averageEmergenceAngle, 60, 1e-6);
@@ -280,8 +271,11 @@ TEST(RootArchitecture, BentRootAnglesAndTortuosity)
   const TraitsResult t = computeRootTraits(b.s, h);
   const RootTraitRow& r = t.roots[1];
   EXPECT_NEAR(r.base[0], 16, 1e-9); // the last point within the region
-  const double length = 2 * rho * std::sin(0.5 / rho) * 120; // the sampled chords
-  EXPECT_NEAR(r.length, length, 1e-9);
+  const double chords = 2 * rho * std::sin(0.5 / rho) * 120; // the sampled arc
+  // Plus the way back to the stem's surface (radius 10) from the base, 16
+  // from the axis, along the root's first part: the chord to arc 2 x 10,
+  // at 20 / (2 rho) below the horizontal (the true stub is horizontal: 6).
+  EXPECT_NEAR(r.length, chords + 6 / std::cos(20 / (2 * rho)), 1e-5); // sampled, not exact, arc
   EXPECT_NEAR(r.tortuosity, arc / (2 * rho * std::sin(arc / (2 * rho))), 1e-4);
   // The chord from the base to the point at arc s makes 90 - s / (2 rho) with the vertical.
   auto expected = [&](double s) { return 90 - s / (2 * rho) * 180 / kPi; };

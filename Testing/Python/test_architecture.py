@@ -150,7 +150,9 @@ class HierarchyTest(unittest.TestCase):
         rows = {levels.GetValueByName(r, "group").ToString(): r for r in range(levels.GetNumberOfRows())}
         self.assertEqual(levels.GetValueByName(rows["level 1"], "count").ToInt(), 8)
         self.assertEqual(levels.GetValueByName(rows["level 2"], "count").ToInt(), 16)
-        self.assertAlmostEqual(levels.GetValueByName(rows["level 2"], "total_length").ToDouble(), 16 * 20.0)
+        # Measured from the parent's surface: perpendicular to a nodal root of radius 1.2.
+        self.assertAlmostEqual(levels.GetValueByName(rows["level 2"], "total_length").ToDouble(), 16 * (20.0 - 1.2),
+                               places=4)
         self.assertAlmostEqual(levels.GetValueByName(rows["level 1"], "average_emergence_angle").ToDouble(), 60, 5)
         self.assertAlmostEqual(levels.GetValueByName(rows["level 2"], "average_tip_angle").ToDouble(), 90, 5)
         roots = traits.GetOutputDataObject(1)

@@ -1,0 +1,206 @@
+#!/usr/bin/env python3
+"""The thesis' accuracy protocol (3.5): synthetic root systems with known
+architecture, rendered as signed distance images at increasing noise, analysed
+by `toporoot analyze`, each trait compared with the ground truth.
+
+    Benchmarks/accuracy.py --toporoot build/bin/toporoot --out accuracy/ \
+        --systems 5 --noise 0,0.01,0.02,0.03,0.04,0.05,0.06,0.07,0.08
+
+prints, per noise level and trait, the mean and standard deviation of the
+relative error |ours - truth| / truth over the systems, writes the same as
+accuracy.csv and accuracy.md, and plots accuracy.png. `--config small` is the
+CI smoke configuration (one whorl of 6 nodal roots with laterals, ~160^3).
+
+Thresholds (stated, the thesis used S = 0 with N below and K above): S = 0,
+N = -h and K = +h for a voxel size h, at every noise level. N = -h lets the
+simplification fill one voxel around the roots, enough to join the dotted
+image of a lateral thinner than a voxel; K = +h keeps roots at least two
+voxels thick out of reach of cuts.
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import statistics
+import subprocess
+import sys
+import time
+
+# Trait name -> how to read it from an analysis or truth folder.
+TRAITS = [
+    ("nodal root count", "levels", "level 1", "count"),
+    ("nodal total length", "levels", "level 1", "total_length"),
+    ("nodal average length", "levels", "level 1", "average_length"),
+    ("nodal emergence angle", "levels", "level 1", "average_emergence_angle"),
+    ("nodal tip angle", "levels", "level 1", "average_tip_angle"),
+    ("lateral root count", "levels", "laterals", "count"),
+    ("lateral total length", "levels", "laterals", "total_length"),
+    ("first-order lateral count", "levels", "level 2", "count"),
+    ("first-order lateral emergence angle", "levels", "level 2", "average_emergence_angle"),
+    ("first-order lateral midpoint angle", "levels", "level 2", "average_midpoint_angle"),
+    ("first-order lateral tip angle", "levels", "level 2", "average_tip_angle"),
+    ("total root count", "system", None, "root_count"),
+    ("total length", "system", None, "total_length"),
+    ("stem length", "system", None, "stem_length"),
+    ("depth", "system", None, "depth"),
+    ("width", "system", None, "width"),
+    ("convex hull volume", "system", None, "convex_hull_volume"),
+]
+
+# The thesis' figures to beat (mean relative error, %, up to e = 0.04 cm).
+THESIS = {
+    "nodal root count": 8.3,
+    "total root count": 21.5,
+    "total length": 25.0,
+    "first-order lateral emergence angle": 3.4,
+    "first-order lateral midpoint angle": 4.1,
+    "first-order lateral tip angle": 5.4,
+}
+
+CONFIGS = {
+    # The protocol: 5-6 whorls, 31-69 nodal roots, laterals and fine laterals.
+    "full": ["--voxel-size", "0.05"],
+    # CI: one whorl of 6 nodal roots, 3-4 cm long, with first-order laterals.
+    "small": ["--voxel-size", "0.05", "--whorls", "1", "--nodal", "6", "--max-level", "2",
+              "--nodal-length", "3,4"],
+}
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def trait_values(folder):
+    levels = {row["group"]: row for row in read_csv(os.path.join(folder, "traits.csv"))}
+    system = read_csv(os.path.join(folder, "system.csv"))[0]
+    values = {}
+    for name, table, group, column in TRAITS:
+        if table == "levels":
+            row = levels.get(group)
+            values[name] = float(row[column]) if row else (0.0 if column == "count" else math.nan)
+        else:
+            values[name] = float(system[column])
+    return values
+
+
+def run(cmd):
+    result = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    if result.returncode != 0:
+        raise RuntimeError(" ".join(cmd) + " failed:\n" + result.stderr)
+    return result
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--toporoot", default="build/bin/toporoot")
+    parser.add_argument("--out", default="accuracy")
+    parser.add_argument("--systems", type=int, default=5, help="root systems (seeds 1..n)")
+    parser.add_argument("--noise", default="0,0.01,0.02,0.03,0.04,0.05,0.06,0.07,0.08")
+    parser.add_argument("--config", choices=sorted(CONFIGS), default="full")
+    parser.add_argument("--keep", action="store_true", help="keep the images and analyses")
+    parser.add_argument("--extra", default="", help="more options for 'toporoot analyze'")
+    args = parser.parse_args()
+    noise_levels = [float(e) for e in args.noise.split(",")]
+    os.makedirs(args.out, exist_ok=True)
+    voxel = float(CONFIGS[args.config][1])
+    thresholds = ["--S", "0", "--N", repr(-voxel), "--K", repr(voxel)]
+    errors = {}  # (noise, trait) -> [relative errors]
+    runs = []
+    for seed in range(1, args.systems + 1):
+        for e in noise_levels:
+            case = os.path.join(args.out, f"seed{seed}-e{e:g}")
+            started = time.time()
+            run([args.toporoot, "phantom", "--out", case, "--seed", str(seed), "--noise", repr(e),
+                 "--format", "csv", "--no-progress"] + CONFIGS[args.config])
+            analysis = os.path.join(case, "analysis")
+            run([args.toporoot, "analyze", os.path.join(case, "image.vti"), "--out", analysis, "--unit", "cm",
+                 "--format", "csv", "--no-progress"] + thresholds + args.extra.split())
+            truth = trait_values(os.path.join(case, "truth"))
+            ours = trait_values(analysis)
+            summary = json.load(open(os.path.join(analysis, "summary.json")))
+            for name, *_ in TRAITS:
+                t, o = truth[name], ours[name]
+                if t and math.isfinite(t) and math.isfinite(o):
+                    errors.setdefault((e, name), []).append(abs(o - t) / abs(t))
+            runs.append({"seed": seed, "noise": e, "seconds": round(time.time() - started, 2),
+                         "analyze_seconds": round(summary["seconds"], 2),
+                         "truth_roots": truth["total root count"], "roots": ours["total root count"],
+                         "truth_nodal": truth["nodal root count"], "nodal": ours["nodal root count"]})
+            print(f"seed {seed} e {e:g}: nodal {ours['nodal root count']:g}/{truth['nodal root count']:g}, "
+                  f"roots {ours['total root count']:g}/{truth['total root count']:g}, "
+                  f"length {ours['total length']:.1f}/{truth['total length']:.1f}, "
+                  f"{summary['seconds']:.1f} s", flush=True)
+            if not args.keep:
+                for root, dirs, files in os.walk(case, topdown=False):
+                    for f in files:
+                        if f.endswith((".vti", ".vtp", ".rsml")):
+                            os.remove(os.path.join(root, f))
+
+    rows = []
+    for name, *_ in TRAITS:
+        for e in noise_levels:
+            v = errors.get((e, name), [])
+            if v:
+                rows.append({"trait": name, "noise": e, "mean_error_percent": 100 * statistics.mean(v),
+                             "sd_percent": 100 * (statistics.stdev(v) if len(v) > 1 else 0.0), "samples": len(v)})
+    with open(os.path.join(args.out, "accuracy.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    with open(os.path.join(args.out, "runs.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(runs[0]))
+        w.writeheader()
+        w.writerows(runs)
+
+    # The table: mean (sd) relative error in %, one column per noise level,
+    # and the mean up to e = 0.04 cm next to the thesis' figure.
+    header = ["trait"] + [f"e={e:g}" for e in noise_levels] + ["mean e<=0.04", "thesis e<=0.04"]
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    for name, *_ in TRAITS:
+        cells = [name]
+        upto = []
+        for e in noise_levels:
+            v = errors.get((e, name), [])
+            if v:
+                cells.append(f"{100 * statistics.mean(v):.1f} ({100 * (statistics.stdev(v) if len(v) > 1 else 0):.1f})")
+                if e <= 0.04 + 1e-9:
+                    upto.extend(v)
+            else:
+                cells.append("-")
+        cells.append(f"{100 * statistics.mean(upto):.1f}" if upto else "-")
+        cells.append(f"{THESIS[name]:.1f}" if name in THESIS else "")
+        lines.append("| " + " | ".join(cells) + " |")
+    table = "\n".join(lines)
+    with open(os.path.join(args.out, "accuracy.md"), "w") as f:
+        f.write(f"config {args.config}, {args.systems} systems, thresholds {' '.join(thresholds)}\n\n{table}\n")
+    print(table)
+
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        print("matplotlib is not installed: no plot", file=sys.stderr)
+        return 0
+    shown = ["nodal root count", "total root count", "total length", "first-order lateral emergence angle",
+             "first-order lateral tip angle", "nodal average length", "lateral total length"]
+    fig, ax = plt.subplots(figsize=(8, 5))
+    for name in shown:
+        xs = [e for e in noise_levels if errors.get((e, name))]
+        means = [100 * statistics.mean(errors[(e, name)]) for e in xs]
+        sds = [100 * (statistics.stdev(errors[(e, name)]) if len(errors[(e, name)]) > 1 else 0) for e in xs]
+        ax.errorbar(xs, means, yerr=sds, marker="o", capsize=3, label=name)
+    ax.set_xlabel("noise amplitude e (cm)")
+    ax.set_ylabel("relative error (%)")
+    ax.set_title(f"TopoRoot on synthetic crowns ({args.systems} systems, config {args.config})")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(args.out, "accuracy.png"), dpi=100)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
