@@ -10,7 +10,9 @@ paraview_add_plugin(TopoRoot
     HollowStemFill.xml
     ImageStackReader.xml
     RootCycleBreaking.xml
+    RootAnalysis.xml
     RootHierarchy.xml
+    RootPhantomSource.xml
     RootSkeleton.xml
     RootTraits.xml
     TopologicalSimplification.xml)

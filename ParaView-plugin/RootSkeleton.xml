@@ -42,6 +42,10 @@
         <DoubleRangeDomain name="range" min="0" max="20"/>
         <Documentation>End branches protruding less than this many voxels are surface noise and pruned.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="MinimumAspectRatio" command="SetMinimumAspectRatio" number_of_elements="1" default_values="5">
+        <DoubleRangeDomain name="range" min="0" max="50"/>
+        <Documentation>End branches protruding less than this many times their own radius are bumps of the surface and pruned.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="SmoothingIterations" command="SetSmoothingIterations" number_of_elements="1" default_values="2">
         <IntRangeDomain name="range" min="0" max="50"/>
         <Documentation>Passes of smoothing of branch points (ends and junctions stay).</Documentation>

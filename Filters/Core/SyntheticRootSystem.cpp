@@ -224,10 +224,14 @@ private:
       size_t first = 0;
       if (d.parent >= 0)
       {
-        const Point3& base = this->Out.skeleton.points[d.points[0]];
-        const double parentRadius = this->Out.skeleton.radius[d.points[0]];
-        while (first + 2 < d.points.size() &&
-          distance(this->Out.skeleton.points[d.points[first]], base) < parentRadius)
+        const RootSkeleton& sk = this->Out.skeleton;
+        auto insideParent = [&](int32_t q) {
+          for (int32_t a : this->Drafts[d.parent].points)
+            if (distance(sk.points[q], sk.points[a]) < sk.radius[a])
+              return true;
+          return false;
+        };
+        while (first + 2 < d.points.size() && insideParent(d.points[first]))
           ++first;
       }
       root.points.assign(d.points.begin() + static_cast<std::ptrdiff_t>(first), d.points.end());

@@ -10,7 +10,8 @@ add_executable(TopoRootCoreTests
   TestLabellingSolver.cpp
   TestRootArchitecture.cpp
   TestSimplification.cpp
-  TestSimplePoint.cpp)
+  TestSimplePoint.cpp
+  TestSyntheticRoots.cpp)
 target_link_libraries(TopoRootCoreTests PRIVATE toporoot::Core GTest::gtest_main)
 toporoot_use_popcnt(TopoRootCoreTests)
 gtest_discover_tests(TopoRootCoreTests

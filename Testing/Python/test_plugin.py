@@ -39,12 +39,14 @@ for name, label in (("TopoRootImageStackReader", "TopoRoot Image Stack Reader"),
     reader = pxm.GetPrototypeProxy("sources", name)
     check(reader is not None and reader.GetXMLLabel() == label, "reader proxy %s is registered" % name)
 check(pxm.GetPrototypeProxy("writers", "TopoRootRSMLWriter") is not None, "RSML writer is registered")
+check(pxm.GetPrototypeProxy("sources", "TopoRootRootPhantom") is not None, "phantom source is registered")
 for name, label in (("TopoRootTopologicalSimplification", "TopoRoot Topological Simplification"),
                     ("TopoRootHollowStemFill", "TopoRoot Hollow Stem Fill"),
                     ("TopoRootRootSkeleton", "TopoRoot Root Skeleton"),
                     ("TopoRootRootCycleBreaking", "TopoRoot Root Cycle Breaking"),
                     ("TopoRootRootHierarchy", "TopoRoot Root Hierarchy"),
-                    ("TopoRootRootTraits", "TopoRoot Root Traits")):
+                    ("TopoRootRootTraits", "TopoRoot Root Traits"),
+                    ("TopoRootRootAnalysis", "TopoRoot Root Analysis")):
     p = pxm.GetPrototypeProxy("filters", name)
     check(p is not None and p.GetXMLLabel() == label, "%s is registered as '%s'" % (name, label))
     if p is not None:
@@ -196,6 +198,25 @@ out.GetPointData().AddArray(radius)
     check(groups == ["stem", "level 1", "level 2", "laterals", "all roots"], "traits groups, got %s" % groups)
     system = servermanager.Fetch(traits, idx=2)
     check(system.GetValueByName(0, "root_count").ToInt() == 12, "system table counts 12 roots")
+
+    # One click: a phantom crown through the whole analysis by its proxy.
+    phantom = TopoRootRootPhantom(Whorls=1, NodalRoots=6, MaximumLevel=2, NodalLengthRange=[3, 4])  # noqa: F821
+    analysis = TopoRootRootAnalysis(Input=OutputPort(phantom, 0))  # noqa: F821
+    analysis.AutomaticShapeThreshold = 0
+    analysis.ShapeThreshold = 0
+    analysis.AutomaticNeighbourhoodThreshold = 0
+    analysis.NeighbourhoodThreshold = -0.05
+    analysis.AutomaticKernelThreshold = 0
+    analysis.KernelThreshold = 0.05
+    analysis.UpdatePipeline()
+    levels = servermanager.Fetch(analysis, idx=3)
+    rows = {levels.GetValueByName(r, "group").ToString(): r for r in range(levels.GetNumberOfRows())}
+    check("level 1" in rows and levels.GetValueByName(rows["level 1"], "count").ToInt() == 6,
+          "the analysis of a 6-nodal-root phantom finds 6 nodal roots")
+    steps = servermanager.Fetch(analysis, idx=6)
+    check(steps.GetNumberOfRows() >= 6, "the analysis logs its steps")
+    tree = servermanager.Fetch(analysis, idx=2)
+    check(tree.GetCellData().GetArray("LevelColour") is not None, "the hierarchy output is coloured by level")
 
 
 def run_real_data(ct):

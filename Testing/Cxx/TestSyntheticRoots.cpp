@@ -1,0 +1,268 @@
+// The synthetic root systems of the accuracy protocol, their rendering as a
+// signed distance image, and Otsu's automatic shape threshold.
+#include "Histogram.h"
+#include "PointGraph.h"
+#include "RootRasterizer.h"
+#include "RootTraits.h"
+#include "SyntheticRootSystem.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <random>
+
+using namespace toporoot;
+
+TEST(SyntheticRootSystem, FollowsTheProtocol)
+{
+  for (uint64_t seed : { 1, 2, 3, 4, 5 })
+  {
+    SyntheticRootParameters p;
+    p.seed = seed;
+    const SyntheticRootSystem sys = makeSyntheticRootSystem(p);
+    const HierarchyResult& h = sys.hierarchy;
+    std::map<int, int> perLevel;
+    for (const HierarchyRoot& r : h.roots)
+      ++perLevel[r.level];
+    EXPECT_EQ(perLevel[0], 1);
+    EXPECT_GE(perLevel[1], 31) << seed;
+    EXPECT_LE(perLevel[1], 69) << seed;
+    EXPECT_GT(perLevel[2], perLevel[1]) << "laterals on the nodal roots";
+    EXPECT_GT(perLevel[3], 0) << "fine laterals";
+    EXPECT_EQ(h.levels, 3);
+    // Diameters as the protocol says: stem 2, nodal 0.3 tapering to 0.1,
+    // laterals 0.04, fine laterals 0.02 (cm).
+    for (const HierarchyRoot& r : h.roots)
+    {
+      const double first = sys.skeleton.radius[r.points[1]], last = sys.skeleton.radius[r.points.back()];
+      if (r.level == 0)
+        EXPECT_DOUBLE_EQ(first, 1.0);
+      if (r.level == 1)
+      {
+        EXPECT_LE(first, 0.15 + 1e-12);
+        EXPECT_GT(first, 0.12);
+        EXPECT_GE(last, 0.05 - 1e-12);
+        EXPECT_LT(last, first);
+      }
+      if (r.level == 2)
+        EXPECT_DOUBLE_EQ(last, 0.02);
+      if (r.level == 3)
+        EXPECT_DOUBLE_EQ(last, 0.01);
+    }
+    // Parents are one level up; roots grow downwards on the whole.
+    for (const HierarchyRoot& r : h.roots)
+      if (r.level > 0)
+      {
+        ASSERT_GE(r.parent, 0);
+        EXPECT_EQ(h.roots[r.parent].level, r.level - 1);
+      }
+    EXPECT_EQ(h.growth[2], -1);
+  }
+}
+
+TEST(SyntheticRootSystem, BranchSpacingAndRootsStartAtTheParentSurface)
+{
+  SyntheticRootParameters p;
+  p.seed = 7;
+  const SyntheticRootSystem sys = makeSyntheticRootSystem(p);
+  const HierarchyResult& h = sys.hierarchy;
+  // The rendered tubes form one tree: each root's tube starts on its parent's axis.
+  const PointGraph::Topology t = PointGraph(sys.skeleton).topology();
+  EXPECT_EQ(t.components, 1);
+  EXPECT_EQ(t.cycles, 0);
+  // A root of the truth starts where its centreline leaves the parent's tube.
+  for (const HierarchyRoot& r : h.roots)
+  {
+    if (r.level == 0)
+      continue;
+    const Point3& base = sys.skeleton.points[r.points.front()];
+    double nearest = 1e300, radius = 0;
+    for (int32_t q : h.roots[r.parent].points)
+    {
+      const double d = distance(base, sys.skeleton.points[q]);
+      if (d < nearest)
+        nearest = d, radius = sys.skeleton.radius[q];
+    }
+    EXPECT_GE(nearest, radius - p.step) << "root " << r.id;
+    EXPECT_LE(nearest, radius + 2 * p.step) << "root " << r.id;
+  }
+  // Consecutive laterals of a nodal root are 0.3-0.7 cm apart along it (the
+  // parent's arc length between their bases, measured on the samples).
+  std::map<int, std::vector<double>> basesAlong;
+  for (const HierarchyRoot& r : h.roots)
+    if (r.level == 2)
+      basesAlong[r.parent].push_back(sys.skeleton.points[r.points.front()][2]);
+  int checked = 0;
+  for (const HierarchyRoot& nodal : h.roots)
+  {
+    if (nodal.level != 1)
+      continue;
+    // Arc length of every sample of the nodal root.
+    std::map<int32_t, double> along;
+    double s = 0;
+    for (size_t i = 0; i < nodal.points.size(); ++i)
+    {
+      if (i > 0)
+        s += distance(sys.skeleton.points[nodal.points[i - 1]], sys.skeleton.points[nodal.points[i]]);
+      along[nodal.points[i]] = s;
+    }
+    std::vector<double> positions;
+    for (const HierarchyRoot& r : h.roots)
+      if (r.parent == nodal.id)
+      {
+        // The rendered tube starts at a nodal sample: find it.
+        for (const auto& line : sys.skeleton.polylines)
+          if (line.back() == r.points.back())
+            positions.push_back(along.at(line.front()));
+      }
+    std::sort(positions.begin(), positions.end());
+    for (size_t i = 1; i < positions.size(); ++i)
+    {
+      EXPECT_GE(positions[i] - positions[i - 1], 0.3 - 2 * p.step);
+      EXPECT_LE(positions[i] - positions[i - 1], 0.7 + 2 * p.step);
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 100);
+}
+
+TEST(SyntheticRootSystem, DeterministicPerSeedAndChecked)
+{
+  SyntheticRootParameters p;
+  p.seed = 11;
+  const SyntheticRootSystem a = makeSyntheticRootSystem(p), b = makeSyntheticRootSystem(p);
+  ASSERT_EQ(a.skeleton.points.size(), b.skeleton.points.size());
+  for (size_t i = 0; i < a.skeleton.points.size(); ++i)
+    ASSERT_EQ(a.skeleton.points[i], b.skeleton.points[i]);
+  p.seed = 12;
+  EXPECT_NE(makeSyntheticRootSystem(p).skeleton.points.size(), a.skeleton.points.size());
+  SyntheticRootParameters bad;
+  bad.lateralLengthMin = 3;
+  bad.lateralLengthMax = 1;
+  EXPECT_THROW(makeSyntheticRootSystem(bad), std::invalid_argument);
+  bad = {};
+  bad.maxLevel = 4;
+  EXPECT_THROW(makeSyntheticRootSystem(bad), std::invalid_argument);
+  bad = {};
+  bad.whorls = 6;
+  bad.nodalRoots = 3;
+  EXPECT_THROW(makeSyntheticRootSystem(bad), std::invalid_argument);
+}
+
+// A straight tube of radius 2 along x, tapered cone, and a ball: values are
+// the analytic signed distances (inside positive) within the band.
+TEST(RootRasterizer, SignedDistanceOfTubesIsAnalytic)
+{
+  RootSkeleton s;
+  s.points = { { 0, 0, 0 }, { 10, 0, 0 } };
+  s.radius = { 2, 2 };
+  s.polylines = { { 0, 1 } };
+  const RasterGrid g = gridAround(s, 0.5, 1.0, 1 << 24);
+  EXPECT_NEAR(g.spacing, 0.5, 0);
+  RasterParameters rp;
+  rp.band = 1.5;
+  const std::vector<float> image = rasterizeSignedDistance(s, g, rp, ProgressRange(nullptr, 0, 1));
+  int64_t inside = 0;
+  for (int64_t z = 0; z < g.dims.nz; ++z)
+    for (int64_t y = 0; y < g.dims.ny; ++y)
+      for (int64_t x = 0; x < g.dims.nx; ++x)
+      {
+        const double px = g.origin[0] + x * g.spacing, py = g.origin[1] + y * g.spacing,
+                     pz = g.origin[2] + z * g.spacing;
+        const double cx = std::clamp(px, 0.0, 10.0);
+        const double d = 2 - std::sqrt((px - cx) * (px - cx) + py * py + pz * pz);
+        const double expected = std::max(d, -1.5);
+        ASSERT_NEAR(image[g.dims.index(x, y, z)], expected, 1e-5) << x << " " << y << " " << z;
+        inside += d >= 0;
+      }
+  // The capsule's volume, pi r^2 l + 4/3 pi r^3, in voxels of 0.125.
+  const double volume = M_PI * 4 * 10 + 4.0 / 3 * M_PI * 8;
+  EXPECT_NEAR(inside * 0.125, volume, 0.03 * volume);
+}
+
+TEST(RootRasterizer, NoiseIsBoundedSeededAndZeroMean)
+{
+  RootSkeleton s;
+  s.points = { { 0, 0, 0 }, { 20, 0, 0 } };
+  s.radius = { 1, 3 };
+  s.polylines = { { 0, 1 } };
+  const RasterGrid g = gridAround(s, 0.5, 1.0, 1 << 24);
+  RasterParameters clean;
+  const std::vector<float> a = rasterizeSignedDistance(s, g, clean, ProgressRange(nullptr, 0, 1));
+  RasterParameters noisy;
+  noisy.noise = 0.3;
+  noisy.seed = 5;
+  const std::vector<float> b = rasterizeSignedDistance(s, g, noisy, ProgressRange(nullptr, 0, 1));
+  const std::vector<float> c = rasterizeSignedDistance(s, g, noisy, ProgressRange(nullptr, 0, 1));
+  noisy.seed = 6;
+  const std::vector<float> d = rasterizeSignedDistance(s, g, noisy, ProgressRange(nullptr, 0, 1));
+  double sum = 0, maximum = 0;
+  size_t differ = 0;
+  for (size_t i = 0; i < a.size(); ++i)
+  {
+    const double e = b[i] - a[i];
+    maximum = std::max(maximum, std::abs(e));
+    sum += e;
+    ASSERT_EQ(b[i], c[i]);
+    differ += b[i] != d[i];
+  }
+  EXPECT_LE(maximum, 0.3 + 1e-6);
+  EXPECT_GT(maximum, 0.29);
+  EXPECT_NEAR(sum / a.size(), 0, 0.01);
+  EXPECT_GT(differ, a.size() / 2);
+  // Tapered: the cone's radius grows from 1 to 3 along x.
+  const int64_t y0 = static_cast<int64_t>(std::lround(-g.origin[1] / g.spacing));
+  const int64_t z0 = static_cast<int64_t>(std::lround(-g.origin[2] / g.spacing));
+  const int64_t xMid = static_cast<int64_t>(std::lround((10 - g.origin[0]) / g.spacing));
+  EXPECT_NEAR(a[g.dims.index(xMid, y0, z0)], 2.0, 1e-5);
+}
+
+TEST(RootRasterizer, RefusesGridsTooLarge)
+{
+  RootSkeleton s;
+  s.points = { { 0, 0, 0 }, { 100, 0, 0 } };
+  s.radius = { 1, 1 };
+  s.polylines = { { 0, 1 } };
+  EXPECT_THROW(gridAround(s, 0.001, 0, 1 << 24), std::invalid_argument);
+  EXPECT_THROW(gridAround(s, 0, 0, 1 << 24), std::invalid_argument);
+  EXPECT_THROW(gridAround(s, 1, -1, 1 << 24), std::invalid_argument);
+}
+
+TEST(Histogram, OtsuSplitsTwoClasses)
+{
+  // Two well separated peaks: background around 20, roots around 120; the
+  // threshold lies between them, and scaling the data scales it.
+  std::mt19937 rng(3);
+  std::normal_distribution<float> dark(20, 3), bright(120, 6);
+  std::vector<float> values;
+  for (int i = 0; i < 90000; ++i)
+    values.push_back(std::round(dark(rng)));
+  for (int i = 0; i < 10000; ++i)
+    values.push_back(std::round(bright(rng)));
+  const double s = autoShapeThreshold(Histogram(values.data(), static_cast<int64_t>(values.size())));
+  EXPECT_GT(s, 35);
+  EXPECT_LT(s, 100);
+  // Brute force: the between-class variance is largest at that split.
+  auto between = [&](double t) {
+    double n0 = 0, n1 = 0, m0 = 0, m1 = 0;
+    for (float v : values)
+      (v < t ? (n0 += 1, m0 += v) : (n1 += 1, m1 += v));
+    m0 /= n0;
+    m1 /= n1;
+    return n0 * n1 * (m0 - m1) * (m0 - m1);
+  };
+  for (double t = 30; t <= 110; t += 1)
+    EXPECT_LE(between(t), between(s) * (1 + 1e-9)) << t;
+  std::vector<float> scaled(values);
+  for (float& v : scaled)
+    v /= 255;
+  const double sf = autoShapeThreshold(Histogram(scaled.data(), static_cast<int64_t>(scaled.size())));
+  std::vector<char> a(values.size()), b(values.size());
+  size_t differ = 0;
+  for (size_t i = 0; i < values.size(); ++i)
+    differ += (values[i] >= s) != (scaled[i] >= sf);
+  EXPECT_LT(differ, values.size() / 1000) << "the same segmentation at either scale";
+  const std::vector<float> constant(100, 7.0f);
+  EXPECT_THROW(autoShapeThreshold(Histogram(constant.data(), 100)), std::invalid_argument);
+}
