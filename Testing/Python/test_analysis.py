@@ -1,0 +1,263 @@
+"""The product end to end: `toporoot phantom`, `toporoot analyze` and `toporoot
+batch` (parallel, resumable after a kill, sharded and merged), every output
+written and readable, and one sentence with a non-zero exit on bad input
+before any long computation."""
+import csv
+import json
+import os
+import shutil
+import signal
+import subprocess
+import tempfile
+import time
+import unittest
+
+from vtkmodules.vtkIOXML import vtkXMLImageDataReader, vtkXMLPolyDataReader
+
+import toporoot
+from toporoot_testing import cli, data_dir, run_tests
+
+SMALL = ["--whorls", "1", "--nodal", "6", "--max-level", "2", "--nodal-length", "3,4"]
+THRESHOLDS = ["--S", "0", "--N", "-0.05", "--K", "0.05"]
+
+
+def run(*args, timeout=600):
+    p = subprocess.run([cli(), *args], capture_output=True, text=True, timeout=timeout)
+    return p.returncode, p.stdout, p.stderr
+
+
+def rows(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+class AnalysisTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.mkdtemp(prefix="toporoot-analysis-")
+        cls.samples = os.path.join(cls.tmp, "samples")
+        os.mkdir(cls.samples)
+        for seed in (1, 2, 3, 4):
+            folder = os.path.join(cls.tmp, "phantom%d" % seed)
+            code, out, err = run("phantom", "--out", folder, "--seed", str(seed), "--format", "csv", *SMALL)
+            assert code == 0, err
+            shutil.copy(os.path.join(folder, "image.vti"), os.path.join(cls.samples, "plant%d.vti" % seed))
+        cls.phantom = os.path.join(cls.tmp, "phantom1")
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.tmp, ignore_errors=True)
+
+    def assertOneSentenceError(self, code, err, fragment, expected_code=1):
+        self.assertEqual(code, expected_code, err)
+        lines = err.strip().splitlines()
+        self.assertEqual(len(lines), 1 if expected_code == 1 else 2, err)
+        self.assertIn(fragment, lines[0])
+
+    def test_phantom_writes_image_and_truth(self):
+        reader = vtkXMLImageDataReader()
+        reader.SetFileName(os.path.join(self.phantom, "image.vti"))
+        reader.Update()
+        image = reader.GetOutput()
+        self.assertIsNotNone(image.GetPointData().GetArray("SignedDistance"))
+        self.assertAlmostEqual(image.GetSpacing()[0], 0.05)
+        lo, hi = image.GetPointData().GetArray("SignedDistance").GetRange()
+        self.assertAlmostEqual(lo, -0.25, places=5)
+        self.assertAlmostEqual(hi, 1.0, delta=0.03)  # the stem's axis, 1 cm inside
+        levels = {r["group"]: r for r in rows(os.path.join(self.phantom, "truth", "traits.csv"))}
+        self.assertEqual(int(levels["level 1"]["count"]), 6)
+        self.assertGreater(int(levels["level 2"]["count"]), 0)
+        truth_roots = rows(os.path.join(self.phantom, "truth", "roots.csv"))
+        self.assertEqual(len(truth_roots), int(levels["all roots"]["count"]) + 1)
+        # The truth's RSML reads back with the same roots.
+        rsml = toporoot.vtkRSMLReader()
+        rsml.SetFileName(os.path.join(self.phantom, "truth", "roots.rsml"))
+        rsml.Update()
+        self.assertEqual(rsml.GetOutput().GetNumberOfCells(), len(truth_roots))
+
+    def test_analyze_end_to_end(self):
+        out = os.path.join(self.tmp, "analysis")
+        code, stdout, err = run("analyze", os.path.join(self.phantom, "image.vti"), "--out", out, "--unit", "cm",
+                                "--format", "csv", *THRESHOLDS)
+        self.assertEqual(code, 0, err)
+        for name in ("segmentation.vti", "skeleton.vtp", "hierarchy.vtp", "traits.csv", "roots.csv",
+                     "system.csv", "roots.rsml", "summary.json"):
+            self.assertTrue(os.path.getsize(os.path.join(out, name)) > 0, name)
+        self.assertEqual([f for f in os.listdir(out) if ".tmp-" in f], [], "no temporary left")
+        # Nodal root count within 10 % of the truth at e = 0 (here exact).
+        ours = {r["group"]: r for r in rows(os.path.join(out, "traits.csv"))}
+        truth = {r["group"]: r for r in rows(os.path.join(self.phantom, "truth", "traits.csv"))}
+        self.assertLessEqual(abs(int(ours["level 1"]["count"]) - int(truth["level 1"]["count"])),
+                             0.1 * int(truth["level 1"]["count"]))
+        total, true_total = float(ours["all roots"]["total_length"]), float(truth["all roots"]["total_length"])
+        self.assertLess(abs(total - true_total) / true_total, 0.15)
+        # Per-root table with the hierarchy issue's columns.
+        roots = rows(os.path.join(out, "roots.csv"))
+        self.assertIn("level", roots[0])
+        self.assertIn("length", roots[0])
+        # Readable outputs.
+        seg = vtkXMLImageDataReader()
+        seg.SetFileName(os.path.join(out, "segmentation.vti"))
+        seg.Update()
+        betti = seg.GetOutput().GetFieldData().GetArray("BettiAfter")
+        self.assertEqual(int(betti.GetComponent(0, 0)), 1)
+        tree = vtkXMLPolyDataReader()
+        tree.SetFileName(os.path.join(out, "hierarchy.vtp"))
+        tree.Update()
+        self.assertEqual(tree.GetOutput().GetNumberOfCells() >= len(roots), True)
+        # summary.json: inputs, parameters, figures, steps with seconds and memory, version.
+        summary = json.load(open(os.path.join(out, "summary.json")))
+        self.assertEqual(summary["input"]["dimensions"][0] > 0, True)
+        self.assertEqual(summary["shape_threshold"], 0)
+        self.assertEqual(summary["neighbourhood_threshold"], -0.05)
+        steps = [s["step"] for s in summary["steps"]]
+        self.assertEqual(steps[0], "read")
+        self.assertEqual(steps[-1], "write")
+        for step in ("simplification", "skeleton", "hierarchy", "traits"):
+            self.assertIn(step, steps)
+        for s in summary["steps"]:
+            self.assertGreaterEqual(s["seconds"], 0)
+            self.assertGreater(s["peak_memory_mb"], 0)
+        self.assertIn("toporoot_version", summary)
+        self.assertEqual(summary["segmentation"]["BettiAfter"], [1, 0, 0])
+        # RSML: the roots read back, and the file is valid against the
+        # schema (the schema is in the shared data: skipped without it).
+        rsml = toporoot.vtkRSMLReader()
+        rsml.SetFileName(os.path.join(out, "roots.rsml"))
+        rsml.Update()
+        self.assertEqual(rsml.GetOutput().GetNumberOfCells(), len(roots))
+
+    def test_analysis_rsml_is_valid(self):
+        if not data_dir() or not os.path.exists(os.path.join(data_dir(), "rsml", "rsml.xsd")):
+            self.skipTest("the RSML schema (shared data rsml/rsml.xsd) is not on this machine")
+        self.assertIsNotNone(shutil.which("xmllint"), "xmllint (libxml2-utils) is installed by scripts/setup.sh")
+        out = os.path.join(self.tmp, "analysis-rsml")
+        code, _, err = run("analyze", os.path.join(self.phantom, "image.vti"), "--out", out, "--unit", "cm",
+                           "--format", "csv", *THRESHOLDS)
+        self.assertEqual(code, 0, err)
+        for path in (os.path.join(out, "roots.rsml"), os.path.join(self.phantom, "truth", "roots.rsml")):
+            check = subprocess.run(["xmllint", "--noout", "--schema", os.path.join(data_dir(), "rsml", "rsml.xsd"),
+                                    path], capture_output=True, text=True)
+            self.assertEqual(check.returncode, 0, check.stderr)
+
+    def test_analyze_downsamples(self):
+        out = os.path.join(self.tmp, "down")
+        code, _, err = run("analyze", os.path.join(self.phantom, "image.vti"), "--out", out, "--downsample", "2",
+                           "--format", "csv", "--S", "0", "--N", "-0.1", "--K", "0.1")
+        self.assertEqual(code, 0, err)
+        summary = json.load(open(os.path.join(out, "summary.json")))
+        self.assertEqual(summary["steps"][1]["step"], "downsample")
+        seg = vtkXMLImageDataReader()
+        seg.SetFileName(os.path.join(out, "segmentation.vti"))
+        seg.Update()
+        self.assertAlmostEqual(seg.GetOutput().GetSpacing()[0], 0.1)
+        full = summary["input"]["dimensions"]
+        self.assertEqual(list(seg.GetOutput().GetDimensions()), [d // 2 for d in full])
+        ours = {r["group"]: r for r in rows(os.path.join(out, "traits.csv"))}
+        self.assertEqual(int(ours["level 1"]["count"]), 6)
+
+    def test_bad_input_one_sentence_before_computing(self):
+        image = os.path.join(self.phantom, "image.vti")
+        out = os.path.join(self.tmp, "bad")
+        code, _, err = run("analyze", os.path.join(self.tmp, "missing"), "--out", out)
+        self.assertOneSentenceError(code, err, "does not exist")
+        code, _, err = run("analyze", image, "--out", out, "--S", "0", "--N", "1")
+        self.assertOneSentenceError(code, err, "N <= S", expected_code=2)
+        code, _, err = run("analyze", image, "--out", out, "--S", "0", "--K", "-1")
+        self.assertOneSentenceError(code, err, "S <= K", expected_code=2)
+        code, _, err = run("analyze", image, "--out", "/proc", *THRESHOLDS)
+        self.assertOneSentenceError(code, err, "not writable")
+        code, _, err = run("analyze", image, "--out", "/nonexistent/folder/out", *THRESHOLDS)
+        self.assertOneSentenceError(code, err, "does not exist", expected_code=2)
+        # The input itself among the outputs: refused, the input untouched.
+        folder = os.path.join(self.tmp, "self")
+        os.makedirs(folder, exist_ok=True)
+        inside = os.path.join(folder, "segmentation.vti")
+        shutil.copy(image, inside)
+        before = os.path.getmtime(inside), os.path.getsize(inside)
+        code, _, err = run("analyze", inside, "--out", folder, *THRESHOLDS)
+        self.assertOneSentenceError(code, err, "refusing to overwrite", expected_code=2)
+        self.assertEqual((os.path.getmtime(inside), os.path.getsize(inside)), before)
+        # A slice folder with an unreadable slice.
+        slices = os.path.join(self.tmp, "slices")
+        os.makedirs(slices, exist_ok=True)
+        for k in range(3):
+            with open(os.path.join(slices, "%04d.png" % k), "wb") as f:
+                f.write(b"not a png at all")
+        started = time.time()
+        code, _, err = run("analyze", slices, "--out", os.path.join(self.tmp, "slices-out"))
+        self.assertEqual(code, 1, err)
+        self.assertEqual(len(err.strip().splitlines()), 1, err)
+        self.assertLess(time.time() - started, 30)
+        # Results inside a slice folder would be read as slices next time.
+        code, _, err = run("analyze", slices, "--out", os.path.join(slices, "out"))
+        self.assertOneSentenceError(code, err, "inside", expected_code=2)
+
+    def batch(self, out, *extra, **kwargs):
+        return run("batch", self.samples, "--out", out, "-j", "2", *THRESHOLDS, *extra, **kwargs)
+
+    def test_batch_with_a_corrupt_sample(self):
+        samples = os.path.join(self.tmp, "with-corrupt")
+        shutil.copytree(self.samples, samples)
+        with open(os.path.join(samples, "broken.vti"), "w") as f:
+            f.write("<VTKFile> truncated")
+        out = os.path.join(self.tmp, "batch-corrupt")
+        code, _, err = run("batch", samples, "--out", out, "-j", "2", *THRESHOLDS)
+        self.assertEqual(code, 1, err)
+        status = {r["sample"]: r for r in rows(os.path.join(out, "status.csv"))}
+        self.assertEqual(status["broken"]["status"], "failed")
+        self.assertTrue(status["broken"]["reason"], "the reason is recorded")
+        for k in (1, 2, 3, 4):
+            self.assertEqual(status["plant%d" % k]["status"], "done")
+        table = rows(os.path.join(out, "traits.csv"))
+        self.assertEqual([r["sample"] for r in table], ["plant1", "plant2", "plant3", "plant4"])
+        self.assertEqual([r["level_1_count"] for r in table], ["6"] * 4)
+        self.assertIn("1 failed", err)
+
+    def test_batch_killed_and_resumed_equals_uninterrupted(self):
+        whole = os.path.join(self.tmp, "batch-whole")
+        code, _, err = self.batch(whole)
+        self.assertEqual(code, 0, err)
+        with open(os.path.join(whole, "traits.csv")) as f:
+            expected = f.read()
+        self.assertEqual(len(expected.strip().splitlines()), 5)
+        # Killed (the whole process group, as Ctrl-C would) once a sample is done.
+        killed = os.path.join(self.tmp, "batch-killed")
+        p = subprocess.Popen([cli(), "batch", self.samples, "--out", killed, "-j", "1", *THRESHOLDS],
+                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+        first = os.path.join(killed, "samples", "plant1", "summary.json")
+        deadline = time.time() + 120
+        while not os.path.exists(first) and time.time() < deadline and p.poll() is None:
+            time.sleep(0.05)
+        os.killpg(p.pid, signal.SIGKILL)
+        p.wait()
+        self.assertTrue(os.path.exists(first))
+        done_before = [s for s in os.listdir(os.path.join(killed, "samples"))
+                       if os.path.exists(os.path.join(killed, "samples", s, "summary.json"))]
+        self.assertLess(len(done_before), 4, "killed before the end")
+        code, _, err = run("batch", self.samples, "--out", killed, "-j", "2", *THRESHOLDS)
+        self.assertEqual(code, 0, err)
+        self.assertIn("skipped", err)
+        with open(os.path.join(killed, "traits.csv")) as f:
+            self.assertEqual(f.read(), expected)
+        status = {r["sample"]: r["status"] for r in rows(os.path.join(killed, "status.csv"))}
+        self.assertEqual(status["plant1"], "skipped")
+        # Shards of a job array, merged: the same table.
+        shards = []
+        for i in (1, 2):
+            folder = os.path.join(self.tmp, "shard%d" % i)
+            code, _, err = self.batch(folder, "--shard", "%d/2" % i)
+            self.assertEqual(code, 0, err)
+            self.assertEqual(len(rows(os.path.join(folder, "traits.csv"))), 2)
+            shards.append(folder)
+        merged = os.path.join(self.tmp, "merged")
+        code, _, err = run("batch", "--merge", *shards, "--out", merged)
+        self.assertEqual(code, 0, err)
+        with open(os.path.join(merged, "traits.csv")) as f:
+            self.assertEqual(f.read(), expected)
+        code, _, err = run("batch", self.samples, "--out", merged, "--shard", "3/2")
+        self.assertOneSentenceError(code, err, "--shard", expected_code=2)
+
+
+if __name__ == "__main__":
+    run_tests()
