@@ -12,6 +12,9 @@
 #include "vtkHollowStemFill.h"
 #include "vtkImageData.h"
 #include "vtkPolyData.h"
+#include "vtkRootAnalysis.h"
+#include "vtkRootPhantomSource.h"
+#include "vtkRootTraits.h"
 #include "vtkRootSkeleton.h"
 #include "vtkTopologicalSimplification.h"
 #include "vtkNew.h"
@@ -196,6 +199,47 @@ void rootPipeline(ResultTable& table)
   if (!consistent)
     throw RunError("the skeleton's topology differs from its segmentation's.");
 }
+// The whole analysis (one vtkRootAnalysis) on a phantom crown of the
+// thesis' protocol, per level next to the ground truth from its geometry.
+void architecturePipeline(ResultTable& table)
+{
+  vtkNew<vtkRootPhantomSource> phantom;
+  phantom->SetSeed(3);
+  phantom->SetWhorls(2);
+  phantom->SetNodalRoots(12);
+  phantom->SetMaximumLevel(2);
+  const double lengths[2] = { 4, 6 };
+  phantom->SetNodalLengthRange(lengths);
+  phantom->SetNoise(0.02);
+  vtkNew<vtkRootTraits> truth;
+  truth->SetInputConnection(phantom->GetOutputPort(1));
+  vtkNew<vtkRootAnalysis> analysis;
+  analysis->SetInputConnection(phantom->GetOutputPort(0));
+  analysis->AutomaticShapeThresholdOff();
+  analysis->SetShapeThreshold(0);
+  analysis->AutomaticNeighbourhoodThresholdOff();
+  analysis->SetNeighbourhoodThreshold(-0.05);
+  analysis->AutomaticKernelThresholdOff();
+  analysis->SetKernelThreshold(0.05);
+  runPipeline(truth, false);
+  runPipeline(analysis, false);
+  vtkTable* expected = truth->GetOutput(0);
+  vtkTable* measured = analysis->GetLevelTraits();
+  auto value = [](vtkTable* t, const std::string& group, const char* column, double scale) {
+    for (vtkIdType r = 0; r < t->GetNumberOfRows(); ++r)
+      if (t->GetValueByName(r, "group").ToString() == group)
+      {
+        const double x = t->GetValueByName(r, column).ToDouble();
+        return std::isnan(x) ? std::string("-") : numberText(std::round(x * scale) / scale);
+      }
+    return std::string("0");
+  };
+  for (const char* group : { "stem", "level 1", "level 2", "all roots" })
+    table.addRow({ group, value(measured, group, "count", 1), value(expected, group, "count", 1),
+      value(measured, group, "total_length", 10), value(expected, group, "total_length", 10),
+      value(measured, group, "average_emergence_angle", 10), value(expected, group, "average_emergence_angle", 10),
+      value(measured, group, "average_tip_angle", 10), value(expected, group, "average_tip_angle", 10) });
+}
 } // namespace
 
 int runDemo(const Arguments& args)
@@ -204,7 +248,8 @@ int runDemo(const Arguments& args)
     "Runs the TopoRoot pipeline on generated data and prints what each step finds next to\n"
     "what it should find: Betti numbers of shapes with known topology, then a synthetic\n"
     "root system imaged with noise and a hollow stem, through hollow filling, topological\n"
-    "simplification and the skeleton. Needs no input data.");
+    "simplification and the skeleton, and last the whole analysis of a phantom maize crown\n"
+    "(thesis protocol, noise 0.02 cm) per level next to its ground truth. Needs no input data.");
   cl.addOption("format", "table|csv|json", "output format", "table");
   if (cl.parseOrHelp(args))
     return 0;
@@ -240,6 +285,11 @@ int runDemo(const Arguments& args)
   rootPipeline(pipeline);
   std::cout << "\n";
   pipeline.print(std::cout, format);
+  ResultTable architecture({ "phantom crown (cm)", "count", "truth", "length", "truth", "emergence", "truth",
+    "tip angle", "truth" });
+  architecturePipeline(architecture);
+  std::cout << "\n";
+  architecture.print(std::cout, format);
   if (failures)
     throw RunError(std::to_string(failures) + " result(s) differ from the known topology.");
   return 0;

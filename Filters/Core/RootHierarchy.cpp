@@ -69,6 +69,49 @@ std::vector<int32_t> primaryRoot(const RootSkeleton& s, const PointGraph& g)
 }
 } // namespace
 
+// The direction of a stem path, from its free end towards the root mass:
+// the principal axis of its thick part (points at least half its largest
+// radius), so that a path which runs on into a nodal root's base does not
+// tilt it; the chord from end to end when that part is too short.
+Point3 axisOf(const RootSkeleton& s, const std::vector<int32_t>& path)
+{
+  const Point3& a = s.points[path.front()];
+  const Point3& b = s.points[path.back()];
+  const Point3 chord{ b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+  double thickest = 0;
+  for (int32_t q : path)
+    thickest = std::max(thickest, s.radius[q]);
+  std::vector<Point3> thick;
+  for (int32_t q : path)
+    if (s.radius[q] >= 0.5 * thickest)
+      thick.push_back(s.points[q]);
+  if (thick.size() < 3)
+    return unit(chord);
+  Point3 mean{ 0, 0, 0 };
+  for (const Point3& x : thick)
+    for (int k = 0; k < 3; ++k)
+      mean[k] += x[k] / static_cast<double>(thick.size());
+  double c[3][3] = {};
+  for (const Point3& x : thick)
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        c[i][j] += (x[i] - mean[i]) * (x[j] - mean[j]);
+  // Power iteration from the chord: the covariance's leading eigenvector.
+  Point3 v = unit(chord);
+  for (int iteration = 0; iteration < 100; ++iteration)
+  {
+    Point3 w{ 0, 0, 0 };
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        w[i] += c[i][j] * v[j];
+    const double norm = std::sqrt(dot(w, w));
+    if (!(norm > 0))
+      return unit(chord);
+    v = { w[0] / norm, w[1] / norm, w[2] / norm };
+  }
+  return dot(v, chord) < 0 ? Point3{ -v[0], -v[1], -v[2] } : v;
+}
+
 HierarchyResult computeHierarchy(const RootSkeleton& s, const HierarchyParameters& p)
 {
   validateSkeleton(s);
@@ -124,10 +167,7 @@ HierarchyResult computeHierarchy(const RootSkeleton& s, const HierarchyParameter
   }
   else
   {
-    const auto& first = r.roots[0].points;
-    const Point3& a = s.points[first.front()];
-    const Point3& b = s.points[first.back()];
-    r.growth = unit({ b[0] - a[0], b[1] - a[1], b[2] - a[2] });
+    r.growth = axisOf(s, r.roots[0].points);
   }
 
   // Branches of the forest hanging off the base set, parents before children.

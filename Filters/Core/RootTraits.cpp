@@ -164,19 +164,23 @@ TraitsResult computeRootTraits(const RootSkeleton& s, const HierarchyResult& h, 
     r.parent = root.parent;
     r.level = root.level;
     const auto& ids = root.points;
-    r.base = s.points[ids.front()];
     r.tip = s.points[ids.back()];
     const double polyline = polylineLength(s, ids);
-    const double chord = distance(r.base, r.tip);
-    r.tortuosity = chord > 0 ? polyline / chord : 1.0;
-    r.length = polyline;
+    // The root proper starts where it leaves its parent's surface: ahead of
+    // a base on the parent's axis (a junction), behind one outside it.
     const auto parent = indexOf.find(root.parent);
-    if (parent != indexOf.end())
-      r.length = std::max(0.0, polyline + gapToSurface(s, h.roots[parent->second].points, ids, polyline));
+    const double gap =
+      parent != indexOf.end() ? gapToSurface(s, h.roots[parent->second].points, ids, polyline) : 0.0;
+    const double start = std::clamp(-gap, 0.0, polyline);
+    r.base = pointAlong(s, ids, start);
+    r.length = std::max(0.0, polyline + gap);
+    const double along = polyline - start; // of the polyline, from the root's base on
+    const double chord = distance(r.base, r.tip);
+    r.tortuosity = chord > 0 ? along / chord : 1.0;
     // A root's base point lies on its parent; stems (and a primary root) own theirs.
     r.radius = meanRadius(s, ids, root.parent >= 0 ? 1 : 0);
-    r.emergenceAngle = angleTo(h.growth, r.base, pointAlong(s, ids, p.emergenceFraction * polyline));
-    r.midpointAngle = angleTo(h.growth, r.base, pointAlong(s, ids, p.midpointFraction * polyline));
+    r.emergenceAngle = angleTo(h.growth, r.base, pointAlong(s, ids, start + p.emergenceFraction * along));
+    r.midpointAngle = angleTo(h.growth, r.base, pointAlong(s, ids, start + p.midpointFraction * along));
     r.tipAngle = angleTo(h.growth, r.base, r.tip);
     t.roots.push_back(r);
   }

@@ -22,9 +22,11 @@ struct TraitParameters
   double midpointFraction = 0.5;
 };
 
-/// One root. Angles are between the growth direction and the chord from the
-/// root's base to its point at emergenceFraction / midpointFraction of its
-/// polyline's length / its tip: 0 = growing straight down (along the growth direction),
+/// One root, from its base (where it leaves its parent's surface: on its
+/// polyline for a base on the parent's axis, the polyline's first point
+/// otherwise) to its tip. Angles are between the growth direction and the
+/// chord from the base to its point at emergenceFraction / midpointFraction
+/// of the polyline from there / its tip: 0 = growing straight down (along the growth direction),
 /// 90 = horizontal, 180 = straight up.
 struct RootTraitRow
 {
@@ -36,7 +38,7 @@ struct RootTraitRow
   /// junction), positive for a nodal root starting at the edge of the stem
   /// region - so that a skeleton and an exact model measure the same root.
   double length = 0;
-  /// The polyline's length over the chord from base to tip (1 = straight).
+  /// The polyline's length from the base over the chord from base to tip (1 = straight).
   double tortuosity = 0;
   double radius = 0;     // mean over the root's own points (its base is on the parent), by length
   double emergenceAngle = 0, midpointAngle = 0, tipAngle = 0;

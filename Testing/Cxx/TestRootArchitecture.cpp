@@ -542,7 +542,8 @@ TEST(RootArchitecture, OrientationInvariance)
   ASSERT_EQ(ta.roots.size(), tb.roots.size());
   for (size_t k = 0; k < ta.roots.size(); ++k)
   {
-    EXPECT_NEAR(ta.roots[k].emergenceAngle, tb.roots[k].emergenceAngle, 1e-6);
+    // acos near 0 turns rounding into sqrt(2 x 1e-16) rad, about 1e-6 degrees.
+    EXPECT_NEAR(ta.roots[k].emergenceAngle, tb.roots[k].emergenceAngle, 1e-5);
     EXPECT_NEAR(ta.roots[k].length, tb.roots[k].length, 1e-9);
   }
   EXPECT_NEAR(ta.global.width, tb.global.width, 1e-6);
