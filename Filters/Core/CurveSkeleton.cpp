@@ -20,6 +20,14 @@ using skeleton::SkeletonGraph;
 void prune(SkeletonGraph& g, const SkeletonParameters& p, double voxelSize, int64_t& pruned)
 {
   const double floor = std::max(p.minimumLength, p.noiseVoxels * voxelSize);
+  // Bumps are thin next to the thickest part (the stem): the aspect rule
+  // spares branches at least half as thick, such as the stem's own free end.
+  double thickest = 0;
+  for (const skeleton::Node& n : g.nodes)
+    thickest = std::max(thickest, static_cast<double>(n.sample.radius));
+  for (const Branch& b : g.branches)
+    for (const Sample& sample : b.interior)
+      thickest = std::max(thickest, static_cast<double>(sample.radius));
   for (bool changed = true; changed;)
   {
     changed = false;
@@ -56,8 +64,8 @@ void prune(SkeletonGraph& g, const SkeletonParameters& p, double voxelSize, int6
       const double protrusion = reach - centre.radius;
       const Sample& end = g.nodes[b.a == junction ? b.b : b.a].sample;
       const double branchRadius = (radiusSum + end.radius) / static_cast<double>(b.interior.size() + 1);
-      const double limit =
-        std::max({ floor, p.pruneRatio * centre.radius, p.minimumAspectRatio * branchRadius });
+      const double aspectLimit = branchRadius < 0.5 * thickest ? p.minimumAspectRatio * branchRadius : 0.0;
+      const double limit = std::max({ floor, p.pruneRatio * centre.radius, aspectLimit });
       if (protrusion < limit)
         candidates.push_back({ protrusion / std::max(limit, 1e-12), static_cast<int>(id), junction });
     }

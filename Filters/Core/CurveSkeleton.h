@@ -45,8 +45,10 @@ struct SkeletonParameters
   /// End branches protruding less than this many times their own mean
   /// radius are pruned: a bump of a noisy surface is about as tall as it is
   /// wide, a root is many times longer than thick. Relative to the local
-  /// radius, so it means the same at any voxel size. Default 5 (measured on
-  /// the accuracy protocol, Benchmarks/accuracy.py; README "Accuracy").
+  /// radius, so it means the same at any voxel size. Branches at least half
+  /// as thick as the thickest point of the skeleton (the stem's free end)
+  /// are spared. Default 5 (measured on the accuracy protocol,
+  /// Benchmarks/accuracy.py; README "Accuracy").
   double minimumAspectRatio = 5.0;
   /// Passes of (1, 2, 1)/4 smoothing of branch points (ends and junctions
   /// fixed). Voxel staircases make raw lengths 5-15 % too long; measured on

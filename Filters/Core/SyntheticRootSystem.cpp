@@ -48,7 +48,9 @@ public:
     // The lowest whorl sits a little above the stem's rounded lower end, so
     // every nodal root leaves the stem through its cylindrical side.
     const double lowestWhorl = stemRadius + 0.3;
-    const double stemHeight = lowestWhorl + whorlSpacing * whorls + 1.5;
+    // Above the top whorl, 3 cm of stem as excavated crowns are cut: the stem
+    // stays the longest thick path of the crown even with a single whorl.
+    const double stemHeight = lowestWhorl + whorlSpacing * whorls + 3.0;
 
     // The stem, top (cut, as excavated) to bottom, so the growth runs along it.
     Draft stem;

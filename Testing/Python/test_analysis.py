@@ -242,12 +242,19 @@ class AnalysisTest(unittest.TestCase):
             self.assertEqual(f.read(), expected)
         status = {r["sample"]: r["status"] for r in rows(os.path.join(killed, "status.csv"))}
         self.assertEqual(status["plant1"], "skipped")
-        # Shards of a job array, merged: the same table.
+        # Shards of a job array (the Slurm example, as two array tasks would
+        # run it), merged: the same table.
+        script = os.path.join(os.path.dirname(__file__), "..", "..", "Examples", "Slurm", "toporoot-array.sh")
+        results = os.path.join(self.tmp, "array")
+        env = dict(os.environ, PATH=os.path.dirname(cli()) + os.pathsep + os.environ["PATH"],
+                   SLURM_ARRAY_TASK_COUNT="2", SLURM_CPUS_PER_TASK="2")
         shards = []
         for i in (1, 2):
-            folder = os.path.join(self.tmp, "shard%d" % i)
-            code, _, err = self.batch(folder, "--shard", "%d/2" % i)
-            self.assertEqual(code, 0, err)
+            env["SLURM_ARRAY_TASK_ID"] = str(i)
+            p = subprocess.run(["bash", script, self.samples, results, *THRESHOLDS], env=env,
+                               capture_output=True, text=True, timeout=600)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            folder = os.path.join(results, "shard-%d" % i)
             self.assertEqual(len(rows(os.path.join(folder, "traits.csv"))), 2)
             shards.append(folder)
         merged = os.path.join(self.tmp, "merged")
