@@ -24,7 +24,11 @@ if(TOPOROOT_USE_PARAVIEW)
   add_test(NAME pvpython.plugin_real_data
     COMMAND "${TOPOROOT_PVPYTHON}" --force-offscreen-rendering
       "${CMAKE_CURRENT_SOURCE_DIR}/test_plugin.py" "${TOPOROOT_PLUGIN_FILE}" --real-data)
-  set_tests_properties(pvpython.plugin pvpython.plugin_real_data PROPERTIES
+  find_program(TOPOROOT_PVSERVER pvserver REQUIRED)
+  add_test(NAME pvpython.client_server
+    COMMAND "${TOPOROOT_PVPYTHON}" --force-offscreen-rendering
+      "${CMAKE_CURRENT_SOURCE_DIR}/test_client_server.py" "${TOPOROOT_PLUGIN_FILE}" "${TOPOROOT_PVSERVER}")
+  set_tests_properties(pvpython.plugin pvpython.plugin_real_data pvpython.client_server PROPERTIES
     ENVIRONMENT "${_environment}"
     SKIP_RETURN_CODE 77
     TIMEOUT 600)
