@@ -43,10 +43,17 @@
         <DataTypeDomain name="input_type">
           <DataType value="vtkPolyData"/>
         </DataTypeDomain>
+        <Documentation>A hierarchy: TopoRoot Root Hierarchy, Root Analysis (its Hierarchy output) or the RSML reader.</Documentation>
       </InputProperty>
-      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1"/>
-      <StringVectorProperty name="Unit" command="SetUnit" number_of_elements="1" default_values="pixel"/>
-      <DoubleVectorProperty name="Resolution" command="SetResolution" number_of_elements="1" default_values="1"/>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1">
+        <Documentation>The .rsml file to write (written whole, to a temporary name then renamed).</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="Unit" command="SetUnit" number_of_elements="1" default_values="pixel">
+        <Documentation>Unit of the coordinates, recorded in the RSML metadata (pixel, mm, cm, ...).</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="Resolution" command="SetResolution" number_of_elements="1" default_values="1">
+        <Documentation>Units per coordinate, recorded in the RSML metadata.</Documentation>
+      </DoubleVectorProperty>
       <Hints>
         <WriterFactory extensions="rsml" file_description="RSML root system (TopoRoot)"/>
       </Hints>

@@ -23,6 +23,8 @@
       </DoubleVectorProperty>
       <Hints>
         <ShowInMenu category="TopoRoot"/>
+        <ReaderFactory extensions="mha mhd nrrd nhdr nii nii.gz"
+                       file_description="3D image (TopoRoot Image Stack Reader)"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -40,6 +40,27 @@ for name, label in (("TopoRootImageStackReader", "TopoRoot Image Stack Reader"),
     check(reader is not None and reader.GetXMLLabel() == label, "reader proxy %s is registered" % name)
 check(pxm.GetPrototypeProxy("writers", "TopoRootRSMLWriter") is not None, "RSML writer is registered")
 check(pxm.GetPrototypeProxy("sources", "TopoRootRootPhantom") is not None, "phantom source is registered")
+# File > Open offers the image reader for 3D files.
+factory = servermanager.vtkSMProxyManager.GetProxyManager().GetReaderFactory()
+types = [t for t in factory.GetSupportedFileTypes(servermanager.ActiveConnection.Session).split(";;")
+         if "TopoRoot Image Stack Reader" in t]
+for extension in ("mha", "mhd", "nrrd", "nii", "nii.gz"):
+    check(types and "*." + extension in types[0].split("(")[-1],
+          "File > Open offers the TopoRoot reader for .%s (%s)" % (extension, types))
+# Every property of every proxy is documented (the GUI's tooltips).
+for group, name in (("sources", "TopoRootImageStackReader"), ("sources", "TopoRootRootPhantom"),
+                    ("filters", "TopoRootRootAnalysis"), ("filters", "TopoRootTopologicalSimplification"),
+                    ("filters", "TopoRootRootSkeleton"), ("filters", "TopoRootRootHierarchy"),
+                    ("filters", "TopoRootRootTraits"), ("writers", "TopoRootRSMLWriter")):
+    p = pxm.GetPrototypeProxy(group, name)
+    it = p.NewPropertyIterator()
+    it.Begin()
+    while not it.IsAtEnd():
+        prop = it.GetProperty()
+        if not prop.GetInformationOnly() and not prop.GetIsInternal():
+            doc = prop.GetDocumentation()
+            check(doc is not None and doc.GetDescription(), "%s.%s has a tooltip" % (name, it.GetKey()))
+        it.Next()
 for name, label in (("TopoRootTopologicalSimplification", "TopoRoot Topological Simplification"),
                     ("TopoRootHollowStemFill", "TopoRoot Hollow Stem Fill"),
                     ("TopoRootRootSkeleton", "TopoRoot Root Skeleton"),
