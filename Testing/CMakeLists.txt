@@ -23,3 +23,12 @@ if(TOPOROOT_SANITIZER_TESTS)
       --test-command "${CMAKE_CTEST_COMMAND}" --output-on-failure -j2)
   set_tests_properties(core.sanitizers PROPERTIES TIMEOUT 1800)
 endif()
+
+# Embedding: install, then build Examples/Cxx on its own against the prefix.
+if(TOPOROOT_USE_PARAVIEW)
+  add_test(NAME install.embedding
+    COMMAND "${CMAKE_COMMAND}" -DBUILD=${CMAKE_BINARY_DIR} -DSOURCE=${CMAKE_SOURCE_DIR}
+      -DWORK=${CMAKE_BINARY_DIR}/embedding -DGENERATOR=${CMAKE_GENERATOR}
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/EmbeddingTest.cmake")
+  set_tests_properties(install.embedding PROPERTIES TIMEOUT 900)
+endif()

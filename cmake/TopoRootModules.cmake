@@ -42,3 +42,12 @@ vtk_module_wrap_python(
   BUILD_STATIC        OFF
   INSTALL_HEADERS     OFF)
 add_subdirectory("${CMAKE_SOURCE_DIR}/Wrapping/Python" "${CMAKE_BINARY_DIR}/Wrapping/Python")
+
+# The CMake package: <prefix>/lib/cmake/toporoot/TopoRootConfig.cmake.
+include(CMakePackageConfigHelpers)
+configure_file("${CMAKE_SOURCE_DIR}/cmake/TopoRootConfig.cmake.in"
+  "${CMAKE_BINARY_DIR}/TopoRootConfig.cmake" @ONLY)
+write_basic_package_version_file("${CMAKE_BINARY_DIR}/TopoRootConfigVersion.cmake"
+  VERSION "${PROJECT_VERSION}" COMPATIBILITY SameMinorVersion)
+install(FILES "${CMAKE_BINARY_DIR}/TopoRootConfig.cmake" "${CMAKE_BINARY_DIR}/TopoRootConfigVersion.cmake"
+  DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/toporoot")
