@@ -61,6 +61,8 @@ THESIS = {
 CONFIGS = {
     # The protocol: 5-6 whorls, 31-69 nodal roots, laterals and fine laterals.
     "full": ["--voxel-size", "0.05"],
+    # The protocol at half the voxel size (8x the voxels): fine laterals 0.8 voxel wide.
+    "fine": ["--voxel-size", "0.025"],
     # CI: one whorl of 6 nodal roots, 3-4 cm long, with first-order laterals.
     "small": ["--voxel-size", "0.05", "--whorls", "1", "--nodal", "6", "--max-level", "2",
               "--nodal-length", "3,4"],

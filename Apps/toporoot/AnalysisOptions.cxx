@@ -23,6 +23,12 @@ void addAnalysisOptions(CommandLine& cl)
   cl.addOption("min-length", "l", "skeleton: prune end branches shorter than l (world units)", "0");
   cl.addOption("noise-voxels", "v", "skeleton: prune end branches shorter than v voxels", "3");
   cl.addOption("min-aspect", "a", "skeleton: prune end branches shorter than a x their own radius", "5");
+  addHierarchyOptions(cl);
+  cl.addOption("unit", "name", "unit of the image's spacing, for RSML", "pixel");
+}
+
+void addHierarchyOptions(CommandLine& cl)
+{
   cl.addOption("lambda", "l", "weight of the distance to the stem in cycle breaking", "1");
   cl.addOption("stem-lower", "f", "stem: thinnest point, as a fraction of the thickest", "0.2");
   cl.addOption("stem-upper", "f", "stem: it must reach this fraction of the thickest", "0.9");
@@ -30,7 +36,32 @@ void addAnalysisOptions(CommandLine& cl)
   cl.addFlag("tillers", "a stem in every thick part (several tillers, e.g. sorghum)");
   cl.addFlag("taproot", "a taproot system: the primary root instead of a stem");
   cl.addOption("growth", "x,y,z", "direction of growth (default: along the stem, from its free end)");
-  cl.addOption("unit", "name", "unit of the image's spacing, for RSML", "pixel");
+}
+
+HierarchyOptions hierarchyOptions(const CommandLine& cl)
+{
+  HierarchyOptions o;
+  o.lambda = cl.number("lambda");
+  o.stemLower = cl.number("stem-lower");
+  o.stemUpper = cl.number("stem-upper");
+  o.stemRegion = cl.number("stem-region");
+  if (!(o.lambda >= 0))
+    throw UsageError("--lambda must not be negative.");
+  if (!(o.stemLower > 0 && o.stemLower <= o.stemUpper && o.stemUpper <= 1))
+    throw UsageError("--stem-lower and --stem-upper must satisfy 0 < lower <= upper <= 1.");
+  if (!(o.stemRegion >= 1))
+    throw UsageError("--stem-region must be at least 1.");
+  o.tillers = cl.has("tillers");
+  o.taproot = cl.has("taproot");
+  if (cl.has("growth"))
+  {
+    double* g = o.growth;
+    std::istringstream in(cl.text("growth"));
+    char c1 = 0, c2 = 0;
+    if (!(in >> g[0] >> c1 >> g[1] >> c2 >> g[2]) || c1 != ',' || c2 != ',' || (g[0] == 0 && g[1] == 0 && g[2] == 0))
+      throw UsageError("--growth must be three numbers x,y,z, not all zero.");
+  }
+  return o;
 }
 
 void configureAnalysis(const CommandLine& cl, vtkRootAnalysis* a)
@@ -82,29 +113,14 @@ void configureAnalysis(const CommandLine& cl, vtkRootAnalysis* a)
   a->SetPruneRatio(prune);
   a->SetMinimumLength(minLength);
   a->SetNoiseVoxels(noise);
-  const double lambda = cl.number("lambda"), lower = cl.number("stem-lower"), upper = cl.number("stem-upper"),
-               region = cl.number("stem-region");
-  if (!(lambda >= 0))
-    throw UsageError("--lambda must not be negative.");
-  if (!(lower > 0 && lower <= upper && upper <= 1))
-    throw UsageError("--stem-lower and --stem-upper must satisfy 0 < lower <= upper <= 1.");
-  if (!(region >= 1))
-    throw UsageError("--stem-region must be at least 1.");
-  a->SetLambda(lambda);
-  a->SetStemLowerFraction(lower);
-  a->SetStemUpperFraction(upper);
-  a->SetStemRegionFactor(region);
-  a->SetTaproot(cl.has("taproot"));
-  a->SetMultipleTillers(cl.has("tillers"));
-  if (cl.has("growth"))
-  {
-    double g[3];
-    std::istringstream in(cl.text("growth"));
-    char c1 = 0, c2 = 0;
-    if (!(in >> g[0] >> c1 >> g[1] >> c2 >> g[2]) || c1 != ',' || c2 != ',' || (g[0] == 0 && g[1] == 0 && g[2] == 0))
-      throw UsageError("--growth must be three numbers x,y,z, not all zero.");
-    a->SetGrowthDirection(g);
-  }
+  HierarchyOptions h = hierarchyOptions(cl);
+  a->SetLambda(h.lambda);
+  a->SetStemLowerFraction(h.stemLower);
+  a->SetStemUpperFraction(h.stemUpper);
+  a->SetStemRegionFactor(h.stemRegion);
+  a->SetTaproot(h.taproot);
+  a->SetMultipleTillers(h.tillers);
+  a->SetGrowthDirection(h.growth);
 }
 
 } // namespace toporootcli

@@ -7,6 +7,19 @@ namespace toporootcli
 {
 class CommandLine;
 
+/// Cycle breaking and hierarchy: --lambda, --stem-lower, --stem-upper,
+/// --stem-region, --tillers, --taproot, --growth.
+void addHierarchyOptions(CommandLine& cl);
+
+struct HierarchyOptions
+{
+  double lambda = 1, stemLower = 0.2, stemUpper = 0.9, stemRegion = 1.6;
+  bool tillers = false, taproot = false;
+  double growth[3] = { 0, 0, 0 }; // all zero: from the stem
+};
+/// The parsed hierarchy options, checked (UsageError with one sentence).
+HierarchyOptions hierarchyOptions(const CommandLine& cl);
+
 /// --S, --N, --K, --downsample, --no-fill-hollow, the simplification's,
 /// skeleton's and hierarchy's options, --unit.
 void addAnalysisOptions(CommandLine& cl);

@@ -1,4 +1,5 @@
 // toporoot hierarchy <skel.vtp | original.ply | roots.rsml> --out tree.vtp [--traits ..] [--roots ..] [--rsml ..]
+#include "AnalysisOptions.h"
 #include "CommandLine.h"
 #include "Commands.h"
 #include "Pipeline.h"
@@ -52,13 +53,7 @@ int runHierarchy(const Arguments& args)
   cl.addOption("system", "system.csv", "whole-system traits (one row)");
   cl.addOption("rsml", "roots.rsml", "the hierarchy as RSML");
   cl.addOption("segmentation", "seg.vti", "the segmentation, for volume and surface area");
-  cl.addOption("lambda", "l", "weight of the distance to the stem in cycle breaking", "1");
-  cl.addOption("stem-lower", "f", "stem: thinnest point, as a fraction of the thickest", "0.2");
-  cl.addOption("stem-upper", "f", "stem: it must reach this fraction of the thickest", "0.9");
-  cl.addOption("stem-region", "k", "stem region: within k local radii of the stem path", "1.6");
-  cl.addFlag("tillers", "a stem in every thick part (several tillers, e.g. sorghum)");
-  cl.addFlag("taproot", "a taproot system: the primary root instead of a stem");
-  cl.addOption("growth", "x,y,z", "direction of growth (default: along the stem, from its free end)");
+  addHierarchyOptions(cl);
   cl.addOption("unit", "name", "unit of the coordinates, for RSML", "pixel");
   cl.addSummaryOptions();
   if (cl.parseOrHelp(args))
@@ -78,23 +73,7 @@ int runHierarchy(const Arguments& args)
          std::make_pair("system", ".csv"), std::make_pair("rsml", ".rsml") })
     if (cl.has(option))
       checkOutputPath(input, cl.text(option), option, extension);
-  const double lambda = cl.number("lambda"), lower = cl.number("stem-lower"), upper = cl.number("stem-upper"),
-               region = cl.number("stem-region");
-  if (!(lambda >= 0))
-    throw UsageError("--lambda must not be negative.");
-  if (!(lower > 0 && lower <= upper && upper <= 1))
-    throw UsageError("--stem-lower and --stem-upper must satisfy 0 < lower <= upper <= 1.");
-  if (!(region >= 1))
-    throw UsageError("--stem-region must be at least 1.");
-  double growth[3] = { 0, 0, 0 };
-  if (cl.has("growth"))
-  {
-    std::istringstream s(cl.text("growth"));
-    char comma1 = 0, comma2 = 0;
-    if (!(s >> growth[0] >> comma1 >> growth[1] >> comma2 >> growth[2]) || comma1 != ',' || comma2 != ',' ||
-      (growth[0] == 0 && growth[1] == 0 && growth[2] == 0))
-      throw UsageError("--growth must be three numbers x,y,z, not all zero.");
-  }
+  HierarchyOptions options = hierarchyOptions(cl);
   const std::string format = cl.format();
   const bool progress = cl.progress();
 
@@ -123,17 +102,17 @@ int runHierarchy(const Arguments& args)
   if (ext != ".rsml")
   {
     breaking->SetInputConnection(source->GetOutputPort());
-    breaking->SetLambda(lambda);
-    breaking->SetStemLowerFraction(lower);
-    breaking->SetStemUpperFraction(upper);
-    breaking->SetTaproot(cl.has("taproot"));
+    breaking->SetLambda(options.lambda);
+    breaking->SetStemLowerFraction(options.stemLower);
+    breaking->SetStemUpperFraction(options.stemUpper);
+    breaking->SetTaproot(options.taproot);
     hierarchy->SetInputConnection(breaking->GetOutputPort());
-    hierarchy->SetStemLowerFraction(lower);
-    hierarchy->SetStemUpperFraction(upper);
-    hierarchy->SetStemRegionFactor(region);
-    hierarchy->SetMultipleTillers(cl.has("tillers"));
-    hierarchy->SetTaproot(cl.has("taproot"));
-    hierarchy->SetGrowthDirection(growth);
+    hierarchy->SetStemLowerFraction(options.stemLower);
+    hierarchy->SetStemUpperFraction(options.stemUpper);
+    hierarchy->SetStemRegionFactor(options.stemRegion);
+    hierarchy->SetMultipleTillers(options.tillers);
+    hierarchy->SetTaproot(options.taproot);
+    hierarchy->SetGrowthDirection(options.growth);
     tree = hierarchy;
   }
   vtkNew<vtkRootTraits> traits;
