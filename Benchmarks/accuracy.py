@@ -103,11 +103,14 @@ def main():
     parser.add_argument("--config", choices=sorted(CONFIGS), default="full")
     parser.add_argument("--keep", action="store_true", help="keep the images and analyses")
     parser.add_argument("--extra", default="", help="more options for 'toporoot analyze'")
+    parser.add_argument("--N", type=float, help="neighbourhood threshold (default: minus the voxel size)")
+    parser.add_argument("--K", type=float, help="kernel threshold (default: the voxel size)")
     args = parser.parse_args()
     noise_levels = [float(e) for e in args.noise.split(",")]
     os.makedirs(args.out, exist_ok=True)
     voxel = float(CONFIGS[args.config][1])
-    thresholds = ["--S", "0", "--N", repr(-voxel), "--K", repr(voxel)]
+    thresholds = ["--S", "0", "--N", repr(-voxel if args.N is None else args.N),
+                  "--K", repr(voxel if args.K is None else args.K)]
     errors = {}  # (noise, trait) -> [relative errors]
     runs = []
     for seed in range(1, args.systems + 1):
