@@ -11,7 +11,8 @@ import sys
 import time
 
 from paraview import servermanager
-from paraview.simple import Connect, Disconnect, LoadPlugin, OutputPort
+from paraview.simple import Connect, Disconnect, LoadPlugin
+from toporoot_testing import phantom_analysis_proxy
 
 plugin, pvserver = sys.argv[1], sys.argv[2]
 
@@ -35,14 +36,7 @@ try:
         sys.exit(1)
     LoadPlugin(plugin, remote=True, ns=globals())
     LoadPlugin(plugin, remote=False, ns=globals())
-    phantom = TopoRootRootPhantom(Whorls=1, NodalRoots=6, MaximumLevel=2, NodalLengthRange=[3, 4])  # noqa: F821
-    analysis = TopoRootRootAnalysis(Input=OutputPort(phantom, 0))  # noqa: F821
-    analysis.AutomaticShapeThreshold = 0
-    analysis.ShapeThreshold = 0
-    analysis.AutomaticNeighbourhoodThreshold = 0
-    analysis.NeighbourhoodThreshold = -0.05
-    analysis.AutomaticKernelThreshold = 0
-    analysis.KernelThreshold = 0.05
+    analysis = phantom_analysis_proxy(globals())
     analysis.UpdatePipeline()
     levels = servermanager.Fetch(analysis, idx=3)
     groups = {levels.GetValueByName(r, "group").ToString(): r for r in range(levels.GetNumberOfRows())}

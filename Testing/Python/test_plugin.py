@@ -9,6 +9,7 @@ import sys
 
 from paraview import servermanager
 from paraview.simple import ExtractSubset, LoadPlugin, OutputPort, ProgrammableSource
+from toporoot_testing import phantom_analysis_proxy
 
 plugin = sys.argv[1]
 LoadPlugin(plugin, remote=False, ns=globals())
@@ -221,14 +222,7 @@ out.GetPointData().AddArray(radius)
     check(system.GetValueByName(0, "root_count").ToInt() == 12, "system table counts 12 roots")
 
     # One click: a phantom crown through the whole analysis by its proxy.
-    phantom = TopoRootRootPhantom(Whorls=1, NodalRoots=6, MaximumLevel=2, NodalLengthRange=[3, 4])  # noqa: F821
-    analysis = TopoRootRootAnalysis(Input=OutputPort(phantom, 0))  # noqa: F821
-    analysis.AutomaticShapeThreshold = 0
-    analysis.ShapeThreshold = 0
-    analysis.AutomaticNeighbourhoodThreshold = 0
-    analysis.NeighbourhoodThreshold = -0.05
-    analysis.AutomaticKernelThreshold = 0
-    analysis.KernelThreshold = 0.05
+    analysis = phantom_analysis_proxy(globals())
     analysis.UpdatePipeline()
     levels = servermanager.Fetch(analysis, idx=3)
     rows = {levels.GetValueByName(r, "group").ToString(): r for r in range(levels.GetNumberOfRows())}

@@ -51,3 +51,19 @@ def run_tests():
         print("SKIPPED: every test of this file was skipped")
         sys.exit(SKIP)
     sys.exit(0)
+
+
+def phantom_analysis_proxy(ns):
+    """ParaView proxies: a small phantom crown (one whorl of 6 nodal roots with
+    laterals) and TopoRoot Root Analysis on it with the protocol's thresholds.
+    `ns` holds the plugin's proxy constructors (LoadPlugin(..., ns=globals()))."""
+    from paraview.simple import OutputPort
+    phantom = ns["TopoRootRootPhantom"](Whorls=1, NodalRoots=6, MaximumLevel=2, NodalLengthRange=[3, 4])
+    analysis = ns["TopoRootRootAnalysis"](Input=OutputPort(phantom, 0))
+    analysis.AutomaticShapeThreshold = 0
+    analysis.ShapeThreshold = 0
+    analysis.AutomaticNeighbourhoodThreshold = 0
+    analysis.NeighbourhoodThreshold = -0.05
+    analysis.AutomaticKernelThreshold = 0
+    analysis.KernelThreshold = 0.05
+    return analysis
