@@ -69,7 +69,8 @@ int runAnalyze(const Arguments& args)
   configureAnalysis(cl, analysis);
   const std::string format = cl.format();
   const bool progress = cl.progress();
-  if (!std::filesystem::exists(input))
+  // A wildcard pattern of slices is the reader's to expand.
+  if (input.find_first_of("*?[") == std::string::npos && !std::filesystem::exists(input))
     throw RunError("the input '" + input + "' does not exist.");
   prepareOutputFolder(input, dir);
   namespace fs = std::filesystem;
@@ -77,8 +78,12 @@ int runAnalyze(const Arguments& args)
   for (const char* name : kAnalysisFiles)
     checkOutputPath(input, path(name), "out", fs::path(name).extension().string().c_str());
 
+  // Until this run's summary.json is written, the folder does not claim a
+  // finished analysis (batch skips folders that have one).
+  std::error_code removed;
+  std::filesystem::remove(path("summary.json"), removed);
+
   const auto start = std::chrono::steady_clock::now();
-  JsonObject steps;
   std::vector<JsonObject> stepList;
   vtkNew<vtkImageStackReader> reader;
   reader->SetFileName(input.c_str());

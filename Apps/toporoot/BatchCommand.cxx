@@ -354,21 +354,34 @@ int runBatch(const Arguments& args)
   checkOutputPath(input, (fs::path(out) / "traits.csv").string(), "out", ".csv");
   checkOutputPath(input, (fs::path(out) / "status.csv").string(), "out", ".csv");
 
-  // The options every `analyze` gets: the batch's own, minus its own.
+  // The options every `analyze` gets: the command line minus the samples
+  // (the positional) and the batch's own options.
   Arguments forwarded;
+  bool positionalSeen = false;
   for (size_t i = 0; i < rest.size(); ++i)
   {
     const std::string& a = rest[i];
-    const std::string name = a.compare(0, 2, "--") == 0 ? a.substr(2, a.find('=') - 2) : "";
-    if (name == "out" || name == "jobs" || name == "shard" || name == "format" || name == "no-progress")
+    if (a.compare(0, 2, "--") != 0)
     {
-      if (a.find('=') == std::string::npos && name != "no-progress")
-        ++i; // its value
+      if (!positionalSeen)
+      {
+        positionalSeen = true;
+        continue;
+      }
+      forwarded.push_back(a);
       continue;
     }
-    if (name.empty() && a == input)
+    const size_t equals = a.find('=');
+    const std::string name = a.substr(2, equals == std::string::npos ? std::string::npos : equals - 2);
+    const bool value = equals == std::string::npos && cl.takesValue(name) && i + 1 < rest.size();
+    if (name == "out" || name == "jobs" || name == "shard" || name == "format" || name == "no-progress")
+    {
+      i += value ? 1 : 0;
       continue;
+    }
     forwarded.push_back(a);
+    if (value)
+      forwarded.push_back(rest[++i]);
   }
   const std::string self = selfExecutable();
   std::map<std::string, Outcome> outcome;
@@ -389,7 +402,19 @@ int runBatch(const Arguments& args)
     finished.clear();
     for (const Sample& s : samples)
       if (fs::exists(folderOf(s) / "summary.json"))
-        finished.emplace_back(s.name, folderOf(s));
+      {
+        // A finished folder whose tables cannot be read (edited, or from
+        // another version) is recorded as failed, not fatal to the batch.
+        try
+        {
+          sampleRow(s.name, folderOf(s));
+          finished.emplace_back(s.name, folderOf(s));
+        }
+        catch (const std::exception& e)
+        {
+          outcome[s.name] = { "failed", outcome[s.name].seconds, e.what() };
+        }
+      }
     writeCombinedTable(out, finished);
     writeStatus(out, samples, outcome);
   };
@@ -473,8 +498,12 @@ int runBatch(const Arguments& args)
   if (terminal)
     std::fprintf(stderr, "\r%*s\r", 70, "");
   size_t skipped = 0;
+  failed = 0;
   for (const auto& [name, o] : outcome)
+  {
     skipped += o.status == "skipped";
+    failed += o.status == "failed";
+  }
   std::cerr << "toporoot batch: " << samples.size() << " samples" << (cl.has("shard") ? " in this shard" : "")
             << ": " << samples.size() - skipped - failed << " analysed, " << skipped << " skipped (done before), "
             << failed << " failed; " << out << "/traits.csv has " << finished.size() << " rows.\n";

@@ -84,6 +84,14 @@ const CommandLine::Argument& CommandLine::find(const std::string& name) const
   throw std::logic_error("undeclared argument " + name);
 }
 
+bool CommandLine::takesValue(const std::string& name) const
+{
+  for (const Argument& a : this->Arguments)
+    if (a.name == name && !a.positional)
+      return !a.flag;
+  return false;
+}
+
 void CommandLine::parse(const std::vector<std::string>& args)
 {
   size_t nextPositional = 0;

@@ -55,6 +55,8 @@ public:
   std::string usage() const;
 
   bool has(const std::string& name) const;
+  /// Whether option --name is declared and takes a value (not a flag).
+  bool takesValue(const std::string& name) const;
   std::string text(const std::string& name) const;
   double number(const std::string& name) const;
   int integer(const std::string& name) const;

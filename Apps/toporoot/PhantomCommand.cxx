@@ -57,10 +57,15 @@ int runPhantom(const Arguments& args)
   {
     const std::string t = cl.text("nodal-length");
     const size_t comma = t.find(',');
-    char* end = nullptr;
-    lengths[0] = comma == std::string::npos ? -1 : std::strtod(t.substr(0, comma).c_str(), &end);
-    lengths[1] = comma == std::string::npos ? -1 : std::strtod(t.substr(comma + 1).c_str(), &end);
-    if (!(lengths[0] > 0 && lengths[0] <= lengths[1]))
+    bool numbers = comma != std::string::npos;
+    for (int k = 0; k < 2 && numbers; ++k)
+    {
+      const std::string part = k == 0 ? t.substr(0, comma) : t.substr(comma + 1);
+      char* end = nullptr;
+      lengths[k] = std::strtod(part.c_str(), &end);
+      numbers = !part.empty() && *end == '\0';
+    }
+    if (!numbers || !(lengths[0] > 0 && lengths[0] <= lengths[1]))
       throw UsageError("--nodal-length must be min,max with 0 < min <= max.");
   }
   const double h = cl.number("voxel-size"), noise = cl.number("noise"), margin = cl.number("margin");

@@ -60,8 +60,17 @@ public:
 
   void DisplayErrorText(const char* text) override
   {
+    // The executive's "returned failure for request: vtkInformation (0x...)"
+    // dump is only kept when no algorithm said why it failed.
+    const std::string message = plainMessage(text);
+    if (message.find("returned failure for request") != std::string::npos)
+    {
+      if (this->Fallback.empty())
+        this->Fallback = "the computation failed (" + message.substr(0, message.find(" returned failure")) + ").";
+      return;
+    }
     if (this->FirstError.empty())
-      this->FirstError = plainMessage(text);
+      this->FirstError = message;
   }
   void DisplayWarningText(const char* text) override
   {
@@ -75,11 +84,15 @@ public:
   {
     std::string e;
     e.swap(this->FirstError);
+    if (e.empty())
+      e.swap(this->Fallback);
+    this->Fallback.clear();
     return e;
   }
 
 private:
   std::string FirstError;
+  std::string Fallback;
 };
 vtkStandardNewMacro(CapturingOutputWindow);
 

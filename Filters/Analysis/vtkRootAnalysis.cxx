@@ -282,6 +282,12 @@ int vtkRootAnalysis::RequestData(
     }
     scalars = check.GetScalars();
   }
+  if (association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
+  {
+    vtkErrorMacro("The analysis works on point data; array '"
+      << (scalars && scalars->GetName() ? scalars->GetName() : "") << "' is on the cells.");
+    return 0;
+  }
   vtkNew<vtkTable> steps;
   vtkNew<vtkStringArray> stepNames;
   stepNames->SetName("step");

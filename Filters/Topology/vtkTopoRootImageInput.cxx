@@ -106,11 +106,16 @@ void vtkTopoRootImageInput::ScanValues()
 {
   double lo = std::numeric_limits<double>::infinity();
   double hi = -lo;
-  bool nan = false;
+  bool nan = false, infinite = false;
   forEachValue(this->Scalars, [&](vtkIdType, double v) {
     if (std::isnan(v))
     {
       nan = true;
+      return;
+    }
+    if (std::isinf(v))
+    {
+      infinite = true;
       return;
     }
     lo = v < lo ? v : lo;
@@ -120,6 +125,12 @@ void vtkTopoRootImageInput::ScanValues()
   {
     this->Error = "Array " + arrayName(this->Scalars) +
       " contains NaN values; replace them (e.g. with the background value) first.";
+    return;
+  }
+  if (infinite)
+  {
+    this->Error = "Array " + arrayName(this->Scalars) +
+      " contains infinite values; clamp them to the data's range first.";
     return;
   }
   this->Minimum = lo;

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <random>
@@ -231,38 +232,43 @@ TEST(RootRasterizer, RefusesGridsTooLarge)
 
 TEST(Histogram, OtsuSplitsTwoClasses)
 {
-  // Two well separated peaks: background around 20, roots around 120; the
-  // threshold lies between them, and scaling the data scales it.
+  // Two overlapping classes (no empty gap between them, so the split is a
+  // real optimum): background 40 +- 12, roots 95 +- 15, 70 % / 30 %.
   std::mt19937 rng(3);
-  std::normal_distribution<float> dark(20, 3), bright(120, 6);
+  std::normal_distribution<float> dark(40, 12), bright(95, 15);
   std::vector<float> values;
-  for (int i = 0; i < 90000; ++i)
-    values.push_back(std::round(dark(rng)));
-  for (int i = 0; i < 10000; ++i)
-    values.push_back(std::round(bright(rng)));
+  for (int i = 0; i < 70000; ++i)
+    values.push_back(std::clamp(std::round(dark(rng)), 0.0f, 255.0f));
+  for (int i = 0; i < 30000; ++i)
+    values.push_back(std::clamp(std::round(bright(rng)), 0.0f, 255.0f));
   const double s = autoShapeThreshold(Histogram(values.data(), static_cast<int64_t>(values.size())));
-  EXPECT_GT(s, 35);
-  EXPECT_LT(s, 100);
-  // Brute force: the between-class variance is largest at that split.
+  // Brute force over every integer split {v < t} / {v >= t}: Otsu's is the best.
   auto between = [&](double t) {
     double n0 = 0, n1 = 0, m0 = 0, m1 = 0;
     for (float v : values)
       (v < t ? (n0 += 1, m0 += v) : (n1 += 1, m1 += v));
+    if (n0 == 0 || n1 == 0)
+      return 0.0;
     m0 /= n0;
     m1 /= n1;
     return n0 * n1 * (m0 - m1) * (m0 - m1);
   };
-  for (double t = 30; t <= 110; t += 1)
-    EXPECT_LE(between(t), between(s) * (1 + 1e-9)) << t;
+  double best = -1, bestT = -1;
+  for (double t = 1; t <= 255; t += 1)
+    if (between(t) > best)
+      best = between(t), bestT = t;
+  EXPECT_EQ(s, bestT);
+  EXPECT_GT(s, 50);
+  EXPECT_LT(s, 90);
+  // The same segmentation after dividing by 255 (256 bins over the range).
   std::vector<float> scaled(values);
   for (float& v : scaled)
     v /= 255;
   const double sf = autoShapeThreshold(Histogram(scaled.data(), static_cast<int64_t>(scaled.size())));
-  std::vector<char> a(values.size()), b(values.size());
   size_t differ = 0;
   for (size_t i = 0; i < values.size(); ++i)
     differ += (values[i] >= s) != (scaled[i] >= sf);
-  EXPECT_LT(differ, values.size() / 1000) << "the same segmentation at either scale";
+  EXPECT_LT(differ, values.size() / 200) << "nearly the same segmentation at either scale";
   const std::vector<float> constant(100, 7.0f);
   EXPECT_THROW(autoShapeThreshold(Histogram(constant.data(), 100)), std::invalid_argument);
 }

@@ -12,7 +12,7 @@ import tempfile
 import time
 import unittest
 
-from vtkmodules.vtkIOXML import vtkXMLImageDataReader, vtkXMLPolyDataReader
+from vtkmodules.vtkIOXML import vtkXMLImageDataReader, vtkXMLImageDataWriter, vtkXMLPolyDataReader
 
 import toporoot
 from toporoot_testing import cli, data_dir, run_tests
@@ -192,6 +192,67 @@ class AnalysisTest(unittest.TestCase):
         # Results inside a slice folder would be read as slices next time.
         code, _, err = run("analyze", slices, "--out", os.path.join(slices, "out"))
         self.assertOneSentenceError(code, err, "inside", expected_code=2)
+
+    def test_step_failure_is_one_sentence(self):
+        # S above the image's largest value: the hollow fill refuses it, and
+        # the user reads that sentence, not the executive's dump.
+        code, _, err = run("analyze", os.path.join(self.phantom, "image.vti"), "--out",
+                           os.path.join(self.tmp, "too-high"), "--S", "5")
+        self.assertOneSentenceError(code, err, "above the largest value")
+        self.assertNotIn("0x", err)
+        # Infinite values are refused like NaN.
+        import numpy
+        values = numpy.zeros((20, 20, 20), dtype=numpy.float32)
+        values[5:15, 5:15, 5:15] = 1
+        values[10, 10, 10] = numpy.inf
+        path = os.path.join(self.tmp, "inf.vti")
+        writer = vtkXMLImageDataWriter()
+        writer.SetInputData(toporoot.image_from_array(values))
+        writer.SetFileName(path)
+        writer.Write()
+        code, _, err = run("analyze", path, "--out", os.path.join(self.tmp, "inf-out"))
+        self.assertOneSentenceError(code, err, "infinite values")
+
+    def test_analyze_wildcard_of_slices(self):
+        # A wildcard pattern, as the help says, of PNG slices of a phantom.
+        from vtkmodules.vtkImagingCore import vtkImageShiftScale
+        from vtkmodules.vtkIOImage import vtkPNGWriter
+        folder = os.path.join(self.tmp, "png-slices")
+        os.makedirs(folder, exist_ok=True)
+        reader = vtkXMLImageDataReader()
+        reader.SetFileName(os.path.join(self.phantom, "image.vti"))
+        scale = vtkImageShiftScale()  # distance -0.25..1 cm -> 8-bit, 0 cm at 50
+        scale.SetInputConnection(reader.GetOutputPort())
+        scale.SetShift(0.25)
+        scale.SetScale(200)
+        scale.SetOutputScalarTypeToUnsignedChar()
+        scale.ClampOverflowOn()
+        writer = vtkPNGWriter()
+        writer.SetInputConnection(scale.GetOutputPort())
+        writer.SetFilePrefix(os.path.join(folder, "slice"))
+        writer.SetFilePattern("%s%04d.png")
+        writer.Write()
+        out = os.path.join(self.tmp, "wildcard")
+        code, _, err = run("analyze", os.path.join(folder, "slice*.png"), "--out", out,
+                           "--S", "50", "--N", "40", "--K", "60", "--format", "csv")
+        self.assertEqual(code, 0, err)
+        ours = {r["group"]: r for r in rows(os.path.join(out, "traits.csv"))}
+        self.assertEqual(int(ours["level 1"]["count"]), 6)
+
+    def test_batch_forwards_values_equal_to_the_samples_path(self):
+        # The samples folder is named like an option's value: "0".
+        os.makedirs(os.path.join(self.tmp, "cwd"), exist_ok=True)
+        target = os.path.join(self.tmp, "cwd", "0")
+        if not os.path.exists(target):
+            os.makedirs(target)
+            shutil.copy(os.path.join(self.samples, "plant1.vti"), target)
+        p = subprocess.run([cli(), "batch", "0", "--out", "out", "--S", "0", "--N", "-0.05", "--K", "0.05",
+                            "--no-fill-hollow"], cwd=os.path.join(self.tmp, "cwd"), capture_output=True, text=True,
+                           timeout=600)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        summary = json.load(open(os.path.join(self.tmp, "cwd", "out", "samples", "plant1", "summary.json")))
+        self.assertEqual(summary["shape_threshold"], 0)
+        self.assertEqual(summary["hierarchy"]["FillHollow"], 0)
 
     def batch(self, out, *extra, **kwargs):
         return run("batch", self.samples, "--out", out, "-j", "2", *THRESHOLDS, *extra, **kwargs)

@@ -41,7 +41,7 @@ try:
     levels = servermanager.Fetch(analysis, idx=3)
     groups = {levels.GetValueByName(r, "group").ToString(): r for r in range(levels.GetNumberOfRows())}
     nodal = levels.GetValueByName(groups["level 1"], "count").ToInt() if "level 1" in groups else -1
-    # The data stayed on the server: the client's proxy has no local copy.
+    # The session is a client/server one (the analysis ran in pvserver).
     remote = servermanager.ActiveConnection.IsRemote()
     Disconnect()
     if not remote or nodal != 6:
