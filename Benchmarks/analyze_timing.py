@@ -31,20 +31,24 @@ def main():
     parser.add_argument("--toporoot", default="build/bin/toporoot")
     parser.add_argument("--data", default=os.path.join(os.path.dirname(__file__), "..", "..", "shared", "data"))
     parser.add_argument("--runs", type=int, default=3)
+    parser.add_argument("--only", choices=["ct", "phantom"], help="one of the two inputs")
     args = parser.parse_args()
     work = tempfile.mkdtemp(prefix="toporoot-timing-")
     cases = []
     ct = os.path.join(args.data, "ct-maize-root-crown")
-    if os.path.isdir(ct):
+    if args.only == "phantom":
+        pass
+    elif os.path.isdir(ct):
         cases.append(("CT root crown (375x375x471, uint8)", ct, ["--S", "15", "--N", "11", "--K", "19"]))
     else:
         print("the CT root crown is not in %s: skipping it" % args.data, file=sys.stderr)
-    phantom = os.path.join(work, "phantom")
-    # The protocol's crown (seed 1) at 512 voxels along its longest axis.
-    subprocess.run([args.toporoot, "phantom", "--out", phantom, "--seed", "1", "--voxel-size", "0.0385",
-                    "--noise", "0.02", "--no-progress", "--format", "csv"], check=True, capture_output=True)
-    cases.append(("phantom crown, e = 0.02 cm", os.path.join(phantom, "image.vti"),
-                  ["--S", "0", "--N", "-0.0385", "--K", "0.0385"]))
+    if args.only != "ct":
+        phantom = os.path.join(work, "phantom")
+        # The protocol's crown (seed 1) at 512 voxels along its longest axis.
+        subprocess.run([args.toporoot, "phantom", "--out", phantom, "--seed", "1", "--voxel-size", "0.034",
+                        "--noise", "0.02", "--no-progress", "--format", "csv"], check=True, capture_output=True)
+        cases.append(("phantom crown, e = 0.02 cm", os.path.join(phantom, "image.vti"),
+                      ["--S", "0", "--N", "-0.034", "--K", "0.034"]))
     for name, path, thresholds in cases:
         runs = []
         for k in range(args.runs):
