@@ -9,21 +9,12 @@ on a phantom crown of 512 voxels along its longest axis. Median of --runs.
 import argparse
 import json
 import os
-import re
-import statistics
 import subprocess
 import sys
 import tempfile
 
-
-def timed(cmd):
-    p = subprocess.run(["/usr/bin/time", "-v"] + cmd, capture_output=True, text=True)
-    if p.returncode != 0:
-        raise RuntimeError(" ".join(cmd) + " failed:\n" + p.stderr)
-    wall = re.search(r"Elapsed \(wall clock\) time \(h:mm:ss or m:ss\): (?:(\d+):)?(\d+):([\d.]+)", p.stderr)
-    seconds = (int(wall.group(1) or 0) * 3600 + int(wall.group(2)) * 60 + float(wall.group(3)))
-    peak = int(re.search(r"Maximum resident set size \(kbytes\): (\d+)", p.stderr).group(1)) / 1024
-    return seconds, peak
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from process_time import timed  # noqa: E402
 
 
 def main():
@@ -53,8 +44,9 @@ def main():
         runs = []
         for k in range(args.runs):
             out = os.path.join(work, "out%d" % k)
-            runs.append(timed([args.toporoot, "analyze", path, "--out", out, "--no-progress", "--format", "csv"]
-                              + thresholds) + (json.load(open(os.path.join(out, "summary.json"))),))
+            seconds, peak, _ = timed([args.toporoot, "analyze", path, "--out", out, "--no-progress", "--format", "csv"]
+                                     + thresholds)
+            runs.append((seconds, peak, json.load(open(os.path.join(out, "summary.json")))))
         runs.sort(key=lambda r: r[0])
         wall, peak, summary = runs[len(runs) // 2]
         dims = "x".join(str(d) for d in summary["input"]["dimensions"])

@@ -8,7 +8,9 @@ cd "$(dirname "$0")/.."
 # ParaView (and its VTK), ITK for image IO, Eigen, GoogleTest; the -dev
 # packages ParaView's CMake config asks for; xvfb for rendering tests;
 # python3-gudhi and python3-scipy for the topology oracle tests; ccache and
-# ninja to keep rebuilds (and CI) fast; matplotlib for the accuracy plot.
+# ninja to keep rebuilds (and CI) fast; matplotlib for the accuracy plot;
+# scikit-image, the peer of the skeleton benchmark (and slice reading in the
+# Betti peer).
 packages=(
   cmake g++ make ninja-build ccache
   paraview paraview-dev python3-paraview
@@ -20,7 +22,7 @@ packages=(
   libgl2ps-dev libglew-dev libhdf5-dev libjpeg-dev liblz4-dev liblzma-dev libnetcdf-dev
   libpng-dev libtiff-dev libx11-dev libxt-dev libxml2-dev zlib1g-dev libexpat1-dev
   mpi-default-dev python3-mpi4py libboost-dev
-  xvfb xauth python3-gudhi python3-scipy python3-numpy libxml2-utils python3-matplotlib
+  xvfb xauth python3-gudhi python3-scipy python3-numpy libxml2-utils python3-matplotlib python3-skimage
 )
 
 missing=()
