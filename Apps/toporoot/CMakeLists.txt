@@ -2,6 +2,8 @@ add_executable(toporoot
   AnalysisOptions.cxx
   AnalyzeCommand.cxx
   BatchCommand.cxx
+  BatchSamples.cxx
+  BatchTables.cxx
   BettiCommand.cxx
   CsvTable.cxx
   CommandLine.cxx

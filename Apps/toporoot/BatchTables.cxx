@@ -1,0 +1,123 @@
+#include "BatchTables.h"
+
+#include "CommandLine.h"
+#include "CsvTable.h"
+#include "Pipeline.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <set>
+
+namespace toporootcli
+{
+namespace fs = std::filesystem;
+
+// One row per finished sample: its name, the whole-system traits, then the
+// count and total and average length of each hierarchy group.
+CsvTable sampleRow(const std::string& name, const fs::path& folder)
+{
+  const CsvTable system = CsvTable::read((folder / "system.csv").string());
+  const CsvTable levels = CsvTable::read((folder / "traits.csv").string());
+  CsvTable row;
+  row.header.push_back("sample");
+  row.rows.push_back({ name });
+  for (size_t c = 0; c < system.header.size(); ++c)
+  {
+    row.header.push_back(system.header[c]);
+    row.rows[0].push_back(system.rows.empty() ? "" : system.rows[0][c]);
+  }
+  const int group = levels.column("group");
+  for (const char* g : { "stem", "level 1", "level 2", "level 3", "laterals", "all roots" })
+  {
+    std::string key = g;
+    std::replace(key.begin(), key.end(), ' ', '_');
+    const std::vector<std::string>* found = nullptr;
+    for (const auto& r : levels.rows)
+      if (r[static_cast<size_t>(group)] == g)
+        found = &r;
+    for (const char* column : { "count", "total_length", "average_length", "average_emergence_angle" })
+    {
+      row.header.push_back(key + "_" + column);
+      const int c = levels.column(column);
+      row.rows[0].push_back(found ? (*found)[static_cast<size_t>(c)] : "0");
+    }
+  }
+  return row;
+}
+
+// traits.csv of a batch folder: one row per finished sample, in name order.
+void writeCombinedTable(const std::string& out, const std::vector<std::pair<std::string, fs::path>>& finished)
+{
+  CsvTable combined;
+  for (const auto& [name, folder] : finished)
+  {
+    const CsvTable row = sampleRow(name, folder);
+    if (combined.header.empty())
+      combined.header = row.header;
+    combined.rows.push_back(row.rows[0]);
+  }
+  combined.write((fs::path(out) / "traits.csv").string());
+}
+
+void writeStatus(const std::string& out, const std::vector<Sample>& samples, const std::map<std::string, Outcome>& outcome)
+{
+  CsvTable status;
+  status.header = { "sample", "input", "status", "seconds", "reason" };
+  for (const Sample& s : samples)
+  {
+    const auto it = outcome.find(s.name);
+    if (it == outcome.end())
+      status.rows.push_back({ s.name, s.path, "pending", "", "" });
+    else
+      status.rows.push_back({ s.name, s.path, it->second.status, numberText(std::round(it->second.seconds * 100) / 100),
+        it->second.reason });
+  }
+  status.write((fs::path(out) / "status.csv").string());
+}
+
+int runMerge(const CommandLine& cl, const std::vector<std::string>& folders)
+{
+  if (!cl.has("out"))
+    throw UsageError("--out DIR is required.");
+  const std::string out = cl.text("out");
+  prepareOutputFolder("", out);
+  CsvTable traits, status;
+  std::set<std::string> seen;
+  for (const std::string& folder : folders)
+  {
+    const CsvTable t = CsvTable::read((fs::path(folder) / "traits.csv").string());
+    const CsvTable s = CsvTable::read((fs::path(folder) / "status.csv").string());
+    if (!t.rows.empty())
+    {
+      if (traits.header.empty())
+        traits.header = t.header;
+      else if (traits.header != t.header)
+        throw RunError("the traits.csv of '" + folder + "' has other columns than the first folder's.");
+    }
+    if (status.header.empty())
+      status.header = s.header;
+    for (const auto& row : t.rows)
+    {
+      if (!seen.insert(row[0]).second)
+        throw RunError("sample '" + row[0] + "' is in more than one folder; shards must not overlap.");
+      traits.rows.push_back(row);
+    }
+    for (const auto& row : s.rows)
+      status.rows.push_back(row);
+  }
+  auto byName = [](const std::vector<std::string>& a, const std::vector<std::string>& b) { return a[0] < b[0]; };
+  std::sort(traits.rows.begin(), traits.rows.end(), byName);
+  std::sort(status.rows.begin(), status.rows.end(), byName);
+  traits.write((fs::path(out) / "traits.csv").string());
+  status.write((fs::path(out) / "status.csv").string());
+  size_t failed = 0;
+  const int statusColumn = status.column("status");
+  for (const auto& row : status.rows)
+    failed += row[static_cast<size_t>(statusColumn)] == "failed";
+  std::cerr << "toporoot batch: merged " << folders.size() << " folders: " << traits.rows.size()
+            << " samples analysed, " << failed << " failed, in " << out << "\n";
+  return 0;
+}
+
+} // namespace toporootcli
