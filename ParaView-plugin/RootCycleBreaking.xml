@@ -35,6 +35,10 @@
         <BooleanDomain name="bool"/>
         <Documentation>A taproot system (dicots): the primary root instead of a stem.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="MinimumAspectRatio" command="SetMinimumAspectRatio" number_of_elements="1" default_values="5">
+        <DoubleRangeDomain name="range" min="0" max="50"/>
+        <Documentation>A detached branch hanging by its other end is removed when shorter than this many times its radius (a piece of a small loop); 0 keeps them.</Documentation>
+      </DoubleVectorProperty>
       <Hints>
         <ShowInMenu category="TopoRoot"/>
       </Hints>

@@ -54,6 +54,7 @@ int runHierarchy(const Arguments& args)
   cl.addOption("rsml", "roots.rsml", "the hierarchy as RSML");
   cl.addOption("segmentation", "seg.vti", "the segmentation, for volume and surface area");
   addHierarchyOptions(cl);
+  cl.addOption("min-aspect", "a", "remove detached pieces shorter than a x their radius", "5");
   cl.addOption("unit", "name", "unit of the coordinates, for RSML", "pixel");
   cl.addSummaryOptions();
   if (cl.parseOrHelp(args))
@@ -106,6 +107,10 @@ int runHierarchy(const Arguments& args)
     breaking->SetStemLowerFraction(options.stemLower);
     breaking->SetStemUpperFraction(options.stemUpper);
     breaking->SetTaproot(options.taproot);
+    const double aspect = cl.number("min-aspect");
+    if (!(aspect >= 0))
+      throw UsageError("--min-aspect must not be negative.");
+    breaking->SetMinimumAspectRatio(aspect);
     hierarchy->SetInputConnection(breaking->GetOutputPort());
     hierarchy->SetStemLowerFraction(options.stemLower);
     hierarchy->SetStemUpperFraction(options.stemUpper);

@@ -428,6 +428,7 @@ int vtkRootAnalysis::RequestData(
   breaking->SetStemLowerFraction(this->StemLowerFraction);
   breaking->SetStemUpperFraction(this->StemUpperFraction);
   breaking->SetTaproot(this->Taproot);
+  breaking->SetMinimumAspectRatio(this->MinimumAspectRatio);
   if (!runner.run(breaking, 0.85, 0.9))
     return fail("cycle breaking");
   logStep("cycle breaking", runner.Seconds);

@@ -97,7 +97,8 @@ public:
   ///@{
   /// The skeleton's pruning (vtkRootSkeleton): PruneRatio (default 0.75),
   /// MinimumLength (world units, default 0), NoiseVoxels (default 3),
-  /// MinimumAspectRatio (protrusion over own radius, default 5).
+  /// MinimumAspectRatio (protrusion over own radius, default 5; also the
+  /// cycle breaking's limit for the pieces detaching leaves hanging).
   vtkSetClampMacro(PruneRatio, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(PruneRatio, double);
   vtkSetClampMacro(MinimumLength, double, 0.0, VTK_DOUBLE_MAX);

@@ -211,6 +211,43 @@ CycleBreakingResult breakCycles(const RootSkeleton& s, const CycleBreakingParame
     ++r.arcsDetached;
   }
 
+  // Short pieces left hanging by a detachment are removed (a branch keeps at
+  // least one arc of the spanning tree, so its other end is attached).
+  if (p.minimumAspectRatio > 0)
+  {
+    std::vector<int> degree(static_cast<size_t>(r.tree.pointCount()), 0);
+    for (const auto& line : r.tree.polylines)
+    {
+      ++degree[line.front()];
+      ++degree[line.back()];
+    }
+    std::vector<uint8_t> detachedBranch(branches.size(), 0);
+    for (size_t k = 0; k < arcs.size(); ++k)
+      if (!keep[k])
+        detachedBranch[arcs[k].branch] = 1;
+    std::vector<std::vector<int32_t>> kept;
+    for (size_t b = 0; b < r.tree.polylines.size(); ++b)
+    {
+      const auto& line = r.tree.polylines[b];
+      const bool hanging = detachedBranch[b] && (degree[line.front()] == 1) != (degree[line.back()] == 1);
+      const int32_t attached = degree[line.front()] == 1 ? line.back() : line.front();
+      double radius = 0;
+      for (int32_t q : line)
+        radius += r.tree.radius[q];
+      radius /= static_cast<double>(line.size());
+      if (hanging && degree[attached] >= 3 &&
+        polylineLength(r.tree, line) < p.minimumAspectRatio * radius)
+      {
+        --degree[line.front()];
+        --degree[line.back()];
+        ++r.detachedPiecesRemoved;
+        continue;
+      }
+      kept.push_back(line);
+    }
+    r.tree.polylines = std::move(kept);
+  }
+
   // The promise, checked: one component, no cycle.
   const PointGraph::Topology left = PointGraph(r.tree).topology();
   if (left.components != 1 || left.cycles != 0)

@@ -25,6 +25,11 @@ struct CycleBreakingParameters
   StemParameters stem;
   /// No stem term (w_dis = 0) and no stem search: for taproot systems.
   bool taproot = false;
+  /// Detaching makes new free ends, which the skeleton's pruning never saw:
+  /// a detached branch hanging from a junction by its other end is removed
+  /// when it is shorter than this many times its mean radius (a piece of a
+  /// small loop, not a root; the skeleton's rule for bumps). 0 keeps them.
+  double minimumAspectRatio = 5.0;
 };
 
 struct CycleBreakingResult
@@ -41,6 +46,7 @@ struct CycleBreakingResult
   int64_t cyclesBefore = 0;         // of the kept component
   int64_t junctions = 0, branches = 0;
   int64_t arcs = 0, arcsDetached = 0;
+  int64_t detachedPiecesRemoved = 0; // short detached branches (minimumAspectRatio)
   StemResult stem;                  // found on the kept component (empty in taproot mode)
 };
 

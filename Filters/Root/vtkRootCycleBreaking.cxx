@@ -27,6 +27,7 @@ void vtkRootCycleBreaking::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "StemLowerFraction: " << this->StemLowerFraction << "\n";
   os << indent << "StemUpperFraction: " << this->StemUpperFraction << "\n";
   os << indent << "Taproot: " << this->Taproot << "\n";
+  os << indent << "MinimumAspectRatio: " << this->MinimumAspectRatio << "\n";
 }
 
 int vtkRootCycleBreaking::RequestData(
@@ -46,6 +47,7 @@ int vtkRootCycleBreaking::RequestData(
   p.stem.lowerFraction = this->StemLowerFraction;
   p.stem.upperFraction = this->StemUpperFraction;
   p.taproot = this->Taproot;
+  p.minimumAspectRatio = this->MinimumAspectRatio;
   toporoot::CycleBreakingResult r;
   this->UpdateProgress(0.1);
   try
@@ -95,6 +97,8 @@ int vtkRootCycleBreaking::RequestData(
   F::SetNumber(fd, "Branches", static_cast<double>(r.branches));
   F::SetNumber(fd, "Arcs", static_cast<double>(r.arcs));
   F::SetNumber(fd, "ArcsDetached", static_cast<double>(r.arcsDetached));
+  F::SetNumber(fd, "DetachedPiecesRemoved", static_cast<double>(r.detachedPiecesRemoved));
+  F::SetNumber(fd, "MinimumAspectRatio", this->MinimumAspectRatio);
   F::SetNumber(fd, "StemPathPoints", r.stem.paths.empty() ? 0.0 : static_cast<double>(r.stem.paths[0].size()));
   F::SetNumber(fd, "Lambda", this->Lambda);
   F::SetNumber(fd, "StemLowerFraction", this->StemLowerFraction);

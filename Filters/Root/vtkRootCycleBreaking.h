@@ -58,6 +58,14 @@ public:
   vtkBooleanMacro(Taproot, bool);
   ///@}
 
+  ///@{
+  /// A detached branch hanging from a junction by its other end is removed
+  /// when shorter than this many times its mean radius (a piece of a small
+  /// loop, not a root). Default 5, as the skeleton's bumps; 0 keeps them.
+  vtkSetClampMacro(MinimumAspectRatio, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MinimumAspectRatio, double);
+  ///@}
+
 protected:
   vtkRootCycleBreaking() = default;
   ~vtkRootCycleBreaking() override = default;
@@ -69,6 +77,7 @@ protected:
   double StemLowerFraction = 0.2;
   double StemUpperFraction = 0.9;
   bool Taproot = false;
+  double MinimumAspectRatio = 5.0;
 
 private:
   vtkRootCycleBreaking(const vtkRootCycleBreaking&) = delete;

@@ -324,6 +324,58 @@ TEST(RootArchitecture, TouchingIsDetachedNotTheStem)
   EXPECT_EQ(h.rootId[crown.nodal[4][95]], h.rootId[crown.nodal[4].back()]);
 }
 
+// A small loop on a nodal root (a bump that closed on itself, as noise
+// makes them): detaching its bent side leaves a short piece hanging, which
+// is removed unless MinimumAspectRatio is 0 - then it would count as a root.
+TEST(RootArchitecture, ShortDetachedPiecesAreRemoved)
+{
+  Crown crown = makeCrown();
+  RootSkeleton& s = crown.skeleton;
+  const int32_t a = crown.nodal[1][50], b = crown.nodal[1][53];
+  const Point3 side = cross(
+    { s.points[b][0] - s.points[a][0], s.points[b][1] - s.points[a][1], s.points[b][2] - s.points[a][2] },
+    { 0, 0, 1 });
+  const double norm = std::sqrt(side[0] * side[0] + side[1] * side[1] + side[2] * side[2]);
+  std::vector<int32_t> arc{ a };
+  for (int k = 1; k <= 2; ++k)
+  {
+    const Point3 along = add(s.points[a], { s.points[b][0] - s.points[a][0], s.points[b][1] - s.points[a][1],
+      s.points[b][2] - s.points[a][2] }, k / 3.0);
+    s.points.push_back(add(along, side, 1.2 / norm));
+    s.radius.push_back(1.0);
+    arc.push_back(s.pointCount() - 1);
+  }
+  arc.push_back(b);
+  s.polylines.push_back(arc);
+  ASSERT_FALSE(isTree(s));
+  CycleBreakingParameters p;
+  const CycleBreakingResult removed = breakCycles(s, p);
+  EXPECT_EQ(removed.arcsDetached, 1);
+  EXPECT_EQ(removed.detachedPiecesRemoved, 1);
+  ASSERT_TRUE(isTree(removed.tree));
+  p.minimumAspectRatio = 0;
+  const CycleBreakingResult kept = breakCycles(s, p);
+  EXPECT_EQ(kept.detachedPiecesRemoved, 0);
+  auto count = [](const RootSkeleton& tree) {
+    std::map<int, int> perLevel;
+    for (const HierarchyRoot& r : computeHierarchy(tree, {}).roots)
+      ++perLevel[r.level];
+    return perLevel;
+  };
+  // Without the piece the crown's roots are as built; with it, one more.
+  std::map<int, int> expected{ { 0, 1 } };
+  for (const auto& [level, n] : crown.countByLevel)
+    expected[level] = n;
+  EXPECT_EQ(count(removed.tree), expected);
+  std::map<int, int> withPiece = count(kept.tree);
+  int total = 0, totalExpected = 0;
+  for (const auto& [level, n] : withPiece)
+    total += n;
+  for (const auto& [level, n] : expected)
+    totalExpected += n;
+  EXPECT_EQ(total, totalExpected + 1);
+}
+
 // Loops and parallel branches, as the voxel skeleton can make them, are broken.
 TEST(RootArchitecture, DegenerateLoopsAreBroken)
 {
