@@ -8,30 +8,14 @@ beta1 = beta0 + beta2 - chi.
 
 usage: betti_scipy.py <slice folder | .mhd/.vti> <threshold>
 """
-import glob
 import os
 import sys
 
 import numpy as np
 from scipy import ndimage
 
-
-def read(path):
-    if os.path.isdir(path):
-        from skimage import io
-        files = sorted(glob.glob(os.path.join(path, "*.png")) + glob.glob(os.path.join(path, "*.tif")))
-        return np.stack([io.imread(f) for f in files])
-    from vtkmodules.util.numpy_support import vtk_to_numpy
-    if path.endswith(".vti"):
-        from vtkmodules.vtkIOXML import vtkXMLImageDataReader as Reader
-    else:
-        from vtkmodules.vtkIOImage import vtkMetaImageReader as Reader
-    r = Reader()
-    r.SetFileName(path)
-    r.Update()
-    image = r.GetOutput()
-    nx, ny, nz = image.GetDimensions()
-    return vtk_to_numpy(image.GetPointData().GetScalars()).reshape(nz, ny, nx)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from volume_io import read_volume  # noqa: E402
 
 
 def euler(mask):
@@ -71,7 +55,7 @@ def euler(mask):
 
 
 def main():
-    image = read(sys.argv[1])
+    image = read_volume(sys.argv[1])
     mask = image >= float(sys.argv[2])
     _, b0 = ndimage.label(mask, structure=np.ones((3, 3, 3)))
     _, background = ndimage.label(np.pad(~mask, 1, constant_values=True))

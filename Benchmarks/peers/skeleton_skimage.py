@@ -6,27 +6,18 @@ mask (.vti array Label, or .mhd), skeletonize, save the skeleton voxels as
 
 usage: skeleton_skimage.py <mask.vti | mask.mhd> <out.npy>
 """
+import os
 import sys
 
 import numpy as np
 from skimage.morphology import skeletonize
-from vtkmodules.util.numpy_support import vtk_to_numpy
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from volume_io import read_volume  # noqa: E402
 
 
 def main():
-    path = sys.argv[1]
-    if path.endswith(".vti"):
-        from vtkmodules.vtkIOXML import vtkXMLImageDataReader as Reader
-    else:
-        from vtkmodules.vtkIOImage import vtkMetaImageReader as Reader
-    r = Reader()
-    r.SetFileName(path)
-    r.Update()
-    image = r.GetOutput()
-    nx, ny, nz = image.GetDimensions()
-    data = image.GetPointData()
-    array = data.GetArray("Label") or data.GetScalars()
-    mask = vtk_to_numpy(array).reshape(nz, ny, nx) > 0
+    mask = read_volume(sys.argv[1], "Label") > 0
     skeleton = skeletonize(mask)
     np.save(sys.argv[2], np.argwhere(skeleton).astype(np.int32))
     print(f"skeleton voxels {np.count_nonzero(skeleton)}")
