@@ -1,5 +1,7 @@
 #include "BettiNumbers.h"
 
+#include "Parallel.h"
+
 #include "ConnectedComponents.h"
 
 #include <array>
@@ -131,7 +133,7 @@ BettiNumbers computeBettiNumbers(
   const ProgressRange range(progress, 0.0, 1.0);
   range.update(0.0);
   // The background labelling is the largest job; run it beside the others.
-  auto background = std::async(std::launch::async, [&] {
+  auto background = std::async(workerCount() > 1 ? std::launch::async : std::launch::deferred, [&] {
     return ConnectedComponents(mask, dims, false, dualConnectivity(c), true).count();
   });
   BettiNumbers b;

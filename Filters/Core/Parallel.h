@@ -9,9 +9,26 @@
 namespace toporoot
 {
 
-/// Number of threads core algorithms use (hardware concurrency, at least 1).
+/// The number of threads asked for by setWorkerCount (0: not asked).
+inline int& requestedWorkers()
+{
+  static int requested = 0;
+  return requested;
+}
+
+/// Limits the threads core algorithms use to `n` (0, the default: the
+/// hardware's). Results do not depend on it (tested bit for bit).
+inline void setWorkerCount(int n)
+{
+  requestedWorkers() = n > 0 ? n : 0;
+}
+
+/// Number of threads core algorithms use: as set, else the hardware
+/// concurrency (at least 1).
 inline int workerCount()
 {
+  if (requestedWorkers() > 0)
+    return requestedWorkers();
   const unsigned n = std::thread::hardware_concurrency();
   return n == 0 ? 1 : static_cast<int>(n);
 }

@@ -1,6 +1,9 @@
 // The synthetic root systems of the accuracy protocol, their rendering as a
 // signed distance image, and Otsu's automatic shape threshold.
+#include "BettiNumbers.h"
+#include "DistanceTransform.h"
 #include "Histogram.h"
+#include "Parallel.h"
 #include "PointGraph.h"
 #include "RootRasterizer.h"
 #include "RootTraits.h"
@@ -12,6 +15,7 @@
 #include <cmath>
 #include <map>
 #include <random>
+#include <tuple>
 
 using namespace toporoot;
 
@@ -271,4 +275,41 @@ TEST(Histogram, OtsuSplitsTwoClasses)
   EXPECT_LT(differ, values.size() / 200) << "nearly the same segmentation at either scale";
   const std::vector<float> constant(100, 7.0f);
   EXPECT_THROW(autoShapeThreshold(Histogram(constant.data(), 100)), std::invalid_argument);
+}
+
+// Parallel parts give the same result, bit for bit, on 1 and 2 threads:
+// the distance transform, the rasteriser (with its noise) and the Betti
+// numbers (whose background labelling runs on its own thread).
+TEST(Parallel, ResultsDoNotDependOnTheThreadCount)
+{
+  SyntheticRootParameters p;
+  p.seed = 4;
+  p.whorls = 1;
+  p.nodalRoots = 6;
+  p.maxLevel = 2;
+  p.nodalLengthMin = 3;
+  p.nodalLengthMax = 4;
+  const SyntheticRootSystem sys = makeSyntheticRootSystem(p);
+  const RasterGrid g = gridAround(sys.skeleton, 0.05, 0.3, 1 << 26);
+  RasterParameters rp;
+  rp.noise = 0.04;
+  rp.seed = 9;
+  auto run = [&](int threads) {
+    setWorkerCount(threads);
+    std::vector<float> image = rasterizeSignedDistance(sys.skeleton, g, rp, ProgressRange(nullptr, 0, 1));
+    std::vector<uint8_t> mask(image.size());
+    for (size_t i = 0; i < image.size(); ++i)
+      mask[i] = image[i] >= 0;
+    const double spacing[3] = { 0.05, 0.05, 0.05 };
+    std::vector<float> distance = squaredDistanceTransform(mask.data(), g.dims, spacing, false, true);
+    const BettiNumbers b = computeBettiNumbers(mask.data(), g.dims, Connectivity::TwentySix, nullptr);
+    setWorkerCount(0);
+    return std::make_tuple(image, distance, std::array<int64_t, 3>{ b.b0, b.b1, b.b2 });
+  };
+  const auto one = run(1), two = run(2);
+  EXPECT_GT(g.dims.voxelCount(), 1000000);
+  EXPECT_TRUE(std::get<0>(one) == std::get<0>(two)) << "rasterised image";
+  EXPECT_TRUE(std::get<1>(one) == std::get<1>(two)) << "distance transform";
+  EXPECT_EQ(std::get<2>(one), std::get<2>(two));
+  EXPECT_EQ(workerCount() >= 1, true);
 }
