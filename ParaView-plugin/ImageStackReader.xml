@@ -25,6 +25,8 @@
         <ShowInMenu category="TopoRoot"/>
         <ReaderFactory extensions="mha mhd nrrd nhdr nii nii.gz"
                        file_description="3D image (TopoRoot Image Stack Reader)"/>
+        <ReaderFactory filename_patterns="*" is_directory="1"
+                       file_description="Folder of PNG/TIFF slices (TopoRoot Image Stack Reader)"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -48,6 +48,13 @@ types = [t for t in factory.GetSupportedFileTypes(servermanager.ActiveConnection
 for extension in ("mha", "mhd", "nrrd", "nii", "nii.gz"):
     check(types and "*." + extension in types[0].split("(")[-1],
           "File > Open offers the TopoRoot reader for .%s (%s)" % (extension, types))
+# ... and opens a folder (of slices) with it.
+import tempfile  # noqa: E402
+folder = tempfile.mkdtemp(prefix="toporoot-slices-")
+session = servermanager.ActiveConnection.Session
+check(factory.CanReadFile(folder, session) and factory.GetReaderName() == "TopoRootImageStackReader",
+      "File > Open reads a folder with the TopoRoot reader")
+os.rmdir(folder)
 # Every property of every proxy is documented (the GUI's tooltips).
 for group, name in (("sources", "TopoRootImageStackReader"), ("sources", "TopoRootRootPhantom"),
                     ("filters", "TopoRootRootAnalysis"), ("filters", "TopoRootTopologicalSimplification"),
