@@ -9,18 +9,6 @@ namespace toporoot
 {
 namespace
 {
-Point3 sub(const Point3& a, const Point3& b)
-{
-  return { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
-}
-Point3 cross(const Point3& a, const Point3& b)
-{
-  return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
-}
-double dot(const Point3& a, const Point3& b)
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
 
 struct Face
 {
@@ -60,7 +48,7 @@ double convexHullVolume(const std::vector<Point3>& p)
   double best = eps * extent;
   for (int i = 0; i < n; ++i)
   {
-    const double a = std::sqrt(dot(cross(sub(p[i1], p[i0]), sub(p[i], p[i0])), cross(sub(p[i1], p[i0]), sub(p[i], p[i0]))));
+    const double a = std::sqrt(dot(cross(subtract(p[i1], p[i0]), subtract(p[i], p[i0])), cross(subtract(p[i1], p[i0]), subtract(p[i], p[i0]))));
     if (a > best)
     {
       best = a;
@@ -69,12 +57,12 @@ double convexHullVolume(const std::vector<Point3>& p)
   }
   if (i2 < 0)
     return 0;
-  const Point3 n012 = cross(sub(p[i1], p[i0]), sub(p[i2], p[i0]));
+  const Point3 n012 = cross(subtract(p[i1], p[i0]), subtract(p[i2], p[i0]));
   int i3 = -1;
   best = eps * std::sqrt(dot(n012, n012));
   for (int i = 0; i < n; ++i)
   {
-    const double v = std::abs(dot(n012, sub(p[i], p[i0])));
+    const double v = std::abs(dot(n012, subtract(p[i], p[i0])));
     if (v > best)
     {
       best = v;
@@ -87,8 +75,8 @@ double convexHullVolume(const std::vector<Point3>& p)
     (p[i0][1] + p[i1][1] + p[i2][1] + p[i3][1]) / 4, (p[i0][2] + p[i1][2] + p[i2][2] + p[i3][2]) / 4 };
   std::vector<Face> faces;
   auto addFace = [&](int a, int b, int c) {
-    Face f{ a, b, c, cross(sub(p[b], p[a]), sub(p[c], p[a])) };
-    if (dot(f.normal, sub(inside, p[a])) > 0)
+    Face f{ a, b, c, cross(subtract(p[b], p[a]), subtract(p[c], p[a])) };
+    if (dot(f.normal, subtract(inside, p[a])) > 0)
     {
       std::swap(f.b, f.c);
       f.normal = { -f.normal[0], -f.normal[1], -f.normal[2] };
@@ -111,7 +99,7 @@ double convexHullVolume(const std::vector<Point3>& p)
       {
         const Face& face = faces[f];
         const double norm = std::sqrt(dot(face.normal, face.normal));
-        if (dot(face.normal, sub(p[i], p[face.a])) > eps * norm)
+        if (dot(face.normal, subtract(p[i], p[face.a])) > eps * norm)
           visible.push_back(f);
       }
     if (visible.empty())
@@ -132,7 +120,7 @@ double convexHullVolume(const std::vector<Point3>& p)
   double volume = 0;
   for (const Face& f : faces)
     if (f.alive)
-      volume += dot(sub(p[f.a], inside), cross(sub(p[f.b], inside), sub(p[f.c], inside)));
+      volume += dot(subtract(p[f.a], inside), cross(subtract(p[f.b], inside), subtract(p[f.c], inside)));
   return std::abs(volume) / 6.0;
 }
 

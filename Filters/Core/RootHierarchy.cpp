@@ -26,20 +26,6 @@ struct Branch
   int root = -1;
 };
 
-Point3 unit(Point3 v)
-{
-  const double norm = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-  if (norm > 0)
-    for (double& c : v)
-      c /= norm;
-  return v;
-}
-
-double dot(const Point3& a, const Point3& b)
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
 // The primary root of a taproot system: from the end point nearest the
 // thickest point (geodesically) to the point farthest from it.
 std::vector<int32_t> primaryRoot(const RootSkeleton& s, const PointGraph& g)

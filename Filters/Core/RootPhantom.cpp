@@ -1,5 +1,7 @@
 #include "RootPhantom.h"
 
+#include "RootSkeleton.h"
+
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -9,11 +11,6 @@ namespace toporoot
 namespace
 {
 using Vec = std::array<double, 3>;
-
-Vec add(const Vec& a, const Vec& b) { return { a[0] + b[0], a[1] + b[1], a[2] + b[2] }; }
-Vec scale(const Vec& a, double s) { return { a[0] * s, a[1] * s, a[2] * s }; }
-double norm(const Vec& a) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); }
-Vec normalised(const Vec& a) { return scale(a, 1.0 / norm(a)); }
 
 // Sets the voxels within `radius` of the segment [p, q].
 void paintSegment(RootPhantom& out, const Vec& p, const Vec& q, double radius)
@@ -53,7 +50,7 @@ std::vector<Vec> grow(Vec start, Vec direction, double length, double bend, std:
   for (double s = 0; s < length; s += step)
   {
     dir = normalised(add(dir, Vec{ wander(rng), wander(rng), bend + wander(rng) }));
-    const Vec next = add(p, scale(dir, step));
+    const Vec next = add(p, scaled(dir, step));
     if (next[0] < margin || next[1] < margin || next[2] < margin || next[0] > d.nx - 1 - margin ||
       next[1] > d.ny - 1 - margin || next[2] > d.nz - 1 - margin)
       break;
@@ -71,7 +68,7 @@ double PhantomRoot::length() const
   {
     const Vec& a = this->centreline[i - 1];
     const Vec& b = this->centreline[i];
-    l += norm(Vec{ b[0] - a[0], b[1] - a[1], b[2] - a[2] });
+    l += distance(a, b);
   }
   return l;
 }
@@ -131,7 +128,7 @@ RootPhantom makeRootPhantom(const RootPhantomParameters& p)
       const Vec r = { unit(rng) - 0.5, unit(rng) - 0.5, unit(rng) - 0.5 };
       Vec side = { tangent[1] * r[2] - tangent[2] * r[1], tangent[2] * r[0] - tangent[0] * r[2],
         tangent[0] * r[1] - tangent[1] * r[0] };
-      if (norm(side) < 1e-6)
+      if (std::sqrt(dot(side, side)) < 1e-6)
         continue;
       PhantomRoot lateral;
       lateral.level = 2;

@@ -10,15 +10,6 @@ namespace toporoot
 {
 namespace
 {
-Point3 add(const Point3& a, const Point3& b) { return { a[0] + b[0], a[1] + b[1], a[2] + b[2] }; }
-Point3 scaled(const Point3& a, double s) { return { a[0] * s, a[1] * s, a[2] * s }; }
-double dot(const Point3& a, const Point3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-Point3 cross(const Point3& a, const Point3& b)
-{
-  return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
-}
-Point3 unit(const Point3& a) { return scaled(a, 1.0 / std::sqrt(dot(a, a))); }
-
 // A root while it is generated: its parent's index in the list being built.
 struct Draft
 {
@@ -131,14 +122,14 @@ private:
     d.parent = parent;
     d.points.push_back(base);
     Point3 x = this->Out.skeleton.points[base];
-    direction = unit(direction);
+    direction = normalised(direction);
     const double step = this->P.step;
     const int steps = std::max(2, static_cast<int>(std::lround(length / step)));
     for (int i = 1; i <= steps; ++i)
     {
       const double horizontal = std::sqrt(std::max(0.0, 1 - direction[2] * direction[2]));
       const double wander = 0.04 * std::sqrt(step);
-      direction = unit(add(direction,
+      direction = normalised(add(direction,
         Point3{ this->gaussian(wander), this->gaussian(wander), -bend * step * horizontal + this->gaussian(wander) }));
       x = add(x, scaled(direction, step));
       d.points.push_back(this->point(x, radius(i * step)));
@@ -171,11 +162,11 @@ private:
         break;
       const Point3& a = this->Out.skeleton.points[line[i - 1]];
       const Point3& b = this->Out.skeleton.points[line[i + 1]];
-      const Point3 tangent = unit(Point3{ b[0] - a[0], b[1] - a[1], b[2] - a[2] });
+      const Point3 tangent = normalised(Point3{ b[0] - a[0], b[1] - a[1], b[2] - a[2] });
       Point3 side = cross(tangent, Point3{ 0, 0, 1 });
       if (dot(side, side) < 1e-6)
         side = cross(tangent, Point3{ 1, 0, 0 });
-      side = unit(side);
+      side = normalised(side);
       const Point3 other = cross(tangent, side);
       const double psi = this->uniform(0, 2 * M_PI);
       // Laterals leave at 60-90 degrees from the parent, pointing forward.

@@ -19,13 +19,10 @@ namespace
 {
 constexpr double kPi = 3.14159265358979323846;
 
-Point3 add(const Point3& a, const Point3& b, double t = 1)
+// The point t along direction d from a.
+Point3 along(const Point3& a, const Point3& d, double t)
 {
-  return { a[0] + t * b[0], a[1] + t * b[1], a[2] + t * b[2] };
-}
-Point3 cross(const Point3& a, const Point3& b)
-{
-  return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
+  return { a[0] + t * d[0], a[1] + t * d[1], a[2] + t * d[2] };
 }
 double angleToZ(const Point3& d)
 {
@@ -48,7 +45,7 @@ struct Builder
   {
     std::vector<int32_t> ids{ from };
     for (int t = 1; t <= length; ++t)
-      ids.push_back(this->point(add(this->s.points[from], d, t), r));
+      ids.push_back(this->point(along(this->s.points[from], d, t), r));
     this->s.polylines.push_back(ids);
     return ids;
   }
@@ -297,7 +294,7 @@ TEST(RootArchitecture, TouchingIsDetachedNotTheStem)
   std::vector<int32_t> link{ a };
   for (int k = 1; k < 20; ++k)
   {
-    s.points.push_back(add(s.points[a], { 0, 0, 1 }, k));
+    s.points.push_back(along(s.points[a], { 0, 0, 1 }, k));
     s.radius.push_back(1.5);
     link.push_back(s.pointCount() - 1);
   }
@@ -332,16 +329,13 @@ TEST(RootArchitecture, ShortDetachedPiecesAreRemoved)
   Crown crown = makeCrown();
   RootSkeleton& s = crown.skeleton;
   const int32_t a = crown.nodal[1][50], b = crown.nodal[1][53];
-  const Point3 side = cross(
-    { s.points[b][0] - s.points[a][0], s.points[b][1] - s.points[a][1], s.points[b][2] - s.points[a][2] },
-    { 0, 0, 1 });
-  const double norm = std::sqrt(side[0] * side[0] + side[1] * side[1] + side[2] * side[2]);
+  const Point3 ab = subtract(s.points[b], s.points[a]);
+  const Point3 side = cross(ab, { 0, 0, 1 });
+  const double norm = std::sqrt(dot(side, side));
   std::vector<int32_t> arc{ a };
   for (int k = 1; k <= 2; ++k)
   {
-    const Point3 along = add(s.points[a], { s.points[b][0] - s.points[a][0], s.points[b][1] - s.points[a][1],
-      s.points[b][2] - s.points[a][2] }, k / 3.0);
-    s.points.push_back(add(along, side, 1.2 / norm));
+    s.points.push_back(along(along(s.points[a], ab, k / 3.0), side, 1.2 / norm));
     s.radius.push_back(1.0);
     arc.push_back(s.pointCount() - 1);
   }
