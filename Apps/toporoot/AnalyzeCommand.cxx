@@ -16,7 +16,6 @@
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
-#include "vtkRSMLWriter.h"
 #include "vtkRootAnalysis.h"
 #include "vtkStringArray.h"
 #include "vtkTable.h"
@@ -104,18 +103,8 @@ int runAnalyze(const Arguments& args)
   writeData(segmentation, path("segmentation.vti"));
   writeData(analysis->GetSkeleton(), path("skeleton.vtp"));
   writeData(hierarchy, path("hierarchy.vtp"));
-  writeTableCsv(analysis->GetLevelTraits(), path("traits.csv"));
-  writeTableCsv(analysis->GetRootTraits(), path("roots.csv"));
-  writeTableCsv(analysis->GetSystemTraits(), path("system.csv"));
-  {
-    vtkNew<vtkRSMLWriter> rsml;
-    rsml->SetInputData(hierarchy);
-    rsml->SetFileName(path("roots.rsml").c_str());
-    rsml->SetUnit(cl.text("unit").c_str());
-    rsml->Write();
-    if (!rsml->GetSucceeded())
-      throw RunError("cannot write '" + path("roots.rsml") + "'.");
-  }
+  writeTraitTables(analysis->GetLevelTraits(), analysis->GetRootTraits(), analysis->GetSystemTraits(), dir);
+  writeRsml(hierarchy, path("roots.rsml"), cl.text("unit"));
   stepList.push_back(stepJson("write", secondsSince(writing), toporoot::peakMemoryMB()));
 
   JsonObject in;

@@ -9,7 +9,6 @@
 #include "vtkNew.h"
 #include "vtkPolyData.h"
 #include "vtkRSMLReader.h"
-#include "vtkRSMLWriter.h"
 #include "vtkRootCycleBreaking.h"
 #include "vtkRootHierarchy.h"
 #include "vtkRootTraits.h"
@@ -139,15 +138,7 @@ int runHierarchy(const Arguments& args)
   if (cl.has("system"))
     writeTableCsv(vtkTable::SafeDownCast(traits->GetOutputDataObject(2)), cl.text("system"));
   if (cl.has("rsml"))
-  {
-    vtkNew<vtkRSMLWriter> rsml;
-    rsml->SetInputData(result);
-    rsml->SetFileName(cl.text("rsml").c_str());
-    rsml->SetUnit(cl.text("unit").c_str());
-    rsml->Write();
-    if (!rsml->GetSucceeded())
-      throw RunError("cannot write '" + cl.text("rsml") + "'.");
-  }
+    writeRsml(result, cl.text("rsml"), cl.text("unit"));
   if (ext != ".rsml")
   {
     vtkPolyData* broken = breaking->GetOutput();

@@ -7,7 +7,6 @@
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
-#include "vtkRSMLWriter.h"
 #include "vtkRootPhantomSource.h"
 #include "vtkRootTraits.h"
 #include "vtkTable.h"
@@ -111,16 +110,9 @@ int runPhantom(const Arguments& args)
   writeData(phantom->GetOutput(), image);
   vtkPolyData* truth = phantom->GetTruth();
   writeData(truth, truthPath("hierarchy.vtp"));
-  writeTableCsv(traits->GetOutput(0), truthPath("traits.csv"));
-  writeTableCsv(vtkTable::SafeDownCast(traits->GetOutputDataObject(1)), truthPath("roots.csv"));
-  writeTableCsv(vtkTable::SafeDownCast(traits->GetOutputDataObject(2)), truthPath("system.csv"));
-  vtkNew<vtkRSMLWriter> rsml;
-  rsml->SetInputData(truth);
-  rsml->SetFileName(truthPath("roots.rsml").c_str());
-  rsml->SetUnit(cl.text("unit").c_str());
-  rsml->Write();
-  if (!rsml->GetSucceeded())
-    throw RunError("cannot write '" + truthPath("roots.rsml") + "'.");
+  writeTraitTables(traits->GetOutput(0), vtkTable::SafeDownCast(traits->GetOutputDataObject(1)),
+    vtkTable::SafeDownCast(traits->GetOutputDataObject(2)), truthDir);
+  writeRsml(truth, truthPath("roots.rsml"), cl.text("unit"));
   int dims[3];
   phantom->GetOutput()->GetDimensions(dims);
   std::cerr << "toporoot phantom: " << dims[0] << " x " << dims[1] << " x " << dims[2] << " voxels of "

@@ -8,6 +8,7 @@
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkPolyData.h"
+#include "vtkRSMLWriter.h"
 #include "vtkTable.h"
 #include "vtkVariant.h"
 #include "vtkSmartPointer.h"
@@ -323,6 +324,25 @@ void writeTableCsv(vtkTable* table, const std::string& path)
     }
   }
   commitTemporary(temporary, path);
+}
+
+void writeTraitTables(vtkTable* levels, vtkTable* roots, vtkTable* system, const std::string& folder)
+{
+  const std::filesystem::path f(folder);
+  writeTableCsv(levels, (f / "traits.csv").string());
+  writeTableCsv(roots, (f / "roots.csv").string());
+  writeTableCsv(system, (f / "system.csv").string());
+}
+
+void writeRsml(vtkPolyData* hierarchy, const std::string& path, const std::string& unit)
+{
+  vtkNew<vtkRSMLWriter> rsml;
+  rsml->SetInputData(hierarchy);
+  rsml->SetFileName(path.c_str());
+  rsml->SetUnit(unit.c_str());
+  rsml->Write();
+  if (!rsml->GetSucceeded())
+    throw RunError("cannot write '" + path + "'.");
 }
 
 double fieldValue(vtkDataObject* data, const char* name, int c)

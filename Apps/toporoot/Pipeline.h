@@ -6,6 +6,7 @@
 class vtkAlgorithm;
 class vtkDataObject;
 class vtkImageData;
+class vtkPolyData;
 class vtkTable;
 
 namespace toporootcli
@@ -34,6 +35,13 @@ void writeData(vtkDataObject* data, const std::string& path);
 
 /// A table as CSV (header of column names), written the same way.
 void writeTableCsv(vtkTable* table, const std::string& path);
+
+/// The three tables of vtkRootTraits as `folder`/traits.csv, roots.csv and
+/// system.csv (the names analyze and phantom share).
+void writeTraitTables(vtkTable* levels, vtkTable* roots, vtkTable* system, const std::string& folder);
+
+/// A hierarchy as RSML (vtkRSMLWriter writes it atomically); RunError on failure.
+void writeRsml(vtkPolyData* hierarchy, const std::string& path, const std::string& unit);
 
 /// Makes `dir` (its parent must exist) unless it is there, and refuses the
 /// input itself or a folder inside a slice-directory input (`input` may be
