@@ -109,23 +109,34 @@ private:
 // Mean of each d x d x d block (a partial block at the far faces is dropped,
 // as in the original tool), as float, spacing x d, origin at the first
 // block's centre.
+// The grid of the image downsampled by d: extent from 0, spacing x d, the
+// origin at the first block's centre (in place). RequestInformation
+// announces it and downsample() builds it.
+void downsampledGrid(int extent[6], double spacing[3], double origin[3], int d)
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    const int count = (extent[2 * a + 1] - extent[2 * a] + 1) / d;
+    origin[a] += spacing[a] * (extent[2 * a] + (d - 1) / 2.0);
+    spacing[a] *= d;
+    extent[2 * a] = 0;
+    extent[2 * a + 1] = count - 1;
+  }
+}
+
 vtkSmartPointer<vtkImageData> downsample(vtkImageData* image, vtkDataArray* values, int d)
 {
   int dims[3];
   image->GetDimensions(dims);
-  const int n[3] = { dims[0] / d, dims[1] / d, dims[2] / d };
-  auto out = vtkSmartPointer<vtkImageData>::New();
-  out->SetDimensions(n);
   double spacing[3], origin[3];
   int extent[6];
   image->GetSpacing(spacing);
   image->GetOrigin(origin);
   image->GetExtent(extent);
-  for (int a = 0; a < 3; ++a)
-  {
-    origin[a] += spacing[a] * (extent[2 * a] + (d - 1) / 2.0);
-    spacing[a] *= d;
-  }
+  downsampledGrid(extent, spacing, origin, d);
+  const int n[3] = { extent[1] + 1, extent[3] + 1, extent[5] + 1 };
+  auto out = vtkSmartPointer<vtkImageData>::New();
+  out->SetExtent(extent);
   out->SetSpacing(spacing);
   out->SetOrigin(origin);
   vtkNew<vtkFloatArray> mean;
@@ -238,19 +249,8 @@ int vtkRootAnalysis::RequestInformation(
     in->Get(vtkDataObject::SPACING(), spacing);
   if (in->Has(vtkDataObject::ORIGIN()))
     in->Get(vtkDataObject::ORIGIN(), origin);
-  const int d = this->DownsampleFactor;
-  if (d > 1)
-  {
-    // The downsampled image starts at the origin of the first block's centre.
-    for (int a = 0; a < 3; ++a)
-    {
-      const int count = (extent[2 * a + 1] - extent[2 * a] + 1) / d;
-      origin[a] += spacing[a] * (extent[2 * a] + (d - 1) / 2.0);
-      spacing[a] *= d;
-      extent[2 * a] = 0;
-      extent[2 * a + 1] = count - 1;
-    }
-  }
+  if (this->DownsampleFactor > 1)
+    downsampledGrid(extent, spacing, origin, this->DownsampleFactor);
   out->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
   out->Set(vtkDataObject::SPACING(), spacing, 3);
   out->Set(vtkDataObject::ORIGIN(), origin, 3);
