@@ -2,6 +2,8 @@
 
 #include "CommandLine.h"
 
+#include "vtkTopoRootProgress.h"
+
 #include "vtkAlgorithm.h"
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
@@ -37,20 +39,9 @@ namespace toporootcli
 {
 namespace
 {
-// "ERROR: In /path/file.cxx, line 12\nvtkClass (0x1234): The message.\n\n"
-// -> "The message."
 std::string plainMessage(const char* text)
 {
-  std::string s = text ? text : "";
-  const size_t header = s.find("): ");
-  if (s.compare(0, 6, "ERROR:") == 0 || s.compare(0, 8, "Warning:") == 0)
-  {
-    if (header != std::string::npos)
-      s = s.substr(header + 3);
-  }
-  while (!s.empty() && (s.back() == '\n' || s.back() == ' '))
-    s.pop_back();
-  return s;
+  return vtkTopoRootProgress::MessageText(text ? text : "");
 }
 
 class CapturingOutputWindow : public vtkOutputWindow

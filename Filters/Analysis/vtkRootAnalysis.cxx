@@ -86,16 +86,8 @@ public:
     return this->Error.empty();
   }
 
-  // The sentence of a VTK error message: its text after the "file, line" prefix.
-  std::string message() const
-  {
-    const std::string& m = this->Error;
-    const size_t at = m.find("): ");
-    std::string s = at == std::string::npos ? m : m.substr(at + 3);
-    while (!s.empty() && (s.back() == '\n' || s.back() == ' '))
-      s.pop_back();
-    return s;
-  }
+  // The sentence of the step's error message.
+  std::string message() const { return vtkTopoRootProgress::MessageText(this->Error); }
 
   double Seconds = 0;
 

@@ -28,3 +28,14 @@ std::string vtkTopoRootProgress::Sentence(const std::exception& e)
     s += '.';
   return s;
 }
+
+std::string vtkTopoRootProgress::MessageText(const std::string& vtkMessage)
+{
+  std::string s = vtkMessage;
+  const size_t header = s.find("): ");
+  if ((s.compare(0, 6, "ERROR:") == 0 || s.compare(0, 8, "Warning:") == 0) && header != std::string::npos)
+    s = s.substr(header + 3);
+  while (!s.empty() && (s.back() == '\n' || s.back() == ' '))
+    s.pop_back();
+  return s;
+}

@@ -29,6 +29,11 @@ public:
   /// first letter, final period ("the mask is empty" -> "The mask is empty.").
   static std::string Sentence(const std::exception& e);
 
+  /// The text of a VTK error or warning message, without the header VTK puts
+  /// before it ("ERROR: In file.cxx, line 12\nvtkClass (0x1234): ") and the
+  /// trailing newlines.
+  static std::string MessageText(const std::string& vtkMessage);
+
 private:
   vtkAlgorithm* Algorithm;
   double Begin;
