@@ -163,7 +163,7 @@ int runBatch(const Arguments& args)
   }
   const std::string self = selfExecutable();
   std::map<std::string, Outcome> outcome;
-  std::vector<std::pair<std::string, fs::path>> finished;
+  size_t finished = 0; // rows of the combined table
   auto folderOf = [&](const Sample& s) { return fs::path(out) / "samples" / s.name; };
   std::vector<const Sample*> queue;
   for (const Sample& s : samples)
@@ -176,24 +176,33 @@ int runBatch(const Arguments& args)
   const bool terminal = cl.progress() && isatty(fileno(stderr));
   std::map<pid_t, std::pair<const Sample*, std::chrono::steady_clock::time_point>> running;
   size_t next = 0, done = samples.size() - queue.size(), failed = 0;
+  // Each finished sample's row, read once from its folder.
+  std::map<std::string, CsvTable> rowOf;
+  std::set<std::string> unreadable;
   auto refreshTables = [&] {
-    finished.clear();
+    std::vector<CsvTable> rows;
     for (const Sample& s : samples)
-      if (fs::exists(folderOf(s) / "summary.json"))
+    {
+      if (!rowOf.count(s.name) && !unreadable.count(s.name) && fs::exists(folderOf(s) / "summary.json"))
       {
         // A finished folder whose tables cannot be read (edited, or from
         // another version) is recorded as failed, not fatal to the batch.
         try
         {
-          sampleRow(s.name, folderOf(s));
-          finished.emplace_back(s.name, folderOf(s));
+          rowOf.emplace(s.name, sampleRow(s.name, folderOf(s)));
         }
         catch (const std::exception& e)
         {
+          unreadable.insert(s.name);
           outcome[s.name] = { "failed", outcome[s.name].seconds, e.what() };
         }
       }
-    writeCombinedTable(out, finished);
+      const auto row = rowOf.find(s.name);
+      if (row != rowOf.end())
+        rows.push_back(row->second);
+    }
+    finished = rows.size();
+    writeCombinedTable(out, rows);
     writeStatus(out, samples, outcome);
   };
   auto drawBar = [&] {
@@ -284,7 +293,7 @@ int runBatch(const Arguments& args)
   }
   std::cerr << "toporoot batch: " << samples.size() << " samples" << (cl.has("shard") ? " in this shard" : "")
             << ": " << samples.size() - skipped - failed << " analysed, " << skipped << " skipped (done before), "
-            << failed << " failed; " << out << "/traits.csv has " << finished.size() << " rows.\n";
+            << failed << " failed; " << out << "/traits.csv has " << finished << " rows.\n";
   return failed ? 1 : 0;
 }
 

@@ -47,12 +47,11 @@ CsvTable sampleRow(const std::string& name, const fs::path& folder)
 }
 
 // traits.csv of a batch folder: one row per finished sample, in name order.
-void writeCombinedTable(const std::string& out, const std::vector<std::pair<std::string, fs::path>>& finished)
+void writeCombinedTable(const std::string& out, const std::vector<CsvTable>& rows)
 {
   CsvTable combined;
-  for (const auto& [name, folder] : finished)
+  for (const CsvTable& row : rows)
   {
-    const CsvTable row = sampleRow(name, folder);
     if (combined.header.empty())
       combined.header = row.header;
     combined.rows.push_back(row.rows[0]);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "BatchSamples.h"
+#include "CsvTable.h"
 
 #include <filesystem>
 #include <map>
@@ -13,7 +14,6 @@
 namespace toporootcli
 {
 class CommandLine;
-struct CsvTable;
 
 struct Outcome
 {
@@ -26,9 +26,8 @@ struct Outcome
 /// its system.csv or traits.csv cannot be read).
 CsvTable sampleRow(const std::string& name, const std::filesystem::path& folder);
 
-/// DIR/traits.csv: one row per finished sample, in name order.
-void writeCombinedTable(
-  const std::string& out, const std::vector<std::pair<std::string, std::filesystem::path>>& finished);
+/// DIR/traits.csv from the sampleRow of each finished sample, in name order.
+void writeCombinedTable(const std::string& out, const std::vector<CsvTable>& rows);
 
 /// DIR/status.csv: every sample with its status, seconds and reason.
 void writeStatus(const std::string& out, const std::vector<Sample>& samples, const std::map<std::string, Outcome>& outcome);
