@@ -4,6 +4,7 @@ add_library(TopoRootCore STATIC
   BettiNumbers.cpp
   BridgeCandidates.cpp
   ConnectedComponents.cpp
+  ConstrainedLabelling.cpp
   ConvexHull.cpp
   CycleBreaking.cpp
   CurveSkeleton.cpp
@@ -18,6 +19,8 @@ add_library(TopoRootCore STATIC
   LabellingSolver.cpp
   LocalSearch.cpp
   Morphology.cpp
+  NestedSearch.cpp
+  NestedSimplification.cpp
   PieceDecomposition.cpp
   PieceState.cpp
   PointGraph.cpp
@@ -62,7 +65,7 @@ if(NOT TOPOROOT_CORE_ONLY)
     DistanceTransform.h FileSeries.h PointGraph.h RootHierarchy.h RootSkeleton.h RootTraits.h
     RootRasterizer.h SkeletonBranches.h StemDetection.h SyntheticRootSystem.h TopoRootPly.h
     GeometricCost.h Grid.h Histogram.h HollowStemFill.h LabellingProblem.h LabellingSolver.h
-    Morphology.h Parallel.h Progress.h SimplePoint.h SimplificationCandidates.h
+    Morphology.h ConstrainedLabelling.h NestedSearch.h NestedSimplification.h Parallel.h Progress.h SimplePoint.h SimplificationCandidates.h
     TopologicalSimplification.h TopologyGraph.h TopologyPreservingFront.h UnionFind.h
     "${CMAKE_CURRENT_BINARY_DIR}/Version.h"
     DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/toporoot")

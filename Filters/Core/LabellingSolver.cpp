@@ -15,16 +15,9 @@ namespace
 // leaves, so they cannot run away with the time.
 constexpr int kAlwaysExact = 12;
 
-struct PieceSolution
+PieceLabelling solvePieceOnce(const Piece& p, const LabellingOptions& options, const SearchBudget& budget)
 {
-  std::vector<uint8_t> labels;
-  bool exact = false;
-  bool timedOut = false;
-};
-
-PieceSolution solvePiece(const Piece& p, const LabellingOptions& options, const SearchBudget& budget)
-{
-  PieceSolution s;
+  PieceLabelling s;
   if (options.mode == SolverMode::Greedy)
   {
     s.labels = solveGreedily(p, budget, s.timedOut);
@@ -60,9 +53,17 @@ PieceSolution solvePiece(const Piece& p, const LabellingOptions& options, const 
 }
 } // namespace
 
-LabellingResult solveLabelling(const TopologyGraph& g, const LabellingOptions& options,
-  const ProgressRange& progress, const std::vector<uint8_t>* previous,
-  const std::vector<uint8_t>* changed)
+PieceLabelling solvePiece(const Piece& p, const LabellingOptions& options, const SearchBudget& budget)
+{
+  PieceLabelling solution = solvePieceOnce(p, options, budget);
+  // Never worse than the unmodified shape, whatever a heuristic did.
+  UnionFind uf;
+  if (p.evaluate(p.original, uf) < p.evaluate(solution.labels, uf))
+    solution.labels = p.original;
+  return solution;
+}
+
+SearchBudget searchBudget(const LabellingOptions& options, const ProgressRange& progress)
 {
   if (options.exactLimit < 0 || options.exactLimit > 30)
     throw std::invalid_argument("the exact limit must be between 0 and 30 free nodes");
@@ -70,6 +71,14 @@ LabellingResult solveLabelling(const TopologyGraph& g, const LabellingOptions& o
   budget.deadline = SearchBudget::Clock::now() +
     std::chrono::microseconds(static_cast<int64_t>(std::max(0.0, options.timeLimitSeconds) * 1e6));
   budget.progress = progress;
+  return budget;
+}
+
+LabellingResult solveLabelling(const TopologyGraph& g, const LabellingOptions& options,
+  const ProgressRange& progress, const std::vector<uint8_t>* previous,
+  const std::vector<uint8_t>* changed)
+{
+  const SearchBudget budget = searchBudget(options, progress);
   std::vector<Piece> pieces = decomposeIntoPieces(g, options.mode);
   progress.update(0.05);
 
@@ -85,11 +94,10 @@ LabellingResult solveLabelling(const TopologyGraph& g, const LabellingOptions& o
   for (const Piece& p : pieces)
     totalFree += p.size();
   int64_t done = 0;
-  UnionFind uf;
   for (size_t k = 0; k < order.size(); ++k)
   {
     const Piece& p = pieces[order[k]];
-    PieceSolution solution;
+    PieceLabelling solution;
     const bool unchanged = previous && changed &&
       std::none_of(p.nodes.begin(), p.nodes.end(), [&](int32_t s) { return (*changed)[s] != 0; });
     if (unchanged)
@@ -100,12 +108,7 @@ LabellingResult solveLabelling(const TopologyGraph& g, const LabellingOptions& o
       solution.exact = options.mode != SolverMode::Greedy && p.size() <= options.exactLimit;
     }
     else
-    {
       solution = solvePiece(p, options, budget);
-      // Never worse than the unmodified shape, whatever a heuristic did.
-      if (p.evaluate(p.original, uf) < p.evaluate(solution.labels, uf))
-        solution.labels = p.original;
-    }
     stats.timeLimitReached = stats.timeLimitReached || solution.timedOut;
     (solution.exact ? stats.exactPieces : stats.heuristicPieces)++;
     (solution.exact ? stats.exactFreeNodes : stats.heuristicFreeNodes) += p.size();

@@ -39,6 +39,23 @@ struct LabellingOptions
   double timeLimitSeconds = 60.0;
 };
 
+/// The budget of one solve: the deadline timeLimitSeconds from now; checks
+/// the options (std::invalid_argument).
+SearchBudget searchBudget(const LabellingOptions& options, const ProgressRange& progress);
+
+struct PieceLabelling
+{
+  std::vector<uint8_t> labels; // per free node of the piece
+  bool exact = false;          // found by exhaustive search
+  bool timedOut = false;
+};
+
+/// One piece, as solveLabelling solves each of its pieces: exhaustively when
+/// it has at most exactLimit free nodes, by local search otherwise; never
+/// worse than the piece's unmodified labelling. The black box that the nested
+/// simplification (NestedSearch.h) calls under constraints.
+PieceLabelling solvePiece(const Piece& p, const LabellingOptions& options, const SearchBudget& budget);
+
 /// With `previous` and `changed` (per node of g): a piece none of whose free
 /// nodes is marked in `changed` is not solved; its nodes take their labels
 /// from `previous`. (The bridge rounds use this: `changed` marks the nodes

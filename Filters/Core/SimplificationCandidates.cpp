@@ -82,49 +82,91 @@ void countClasses(const std::vector<uint8_t>& classes, CandidateStatistics& s)
 }
 } // namespace
 
-std::vector<uint8_t> inflationDeflationCandidates(const float* key, const GridDims& dims,
-  const std::vector<uint8_t>& shape, std::vector<uint8_t> kernel,
-  std::vector<uint8_t> neighbourhood, Connectivity connectivity, const ProgressRange& progress,
-  CandidateStatistics* statistics)
+std::vector<uint8_t> inflateKernel(const float* key, const GridDims& dims,
+  const std::vector<uint8_t>& shape, std::vector<uint8_t> seed, Connectivity connectivity,
+  const ProgressRange& progress, CandidateStatistics* statistics)
 {
   const size_t n = static_cast<size_t>(dims.voxelCount());
-  if (shape.size() != n || kernel.size() != n || neighbourhood.size() != n)
+  if (shape.size() != n || seed.size() != n)
     throw std::invalid_argument("candidate masks must cover the grid");
-  CandidateStatistics stats;
+  int64_t seedVoxels = 0;
   for (size_t i = 0; i < n; ++i)
   {
-    kernel[i] = kernel[i] && shape[i];
-    neighbourhood[i] = neighbourhood[i] || shape[i];
-    stats.shapeVoxels += shape[i] != 0;
-    stats.kernelSeedVoxels += kernel[i];
+    seed[i] = seed[i] && shape[i];
+    seedVoxels += seed[i];
   }
-  progress.update(0.02);
-  stats.growth = propagateFront(kernel, shape.data(), key, dims, connectivity,
-    FrontDirection::Grow, progress.sub(0.02, 0.4));
-  progress.update(0.4);
+  const FrontStatistics growth =
+    propagateFront(seed, shape.data(), key, dims, connectivity, FrontDirection::Grow, progress);
+  if (statistics)
+  {
+    statistics->kernelSeedVoxels = seedVoxels;
+    statistics->growth = growth;
+  }
+  return seed;
+}
 
+std::vector<uint8_t> deflateNeighbourhood(const float* key, const GridDims& dims,
+  const std::vector<uint8_t>& shape, std::vector<uint8_t> neighbourhood, Connectivity connectivity,
+  const ProgressRange& progress, CandidateStatistics* statistics)
+{
+  const size_t n = static_cast<size_t>(dims.voxelCount());
+  if (shape.size() != n || neighbourhood.size() != n)
+    throw std::invalid_argument("candidate masks must cover the grid");
+  for (size_t i = 0; i < n; ++i)
+    neighbourhood[i] = neighbourhood[i] || shape[i];
   keepComponentsWithShape(neighbourhood, shape, dims, connectivity);
   std::vector<uint8_t> shrinkable(n);
   for (size_t i = 0; i < n; ++i)
     shrinkable[i] = neighbourhood[i] && !shape[i];
-  stats.shrinking = propagateFront(neighbourhood, shrinkable.data(), key, dims, connectivity,
-    FrontDirection::Shrink, progress.sub(0.45, 0.9));
-  progress.update(0.9);
+  const FrontStatistics shrinking = propagateFront(neighbourhood, shrinkable.data(), key, dims,
+    connectivity, FrontDirection::Shrink, progress);
+  if (statistics)
+    statistics->shrinking = shrinking;
+  return neighbourhood;
+}
 
+std::vector<uint8_t> classifyCandidates(const std::vector<uint8_t>& shape,
+  const std::vector<uint8_t>& kernel, const std::vector<uint8_t>& neighbourhood,
+  const GridDims& dims, CandidateStatistics* statistics)
+{
+  const size_t n = static_cast<size_t>(dims.voxelCount());
   std::vector<uint8_t> classes(n);
+  int64_t shapeVoxels = 0;
   for (size_t i = 0; i < n; ++i)
   {
     VoxelClass c = VoxelClass::Neighbourhood;
-    if (kernel[i])
+    if (kernel[i] && shape[i])
       c = VoxelClass::Kernel;
     else if (shape[i])
       c = VoxelClass::Cut;
     else if (neighbourhood[i])
       c = VoxelClass::Fill;
     classes[i] = static_cast<uint8_t>(c);
+    shapeVoxels += shape[i] != 0;
   }
-  stats.discardedFillVoxels = discardDetachedFills(classes, dims);
-  countClasses(classes, stats);
+  const int64_t discarded = discardDetachedFills(classes, dims);
+  if (statistics)
+  {
+    statistics->shapeVoxels = shapeVoxels;
+    statistics->discardedFillVoxels = discarded;
+    countClasses(classes, *statistics);
+  }
+  return classes;
+}
+
+std::vector<uint8_t> inflationDeflationCandidates(const float* key, const GridDims& dims,
+  const std::vector<uint8_t>& shape, std::vector<uint8_t> kernel,
+  std::vector<uint8_t> neighbourhood, Connectivity connectivity, const ProgressRange& progress,
+  CandidateStatistics* statistics)
+{
+  CandidateStatistics stats;
+  kernel = inflateKernel(key, dims, shape, std::move(kernel), connectivity,
+    progress.sub(0.02, 0.4), &stats);
+  progress.update(0.4);
+  neighbourhood = deflateNeighbourhood(key, dims, shape, std::move(neighbourhood), connectivity,
+    progress.sub(0.45, 0.9), &stats);
+  progress.update(0.9);
+  std::vector<uint8_t> classes = classifyCandidates(shape, kernel, neighbourhood, dims, &stats);
   progress.update(1.0);
   if (statistics)
     *statistics = stats;

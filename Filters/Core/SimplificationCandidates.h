@@ -57,6 +57,23 @@ std::vector<uint8_t> inflationDeflationCandidates(const float* key, const GridDi
   std::vector<uint8_t> neighbourhood, Connectivity connectivity, const ProgressRange& progress,
   CandidateStatistics* statistics = nullptr);
 
+/// The two halves of inflationDeflationCandidates, for the nested shapes
+/// (thesis 4.4.3), whose per-shape kernels grow from the previous shape's and
+/// whose neighbourhoods shrink from the next shape's. inflateKernel: the seed
+/// (intersected with the shape) after growth. deflateNeighbourhood: the
+/// neighbourhood (united with the shape, components without shape voxels
+/// dropped) after shrinking. classifyCandidates: the classes (kernel, cut,
+/// fill, neighbourhood), fill voxels that touch no shape voxel dropped.
+std::vector<uint8_t> inflateKernel(const float* key, const GridDims& dims,
+  const std::vector<uint8_t>& shape, std::vector<uint8_t> seed, Connectivity connectivity,
+  const ProgressRange& progress, CandidateStatistics* statistics = nullptr);
+std::vector<uint8_t> deflateNeighbourhood(const float* key, const GridDims& dims,
+  const std::vector<uint8_t>& shape, std::vector<uint8_t> neighbourhood, Connectivity connectivity,
+  const ProgressRange& progress, CandidateStatistics* statistics = nullptr);
+std::vector<uint8_t> classifyCandidates(const std::vector<uint8_t>& shape,
+  const std::vector<uint8_t>& kernel, const std::vector<uint8_t>& neighbourhood,
+  const GridDims& dims, CandidateStatistics* statistics = nullptr);
+
 /// Morphological candidates (thesis 2.7.2): cuts = shape minus its opening,
 /// fills = closing minus shape, with a ball of radius r (world units).
 std::vector<uint8_t> morphologicalCandidates(const std::vector<uint8_t>& shape,

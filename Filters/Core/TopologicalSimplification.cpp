@@ -26,9 +26,8 @@ std::string text(double value)
   return s.str();
 }
 
-// The labelling, then bridge refinement rounds: carve bridges from the
-// rejected fills, rebuild the graph, solve again, and keep the better of the
-// new solution and the previous one carried over.
+} // namespace
+
 LabellingResult solveWithBridges(TopologyGraph& graph, std::vector<uint8_t>& classes,
   const GridDims& dims, const SimplificationParameters& p, const GeometricCost& cost,
   SimplificationResult& r, const ProgressRange& progress)
@@ -86,7 +85,6 @@ LabellingResult solveWithBridges(TopologyGraph& graph, std::vector<uint8_t>& cla
   }
   return solution;
 }
-} // namespace
 
 SimplificationResult simplifyTopology(const float* intensity, const GridDims& dims,
   const double spacing[3], const SimplificationParameters& p, const uint8_t* kernelMask,

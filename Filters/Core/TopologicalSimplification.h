@@ -8,6 +8,7 @@
 #include "LabellingSolver.h"
 #include "Progress.h"
 #include "SimplificationCandidates.h"
+#include "TopologyGraph.h"
 
 #include <cstdint>
 #include <vector>
@@ -73,6 +74,15 @@ struct SimplificationResult
   LabellingStatistics solver;
   SimplificationTimings seconds;
 };
+
+/// The labelling of a candidate graph, then bridge refinement rounds: carve
+/// bridges from the rejected fills (classes and graph are updated), rebuild
+/// the graph, solve again, and keep the better of the new solution and the
+/// previous one carried over. Uses p.solver, p.bridgeRounds and
+/// p.connectivity; adds to r.seconds.solve, r.seconds.graph, r.bridgeVoxels.
+LabellingResult solveWithBridges(TopologyGraph& graph, std::vector<uint8_t>& classes,
+  const GridDims& dims, const SimplificationParameters& p, const GeometricCost& cost,
+  SimplificationResult& r, const ProgressRange& progress);
 
 /// `intensity` is the grayscale image. For CandidateMethod::Masks,
 /// `kernelMask` and `neighbourhoodMask` (nonzero = in) must be given; they

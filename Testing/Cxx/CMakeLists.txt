@@ -8,6 +8,7 @@ add_executable(TopoRootCoreTests
   TestCurveSkeleton.cpp
   TestFileSeries.cpp
   TestLabellingSolver.cpp
+  TestNestedSimplification.cpp
   TestRootArchitecture.cpp
   TestSimplification.cpp
   TestSimplePoint.cpp
