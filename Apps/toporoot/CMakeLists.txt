@@ -10,6 +10,7 @@ add_executable(toporoot
   DemoCommand.cxx
   HierarchyCommand.cxx
   JsonObject.cxx
+  NestedCommand.cxx
   PhantomCommand.cxx
   Pipeline.cxx
   ResultTable.cxx

@@ -15,6 +15,7 @@ int runBetti(const Arguments& args);
 int runDemo(const Arguments& args);
 int runFillHollow(const Arguments& args);
 int runHierarchy(const Arguments& args);
+int runNested(const Arguments& args);
 int runPhantom(const Arguments& args);
 int runSimplify(const Arguments& args);
 int runSkeleton(const Arguments& args);

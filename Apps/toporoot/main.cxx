@@ -22,6 +22,7 @@ const Command kCommands[] = {
   { "betti", "Betti numbers of a thresholded 3D image", toporootcli::runBetti },
   { "fill-hollow", "fill the hollow inside of stems and thick roots", toporootcli::runFillHollow },
   { "simplify", "remove islands, handles and cavities with the least change", toporootcli::runSimplify },
+  { "nested", "simplify nested shapes (level sets, layers, time series), kept nested", toporootcli::runNested },
   { "skeleton", "curve skeleton with radius of a binary segmentation", toporootcli::runSkeleton },
   { "hierarchy", "stem, nodal roots, laterals and traits from a skeleton", toporootcli::runHierarchy },
   { "analyze", "the whole analysis of one scan: segmentation to traits", toporootcli::runAnalyze },

@@ -190,7 +190,7 @@ NestedShapes nestedShapesFromIndex(
 
 GeometricCostType defaultNestedCost(const NestedShapes& shapes)
 {
-  return shapes.isLevelSets() ? GeometricCostType::GradientMagnitude : GeometricCostType::Unit;
+  return shapes.isLevelSets() ? GeometricCostType::IntensityDistance : GeometricCostType::Unit;
 }
 
 NestedCandidates computeNestedCandidates(const NestedShapes& shapes,

@@ -1,6 +1,7 @@
 vtk_module_add_module(TopoRoot::FiltersTopology
   CLASSES
     vtkBettiNumbers
+    vtkNestedTopologicalSimplification
     vtkTopologicalSimplification
   NOWRAP_CLASSES
     vtkTopoRootFieldData
