@@ -9,6 +9,7 @@ paraview_add_plugin(TopoRoot
     BettiNumbers.xml
     HollowStemFill.xml
     ImageStackReader.xml
+    NestedTopologicalSimplification.xml
     RootCycleBreaking.xml
     RootAnalysis.xml
     RootHierarchy.xml

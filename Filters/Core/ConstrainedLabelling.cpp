@@ -1,5 +1,6 @@
 #include "ConstrainedLabelling.h"
 
+#include "LocalSearch.h"
 #include "PieceDecomposition.h"
 
 #include <algorithm>
@@ -66,7 +67,8 @@ std::vector<uint8_t> ConstrainedLabelling::nodeLabels(const std::vector<uint8_t>
 }
 
 bool ConstrainedLabelling::solve(const std::vector<std::pair<int32_t, uint8_t>>& constraints,
-  const SearchBudget& budget, std::vector<uint8_t>& labels, Energy& energy) const
+  const SearchBudget& budget, std::vector<uint8_t>& labels, Energy& energy,
+  const std::vector<uint8_t>* start) const
 {
   const TopologyGraph& g = this->Graph;
   // Close the constraints under properness: for adjacent nodes of classes
@@ -186,7 +188,30 @@ bool ConstrainedLabelling::solve(const std::vector<std::pair<int32_t, uint8_t>>&
     std::vector<uint8_t> pieceLabels(static_cast<size_t>(size));
     for (int v = 0; v < size; ++v)
       pieceLabels[v] = static_cast<uint8_t>(std::max<int8_t>(0, fixedLabel[v]));
-    if (sub.size() > 0)
+    if (sub.size() > this->Options.exactLimit && start && this->Options.mode != SolverMode::Greedy)
+    {
+      // Near the earlier result: it is proper on the free nodes left (the
+      // closure made every node whose label the constraints bear on fixed).
+      std::vector<uint8_t> from(static_cast<size_t>(sub.size()));
+      for (int k = 0; k < sub.size(); ++k)
+        from[k] = (*start)[this->CandidateOfNode[piece.nodes[freeNodes[k]]]];
+      std::vector<int> focus;
+      for (const auto& [a, b] : piece.freeEdges)
+        for (const auto& [u, v] : { std::pair<int, int>(a, b), std::pair<int, int>(b, a) })
+          if (localOf[u] >= 0 && localOf[v] < 0)
+            focus.push_back(localOf[u]);
+      std::sort(focus.begin(), focus.end());
+      focus.erase(std::unique(focus.begin(), focus.end()), focus.end());
+      bool timedOut = false;
+      std::vector<uint8_t> improved =
+        improveLocally(sub, from, focus, this->Options.windowSize, budget, timedOut);
+      UnionFind uf;
+      if (sub.evaluate(sub.original, uf) < sub.evaluate(improved, uf))
+        improved = sub.original;
+      for (int k = 0; k < sub.size(); ++k)
+        pieceLabels[freeNodes[k]] = improved[k];
+    }
+    else if (sub.size() > 0)
     {
       const PieceLabelling solved = solvePiece(sub, this->Options, budget);
       this->ExactSolves += solved.exact;

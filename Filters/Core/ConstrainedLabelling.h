@@ -49,8 +49,15 @@ public:
   /// the constraints). Otherwise `labels` (per candidate) and `energy` (of
   /// the whole graph) are set. The deadline of `budget` is honoured as in
   /// solveLabelling; abort requests throw Aborted.
+  ///
+  /// `start`, if given, is an earlier result (per candidate) near which to
+  /// look: pieces too large to solve exactly are then re-optimised from it,
+  /// around their constrained nodes (improveLocally), instead of by a local
+  /// search over the whole piece from the unmodified labelling. Small pieces
+  /// are solved exactly either way.
   bool solve(const std::vector<std::pair<int32_t, uint8_t>>& constraints,
-    const SearchBudget& budget, std::vector<uint8_t>& labels, Energy& energy) const;
+    const SearchBudget& budget, std::vector<uint8_t>& labels, Energy& energy,
+    const std::vector<uint8_t>* start = nullptr) const;
 
   /// Per graph node, from per-candidate labels (kernel 1, neighbourhood 0).
   std::vector<uint8_t> nodeLabels(const std::vector<uint8_t>& candidateLabels) const;

@@ -242,6 +242,25 @@ bool groupMoves(PieceState& state, const Piece& p, const SearchBudget& budget, b
 
 } // namespace
 
+namespace
+{
+// The breadth-first ball of at most `size` free nodes around `centre`.
+// `mark` (one entry per free node) is scratch space: entries equal to centre
+// mean "in the ball".
+void ballAround(const Piece& p, int centre, int size, std::vector<int>& mark, std::vector<int>& ball)
+{
+  ball.assign(1, centre);
+  mark[centre] = centre;
+  for (size_t q = 0; q < ball.size() && static_cast<int>(ball.size()) < size; ++q)
+    for (int t : p.freeNeighbours[ball[q]])
+      if (mark[t] != centre && static_cast<int>(ball.size()) < size)
+      {
+        mark[t] = centre;
+        ball.push_back(t);
+      }
+}
+} // namespace
+
 std::vector<uint8_t> solveHeuristically(
   const Piece& p, int windowSize, const SearchBudget& budget, bool& timedOut)
 {
@@ -249,7 +268,7 @@ std::vector<uint8_t> solveHeuristically(
   PieceState state(p, p.original);
   const std::vector<int> order = p.cheapestFirst();
   descend(state, order, budget, timedOut);
-  std::vector<int> window, queueIndex(n, -1);
+  std::vector<int> window, mark(n, -1);
   for (bool improved = true; improved && !timedOut;)
   {
     improved = false;
@@ -260,16 +279,37 @@ std::vector<uint8_t> solveHeuristically(
     }
     for (int centre = 0; centre < n && !timedOut; ++centre)
     {
-      // Breadth-first ball of free nodes around the centre.
-      window.assign(1, centre);
-      queueIndex[centre] = centre;
-      for (size_t q = 0; q < window.size() && static_cast<int>(window.size()) < windowSize; ++q)
-        for (int t : p.freeNeighbours[window[q]])
-          if (queueIndex[t] != centre && static_cast<int>(window.size()) < windowSize)
-          {
-            queueIndex[t] = centre;
-            window.push_back(t);
-          }
+      ballAround(p, centre, windowSize, mark, window);
+      if (improveWindow(state, p, window, budget))
+      {
+        improved = true;
+        descend(state, order, budget, timedOut);
+      }
+      if (budget.exhausted())
+        timedOut = true;
+    }
+  }
+  return state.labels();
+}
+
+std::vector<uint8_t> improveLocally(const Piece& p, const std::vector<uint8_t>& start,
+  const std::vector<int>& focus, int windowSize, const SearchBudget& budget, bool& timedOut)
+{
+  PieceState state(p, start);
+  const std::vector<int> order = p.cheapestFirst();
+  descend(state, order, budget, timedOut);
+  std::vector<int> window, mark(p.size(), -1);
+  for (bool improved = true; improved && !timedOut;)
+  {
+    improved = false;
+    if (groupMoves(state, p, budget, timedOut))
+    {
+      improved = true;
+      descend(state, order, budget, timedOut);
+    }
+    for (size_t k = 0; k < focus.size() && !timedOut; ++k)
+    {
+      ballAround(p, focus[k], windowSize, mark, window);
       if (improveWindow(state, p, window, budget))
       {
         improved = true;

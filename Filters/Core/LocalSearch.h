@@ -27,6 +27,13 @@ bool descend(PieceState& state, const std::vector<int>& order, const SearchBudge
 std::vector<uint8_t> solveHeuristically(
   const Piece& p, int windowSize, const SearchBudget& budget, bool& timedOut);
 
+/// Re-optimisation near a change, for a large piece whose earlier solution
+/// is known: from `start` (a proper labelling), descent, group moves and
+/// exact windows around the free nodes of `focus` only, repeated while they
+/// help. The nested search's constrained solves use it (ConstrainedLabelling).
+std::vector<uint8_t> improveLocally(const Piece& p, const std::vector<uint8_t>& start,
+  const std::vector<int>& focus, int windowSize, const SearchBudget& budget, bool& timedOut);
+
 /// The greedy baseline (thesis 2.7.1): single flips while they help, cheapest nodes first.
 std::vector<uint8_t> solveGreedily(const Piece& p, const SearchBudget& budget, bool& timedOut);
 

@@ -180,7 +180,8 @@ private:
     std::vector<uint8_t> labels;
     Energy energy;
     ++this->Solves;
-    if (!this->P.shapes[i]->solve(s.constraints[i], this->shapeBudget(), labels, energy))
+    // s.labels[i] is still the labelling this state was derived from.
+    if (!this->P.shapes[i]->solve(s.constraints[i], this->shapeBudget(), labels, energy, s.labels[i].get()))
       return false;
     s.labels[i] = std::make_shared<const std::vector<uint8_t>>(std::move(labels));
     s.shapeEnergy[i] = energy;
@@ -189,7 +190,6 @@ private:
 
   std::vector<std::pair<int, size_t>> conflicts(const State& s) const
   {
-    std::vector<std::vector<uint8_t>> labels;
     std::vector<std::pair<int, size_t>> out;
     for (size_t i = 0; i + 1 < this->shapeCount(); ++i)
     {

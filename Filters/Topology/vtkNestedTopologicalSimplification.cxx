@@ -139,6 +139,7 @@ void vtkNestedTopologicalSimplification::PrintSelf(ostream& os, vtkIndent indent
   os << indent << "Strategy: " << toporoot::nestedStrategyName(strategyOf(this->Strategy)) << "\n";
   os << indent << "BeamWidth: " << this->BeamWidth << "\n";
   os << indent << "TimeLimit: " << this->TimeLimit << "\n";
+  os << indent << "ConflictChoice: " << this->ConflictChoice << "\n";
   os << indent << "GeometricCost: " << this->GeometricCost << "\n";
   os << indent << "Connectivity: " << this->Connectivity << "\n";
   os << indent << "ExactLimit: " << this->ExactLimit << "\n";
@@ -326,6 +327,8 @@ int vtkNestedTopologicalSimplification::RequestData(
   p.search.strategy = strategyOf(this->Strategy);
   p.search.beamWidth = this->BeamWidth;
   p.search.timeLimitSeconds = this->TimeLimit;
+  p.search.conflictChoice = this->ConflictChoice == 1 ? toporoot::ConflictChoice::SmallestDifference
+                                                      : toporoot::ConflictChoice::LargestDifference;
   if (!(this->TimeLimit >= 0))
   {
     vtkErrorMacro(<< "TimeLimit must not be negative.");
@@ -428,6 +431,7 @@ int vtkNestedTopologicalSimplification::RequestData(
     F::SetString(fd, "Strategy", toporoot::nestedStrategyName(p.search.strategy));
     F::SetIntegers(fd, "BeamWidth", { this->BeamWidth });
     F::SetNumber(fd, "TimeLimit", this->TimeLimit);
+    F::SetIntegers(fd, "ConflictChoice", { this->ConflictChoice });
     F::SetString(fd, "GeometricCostType", toporoot::geometricCostName(p.cost));
     F::SetIntegers(fd, "Connectivity", { this->Connectivity });
     F::SetIntegers(fd, "ExactLimit", { this->ExactLimit });

@@ -121,6 +121,15 @@ public:
   ///@}
 
   ///@{
+  /// The conflict a search state is split on (thesis 4.5.2): 0 (default) the
+  /// one whose two resolutions differ most in label flips, 1 the one where
+  /// they differ least (the thesis' text and rationale disagree; see
+  /// NestedSearch.h). Changes the search order only.
+  vtkSetClampMacro(ConflictChoice, int, 0, 1);
+  vtkGetMacro(ConflictChoice, int);
+  ///@}
+
+  ///@{
   /// Cost of changing a voxel of a shape: AUTOMATIC_COST (default),
   /// UNIT_COST, INTENSITY_COST (|I - level|; signed distance for masks) or
   /// GRADIENT_COST (|grad I|).
@@ -161,6 +170,7 @@ protected:
   int Strategy = BEAM;
   int BeamWidth = 1;
   double TimeLimit = 600.0;
+  int ConflictChoice = 0;
   int GeometricCost = AUTOMATIC_COST;
   int Connectivity = 26;
   int ExactLimit = 20;

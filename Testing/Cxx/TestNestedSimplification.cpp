@@ -214,6 +214,60 @@ TEST(NestedSimplification, ConstrainedSolveEqualsBruteForce)
   EXPECT_GT(infeasible, 0); // some random constraints contradict properness
 }
 
+// The warm-started re-optimisation of large pieces (every piece large here:
+// exactLimit 0): the result is proper, meets the constraints, and its energy
+// is what the whole graph says.
+TEST(NestedSimplification, WarmStartedConstrainedSolveIsValid)
+{
+  const GridDims d{ 24, 24, 24 };
+  int feasible = 0;
+  for (unsigned seed = 1; seed <= 6; ++seed)
+  {
+    const std::vector<float> image = noisyImage(d, seed, 60, 0.5);
+    std::vector<uint8_t> shape(image.size()), seedMask(image.size()), all(image.size(), 1);
+    int64_t brightest = 0;
+    for (size_t v = 0; v < image.size(); ++v)
+    {
+      shape[v] = image[v] >= 0.55f;
+      if (image[v] > image[brightest])
+        brightest = static_cast<int64_t>(v);
+    }
+    seedMask[brightest] = 1;
+    const std::vector<uint8_t> classes = inflationDeflationCandidates(
+      image.data(), d, shape, seedMask, all, Connectivity::TwentySix, ProgressRange(nullptr, 0, 1));
+    const GeometricCost cost(GeometricCostType::IntensityDistance, image.data(), d, kUnitSpacing, 0.55);
+    LabellingOptions options;
+    options.exactLimit = 0;
+    const ConstrainedLabelling solver(
+      buildTopologyGraph(classes, d, Connectivity::TwentySix, cost, ProgressRange(nullptr, 0, 1)), options,
+      ProgressRange(nullptr, 0, 1));
+    const int m = solver.candidateCount();
+    ASSERT_GT(m, 20);
+    std::mt19937 rng(seed);
+    for (int trial = 0; trial < 10; ++trial)
+    {
+      std::vector<std::pair<int32_t, uint8_t>> constraints;
+      for (int k = 0; k < 3; ++k)
+        constraints.push_back({ static_cast<int32_t>(rng() % m), static_cast<uint8_t>(rng() % 2) });
+      std::sort(constraints.begin(), constraints.end());
+      constraints.erase(std::unique(constraints.begin(), constraints.end(),
+        [](const auto& a, const auto& b) { return a.first == b.first; }), constraints.end());
+      std::vector<uint8_t> labels;
+      Energy energy;
+      if (!solver.solve(constraints, searchBudget(options, ProgressRange(nullptr, 0, 1)), labels, energy,
+            &solver.unconstrainedLabels()))
+        continue;
+      ++feasible;
+      for (const auto& [c, l] : constraints)
+        ASSERT_EQ(labels[c], l);
+      const std::vector<uint8_t> nodes = solver.nodeLabels(labels);
+      ASSERT_TRUE(isProper(solver.graph(), nodes));
+      EXPECT_TRUE(sameEnergy(evaluateLabelling(solver.graph(), nodes).energy, energy));
+    }
+  }
+  EXPECT_GE(feasible, 20);
+}
+
 // Small sequences (at most 12 candidates in all): the optimal search equals
 // exhaustive search over conflict-free labellings (Proposition 4 with an
 // exact black box), beam search with a wide beam equals it too, and every

@@ -58,6 +58,7 @@ os.rmdir(folder)
 # Every property of every proxy is documented (the GUI's tooltips).
 for group, name in (("sources", "TopoRootImageStackReader"), ("sources", "TopoRootRootPhantom"),
                     ("filters", "TopoRootRootAnalysis"), ("filters", "TopoRootTopologicalSimplification"),
+                    ("filters", "TopoRootNestedTopologicalSimplification"),
                     ("filters", "TopoRootRootSkeleton"), ("filters", "TopoRootRootHierarchy"),
                     ("filters", "TopoRootRootTraits"), ("writers", "TopoRootRSMLWriter")):
     p = pxm.GetPrototypeProxy(group, name)
@@ -70,6 +71,7 @@ for group, name in (("sources", "TopoRootImageStackReader"), ("sources", "TopoRo
             check(doc is not None and doc.GetDescription(), "%s.%s has a tooltip" % (name, it.GetKey()))
         it.Next()
 for name, label in (("TopoRootTopologicalSimplification", "TopoRoot Topological Simplification"),
+                    ("TopoRootNestedTopologicalSimplification", "TopoRoot Nested Topological Simplification"),
                     ("TopoRootHollowStemFill", "TopoRoot Hollow Stem Fill"),
                     ("TopoRootRootSkeleton", "TopoRoot Root Skeleton"),
                     ("TopoRootRootCycleBreaking", "TopoRoot Root Cycle Breaking"),
@@ -138,6 +140,26 @@ def run_generated():
     table = servermanager.Fetch(betti)
     values = [table.GetValueByName(0, c).ToInt() for c in ("Beta0", "Beta1", "Beta2")]
     check(values == [1, 1, 0], "torus Betti numbers (6-connected) are 1 1 0, got %s" % values)
+
+    # Two nested tori (the outer one thicker) as level sets 0.5 and 1.5 of
+    # one image: both handles go, the shapes stay nested, the table has a
+    # row per shape and the total.
+    rings = programmable_image(
+        "(((numpy.hypot(x - 19.5, y - 19.5) - 12) ** 2 + (z - 7.5) ** 2 <= 4.5 ** 2).astype(numpy.float32)"
+        " + ((numpy.hypot(x - 19.5, y - 19.5) - 12) ** 2 + (z - 7.5) ** 2 <= 2.5 ** 2))",
+        "Rings", (40, 40, 16))
+    nested = TopoRootNestedTopologicalSimplification(Input=rings)  # noqa: F821
+    nested.Scalars = ["POINTS", "Rings"]
+    nested.Levels = [0.5, 1.5]
+    nested.GeometricCost = 0
+    nested.UpdatePipeline()
+    table = servermanager.Fetch(nested, idx=1)
+    check(table.GetNumberOfRows() == 3, "nested table: two shapes and the total")
+    after = [table.GetValueByName(r, "b1_after").ToInt() for r in range(2)]
+    before = [table.GetValueByName(r, "b1_before").ToInt() for r in range(2)]
+    check(before == [1, 1] and after == [0, 0], "nested tori lose their handles (%s -> %s)" % (before, after))
+    index = servermanager.Fetch(nested, idx=0).GetPointData().GetArray("NestingIndex")
+    check(index is not None and index.GetRange() == (0.0, 2.0), "nesting index output")
 
     # A grayscale tube (wall 100) with a dark core (40) closed by caps at 60,
     # and beside it a bar (100) joined to the wall by a dim connector (60):
