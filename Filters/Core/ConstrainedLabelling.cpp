@@ -4,6 +4,7 @@
 #include "PieceDecomposition.h"
 
 #include <algorithm>
+#include <string>
 #include <stdexcept>
 
 namespace toporoot
@@ -64,6 +65,102 @@ std::vector<uint8_t> ConstrainedLabelling::nodeLabels(const std::vector<uint8_t>
   for (size_t c = 0; c < this->Candidates.size(); ++c)
     labels[this->Candidates[c]] = candidateLabels[c];
   return labels;
+}
+
+std::pair<std::vector<uint8_t>, Energy> ConstrainedLabelling::solvePieceUnder(int32_t p,
+  const std::vector<int8_t>& forced, const SearchBudget& budget, const std::vector<uint8_t>* start) const
+{
+  const Piece& piece = this->Pieces[p];
+  const int size = piece.size();
+  // Local ids 0..size-1 are the piece's free nodes, then its fixed groups;
+  // constrained free nodes join the fixed groups they touch at their label.
+  std::vector<int8_t> fixedLabel(static_cast<size_t>(piece.vertexCount()), -1);
+  for (int v = 0; v < size; ++v)
+    fixedLabel[v] = forced[this->CandidateOfNode[piece.nodes[v]]];
+  for (int v = size; v < size + piece.fixedOnes; ++v)
+    fixedLabel[v] = 1;
+  for (int v = size + piece.fixedOnes; v < piece.vertexCount(); ++v)
+    fixedLabel[v] = 0;
+  UnionFind groups(static_cast<size_t>(piece.vertexCount()));
+  auto joinFixed = [&](int a, int b) {
+    if (fixedLabel[a] >= 0 && fixedLabel[a] == fixedLabel[b])
+      groups.unite(a, b);
+  };
+  for (const auto& [a, b] : piece.freeEdges)
+    joinFixed(a, b);
+  for (const auto& [a, b] : piece.oneEdges)
+    joinFixed(a, b);
+  for (const auto& [a, b] : piece.zeroEdges)
+    joinFixed(a, b);
+
+  std::vector<int> localOf(static_cast<size_t>(piece.vertexCount()), -1), freeNodes;
+  for (int v = 0; v < size; ++v)
+    if (fixedLabel[v] < 0)
+    {
+      localOf[v] = static_cast<int>(freeNodes.size());
+      freeNodes.push_back(v);
+    }
+  PieceBuilder builder(static_cast<int>(freeNodes.size()));
+  for (size_t k = 0; k < freeNodes.size(); ++k)
+  {
+    const int v = freeNodes[k];
+    builder.setNode(static_cast<int>(k), piece.nodes[v], piece.original[v], piece.rank[v],
+      piece.euler[v], piece.cost[v]);
+  }
+  auto link = [&](int a, int b) { // a free in the sub-piece
+    if (localOf[b] >= 0)
+      builder.linkFree(localOf[a], localOf[b]);
+    else
+      builder.linkFixed(localOf[a], static_cast<int64_t>(groups.find(b)),
+        static_cast<uint8_t>(fixedLabel[b]));
+  };
+  for (const auto& [a, b] : piece.freeEdges)
+  {
+    if (localOf[a] >= 0)
+      link(a, b);
+    if (localOf[b] >= 0)
+      link(b, a);
+  }
+  for (const auto& edges : { &piece.oneEdges, &piece.zeroEdges })
+    for (const auto& [a, b] : *edges)
+      if (localOf[a] >= 0)
+        link(a, b);
+  const Piece sub = builder.build();
+  std::vector<uint8_t> pieceLabels(static_cast<size_t>(size));
+  for (int v = 0; v < size; ++v)
+    pieceLabels[v] = static_cast<uint8_t>(std::max<int8_t>(0, fixedLabel[v]));
+  if (sub.size() > this->Options.exactLimit && start && this->Options.mode != SolverMode::Greedy)
+  {
+    // Near the earlier result: it is proper on the free nodes left (the
+    // closure made every node whose label the constraints bear on fixed).
+    std::vector<uint8_t> from(static_cast<size_t>(sub.size()));
+    for (int k = 0; k < sub.size(); ++k)
+      from[k] = (*start)[this->CandidateOfNode[piece.nodes[freeNodes[k]]]];
+    std::vector<int> focus;
+    for (const auto& [a, b] : piece.freeEdges)
+      for (const auto& [u, v] : { std::pair<int, int>(a, b), std::pair<int, int>(b, a) })
+        if (localOf[u] >= 0 && localOf[v] < 0)
+          focus.push_back(localOf[u]);
+    std::sort(focus.begin(), focus.end());
+    focus.erase(std::unique(focus.begin(), focus.end()), focus.end());
+    bool timedOut = false;
+    std::vector<uint8_t> improved =
+      improveLocally(sub, from, focus, this->Options.windowSize, budget, timedOut);
+    UnionFind uf;
+    if (sub.evaluate(sub.original, uf) < sub.evaluate(improved, uf))
+      improved = sub.original;
+    for (int k = 0; k < sub.size(); ++k)
+      pieceLabels[freeNodes[k]] = improved[k];
+  }
+  else if (sub.size() > 0)
+  {
+    const PieceLabelling solved = solvePiece(sub, this->Options, budget);
+    this->ExactSolves += solved.exact;
+    for (int k = 0; k < sub.size(); ++k)
+      pieceLabels[freeNodes[k]] = solved.labels[k];
+  }
+  ++this->Solves;
+  return { pieceLabels, this->pieceEnergy(p, pieceLabels) };
 }
 
 bool ConstrainedLabelling::solve(const std::vector<std::pair<int32_t, uint8_t>>& constraints,
@@ -130,98 +227,31 @@ bool ConstrainedLabelling::solve(const std::vector<std::pair<int32_t, uint8_t>>&
   {
     budget.progress.checkAbort();
     const Piece& piece = this->Pieces[p];
-    const int size = piece.size();
-    // Local ids 0..size-1 are the piece's free nodes, then its fixed groups;
-    // constrained free nodes join the fixed groups they touch at their label.
-    std::vector<int8_t> fixedLabel(static_cast<size_t>(piece.vertexCount()), -1);
-    for (int v = 0; v < size; ++v)
-      fixedLabel[v] = forced[this->CandidateOfNode[piece.nodes[v]]];
-    for (int v = size; v < size + piece.fixedOnes; ++v)
-      fixedLabel[v] = 1;
-    for (int v = size + piece.fixedOnes; v < piece.vertexCount(); ++v)
-      fixedLabel[v] = 0;
-    UnionFind groups(static_cast<size_t>(piece.vertexCount()));
-    auto joinFixed = [&](int a, int b) {
-      if (fixedLabel[a] >= 0 && fixedLabel[a] == fixedLabel[b])
-        groups.unite(a, b);
-    };
-    for (const auto& [a, b] : piece.freeEdges)
-      joinFixed(a, b);
-    for (const auto& [a, b] : piece.oneEdges)
-      joinFixed(a, b);
-    for (const auto& [a, b] : piece.zeroEdges)
-      joinFixed(a, b);
-
-    std::vector<int> localOf(static_cast<size_t>(piece.vertexCount()), -1), freeNodes;
-    for (int v = 0; v < size; ++v)
-      if (fixedLabel[v] < 0)
+    // The same piece under the same constraints recurs across search states:
+    // solved once, then remembered.
+    std::string key(reinterpret_cast<const char*>(&p), sizeof p);
+    for (int v = 0; v < piece.size(); ++v)
+    {
+      const int8_t f = forced[this->CandidateOfNode[piece.nodes[v]]];
+      if (f >= 0)
       {
-        localOf[v] = static_cast<int>(freeNodes.size());
-        freeNodes.push_back(v);
+        key.append(reinterpret_cast<const char*>(&v), sizeof v);
+        key.push_back(static_cast<char>(f));
       }
-    PieceBuilder builder(static_cast<int>(freeNodes.size()));
-    for (size_t k = 0; k < freeNodes.size(); ++k)
-    {
-      const int v = freeNodes[k];
-      builder.setNode(static_cast<int>(k), piece.nodes[v], piece.original[v], piece.rank[v],
-        piece.euler[v], piece.cost[v]);
     }
-    auto link = [&](int a, int b) { // a free in the sub-piece
-      if (localOf[b] >= 0)
-        builder.linkFree(localOf[a], localOf[b]);
-      else
-        builder.linkFixed(localOf[a], static_cast<int64_t>(groups.find(b)),
-          static_cast<uint8_t>(fixedLabel[b]));
-    };
-    for (const auto& [a, b] : piece.freeEdges)
+    auto cached = this->Cache.find(key);
+    if (cached == this->Cache.end())
     {
-      if (localOf[a] >= 0)
-        link(a, b);
-      if (localOf[b] >= 0)
-        link(b, a);
+      if (this->Cache.size() >= kCacheEntries)
+        this->Cache.clear();
+      cached = this->Cache.emplace(std::move(key), this->solvePieceUnder(p, forced, budget, start)).first;
     }
-    for (const auto& edges : { &piece.oneEdges, &piece.zeroEdges })
-      for (const auto& [a, b] : *edges)
-        if (localOf[a] >= 0)
-          link(a, b);
-    const Piece sub = builder.build();
-    std::vector<uint8_t> pieceLabels(static_cast<size_t>(size));
-    for (int v = 0; v < size; ++v)
-      pieceLabels[v] = static_cast<uint8_t>(std::max<int8_t>(0, fixedLabel[v]));
-    if (sub.size() > this->Options.exactLimit && start && this->Options.mode != SolverMode::Greedy)
-    {
-      // Near the earlier result: it is proper on the free nodes left (the
-      // closure made every node whose label the constraints bear on fixed).
-      std::vector<uint8_t> from(static_cast<size_t>(sub.size()));
-      for (int k = 0; k < sub.size(); ++k)
-        from[k] = (*start)[this->CandidateOfNode[piece.nodes[freeNodes[k]]]];
-      std::vector<int> focus;
-      for (const auto& [a, b] : piece.freeEdges)
-        for (const auto& [u, v] : { std::pair<int, int>(a, b), std::pair<int, int>(b, a) })
-          if (localOf[u] >= 0 && localOf[v] < 0)
-            focus.push_back(localOf[u]);
-      std::sort(focus.begin(), focus.end());
-      focus.erase(std::unique(focus.begin(), focus.end()), focus.end());
-      bool timedOut = false;
-      std::vector<uint8_t> improved =
-        improveLocally(sub, from, focus, this->Options.windowSize, budget, timedOut);
-      UnionFind uf;
-      if (sub.evaluate(sub.original, uf) < sub.evaluate(improved, uf))
-        improved = sub.original;
-      for (int k = 0; k < sub.size(); ++k)
-        pieceLabels[freeNodes[k]] = improved[k];
-    }
-    else if (sub.size() > 0)
-    {
-      const PieceLabelling solved = solvePiece(sub, this->Options, budget);
-      this->ExactSolves += solved.exact;
-      for (int k = 0; k < sub.size(); ++k)
-        pieceLabels[freeNodes[k]] = solved.labels[k];
-    }
-    ++this->Solves;
-    for (int v = 0; v < size; ++v)
+    else
+      ++this->CacheHits;
+    const std::vector<uint8_t>& pieceLabels = cached->second.first;
+    for (int v = 0; v < piece.size(); ++v)
       labels[this->CandidateOfNode[piece.nodes[v]]] = pieceLabels[v];
-    pieceEnergies[p] = this->pieceEnergy(p, pieceLabels);
+    pieceEnergies[p] = cached->second.second;
   }
 
   // Whole-graph energy = sum of the pieces' + a constant (the decomposition's

@@ -15,6 +15,8 @@
 #include "TopologyGraph.h"
 
 #include <cstdint>
+#include <string>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -66,9 +68,17 @@ public:
   /// solved exactly.
   int64_t constrainedSolves() const { return this->Solves; }
   int64_t exactConstrainedSolves() const { return this->ExactSolves; }
+  /// Pieces whose constraints had been met before: their result was reused.
+  int64_t cacheHits() const { return this->CacheHits; }
 
 private:
   Energy pieceEnergy(int32_t piece, const std::vector<uint8_t>& pieceLabels) const;
+  /// Piece p with the candidates `forced` (-1 free, 0, 1) fixed: its labels
+  /// (per free node of the piece) and local energy.
+  std::pair<std::vector<uint8_t>, Energy> solvePieceUnder(int32_t p, const std::vector<int8_t>& forced,
+    const SearchBudget& budget, const std::vector<uint8_t>* start) const;
+
+  static constexpr size_t kCacheEntries = 1 << 16;
 
   TopologyGraph Graph;
   LabellingOptions Options;
@@ -82,6 +92,9 @@ private:
   Energy UnconstrainedEnergy;
   mutable int64_t Solves = 0;
   mutable int64_t ExactSolves = 0;
+  mutable int64_t CacheHits = 0;
+  // (piece, its constrained nodes and labels) -> (labels, local energy)
+  mutable std::unordered_map<std::string, std::pair<std::vector<uint8_t>, Energy>> Cache;
 };
 
 } // namespace toporoot

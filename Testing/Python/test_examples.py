@@ -21,6 +21,14 @@ class ExamplesTest(unittest.TestCase):
         out = self.run_example("betti_of_image.py", require_data("volumes", "ironProt.vtk"), "128")
         self.assertIn("Beta0 = 19", out)
 
+    def test_nested_level_sets(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            out = self.run_example("nested_level_sets.py", require_data("volumes", "HeadMRVolume.mhd"),
+                                   "50", "80", "110", os.path.join(tmp, "nest.vti"))
+            self.assertIn("shape 1: Betti 91/109/3 -> 1/0/0", out)
+            self.assertIn("shape total: Betti 195/715/262 ->", out)
+            self.assertTrue(os.path.exists(os.path.join(tmp, "nest.vti")))
+
     def test_root_pipeline(self):
         with tempfile.TemporaryDirectory() as tmp:
             prefix = os.path.join(tmp, "iron")
