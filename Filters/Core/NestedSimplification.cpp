@@ -64,13 +64,30 @@ public:
       this->Pointer = s.intensity;
       return;
     }
+    // Beyond the grid is background, but only across axes that have more
+    // than one voxel: a 2D image (one voxel thick) must not make every voxel
+    // one step from the background.
     const std::vector<float> inside =
-      squaredDistanceTransform(shape.data(), s.dims, s.spacing, false, true);
+      squaredDistanceTransform(shape.data(), s.dims, s.spacing, false, false);
     const std::vector<float> outside =
       squaredDistanceTransform(shape.data(), s.dims, s.spacing, true, false);
+    const GridDims& d = s.dims;
+    const int64_t extent[3] = { d.nx, d.ny, d.nz };
     this->Own.resize(shape.size());
     for (size_t v = 0; v < shape.size(); ++v)
-      this->Own[v] = shape[v] ? std::sqrt(inside[v]) : -std::sqrt(outside[v]);
+    {
+      if (!shape[v])
+      {
+        this->Own[v] = -std::sqrt(outside[v]);
+        continue;
+      }
+      double depth = std::sqrt(static_cast<double>(inside[v]));
+      const std::array<int64_t, 3> c = d.coordinates(static_cast<int64_t>(v));
+      for (int a = 0; a < 3; ++a)
+        if (extent[a] > 1)
+          depth = std::min(depth, s.spacing[a] * static_cast<double>(std::min(c[a] + 1, extent[a] - c[a])));
+      this->Own[v] = static_cast<float>(depth);
+    }
     this->Pointer = this->Own.data();
   }
   const float* data() const { return this->Pointer; }

@@ -514,6 +514,49 @@ TEST(NestedSimplification, IslandBridgedOutsideTheNextShapeStaysNested)
   expectNestedAndSimple({ inner, outer }, d);
 }
 
+// The same two situations in 2D (a grid one voxel thick: the shapes are
+// unions of closed squares, 8-connected, the background 4-connected).
+TEST(NestedSimplification, TwoDimensionalCasesStayNested)
+{
+  {
+    const GridDims d{ 40, 40, 1 };
+    const double pi = std::acos(-1.0);
+    auto annulus = [&](double inner, double outer, double thinAt, double thinOuter) {
+      std::vector<uint8_t> m(static_cast<size_t>(d.voxelCount()));
+      for (int64_t y = 0; y < d.ny; ++y)
+        for (int64_t x = 0; x < d.nx; ++x)
+        {
+          const double a = std::atan2(y - 19.5, x - 19.5), r = std::hypot(x - 19.5, y - 19.5);
+          const bool thin = std::abs(std::remainder(a - thinAt, 2 * pi)) < 0.3;
+          m[d.index(x, y, 0)] = r >= inner && r <= (thin ? thinOuter : outer);
+        }
+      return m;
+    };
+    // A ring with a narrow spot at angle 0 inside a thicker ring narrow at pi.
+    const std::vector<uint8_t> inner = annulus(7, 13, 0, 8);
+    const std::vector<uint8_t> outer = annulus(6, 16, pi, 13.5);
+    ASSERT_EQ(outside(inner, outer), 0);
+    ASSERT_EQ(computeBettiNumbers(inner.data(), d, Connectivity::TwentySix).b1, 1);
+    const auto alone = independently({ inner, outer }, d);
+    EXPECT_GT(outside(alone[0], alone[1]), 0);
+    expectNestedAndSimple({ inner, outer }, d);
+  }
+  {
+    const GridDims d{ 30, 16, 1 };
+    shapes::BinaryVolume innerV(d), outerV(d);
+    innerV.box(3, 5, 0, 13, 10, 0);
+    innerV.box(15, 5, 0, 25, 10, 0);
+    outerV.voxels = innerV.voxels;
+    outerV.box(3, 12, 0, 25, 13, 0);
+    outerV.box(3, 10, 0, 4, 12, 0);
+    outerV.box(24, 10, 0, 25, 12, 0);
+    ASSERT_EQ(computeBettiNumbers(innerV.data(), d, Connectivity::TwentySix).b0, 2);
+    const auto alone = independently({ innerV.voxels, outerV.voxels }, d);
+    EXPECT_GT(outside(alone[0], alone[1]), 0);
+    expectNestedAndSimple({ innerV.voxels, outerV.voxels }, d);
+  }
+}
+
 TEST(NestedSimplification, BadInputIsRefusedWithAReason)
 {
   const GridDims d{ 6, 6, 6 };
