@@ -26,6 +26,7 @@ import numpy
 from vtkmodules.util import numpy_support
 
 import toporoot
+from vtkmodules.vtkCommonDataModel import vtkImageData
 
 # (label, strategy, beam width, conflict choice)
 STRATEGIES = [("beam B=1", 0, 1, 0), ("beam B=1, smallest-difference split", 0, 1, 1),
@@ -54,15 +55,21 @@ def betti_total(table, suffix):
                    for k in range(3)))
 
 
-def alone_violations(image, levels, time_limit):
-    """Voxels of shape i outside shape i+1 when each level is simplified alone."""
+def alone_violations(image, levels, time_limit, extra):
+    """Voxels of shape i outside shape i+1 when each level is simplified alone,
+    with the sequence's kernel and neighbourhood (by default one brightest
+    voxel and the whole grid)."""
     values = as_array(image)
     kernel = numpy.zeros(values.shape, numpy.uint8)
     kernel[numpy.unravel_index(numpy.argmax(values), values.shape)] = 1
-    from vtkmodules.vtkCommonDataModel import vtkImageData
+    if extra.get("UseKernelThreshold"):
+        kernel = (values >= extra["KernelThreshold"]).astype(numpy.uint8)
+    everything = numpy.ones(values.shape, numpy.uint8)
+    if extra.get("UseNeighbourhoodThreshold"):
+        everything = (values >= extra["NeighbourhoodThreshold"]).astype(numpy.uint8)
     work = vtkImageData()
     work.DeepCopy(image)
-    for name, mask in (("kernel", kernel), ("all", numpy.ones(values.shape, numpy.uint8))):
+    for name, mask in (("kernel", kernel), ("all", everything)):
         a = numpy_support.numpy_to_vtk(numpy.ascontiguousarray(mask.transpose(2, 1, 0)).ravel(), deep=True)
         a.SetName(name)
         work.GetPointData().AddArray(a)
@@ -102,18 +109,21 @@ def run(image, levels, strategy, width, choice, time_limit, extra):
 
 
 def phantom_series(steps):
-    """A synthetic root system (one whorl of nodal roots with laterals) as a
-    signed distance with noise; shape t = {D >= -(steps - t) * h / 2}: the
-    roots thicken by half a voxel per time step."""
+    """A synthetic root system (one whorl of 6 nodal roots 3-4 cm long, with
+    laterals; 0.05 cm voxels) as a signed distance with noise of amplitude
+    0.06 cm; shape t = {D >= -(steps - t + 1) * h / 2}: the roots thicken by
+    half a voxel per time step, the noise making every shape porous."""
     p = toporoot.vtkRootPhantomSource()
     p.SetWhorls(1)
-    p.SetNodalRoots(8)
+    p.SetNodalRoots(6)
     p.SetMaximumLevel(2)
-    p.SetNoise(0.02)
+    p.SetNodalLengthRange(3, 4)
+    p.SetNoise(0.06)
     p.Update()
-    image = p.GetOutput(0)
+    image = vtkImageData()
+    image.DeepCopy(p.GetOutput(0))
     h = image.GetSpacing()[0]
-    return image, [-(steps - t) * h / 2 for t in range(1, steps + 1)]
+    return image, [-(steps - t + 1) * h / 2 for t in range(1, steps + 1)]
 
 
 def main():
@@ -140,8 +150,9 @@ def main():
         sequences.append(("CT root crown 4 levels", read(crown), (13, 15, 17, 19),
                           dict(UseKernelThreshold=True, KernelThreshold=19,
                                UseNeighbourhoodThreshold=True, NeighbourhoodThreshold=11)))
-    image, levels = phantom_series(4)
-    sequences.append(("synthetic root, 4 time steps", image, levels, {}))
+    if not args.only or args.only in "synthetic root":
+        image, levels = phantom_series(4)
+        sequences.append(("synthetic root, 4 time steps", image, levels, {}))
     if not os.path.exists(head):
         print("note: %s not found; only the synthetic sequence runs" % args.data, file=sys.stderr)
 
@@ -152,7 +163,7 @@ def main():
         if args.only and args.only not in name:
             continue
         dims = image.GetDimensions()
-        violations = alone_violations(image, levels, 60)
+        violations = alone_violations(image, levels, 60, extra)
         results = []
         for label, strategy, width, choice in STRATEGIES:
             if strategy == 2 and "CT" in name:
@@ -166,7 +177,11 @@ def main():
             print(name, results[-1], flush=True)
         optimal = [r for r in results if r[0] == "optimal" and not r[8]]
         for k, (label, before, after, cost, search, candidates, conflicts, states, limited, _) in enumerate(results):
-            ratio = "%.3f" % (cost / optimal[0][3]) if optimal and optimal[0][3] > 0 else "-"
+            ratio = "-"
+            if optimal and after != optimal[0][2]:
+                ratio = "Betti %+d" % (after - optimal[0][2])
+            elif optimal and optimal[0][3] > 0:
+                ratio = "%.3f" % (cost / optimal[0][3])
             lines.append("| %s | %s | %d | %d | %d | %.1f | %s%s | %d | %.0f | %s | %.2f | %d |" % (
                 name if k == 0 else "", "x".join(map(str, dims)) if k == 0 else "", before, violations,
                 conflicts, candidates, label, " (time limit)" if limited else "", after, cost, ratio,

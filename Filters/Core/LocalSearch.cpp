@@ -245,52 +245,22 @@ bool groupMoves(PieceState& state, const Piece& p, const SearchBudget& budget, b
 namespace
 {
 // The breadth-first ball of at most `size` free nodes around `centre`.
-// `mark` (one entry per free node) is scratch space: entries equal to centre
-// mean "in the ball".
-void ballAround(const Piece& p, int centre, int size, std::vector<int>& mark, std::vector<int>& ball)
+// `mark` (one entry per free node) is scratch space; `stamp` must differ
+// from every earlier call's (entries equal to it mean "in this ball").
+void ballAround(const Piece& p, int centre, int size, std::vector<int64_t>& mark, int64_t stamp,
+  std::vector<int>& ball)
 {
   ball.assign(1, centre);
-  mark[centre] = centre;
+  mark[centre] = stamp;
   for (size_t q = 0; q < ball.size() && static_cast<int>(ball.size()) < size; ++q)
     for (int t : p.freeNeighbours[ball[q]])
-      if (mark[t] != centre && static_cast<int>(ball.size()) < size)
+      if (mark[t] != stamp && static_cast<int>(ball.size()) < size)
       {
-        mark[t] = centre;
+        mark[t] = stamp;
         ball.push_back(t);
       }
 }
 } // namespace
-
-std::vector<uint8_t> solveHeuristically(
-  const Piece& p, int windowSize, const SearchBudget& budget, bool& timedOut)
-{
-  const int n = p.size();
-  PieceState state(p, p.original);
-  const std::vector<int> order = p.cheapestFirst();
-  descend(state, order, budget, timedOut);
-  std::vector<int> window, mark(n, -1);
-  for (bool improved = true; improved && !timedOut;)
-  {
-    improved = false;
-    if (groupMoves(state, p, budget, timedOut))
-    {
-      improved = true;
-      descend(state, order, budget, timedOut);
-    }
-    for (int centre = 0; centre < n && !timedOut; ++centre)
-    {
-      ballAround(p, centre, windowSize, mark, window);
-      if (improveWindow(state, p, window, budget))
-      {
-        improved = true;
-        descend(state, order, budget, timedOut);
-      }
-      if (budget.exhausted())
-        timedOut = true;
-    }
-  }
-  return state.labels();
-}
 
 std::vector<uint8_t> improveLocally(const Piece& p, const std::vector<uint8_t>& start,
   const std::vector<int>& focus, int windowSize, const SearchBudget& budget, bool& timedOut)
@@ -298,7 +268,9 @@ std::vector<uint8_t> improveLocally(const Piece& p, const std::vector<uint8_t>& 
   PieceState state(p, start);
   const std::vector<int> order = p.cheapestFirst();
   descend(state, order, budget, timedOut);
-  std::vector<int> window, mark(p.size(), -1);
+  std::vector<int> window;
+  std::vector<int64_t> mark(static_cast<size_t>(p.size()), -1);
+  int64_t stamp = 0;
   for (bool improved = true; improved && !timedOut;)
   {
     improved = false;
@@ -309,7 +281,7 @@ std::vector<uint8_t> improveLocally(const Piece& p, const std::vector<uint8_t>& 
     }
     for (size_t k = 0; k < focus.size() && !timedOut; ++k)
     {
-      ballAround(p, focus[k], windowSize, mark, window);
+      ballAround(p, focus[k], windowSize, mark, stamp++, window);
       if (improveWindow(state, p, window, budget))
       {
         improved = true;
@@ -320,6 +292,15 @@ std::vector<uint8_t> improveLocally(const Piece& p, const std::vector<uint8_t>& 
     }
   }
   return state.labels();
+}
+
+std::vector<uint8_t> solveHeuristically(
+  const Piece& p, int windowSize, const SearchBudget& budget, bool& timedOut)
+{
+  std::vector<int> everyNode(static_cast<size_t>(p.size()));
+  for (int v = 0; v < p.size(); ++v)
+    everyNode[v] = v;
+  return improveLocally(p, p.original, everyNode, windowSize, budget, timedOut);
 }
 
 std::vector<uint8_t> solveGreedily(const Piece& p, const SearchBudget& budget, bool& timedOut)

@@ -131,6 +131,28 @@ void expectValid(const NestedLabellingProblem& problem, const NestedSearchResult
   EXPECT_TRUE(sameEnergy(total, r.energy));
 }
 
+// The single-shape problem of {image >= level}: kernel the brightest voxel,
+// neighbourhood the whole grid, costs |I - level|.
+ConstrainedLabelling levelSetProblem(
+  const std::vector<float>& image, const GridDims& d, float level, const LabellingOptions& options)
+{
+  std::vector<uint8_t> shape(image.size()), seedMask(image.size()), all(image.size(), 1);
+  int64_t brightest = 0;
+  for (size_t v = 0; v < image.size(); ++v)
+  {
+    shape[v] = image[v] >= level;
+    if (image[v] > image[brightest])
+      brightest = static_cast<int64_t>(v);
+  }
+  seedMask[brightest] = 1;
+  const std::vector<uint8_t> classes = inflationDeflationCandidates(
+    image.data(), d, shape, seedMask, all, Connectivity::TwentySix, ProgressRange(nullptr, 0, 1));
+  const GeometricCost cost(GeometricCostType::IntensityDistance, image.data(), d, kUnitSpacing, level);
+  return ConstrainedLabelling(
+    buildTopologyGraph(classes, d, Connectivity::TwentySix, cost, ProgressRange(nullptr, 0, 1)), options,
+    ProgressRange(nullptr, 0, 1));
+}
+
 NestedSimplificationParameters exactParameters()
 {
   NestedSimplificationParameters p;
@@ -149,22 +171,7 @@ TEST(NestedSimplification, ConstrainedSolveEqualsBruteForce)
   for (unsigned seed = 1; seed <= 40 && checked < 150; ++seed)
   {
     const std::vector<float> image = noisyImage(d, seed, 6, 0.35);
-    SimplificationParameters sp;
-    sp.shapeThreshold = 0.55;
-    std::vector<uint8_t> shape(image.size()), seedMask(image.size()), all(image.size(), 1);
-    int64_t brightest = 0;
-    for (size_t v = 0; v < image.size(); ++v)
-    {
-      shape[v] = image[v] >= 0.55f;
-      if (image[v] > image[brightest])
-        brightest = static_cast<int64_t>(v);
-    }
-    seedMask[brightest] = 1;
-    std::vector<uint8_t> classes = inflationDeflationCandidates(
-      image.data(), d, shape, seedMask, all, Connectivity::TwentySix, ProgressRange(nullptr, 0, 1));
-    const GeometricCost cost(GeometricCostType::IntensityDistance, image.data(), d, kUnitSpacing, 0.55);
-    TopologyGraph g = buildTopologyGraph(classes, d, Connectivity::TwentySix, cost, ProgressRange(nullptr, 0, 1));
-    const ConstrainedLabelling solver(g, LabellingOptions{}, ProgressRange(nullptr, 0, 1));
+    const ConstrainedLabelling solver = levelSetProblem(image, d, 0.55, LabellingOptions{});
     const int m = solver.candidateCount();
     if (m < 3 || m > 16)
       continue;
@@ -224,23 +231,9 @@ TEST(NestedSimplification, WarmStartedConstrainedSolveIsValid)
   for (unsigned seed = 1; seed <= 6; ++seed)
   {
     const std::vector<float> image = noisyImage(d, seed, 60, 0.5);
-    std::vector<uint8_t> shape(image.size()), seedMask(image.size()), all(image.size(), 1);
-    int64_t brightest = 0;
-    for (size_t v = 0; v < image.size(); ++v)
-    {
-      shape[v] = image[v] >= 0.55f;
-      if (image[v] > image[brightest])
-        brightest = static_cast<int64_t>(v);
-    }
-    seedMask[brightest] = 1;
-    const std::vector<uint8_t> classes = inflationDeflationCandidates(
-      image.data(), d, shape, seedMask, all, Connectivity::TwentySix, ProgressRange(nullptr, 0, 1));
-    const GeometricCost cost(GeometricCostType::IntensityDistance, image.data(), d, kUnitSpacing, 0.55);
     LabellingOptions options;
     options.exactLimit = 0;
-    const ConstrainedLabelling solver(
-      buildTopologyGraph(classes, d, Connectivity::TwentySix, cost, ProgressRange(nullptr, 0, 1)), options,
-      ProgressRange(nullptr, 0, 1));
+    const ConstrainedLabelling solver = levelSetProblem(image, d, 0.55, options);
     const int m = solver.candidateCount();
     ASSERT_GT(m, 20);
     std::mt19937 rng(seed);

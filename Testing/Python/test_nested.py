@@ -13,25 +13,13 @@ import tempfile
 import unittest
 
 import numpy
-from scipy import ndimage
 from vtkmodules.util import numpy_support
 
 import toporoot
 from gudhi_oracle import betti as oracle
-from toporoot_testing import ErrorCatcher, cli, require_data, run_tests
+from toporoot_testing import ErrorCatcher, as_array, cli, require_data, run_tests, smooth_volume
 
 STRATEGIES = {"beam": 0, "propagation": 1, "optimal": 2}
-
-
-def smooth_volume(seed, shape=(24, 22, 20)):
-    rng = numpy.random.default_rng(seed)
-    return ndimage.uniform_filter(rng.random(shape), size=3, mode="nearest").astype(numpy.float32)
-
-
-def as_array(image, name):
-    nx, ny, nz = image.GetDimensions()
-    flat = numpy_support.vtk_to_numpy(image.GetPointData().GetArray(name))
-    return flat.reshape(nz, ny, nx).transpose(2, 1, 0)
 
 
 def add_array(image, name, values):
@@ -79,7 +67,7 @@ class NestedOracleTest(unittest.TestCase):
 
     def test_level_sets_every_strategy(self):
         for seed in range(4):
-            values = smooth_volume(seed)
+            values = smooth_volume(seed, (24, 22, 20))
             levels = (0.46, 0.5, 0.54)
             image = toporoot.image_from_array(values)
             for strategy in STRATEGIES:
@@ -100,13 +88,13 @@ class NestedOracleTest(unittest.TestCase):
                 self.assertTrue(shapes[0][numpy.unravel_index(numpy.argmax(values), values.shape)])
 
     def test_six_connectivity(self):
-        values = smooth_volume(11)
+        values = smooth_volume(11, (24, 22, 20))
         f, errors = nested([toporoot.image_from_array(values)], levels=(0.47, 0.52), Connectivity=6)
         self.assertEqual(errors, [])
         self.check(f, 2, connectivity=6)
 
     def test_masks_and_index_agree(self):
-        values = smooth_volume(5)
+        values = smooth_volume(5, (24, 22, 20))
         masks = [values >= 0.55, values >= 0.5, values >= 0.45]
         images = []
         for m in masks:
@@ -123,7 +111,7 @@ class NestedOracleTest(unittest.TestCase):
         self.assertTrue(numpy.array_equal(as_array(g.GetOutput(0), "NestingIndex"), by_masks))
 
     def test_kernel_and_neighbourhood_are_respected(self):
-        values = smooth_volume(6)
+        values = smooth_volume(6, (24, 22, 20))
         image = toporoot.image_from_array(values)
         f, errors = nested([image], levels=(0.5, 0.46), UseKernelThreshold=True, KernelThreshold=0.56,
                            UseNeighbourhoodThreshold=True, NeighbourhoodThreshold=0.43)
@@ -181,7 +169,7 @@ class NestedOracleTest(unittest.TestCase):
             self.check(f, len(levels))
 
     def test_bad_input(self):
-        values = smooth_volume(8)
+        values = smooth_volume(8, (24, 22, 20))
         image = toporoot.image_from_array(values)
         cases = [
             (dict(levels=()), "No levels"),
@@ -213,7 +201,7 @@ class NestedCliTest(unittest.TestCase):
 
     def test_levels_table_and_output(self):
         from vtkmodules.vtkIOXML import vtkXMLImageDataReader, vtkXMLImageDataWriter
-        values = smooth_volume(2)
+        values = smooth_volume(2, (24, 22, 20))
         with tempfile.TemporaryDirectory() as d:
             path = os.path.join(d, "image.vti")
             w = vtkXMLImageDataWriter()

@@ -7,27 +7,15 @@ the real data; bad input must give one clear error and no output.
 import unittest
 
 import numpy
-from scipy import ndimage
 from vtkmodules.util import numpy_support
 from vtkmodules.vtkCommonCore import vtkFloatArray
 from vtkmodules.vtkCommonDataModel import vtkImageData
 
 import toporoot
 from gudhi_oracle import betti as oracle
-from toporoot_testing import ErrorCatcher, require_data, run_tests
+from toporoot_testing import ErrorCatcher, as_array, require_data, run_tests, smooth_volume
 
 MODES = {"global": 0, "cut": 1, "fill": 2, "greedy": 3}
-
-
-def smooth_volume(seed, shape=(22, 20, 18)):
-    rng = numpy.random.default_rng(seed)
-    return ndimage.uniform_filter(rng.random(shape), size=3, mode="nearest").astype(numpy.float32)
-
-
-def as_array(image, name):
-    nx, ny, nz = image.GetDimensions()
-    flat = numpy_support.vtk_to_numpy(image.GetPointData().GetArray(name))
-    return flat.reshape(nz, ny, nx).transpose(2, 1, 0)
 
 
 def field(data, name):

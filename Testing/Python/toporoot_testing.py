@@ -22,6 +22,23 @@ def require_data(*parts):
     return path
 
 
+def smooth_volume(seed, shape=(22, 20, 18)):
+    """Uniform noise smoothed over 3 voxels, float32: level sets near 0.5 are
+    sponges with many components, handles and cavities."""
+    import numpy
+    from scipy import ndimage
+    rng = numpy.random.default_rng(seed)
+    return ndimage.uniform_filter(rng.random(shape), size=3, mode="nearest").astype(numpy.float32)
+
+
+def as_array(image, name):
+    """Point array `name` of a vtkImageData as a NumPy array indexed [x, y, z]."""
+    from vtkmodules.util import numpy_support
+    nx, ny, nz = image.GetDimensions()
+    flat = numpy_support.vtk_to_numpy(image.GetPointData().GetArray(name))
+    return flat.reshape(nz, ny, nx).transpose(2, 1, 0)
+
+
 def cli():
     return os.environ["TOPOROOT_CLI"]
 
