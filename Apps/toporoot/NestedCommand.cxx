@@ -197,6 +197,8 @@ int runNested(const Arguments& args)
               << numberText(fieldValue(result, "ShapeSolves")) << " shape solves; search "
               << numberText(std::round(fieldValue(result, "SecondsSearch") * 100) / 100) << " s, candidates "
               << numberText(std::round(fieldValue(result, "SecondsCandidates") * 100) / 100) << " s\n";
+  if (fieldValue(result, "ShapeTimeLimitReached") > 0)
+    std::cerr << "toporoot: warning: some shape's labelling ran out of its time and is not exact.\n";
   if (fieldValue(result, "TimeLimitReached") > 0)
     std::cerr << "toporoot: warning: the time limit stopped the search; the result is nested but "
                  "may not be the best; a larger --time-limit may lower its cost.\n";

@@ -67,7 +67,7 @@ std::vector<uint8_t> ConstrainedLabelling::nodeLabels(const std::vector<uint8_t>
   return labels;
 }
 
-std::pair<std::vector<uint8_t>, Energy> ConstrainedLabelling::solvePieceUnder(int32_t p,
+ConstrainedLabelling::SolvedPiece ConstrainedLabelling::solvePieceUnder(int32_t p,
   const std::vector<int8_t>& forced, const SearchBudget& budget, const std::vector<uint8_t>* start) const
 {
   const Piece& piece = this->Pieces[p];
@@ -129,6 +129,7 @@ std::pair<std::vector<uint8_t>, Energy> ConstrainedLabelling::solvePieceUnder(in
   std::vector<uint8_t> pieceLabels(static_cast<size_t>(size));
   for (int v = 0; v < size; ++v)
     pieceLabels[v] = static_cast<uint8_t>(std::max<int8_t>(0, fixedLabel[v]));
+  bool exact = sub.size() == 0; // nothing left to choose
   if (sub.size() > this->Options.exactLimit && start && this->Options.mode != SolverMode::Greedy)
   {
     // Near the earlier result: it is proper on the free nodes left (the
@@ -156,11 +157,17 @@ std::pair<std::vector<uint8_t>, Energy> ConstrainedLabelling::solvePieceUnder(in
   {
     const PieceLabelling solved = solvePiece(sub, this->Options, budget);
     this->ExactSolves += solved.exact;
+    exact = solved.exact;
+    this->TimedOut = this->TimedOut || solved.timedOut;
     for (int k = 0; k < sub.size(); ++k)
       pieceLabels[freeNodes[k]] = solved.labels[k];
   }
   ++this->Solves;
-  return { pieceLabels, this->pieceEnergy(p, pieceLabels) };
+  SolvedPiece result;
+  result.energy = this->pieceEnergy(p, pieceLabels);
+  result.labels = std::move(pieceLabels);
+  result.exact = exact;
+  return result;
 }
 
 bool ConstrainedLabelling::solve(const std::vector<std::pair<int32_t, uint8_t>>& constraints,
@@ -227,8 +234,29 @@ bool ConstrainedLabelling::solve(const std::vector<std::pair<int32_t, uint8_t>>&
   {
     budget.progress.checkAbort();
     const Piece& piece = this->Pieces[p];
+    // Labels of the earlier result that already meet this piece's
+    // constraints stay: they were the piece's solution under a subset of
+    // them (the search's states only add constraints), so they solve it.
+    if (start)
+    {
+      bool meets = true;
+      for (int v = 0; v < piece.size() && meets; ++v)
+      {
+        const int32_t c = this->CandidateOfNode[piece.nodes[v]];
+        meets = forced[c] < 0 || (*start)[c] == forced[c];
+      }
+      if (meets)
+      {
+        std::vector<uint8_t> kept(static_cast<size_t>(piece.size()));
+        for (int v = 0; v < piece.size(); ++v)
+          kept[v] = labels[this->CandidateOfNode[piece.nodes[v]]] = (*start)[this->CandidateOfNode[piece.nodes[v]]];
+        pieceEnergies[p] = this->pieceEnergy(p, kept);
+        ++this->Kept;
+        continue;
+      }
+    }
     // The same piece under the same constraints recurs across search states:
-    // solved once, then remembered.
+    // exact solutions (a function of the constraints alone) are remembered.
     std::string key(reinterpret_cast<const char*>(&p), sizeof p);
     for (int v = 0; v < piece.size(); ++v)
     {
@@ -240,18 +268,30 @@ bool ConstrainedLabelling::solve(const std::vector<std::pair<int32_t, uint8_t>>&
       }
     }
     auto cached = this->Cache.find(key);
-    if (cached == this->Cache.end())
+    SolvedPiece solved;
+    if (cached != this->Cache.end())
     {
-      if (this->Cache.size() >= kCacheEntries)
-        this->Cache.clear();
-      cached = this->Cache.emplace(std::move(key), this->solvePieceUnder(p, forced, budget, start)).first;
+      ++this->CacheHits;
+      solved = cached->second;
     }
     else
-      ++this->CacheHits;
-    const std::vector<uint8_t>& pieceLabels = cached->second.first;
+    {
+      solved = this->solvePieceUnder(p, forced, budget, start);
+      if (solved.exact)
+      {
+        const size_t bytes = key.size() + solved.labels.size() + sizeof(SolvedPiece);
+        if (this->CacheBytes + bytes > kCacheBytes)
+        {
+          this->Cache.clear();
+          this->CacheBytes = 0;
+        }
+        this->CacheBytes += bytes;
+        this->Cache.emplace(std::move(key), solved);
+      }
+    }
     for (int v = 0; v < piece.size(); ++v)
-      labels[this->CandidateOfNode[piece.nodes[v]]] = pieceLabels[v];
-    pieceEnergies[p] = cached->second.second;
+      labels[this->CandidateOfNode[piece.nodes[v]]] = solved.labels[v];
+    pieceEnergies[p] = solved.energy;
   }
 
   // Whole-graph energy = sum of the pieces' + a constant (the decomposition's

@@ -70,15 +70,24 @@ public:
   int64_t exactConstrainedSolves() const { return this->ExactSolves; }
   /// Pieces whose constraints had been met before: their result was reused.
   int64_t cacheHits() const { return this->CacheHits; }
+  /// Pieces whose earlier labels (`start`) already met their constraints.
+  int64_t piecesKept() const { return this->Kept; }
+  /// Whether any constrained solve ran out of its time (then it is not exact).
+  bool timeLimitReached() const { return this->TimedOut; }
 
 private:
   Energy pieceEnergy(int32_t piece, const std::vector<uint8_t>& pieceLabels) const;
-  /// Piece p with the candidates `forced` (-1 free, 0, 1) fixed: its labels
-  /// (per free node of the piece) and local energy.
-  std::pair<std::vector<uint8_t>, Energy> solvePieceUnder(int32_t p, const std::vector<int8_t>& forced,
+  struct SolvedPiece
+  {
+    std::vector<uint8_t> labels; // per free node of the piece
+    Energy energy;               // the piece's local energy
+    bool exact = false;          // found by exhaustive search
+  };
+  /// Piece p with the candidates `forced` (-1 free, 0, 1) fixed.
+  SolvedPiece solvePieceUnder(int32_t p, const std::vector<int8_t>& forced,
     const SearchBudget& budget, const std::vector<uint8_t>* start) const;
 
-  static constexpr size_t kCacheEntries = 1 << 16;
+  static constexpr size_t kCacheBytes = size_t(256) << 20;
 
   TopologyGraph Graph;
   LabellingOptions Options;
@@ -93,8 +102,12 @@ private:
   mutable int64_t Solves = 0;
   mutable int64_t ExactSolves = 0;
   mutable int64_t CacheHits = 0;
-  // (piece, its constrained nodes and labels) -> (labels, local energy)
-  mutable std::unordered_map<std::string, std::pair<std::vector<uint8_t>, Energy>> Cache;
+  mutable int64_t Kept = 0;
+  mutable bool TimedOut = false;
+  // (piece, its constrained nodes and labels) -> exact solution; at most
+  // kCacheBytes, then emptied.
+  mutable std::unordered_map<std::string, SolvedPiece> Cache;
+  mutable size_t CacheBytes = 0;
 };
 
 } // namespace toporoot

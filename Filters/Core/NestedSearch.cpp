@@ -133,6 +133,8 @@ public:
     for (const Labels& l : best->labels)
       r.labels.push_back(*l);
     r.shapeSolves = this->Solves;
+    for (const ConstrainedLabelling* shape : this->P.shapes)
+      r.shapeTimeLimitReached = r.shapeTimeLimitReached || shape->timeLimitReached();
     this->Progress.update(1.0);
     return r;
   }

@@ -75,7 +75,8 @@ struct NestedSearchResult
   int64_t statesCreated = 0;     // child states solved
   int64_t infeasibleStates = 0;  // children whose constraints no proper labelling meets
   int64_t shapeSolves = 0;       // calls of L_i(F0, F1)
-  bool timeLimitReached = false;
+  bool timeLimitReached = false;      // the search's own limit
+  bool shapeTimeLimitReached = false; // some L_i(F0, F1) ran out of time (not exact)
   bool fellBackToPropagation = false;
   int bestStart = -1; // propagation: the start shape (0-based) of the result
 };

@@ -97,9 +97,12 @@ private:
   const float* Pointer = nullptr;
 };
 
-std::vector<uint8_t> resultMask(const NestedShapeCandidates& p, const std::vector<uint8_t>& labels)
+// T_i^L = (T_i minus the candidates at 0) plus the candidates at 1 (4.3):
+// cuts that are not candidates (a fill-only solver) stay.
+std::vector<uint8_t> resultMask(
+  const NestedShapes& shapes, int i, const NestedShapeCandidates& p, const std::vector<uint8_t>& labels)
 {
-  std::vector<uint8_t> mask = p.kernel;
+  std::vector<uint8_t> mask = shapes.shape(i);
   for (const auto& [v, c] : p.candidateVoxels)
     mask[v] = labels[c];
   return mask;
@@ -249,6 +252,8 @@ NestedCandidates computeNestedCandidates(const NestedShapes& shapes,
       for (size_t v = 0; v < voxels; ++v)
         if (first[v] && (best < 0 || key.data()[v] > key.data()[best]))
           best = static_cast<int64_t>(v);
+      if (best < 0)
+        throw std::invalid_argument("the innermost shape is empty");
       kernel[static_cast<size_t>(best)] = 1;
     }
     if (neighbourhoodMask)
@@ -387,7 +392,7 @@ NestedSimplificationResult simplifyNestedShapes(const NestedShapes& shapes,
     NestedShapeReport& report = problem.report;
     const ConstrainedLabelling& labelling = *problem.labelling;
     const std::vector<uint8_t>& labels = r.search.labels[i];
-    std::vector<uint8_t> mask = resultMask(problem, labels);
+    std::vector<uint8_t> mask = resultMask(shapes, i + 1, problem, labels);
     if (!outer.empty() && violations(mask, outer) != 0)
       throw std::logic_error("the simplified shape " + std::to_string(i + 1) +
         " is not inside shape " + std::to_string(i + 2));
@@ -422,7 +427,7 @@ NestedSimplificationResult simplifyNestedShapes(const NestedShapes& shapes,
     outer = std::move(mask);
 
     // The labelling that ignores nesting, for comparison.
-    std::vector<uint8_t> independent = resultMask(problem, labelling.unconstrainedLabels());
+    std::vector<uint8_t> independent = resultMask(shapes, i + 1, problem, labelling.unconstrainedLabels());
     report.independent = computeBettiNumbers(independent.data(), dims, p.connectivity);
     if (!outerIndependent.empty())
       r.independentViolationVoxels += violations(independent, outerIndependent);

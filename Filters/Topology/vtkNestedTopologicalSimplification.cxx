@@ -423,6 +423,7 @@ int vtkNestedTopologicalSimplification::RequestData(
     F::SetIntegers(fd, "InfeasibleStates", { r.search.infeasibleStates });
     F::SetIntegers(fd, "ShapeSolves", { r.search.shapeSolves });
     F::SetIntegers(fd, "TimeLimitReached", { r.search.timeLimitReached ? 1 : 0 });
+    F::SetIntegers(fd, "ShapeTimeLimitReached", { r.search.shapeTimeLimitReached ? 1 : 0 });
     F::SetIntegers(fd, "FellBackToPropagation", { r.search.fellBackToPropagation ? 1 : 0 });
     F::SetNumber(fd, "SecondsCandidates", r.seconds.candidates);
     F::SetNumber(fd, "SecondsSearch", r.seconds.search);

@@ -365,6 +365,30 @@ TEST(NestedSimplification, RandomSequencesStayNestedAndSimplify)
   }
 }
 
+// The single-shape solver's baselines as the black box: cuts only (fills stay
+// out) or fills only (cuts stay in); the output still checks out.
+TEST(NestedSimplification, CutOnlyAndFillOnlyBlackBoxes)
+{
+  const GridDims d{ 20, 18, 16 };
+  const std::vector<float> image = noisyImage(d, 201, 25, 0.45);
+  const NestedShapes shapes = nestedShapesFromLevels(image.data(), d, kUnitSpacing, { 0.5, 0.7, 0.6 });
+  for (SolverMode mode : { SolverMode::CutOnly, SolverMode::FillOnly })
+  {
+    NestedSimplificationParameters p;
+    p.cost = defaultNestedCost(shapes);
+    p.solver.mode = mode;
+    const NestedSimplificationResult r = simplifyNestedShapes(shapes, p, nullptr, nullptr, nullptr);
+    for (int i = 1; i <= 3; ++i)
+    {
+      const std::vector<uint8_t> out = shapeOf(r.nestingIndex, i);
+      const std::vector<uint8_t> in = shapes.shape(i);
+      EXPECT_EQ(computeBettiNumbers(out.data(), d, Connectivity::TwentySix), r.shapes[i - 1].after);
+      for (size_t v = 0; v < out.size(); ++v)
+        ASSERT_TRUE(mode == SolverMode::CutOnly ? out[v] <= in[v] : out[v] >= in[v]) << solverModeName(mode);
+    }
+  }
+}
+
 // One shape: the nested filter is the single-shape filter.
 TEST(NestedSimplification, SingleShapeEqualsSingleShapeSimplification)
 {
