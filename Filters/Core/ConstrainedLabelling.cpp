@@ -28,7 +28,6 @@ ConstrainedLabelling::ConstrainedLabelling(TopologyGraph graph, const LabellingO
       this->CandidateOfNode[node] = static_cast<int32_t>(this->Candidates.size());
       this->Candidates.push_back(node);
       this->PieceOfCandidate.push_back(p);
-      this->LocalOfCandidate.push_back(local);
     }
 
   const SearchBudget budget = searchBudget(options, progress);
@@ -156,13 +155,11 @@ ConstrainedLabelling::SolvedPiece ConstrainedLabelling::solvePieceUnder(int32_t 
   else if (sub.size() > 0)
   {
     const PieceLabelling solved = solvePiece(sub, this->Options, budget);
-    this->ExactSolves += solved.exact;
     exact = solved.exact;
     this->TimedOut = this->TimedOut || solved.timedOut;
     for (int k = 0; k < sub.size(); ++k)
       pieceLabels[freeNodes[k]] = solved.labels[k];
   }
-  ++this->Solves;
   SolvedPiece result;
   result.energy = this->pieceEnergy(p, pieceLabels);
   result.labels = std::move(pieceLabels);
@@ -251,7 +248,6 @@ bool ConstrainedLabelling::solve(const std::vector<std::pair<int32_t, uint8_t>>&
         for (int v = 0; v < piece.size(); ++v)
           kept[v] = labels[this->CandidateOfNode[piece.nodes[v]]] = (*start)[this->CandidateOfNode[piece.nodes[v]]];
         pieceEnergies[p] = this->pieceEnergy(p, kept);
-        ++this->Kept;
         continue;
       }
     }
@@ -270,10 +266,7 @@ bool ConstrainedLabelling::solve(const std::vector<std::pair<int32_t, uint8_t>>&
     auto cached = this->Cache.find(key);
     SolvedPiece solved;
     if (cached != this->Cache.end())
-    {
-      ++this->CacheHits;
       solved = cached->second;
-    }
     else
     {
       solved = this->solvePieceUnder(p, forced, budget, start);

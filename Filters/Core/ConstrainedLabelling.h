@@ -64,14 +64,6 @@ public:
   /// Per graph node, from per-candidate labels (kernel 1, neighbourhood 0).
   std::vector<uint8_t> nodeLabels(const std::vector<uint8_t>& candidateLabels) const;
 
-  /// Pieces re-solved under constraints so far, and how many of them were
-  /// solved exactly.
-  int64_t constrainedSolves() const { return this->Solves; }
-  int64_t exactConstrainedSolves() const { return this->ExactSolves; }
-  /// Pieces whose constraints had been met before: their result was reused.
-  int64_t cacheHits() const { return this->CacheHits; }
-  /// Pieces whose earlier labels (`start`) already met their constraints.
-  int64_t piecesKept() const { return this->Kept; }
   /// Whether any constrained solve ran out of its time (then it is not exact).
   bool timeLimitReached() const { return this->TimedOut; }
 
@@ -95,14 +87,9 @@ private:
   std::vector<int32_t> Candidates;
   std::vector<int32_t> CandidateOfNode;
   std::vector<int32_t> PieceOfCandidate;
-  std::vector<int32_t> LocalOfCandidate;
   std::vector<uint8_t> Unconstrained; // per candidate
   std::vector<Energy> UnconstrainedPieceEnergy;
   Energy UnconstrainedEnergy;
-  mutable int64_t Solves = 0;
-  mutable int64_t ExactSolves = 0;
-  mutable int64_t CacheHits = 0;
-  mutable int64_t Kept = 0;
   mutable bool TimedOut = false;
   // (piece, its constrained nodes and labels) -> exact solution; at most
   // kCacheBytes, then emptied.

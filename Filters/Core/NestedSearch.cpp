@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cstdlib>
 #include <memory>
-#include <queue>
 #include <stdexcept>
 
 namespace toporoot
@@ -35,20 +34,6 @@ const char* nestedStrategyName(NestedStrategy strategy)
   }
 }
 
-std::vector<std::pair<int, size_t>> nestingConflicts(
-  const NestedLabellingProblem& problem, const std::vector<std::vector<uint8_t>>& labels)
-{
-  std::vector<std::pair<int, size_t>> conflicts;
-  for (size_t i = 0; i < problem.overlaps.size(); ++i)
-    for (size_t k = 0; k < problem.overlaps[i].size(); ++k)
-    {
-      const auto& [x, y] = problem.overlaps[i][k];
-      if (labels[i][x] && !labels[i + 1][y])
-        conflicts.push_back({ static_cast<int>(i), k });
-    }
-  return conflicts;
-}
-
 namespace
 {
 using Clock = std::chrono::steady_clock;
@@ -67,6 +52,9 @@ struct State
   std::vector<Energy> shapeEnergy;
   Energy energy;
   int64_t sequence = 0; // creation order: ties go to the older state
+  // Overlapping (x of shape i, y of shape i + 1) with L(x) = 1, L(y) = 0, as
+  // (i, index in overlaps[i]); set with the labels (see Search::finish).
+  std::vector<std::pair<int, size_t>> conflicts;
 };
 
 struct WorseFirst // for the priority queue: the top is the least energy
@@ -117,7 +105,7 @@ public:
     NestedSearchResult r;
     std::shared_ptr<State> root = this->unconstrained();
     r.unconstrainedEnergy = root->energy;
-    r.initialConflicts = static_cast<int64_t>(this->conflicts(*root).size());
+    r.initialConflicts = static_cast<int64_t>(root->conflicts.size());
     std::shared_ptr<State> best;
     if (this->Options.strategy == NestedStrategy::Propagation)
       best = this->propagate(r, this->Progress);
@@ -164,16 +152,18 @@ private:
       s->labels.push_back(std::make_shared<const std::vector<uint8_t>>(shape.unconstrainedLabels()));
       s->shapeEnergy.push_back(shape.unconstrainedEnergy());
     }
-    this->total(*s);
+    this->finish(*s);
     return s;
   }
 
-  void total(State& s)
+  // A state whose labels are final: its energy, creation number and conflicts.
+  void finish(State& s)
   {
     s.energy = Energy{};
     for (const Energy& e : s.shapeEnergy)
       s.energy = add(s.energy, e);
     s.sequence = this->Sequence++;
+    s.conflicts = this->conflicts(s);
   }
 
   // Solves shape i of `s` under its constraints; false when infeasible.
@@ -262,17 +252,16 @@ private:
     for (size_t i = 0; i < this->shapeCount(); ++i)
       if (dirty[i] && !this->resolve(*s, i))
         return nullptr;
-    this->total(*s);
+    this->finish(*s);
     return s;
   }
 
   // The conflict to split on (4.5.2); see ConflictChoice.
-  std::pair<int, size_t> chooseConflict(
-    const State& s, const std::vector<std::pair<int, size_t>>& conflicts) const
+  std::pair<int, size_t> chooseConflict(const State& s) const
   {
-    std::pair<int, size_t> best = conflicts.front();
+    std::pair<int, size_t> best = s.conflicts.front();
     int64_t bestScore = -1;
-    for (const auto& [i, k] : conflicts)
+    for (const auto& [i, k] : s.conflicts)
     {
       const auto& [x, y] = this->P.overlaps[i][k];
       int64_t ones = 0, zeros = 0;
@@ -317,13 +306,12 @@ private:
       std::pop_heap(queue.begin(), queue.end(), WorseFirst());
       std::shared_ptr<State> s = std::move(queue.back());
       queue.pop_back();
-      const std::vector<std::pair<int, size_t>> conflicts = this->conflicts(*s);
-      if (conflicts.empty())
+      if (s->conflicts.empty())
         return s;
-      reported = std::max(reported, 1.0 - static_cast<double>(conflicts.size()) / initial);
+      reported = std::max(reported, 1.0 - static_cast<double>(s->conflicts.size()) / initial);
       this->Progress.update(0.95 * reported);
       ++r.statesExpanded;
-      const auto [i, k] = this->chooseConflict(*s, conflicts);
+      const auto [i, k] = this->chooseConflict(*s);
       const auto& [x, y] = this->P.overlaps[i][k];
       for (int side = 0; side < 2; ++side)
       {
@@ -335,7 +323,7 @@ private:
           ++r.infeasibleStates;
           continue;
         }
-        if (this->conflicts(*c).empty() && (!bestFree || c->energy < bestFree->energy))
+        if (c->conflicts.empty() && (!bestFree || c->energy < bestFree->energy))
           bestFree = c;
         queue.push_back(std::move(c));
         std::push_heap(queue.begin(), queue.end(), WorseFirst());
@@ -390,7 +378,7 @@ private:
         if (!this->resolve(*s, i))
           throw std::logic_error("propagation met constraints it cannot satisfy");
       }
-      this->total(*s);
+      this->finish(*s);
       if (!best || s->energy < best->energy)
       {
         best = s;

@@ -86,10 +86,4 @@ struct NestedSearchResult
 NestedSearchResult searchNestedLabelling(const NestedLabellingProblem& problem,
   const NestedSearchOptions& options, const ProgressRange& progress);
 
-/// Conflicts of a labelling (per shape, per candidate): the overlapping pairs
-/// (x of shape i, y of shape i + 1) with L(x) = 1 and L(y) = 0, as
-/// (i, index in overlaps[i]).
-std::vector<std::pair<int, size_t>> nestingConflicts(
-  const NestedLabellingProblem& problem, const std::vector<std::vector<uint8_t>>& labels);
-
 } // namespace toporoot

@@ -54,6 +54,8 @@ NestedShapes emptySequence(const GridDims& dims, const double spacing[3])
 // The order voxels join the kernel (decreasing) and leave the neighbourhood
 // (increasing), for shape i: the image for level sets, the signed distance to
 // T_i (inside positive) for masks. Also the image the costs are read from.
+// The forward and backward passes each compute it again rather than keep it:
+// n float images would cost 4 bytes per voxel and shape.
 class ShapeKey
 {
 public:

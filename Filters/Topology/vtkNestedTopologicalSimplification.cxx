@@ -51,6 +51,16 @@ toporoot::NestedStrategy strategyOf(int s)
                                                               : toporoot::NestedStrategy::Beam;
 }
 
+// Nonzero values (negative ones too) as a 0/1 mask.
+std::vector<uint8_t> nonzeroMask(const vtkTopoRootImageInput& input)
+{
+  const std::vector<float> values = input.Intensities();
+  std::vector<uint8_t> mask(values.size());
+  for (size_t v = 0; v < values.size(); ++v)
+    mask[v] = values[v] != 0.0f;
+  return mask;
+}
+
 // A point array of `image` as a 0/1 mask; "" or the reason it cannot be.
 std::string pointMask(vtkImageData* image, const std::string& name, const char* role,
   const toporoot::GridDims& dims, std::vector<uint8_t>& mask)
@@ -63,11 +73,7 @@ std::string pointMask(vtkImageData* image, const std::string& name, const char* 
     return input.GetError();
   if (!(input.GetDims() == dims))
     return std::string("The ") + role + " array does not cover the image.";
-  // Nonzero = in (negative values too).
-  const std::vector<float> values = input.Intensities();
-  mask.resize(values.size());
-  for (size_t v = 0; v < mask.size(); ++v)
-    mask[v] = values[v] != 0.0f;
+  mask = nonzeroMask(input);
   return "";
 }
 
@@ -290,10 +296,7 @@ int vtkNestedTopologicalSimplification::RequestData(
                         << " voxels but mask 1 is " << dims.toString() << ": the masks must share one grid.");
           return 0;
         }
-        const std::vector<float> values = mask.Intensities();
-        masks.emplace_back(values.size());
-        for (size_t v = 0; v < values.size(); ++v)
-          masks.back()[v] = values[v] != 0.0f;
+        masks.push_back(nonzeroMask(mask));
       }
       std::vector<const uint8_t*> pointers;
       for (const auto& m : masks)
@@ -402,14 +405,14 @@ int vtkNestedTopologicalSimplification::RequestData(
   column("b2_independent", [](const auto& s) { return double(s.independent.b2); });
 
   using F = vtkTopoRootFieldData;
+  const int64_t before[3] = { int64_t(sum([](const auto& s) { return double(s.before.b0); })),
+    int64_t(sum([](const auto& s) { return double(s.before.b1); })),
+    int64_t(sum([](const auto& s) { return double(s.before.b2); })) };
+  const int64_t after[3] = { int64_t(sum([](const auto& s) { return double(s.after.b0); })),
+    int64_t(sum([](const auto& s) { return double(s.after.b1); })),
+    int64_t(sum([](const auto& s) { return double(s.after.b2); })) };
   for (vtkFieldData* fd : { output->GetFieldData(), table->GetFieldData() })
   {
-    const int64_t before[3] = { int64_t(sum([](const auto& s) { return double(s.before.b0); })),
-      int64_t(sum([](const auto& s) { return double(s.before.b1); })),
-      int64_t(sum([](const auto& s) { return double(s.before.b2); })) };
-    const int64_t after[3] = { int64_t(sum([](const auto& s) { return double(s.after.b0); })),
-      int64_t(sum([](const auto& s) { return double(s.after.b1); })),
-      int64_t(sum([](const auto& s) { return double(s.after.b2); })) };
     F::SetIntegers(fd, "ShapeCount", { n });
     F::SetIntegers(fd, "BettiBefore", { before[0], before[1], before[2] });
     F::SetIntegers(fd, "BettiAfter", { after[0], after[1], after[2] });
