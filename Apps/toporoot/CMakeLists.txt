@@ -9,6 +9,7 @@ add_executable(toporoot
   CommandLine.cxx
   DemoCommand.cxx
   HierarchyCommand.cxx
+  HugePages.cxx
   JsonObject.cxx
   NestedCommand.cxx
   PhantomCommand.cxx

@@ -1,6 +1,7 @@
 // toporoot: the command-line front end of the TopoRoot filters.
 #include "CommandLine.h"
 #include "Commands.h"
+#include "HugePages.h"
 #include "Pipeline.h"
 
 #include "Version.h"
@@ -42,6 +43,7 @@ void printUsage(std::ostream& out)
 
 int main(int argc, char** argv)
 {
+  toporootcli::restartWithHugePages(argv);
   toporootcli::installMessageCapture();
   if (argc < 2 || !std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "--help"))
   {

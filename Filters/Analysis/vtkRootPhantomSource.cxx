@@ -2,6 +2,7 @@
 
 #include "vtkRSMLReader.h"
 #include "vtkRootSkeletonData.h"
+#include "vtkTopoRootArrayRange.h"
 #include "vtkTopoRootFieldData.h"
 #include "vtkTopoRootProgress.h"
 
@@ -232,6 +233,7 @@ int vtkRootPhantomSource::RequestData(
   distance->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
   std::memcpy(distance->GetPointer(0), values.data(), values.size() * sizeof(float));
   values = std::vector<float>();
+  vtkTopoRootArrayRange::Store(distance);
   image->GetPointData()->SetScalars(distance);
   using F = vtkTopoRootFieldData;
   for (vtkFieldData* fd : { image->GetFieldData(), truth->GetFieldData() })

@@ -1,6 +1,7 @@
 #include "vtkImageStackReader.h"
 
 #include "FileSeries.h"
+#include "vtkTopoRootArrayRange.h"
 
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
@@ -418,6 +419,7 @@ bool vtkImageStackReader::ReadStack(vtkImageData* output, std::string& error)
     if (this->CheckAbort())
       return true;
   }
+  vtkTopoRootArrayRange::Store(values);
   output->GetPointData()->SetScalars(values);
   return true;
 }

@@ -1,5 +1,6 @@
 #include "vtkHollowStemFill.h"
 
+#include "vtkTopoRootArrayRange.h"
 #include "vtkTopoRootFieldData.h"
 #include "vtkTopoRootImageInput.h"
 #include "vtkTopoRootProgress.h"
@@ -97,6 +98,7 @@ int vtkHollowStemFill::RequestData(
   const double raised = integral ? std::ceil(this->ShapeThreshold) : this->ShapeThreshold;
   for (int64_t i : fill.voxels)
     values->SetComponent(static_cast<vtkIdType>(i), 0, raised);
+  vtkTopoRootArrayRange::Store(values);
   vtkDataSetAttributes* attributes = association == vtkDataObject::FIELD_ASSOCIATION_CELLS
     ? static_cast<vtkDataSetAttributes*>(output->GetCellData())
     : static_cast<vtkDataSetAttributes*>(output->GetPointData());

@@ -4,6 +4,7 @@ vtk_module_add_module(TopoRoot::FiltersTopology
     vtkNestedTopologicalSimplification
     vtkTopologicalSimplification
   NOWRAP_CLASSES
+    vtkTopoRootArrayRange
     vtkTopoRootFieldData
     vtkTopoRootImageInput
     vtkTopoRootProgress)

@@ -1,5 +1,6 @@
 #include "vtkNestedTopologicalSimplification.h"
 
+#include "vtkTopoRootArrayRange.h"
 #include "vtkTopoRootFieldData.h"
 #include "vtkTopoRootImageInput.h"
 #include "vtkTopoRootProgress.h"
@@ -360,6 +361,7 @@ int vtkNestedTopologicalSimplification::RequestData(
   index->SetName("NestingIndex");
   index->SetNumberOfTuples(static_cast<vtkIdType>(r.nestingIndex.size()));
   std::copy(r.nestingIndex.begin(), r.nestingIndex.end(), index->GetPointer(0));
+  vtkTopoRootArrayRange::Store(index);
   output->GetPointData()->SetScalars(index);
 
   // The table: one row per shape, then the total.

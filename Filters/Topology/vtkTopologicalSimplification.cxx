@@ -1,5 +1,6 @@
 #include "vtkTopologicalSimplification.h"
 
+#include "vtkTopoRootArrayRange.h"
 #include "vtkTopoRootFieldData.h"
 #include "vtkTopoRootImageInput.h"
 #include "vtkTopoRootProgress.h"
@@ -66,13 +67,17 @@ bool maskFromArray(vtkImageData* image, int association, const std::string& name
   return true;
 }
 
+// The values as a VTK array with its range stored; `values` is released
+// right away so that at most one full-grid copy exists at a time.
 template <typename ArrayType, typename Value>
-vtkSmartPointer<ArrayType> makeArray(const char* name, const std::vector<Value>& values)
+vtkSmartPointer<ArrayType> makeArray(const char* name, std::vector<Value>& values)
 {
   auto a = vtkSmartPointer<ArrayType>::New();
   a->SetName(name);
   a->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
   std::copy(values.begin(), values.end(), a->GetPointer(0));
+  std::vector<Value>().swap(values);
+  vtkTopoRootArrayRange::Store(a);
   return a;
 }
 } // namespace
@@ -142,7 +147,7 @@ int vtkTopologicalSimplification::RequestData(
     vtkErrorMacro(<< error);
     return 0;
   }
-  const std::vector<float> intensity = input.Intensities();
+  std::vector<float> intensity = input.Intensities();
   const toporoot::GridDims dims = input.GetDims();
 
   toporoot::SimplificationParameters p;
@@ -201,6 +206,7 @@ int vtkTopologicalSimplification::RequestData(
     vtkErrorMacro(<< vtkTopoRootProgress::Sentence(e));
     return 0;
   }
+  std::vector<float>().swap(intensity); // before the outputs are made
   if (p.method == toporoot::CandidateMethod::Morphological && r.candidates.kernelVoxels == 0 &&
     r.cutsRemoved > 0)
   {
@@ -222,11 +228,11 @@ int vtkTopologicalSimplification::RequestData(
       first = false;
     }
   };
+  auto node = makeArray<vtkIntArray>("NodeId", r.nodeOfVoxel); // the largest first
   auto label = makeArray<vtkUnsignedCharArray>("Label", r.label);
   auto edit = makeArray<vtkSignedCharArray>("Edit", r.edit);
   attach(segmentation, { label, edit });
   auto code = makeArray<vtkUnsignedCharArray>("Candidate", r.candidateMap);
-  auto node = makeArray<vtkIntArray>("NodeId", r.nodeOfVoxel);
   attach(candidates, { code, node });
 
   for (vtkImageData* out : { segmentation, candidates })
