@@ -50,6 +50,8 @@ int runSkeleton(const Arguments& args)
 
   vtkNew<vtkImageStackReader> reader;
   reader->SetFileName(input.c_str());
+  // Only the mask array is read from a .vti (a segmentation's Edit is not needed).
+  reader->SetPointArrayName(cl.has("array") ? cl.text("array").c_str() : "Label");
   vtkNew<vtkRootSkeleton> skeleton;
   skeleton->SetInputConnection(reader->GetOutputPort());
   skeleton->SetPruneRatio(ratio);

@@ -126,8 +126,17 @@ void thinToCurves(std::vector<uint8_t>& mask, const std::vector<float>& distance
 Skeleton computeCurveSkeleton(const uint8_t* input, const GridDims& d, const double spacing[3],
   const double origin[3], const SkeletonParameters& p, ProgressSink* sink)
 {
+  return computeCurveSkeleton(
+    std::vector<uint8_t>(input, input + d.voxelCount()), d, spacing, origin, p, sink);
+}
+
+Skeleton computeCurveSkeleton(std::vector<uint8_t>&& shape, const GridDims& d,
+  const double spacing[3], const double origin[3], const SkeletonParameters& p, ProgressSink* sink)
+{
   const ProgressRange progress(sink, 0.0, 1.0);
-  std::vector<uint8_t> mask(input, input + d.voxelCount());
+  if (shape.size() != static_cast<size_t>(d.voxelCount()))
+    throw std::invalid_argument("the mask must cover the grid");
+  std::vector<uint8_t> mask = std::move(shape);
   for (uint8_t& v : mask)
     v = v != 0;
   if (std::find(mask.begin(), mask.end(), uint8_t(1)) == mask.end())

@@ -92,5 +92,9 @@ void thinToCurves(std::vector<uint8_t>& mask, const std::vector<float>& distance
 /// Throws std::invalid_argument for an empty mask, Aborted on request.
 Skeleton computeCurveSkeleton(const uint8_t* mask, const GridDims& dims, const double spacing[3],
   const double origin[3], const SkeletonParameters& parameters, ProgressSink* progress);
+/// The same, thinning `mask` itself (no copy of the grid).
+Skeleton computeCurveSkeleton(std::vector<uint8_t>&& mask, const GridDims& dims,
+  const double spacing[3], const double origin[3], const SkeletonParameters& parameters,
+  ProgressSink* progress);
 
 } // namespace toporoot

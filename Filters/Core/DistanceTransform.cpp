@@ -83,8 +83,16 @@ std::vector<float> squaredDistanceTransform(const uint8_t* mask, const GridDims&
       for (int64_t l = begin; l < end; ++l)
       {
         const int64_t start = lineStart(l);
+        bool allZero = true;
         for (int64_t i = 0; i < length; ++i)
+        {
           in[i] = dist[start + i * stride];
+          allZero = allZero && in[i] == 0.0f;
+        }
+        // A line of target voxels only stays zero; on a root scan most
+        // lines are background, so this skips most of the work.
+        if (allZero)
+          continue;
         envelope(in.data(), out.data(), length, w, outsideIsTarget, site, value, boundary);
         for (int64_t i = 0; i < length; ++i)
           dist[start + i * stride] = out[i];

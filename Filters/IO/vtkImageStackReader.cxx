@@ -4,6 +4,7 @@
 #include "vtkTopoRootArrayRange.h"
 
 #include "vtkDataArray.h"
+#include "vtkDataArraySelection.h"
 #include "vtkDataObject.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
@@ -182,6 +183,7 @@ void vtkImageStackReader::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << this->FileName << "\n";
   os << indent << "SliceSpacing: " << this->SliceSpacing << "\n";
+  os << indent << "PointArrayName: " << this->PointArrayName << "\n";
   os << indent << "NumberOfFiles: " << this->Files.size() << "\n";
 }
 
@@ -251,8 +253,18 @@ bool vtkImageStackReader::ReadVTKFile(std::string& error)
       return false;
     }
     reader->SetFileName(file.c_str());
+    reader->UpdateInformation();
+    vtkDataArraySelection* arrays = reader->GetPointDataArraySelection();
+    const bool onlyOne = !this->PointArrayName.empty() && arrays->ArrayExists(this->PointArrayName.c_str());
+    if (onlyOne)
+    {
+      arrays->DisableAllArrays();
+      arrays->EnableArray(this->PointArrayName.c_str());
+    }
     reader->Update();
     image = reader->GetOutput();
+    if (onlyOne)
+      image->GetPointData()->SetActiveScalars(this->PointArrayName.c_str());
   }
   else if (toporoot::fileExtension(file) == ".vtk")
   {

@@ -49,6 +49,15 @@ public:
   vtkGetMacro(SliceSpacing, double);
   ///@}
 
+  ///@{
+  /// When set and a VTK XML image (.vti) holds a point array of this name,
+  /// only that array is read (as the active scalars); the file's other
+  /// arrays are skipped, e.g. a segmentation's Edit array when only its
+  /// Label is used. Empty (default), or no such array: every array is read.
+  vtkSetStdStringFromCharMacro(PointArrayName);
+  vtkGetCharFromStdStringMacro(PointArrayName);
+  ///@}
+
   /// Number of slice files found for the current FileName (1 for a 3D file,
   /// 0 before the first update).
   int GetNumberOfFiles() const { return static_cast<int>(this->Files.size()); }
@@ -67,6 +76,7 @@ protected:
 
   std::string FileName;
   double SliceSpacing = 1.0;
+  std::string PointArrayName;
 
 private:
   vtkImageStackReader(const vtkImageStackReader&) = delete;

@@ -64,30 +64,20 @@ int vtkRootSkeleton::RequestData(
     return 0;
   }
   // A binary mask: zero and at most one other, positive, value.
-  const std::vector<float> values = input.Intensities();
-  float foreground = 0.f;
-  for (float v : values)
+  if (!input.IsBinary())
   {
-    if (v == 0.f || v == foreground)
-      continue;
-    if (v < 0.f || foreground != 0.f)
-    {
-      vtkErrorMacro("Array '" << (input.GetScalars()->GetName() ? input.GetScalars()->GetName() : "")
-                              << "' is not a binary mask (values other than 0 and one positive "
-                                 "value); segment it first, e.g. with TopoRoot Topological "
-                                 "Simplification, and use its Label array.");
-      return 0;
-    }
-    foreground = v;
+    vtkErrorMacro("Array '" << (input.GetScalars()->GetName() ? input.GetScalars()->GetName() : "")
+                            << "' is not a binary mask (values other than 0 and one positive "
+                               "value); segment it first, e.g. with TopoRoot Topological "
+                               "Simplification, and use its Label array.");
+    return 0;
   }
-  if (foreground == 0.f)
+  if (input.GetMaximum() == 0)
   {
     vtkErrorMacro("The mask is empty: there is no shape to skeletonise.");
     return 0;
   }
-  std::vector<uint8_t> mask(values.size());
-  for (size_t i = 0; i < values.size(); ++i)
-    mask[i] = values[i] != 0.f;
+  std::vector<uint8_t> mask = input.NonzeroMask();
 
   double spacing[3], origin[3];
   image->GetSpacing(spacing);
@@ -106,7 +96,7 @@ int vtkRootSkeleton::RequestData(
   toporoot::Skeleton s;
   try
   {
-    s = toporoot::computeCurveSkeleton(mask.data(), input.GetDims(), spacing, origin, p, &progress);
+    s = toporoot::computeCurveSkeleton(std::move(mask), input.GetDims(), spacing, origin, p, &progress);
   }
   catch (const toporoot::Aborted&)
   {

@@ -21,6 +21,7 @@
 #include "vtkTable.h"
 
 #include <functional>
+#include <limits>
 
 vtkStandardNewMacro(vtkRootTraits);
 
@@ -101,10 +102,9 @@ int vtkRootTraits::RequestData(
       vtkErrorMacro(<< "The segmentation: " << segmentation.GetError());
       return 0;
     }
-    const std::vector<float> values = segmentation.Intensities();
-    std::vector<uint8_t> mask(values.size());
-    for (size_t i = 0; i < values.size(); ++i)
-      mask[i] = values[i] > 0;
+    // Positive values (denorm_min: the smallest double above 0).
+    const std::vector<uint8_t> mask =
+      segmentation.ThresholdMask(std::numeric_limits<double>::denorm_min());
     double spacing[3];
     image->GetSpacing(spacing);
     toporoot::measureSegmentation(mask.data(), segmentation.GetDims(), spacing, t.global);

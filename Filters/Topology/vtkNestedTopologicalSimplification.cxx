@@ -52,16 +52,6 @@ toporoot::NestedStrategy strategyOf(int s)
                                                               : toporoot::NestedStrategy::Beam;
 }
 
-// Nonzero values (negative ones too) as a 0/1 mask.
-std::vector<uint8_t> nonzeroMask(const vtkTopoRootImageInput& input)
-{
-  const std::vector<float> values = input.Intensities();
-  std::vector<uint8_t> mask(values.size());
-  for (size_t v = 0; v < values.size(); ++v)
-    mask[v] = values[v] != 0.0f;
-  return mask;
-}
-
 // A point array of `image` as a 0/1 mask; "" or the reason it cannot be.
 std::string pointMask(vtkImageData* image, const std::string& name, const char* role,
   const toporoot::GridDims& dims, std::vector<uint8_t>& mask)
@@ -74,7 +64,7 @@ std::string pointMask(vtkImageData* image, const std::string& name, const char* 
     return input.GetError();
   if (!(input.GetDims() == dims))
     return std::string("The ") + role + " array does not cover the image.";
-  mask = nonzeroMask(input);
+  mask = input.NonzeroMask();
   return "";
 }
 
@@ -297,7 +287,7 @@ int vtkNestedTopologicalSimplification::RequestData(
                         << " voxels but mask 1 is " << dims.toString() << ": the masks must share one grid.");
           return 0;
         }
-        masks.push_back(nonzeroMask(mask));
+        masks.push_back(mask.NonzeroMask());
       }
       std::vector<const uint8_t*> pointers;
       for (const auto& m : masks)

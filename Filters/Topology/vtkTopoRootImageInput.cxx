@@ -144,6 +144,24 @@ std::vector<uint8_t> vtkTopoRootImageInput::ThresholdMask(double threshold) cons
   return mask;
 }
 
+std::vector<uint8_t> vtkTopoRootImageInput::NonzeroMask() const
+{
+  std::vector<uint8_t> mask(static_cast<size_t>(this->Dims.voxelCount()));
+  forEachValue(this->Scalars, [&](vtkIdType i, double v) { mask[i] = v != 0 ? 1 : 0; });
+  return mask;
+}
+
+bool vtkTopoRootImageInput::IsBinary() const
+{
+  if (this->Minimum < 0)
+    return false;
+  // Any value strictly between 0 and the largest one makes a third value.
+  bool binary = true;
+  const double top = this->Maximum;
+  forEachValue(this->Scalars, [&](vtkIdType, double v) { binary = binary && (v == 0 || v == top); });
+  return binary;
+}
+
 std::vector<float> vtkTopoRootImageInput::Intensities() const
 {
   std::vector<float> values(static_cast<size_t>(this->Dims.voxelCount()));

@@ -44,7 +44,13 @@ public:
 
   /// 1 where the value is >= threshold, 0 elsewhere.
   std::vector<uint8_t> ThresholdMask(double threshold) const;
-  /// The values as float (exact for integer types up to 24 bits).
+  /// 1 where the value is not 0 (negative values too), 0 elsewhere.
+  std::vector<uint8_t> NonzeroMask() const;
+  /// True when the values are 0 and at most one other, positive, value (a
+  /// binary mask as a segmentation writes it).
+  bool IsBinary() const;
+  /// The values as float (exact for integer types up to 24 bits). A full
+  /// copy at 4 bytes per voxel: the masks above need none.
   std::vector<float> Intensities() const;
 
   /// Error sentence for a threshold that leaves the shape empty or full, or "".

@@ -30,7 +30,7 @@ if(TOPOROOT_USE_PARAVIEW)
       "${CMAKE_CURRENT_SOURCE_DIR}/test_client_server.py" "${TOPOROOT_PLUGIN_FILE}" "${TOPOROOT_PVSERVER}")
   find_program(TOPOROOT_XVFB_RUN xvfb-run REQUIRED)
   add_test(NAME pvpython.rendering
-    COMMAND "${TOPOROOT_XVFB_RUN}" -a -s "-screen 0 1280x1024x24" "${TOPOROOT_PVPYTHON}"
+    COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/run_with_xvfb.sh" "${TOPOROOT_XVFB_RUN}" "${TOPOROOT_PVPYTHON}"
       "${CMAKE_CURRENT_SOURCE_DIR}/test_rendering.py" "${TOPOROOT_PLUGIN_FILE}"
       "${CMAKE_SOURCE_DIR}/Examples/ParaView/phantom_hierarchy.py" "${CMAKE_CURRENT_BINARY_DIR}/rendering")
   set_tests_properties(pvpython.plugin pvpython.plugin_real_data pvpython.client_server pvpython.rendering PROPERTIES
