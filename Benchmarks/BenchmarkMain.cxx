@@ -275,7 +275,7 @@ void ctSkeleton(const LoadedImage& ct)
   std::cerr << "toporoot-bench: CT crown segmented to " << r.after.toString() << "\n";
   skeletonOf(ct.name + " (filled, simplified 11/15/19: " + std::to_string(r.after.b0) + "/" +
       std::to_string(r.after.b1) + "/" + std::to_string(r.after.b2) + ")",
-    r.label, ct.dims, ct.spacing, 0);
+    r.label.toVector(), ct.dims, ct.spacing, 0);
 }
 
 void phantomSkeleton(int64_t size)

@@ -326,8 +326,9 @@ int vtkRootAnalysis::RequestData(
     const vtkTopoRootImageInput view(image, image->GetPointData()->GetScalars(), association, this->Connectivity);
     try
     {
-      const std::vector<float> values = view.Intensities();
-      s = toporoot::autoShapeThreshold(toporoot::Histogram(values.data(), static_cast<int64_t>(values.size())));
+      std::vector<float> converted;
+      s = toporoot::autoShapeThreshold(
+        toporoot::Histogram(view.Field(converted), view.GetDims().voxelCount()));
     }
     catch (const std::exception& e)
     {

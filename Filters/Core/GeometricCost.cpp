@@ -31,7 +31,7 @@ const char* geometricCostName(GeometricCostType type)
   return "?";
 }
 
-GeometricCost::GeometricCost(GeometricCostType type, const float* intensity,
+GeometricCost::GeometricCost(GeometricCostType type, ScalarField intensity,
   const GridDims& dims, const double spacing[3], double shapeThreshold)
   : Type(type)
   , Intensity(intensity)
@@ -67,7 +67,8 @@ double GeometricCost::at(int64_t index) const
         const double steps = static_cast<double>((hi - lo) / stride[a]);
         if (steps == 0)
           continue;
-        const double g = (this->Intensity[hi] - this->Intensity[lo]) / (steps * this->Spacing[a]);
+        const double g =
+          (double(this->Intensity[hi]) - double(this->Intensity[lo])) / (steps * this->Spacing[a]);
         g2 += g * g;
       }
       return std::sqrt(g2);

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "Grid.h"
+#include "ScalarField.h"
 
 #include <cstdint>
 #include <string>
@@ -24,15 +25,15 @@ const char* geometricCostName(GeometricCostType type);
 class GeometricCost
 {
 public:
-  /// `intensity` may be null for Unit. Spacing is used by the gradient.
-  GeometricCost(GeometricCostType type, const float* intensity, const GridDims& dims,
+  /// `intensity` may be empty for Unit. Spacing is used by the gradient.
+  GeometricCost(GeometricCostType type, ScalarField intensity, const GridDims& dims,
     const double spacing[3], double shapeThreshold);
 
   double at(int64_t index) const;
 
 private:
   GeometricCostType Type;
-  const float* Intensity;
+  ScalarField Intensity;
   GridDims Dims;
   double Spacing[3];
   double Threshold;

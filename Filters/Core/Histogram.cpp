@@ -7,42 +7,50 @@
 namespace toporoot
 {
 
-Histogram::Histogram(const float* values, int64_t count)
+Histogram::Histogram(ScalarField field, int64_t count)
 {
   if (count <= 0)
     throw std::invalid_argument("histogram of no values");
-  float lo = values[0], hi = values[0];
-  bool integral = true;
-  for (int64_t i = 0; i < count; ++i)
-  {
-    lo = std::min(lo, values[i]);
-    hi = std::max(hi, values[i]);
-    integral = integral && values[i] == std::floor(values[i]);
-  }
-  const double span = static_cast<double>(hi) - lo;
-  int64_t bins;
-  if (integral && span < (1 << 20))
-  {
-    this->Width = 1.0;
-    bins = static_cast<int64_t>(span) + 1;
-  }
-  else
-  {
-    // Like an 8-bit scan of the same range: 256 levels, the minimum at the
-    // lower edge of the first and the maximum at the lower edge of the last.
-    bins = 256;
-    this->Width = span > 0 ? span / (bins - 1) : 1.0;
-  }
-  this->Level = this->Width;
-  this->Minimum = lo;
-  this->Counts.assign(static_cast<size_t>(bins), 0);
-  this->Smallest.assign(static_cast<size_t>(bins), hi);
-  for (int64_t i = 0; i < count; ++i)
-  {
-    const int64_t b = this->binOf(values[i]);
-    ++this->Counts[b];
-    this->Smallest[b] = std::min(this->Smallest[b], values[i]);
-  }
+  // Values are read as float, the type the thresholds were always compared in.
+  field.visit([&](const auto* values) {
+    float lo = static_cast<float>(values[0]), hi = lo;
+    bool integral = true;
+    for (int64_t i = 0; i < count; ++i)
+    {
+      const float v = static_cast<float>(values[i]);
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+      integral = integral && v == std::floor(v);
+    }
+    const double span = static_cast<double>(hi) - lo;
+    int64_t bins;
+    if (integral && span < (1 << 20))
+    {
+      this->Width = 1.0;
+      bins = static_cast<int64_t>(span) + 1;
+    }
+    else
+    {
+      // Like an 8-bit scan of the same range: 256 levels, the minimum at the
+      // lower edge of the first and the maximum at the lower edge of the last.
+      bins = 256;
+      this->Width = span > 0 ? span / (bins - 1) : 1.0;
+    }
+    this->Level = this->Width;
+    this->Minimum = lo;
+    this->Counts.assign(static_cast<size_t>(bins), 0);
+    this->Smallest.assign(static_cast<size_t>(bins), hi);
+    // Whole numbers in unit bins: the bin is the offset from the minimum,
+    // what binOf() computes, without its division and floor per voxel.
+    const bool unitBins = integral && this->Width == 1.0;
+    for (int64_t i = 0; i < count; ++i)
+    {
+      const float v = static_cast<float>(values[i]);
+      const int64_t b = unitBins ? static_cast<int64_t>(v - lo) : this->binOf(v);
+      ++this->Counts[b];
+      this->Smallest[b] = std::min(this->Smallest[b], v);
+    }
+  });
   this->Cumulative.resize(this->Counts.size());
   int64_t running = 0;
   for (size_t b = 0; b < this->Counts.size(); ++b)

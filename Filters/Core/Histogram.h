@@ -1,6 +1,8 @@
 // Intensity histogram and the automatic choice of the N and K thresholds.
 #pragma once
 
+#include "ScalarField.h"
+
 #include <cstdint>
 #include <vector>
 
@@ -14,7 +16,7 @@ namespace toporoot
 class Histogram
 {
 public:
-  Histogram(const float* values, int64_t count);
+  Histogram(ScalarField values, int64_t count);
 
   int64_t binCount() const { return static_cast<int64_t>(this->Counts.size()); }
   /// Value represented by a bin: the smallest value in it (the integer itself

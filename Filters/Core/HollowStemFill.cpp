@@ -9,7 +9,7 @@
 namespace toporoot
 {
 
-HollowFillResult findHollowFill(const float* intensity, const GridDims& d,
+HollowFillResult findHollowFill(ScalarField intensity, const GridDims& d,
   double neighbourhoodThreshold, double shapeThreshold, Connectivity connectivity,
   const ProgressRange& progress)
 {
@@ -18,11 +18,13 @@ HollowFillResult findHollowFill(const float* intensity, const GridDims& d,
       std::to_string(neighbourhoodThreshold) + ", S = " + std::to_string(shapeThreshold) + ")");
   const size_t n = static_cast<size_t>(d.voxelCount());
   std::vector<uint8_t> low(n), erodible(n);
-  for (size_t i = 0; i < n; ++i)
-  {
-    low[i] = intensity[i] >= neighbourhoodThreshold;
-    erodible[i] = low[i] && intensity[i] < shapeThreshold;
-  }
+  intensity.visit([&](const auto* values) {
+    for (size_t i = 0; i < n; ++i)
+    {
+      low[i] = values[i] >= neighbourhoodThreshold;
+      erodible[i] = low[i] && values[i] < shapeThreshold;
+    }
+  });
   propagateFront(low, erodible.data(), intensity, d, connectivity, FrontDirection::Shrink,
     progress.sub(0.0, 0.8));
 

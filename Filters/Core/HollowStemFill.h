@@ -2,6 +2,7 @@
 #pragma once
 
 #include "Grid.h"
+#include "ScalarField.h"
 #include "Progress.h"
 
 #include <cstdint>
@@ -23,7 +24,7 @@ struct HollowFillResult
 /// result, and the eroded-onto voxels outside {I >= S} that are 26-adjacent to
 /// them (the lids that close them), are returned: raising them to S fills the
 /// hollows. Throws std::invalid_argument unless N <= S.
-HollowFillResult findHollowFill(const float* intensity, const GridDims& dims,
+HollowFillResult findHollowFill(ScalarField intensity, const GridDims& dims,
   double neighbourhoodThreshold, double shapeThreshold, Connectivity connectivity,
   const ProgressRange& progress);
 

@@ -63,7 +63,7 @@ public:
   {
     if (s.isLevelSets())
     {
-      this->Pointer = s.intensity;
+      this->Field = s.intensity;
       return;
     }
     // Beyond the grid is background, but only across axes that have more
@@ -90,13 +90,13 @@ public:
           depth = std::min(depth, s.spacing[a] * static_cast<double>(std::min(c[a] + 1, extent[a] - c[a])));
       this->Own[v] = static_cast<float>(depth);
     }
-    this->Pointer = this->Own.data();
+    this->Field = this->Own.data();
   }
-  const float* data() const { return this->Pointer; }
+  ScalarField field() const { return this->Field; }
 
 private:
   std::vector<float> Own;
-  const float* Pointer = nullptr;
+  ScalarField Field;
 };
 
 // T_i^L = (T_i minus the candidates at 0) plus the candidates at 1 (4.3):
@@ -129,7 +129,7 @@ std::vector<uint8_t> NestedShapes::shape(int i) const
 }
 
 NestedShapes nestedShapesFromLevels(
-  const float* intensity, const GridDims& dims, const double spacing[3], std::vector<double> levels)
+  ScalarField intensity, const GridDims& dims, const double spacing[3], std::vector<double> levels)
 {
   NestedShapes s = emptySequence(dims, spacing);
   checkShapeCount(static_cast<int64_t>(levels.size()));
@@ -252,7 +252,7 @@ NestedCandidates computeNestedCandidates(const NestedShapes& shapes,
       const ShapeKey key(shapes, first);
       int64_t best = -1;
       for (size_t v = 0; v < voxels; ++v)
-        if (first[v] && (best < 0 || key.data()[v] > key.data()[best]))
+        if (first[v] && (best < 0 || key.field()[v] > key.field()[best]))
           best = static_cast<int64_t>(v);
       if (best < 0)
         throw std::invalid_argument("the innermost shape is empty");
@@ -277,7 +277,7 @@ NestedCandidates computeNestedCandidates(const NestedShapes& shapes,
     const std::vector<uint8_t> shape = shapes.shape(i + 1);
     const ShapeKey key(shapes, shape);
     const std::vector<uint8_t>& seed = i == 0 ? kernel : problems[i - 1].kernel;
-    problems[i].kernel = inflateKernel(key.data(), dims, shape, seed, p.connectivity,
+    problems[i].kernel = inflateKernel(key.field(), dims, shape, seed, p.connectivity,
       forward.sub(double(i) / n, double(i + 1) / n));
   }
 
@@ -295,7 +295,7 @@ NestedCandidates computeNestedCandidates(const NestedShapes& shapes,
     const std::vector<uint8_t> shape = shapes.shape(i + 1);
     const ShapeKey key(shapes, shape);
     neighbourhood = deflateNeighbourhood(
-      key.data(), dims, shape, std::move(neighbourhood), p.connectivity, phase.sub(0.0, 0.4));
+      key.field(), dims, shape, std::move(neighbourhood), p.connectivity, phase.sub(0.0, 0.4));
     std::vector<uint8_t> classes = classifyCandidates(shape, problem.kernel, neighbourhood, dims);
     // N_i as the next (inner) shape sees it: T_i and its fills.
     for (size_t v = 0; v < voxels; ++v)
@@ -304,7 +304,7 @@ NestedCandidates computeNestedCandidates(const NestedShapes& shapes,
     report.before = computeBettiNumbers(shape.data(), dims, p.connectivity);
     if (shapes.isLevelSets())
       report.level = shapes.levels[i];
-    const GeometricCost cost(p.cost, key.data(), dims, shapes.spacing,
+    const GeometricCost cost(p.cost, key.field(), dims, shapes.spacing,
       shapes.isLevelSets() ? shapes.levels[i] : 0.0);
     TopologyGraph graph = buildTopologyGraph(classes, dims, p.connectivity, cost, phase.sub(0.4, 0.6));
     const LabellingResult original = evaluateLabelling(graph, originalLabels(graph));
@@ -315,8 +315,7 @@ NestedCandidates computeNestedCandidates(const NestedShapes& shapes,
     SimplificationResult scratch;
     const LabellingResult solution =
       solveWithBridges(graph, classes, dims, single, cost, scratch, phase.sub(0.6, 1.0));
-    std::vector<int32_t> nodeOfVoxel = std::move(graph.nodeOfVoxel);
-    graph.nodeOfVoxel.clear();
+    const VoxelArray<int32_t> nodeOfVoxel = std::move(graph.nodeOfVoxel);
     report.cutNodes = graph.count(VoxelClass::Cut);
     report.bridgeNodes = graph.count(VoxelClass::Bridge);
     report.fillNodes = graph.count(VoxelClass::Fill) + report.bridgeNodes;

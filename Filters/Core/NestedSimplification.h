@@ -23,6 +23,7 @@
 #include "ConstrainedLabelling.h"
 #include "GeometricCost.h"
 #include "Grid.h"
+#include "ScalarField.h"
 #include "NestedSearch.h"
 #include "Progress.h"
 
@@ -45,10 +46,10 @@ struct NestedShapes
   double spacing[3] = { 1, 1, 1 };
   std::vector<uint16_t> nestingIndex;
   int shapeCount = 0;
-  const float* intensity = nullptr; // level sets only
+  ScalarField intensity; // level sets only
   std::vector<double> levels;       // level sets only: shape i = {I >= levels[i - 1]}, decreasing
 
-  bool isLevelSets() const { return this->intensity != nullptr; }
+  bool isLevelSets() const { return !this->intensity.empty(); }
   /// Shape i (1-based) as a mask.
   std::vector<uint8_t> shape(int i) const;
 };
@@ -58,7 +59,7 @@ struct NestedShapes
 /// levels, NaN values or levels, more than kMaxNestedShapes levels, and when
 /// shape 1 (the highest level) is empty.
 NestedShapes nestedShapesFromLevels(
-  const float* intensity, const GridDims& dims, const double spacing[3], std::vector<double> levels);
+  ScalarField intensity, const GridDims& dims, const double spacing[3], std::vector<double> levels);
 
 /// Binary masks (nonzero = in) that must be nested, innermost first; throws
 /// std::invalid_argument naming the first voxel and pair that is not, or when

@@ -82,7 +82,7 @@ void countClasses(const std::vector<uint8_t>& classes, CandidateStatistics& s)
 }
 } // namespace
 
-std::vector<uint8_t> inflateKernel(const float* key, const GridDims& dims,
+std::vector<uint8_t> inflateKernel(ScalarField key, const GridDims& dims,
   const std::vector<uint8_t>& shape, std::vector<uint8_t> seed, Connectivity connectivity,
   const ProgressRange& progress, CandidateStatistics* statistics)
 {
@@ -105,7 +105,7 @@ std::vector<uint8_t> inflateKernel(const float* key, const GridDims& dims,
   return seed;
 }
 
-std::vector<uint8_t> deflateNeighbourhood(const float* key, const GridDims& dims,
+std::vector<uint8_t> deflateNeighbourhood(ScalarField key, const GridDims& dims,
   const std::vector<uint8_t>& shape, std::vector<uint8_t> neighbourhood, Connectivity connectivity,
   const ProgressRange& progress, CandidateStatistics* statistics)
 {
@@ -154,7 +154,7 @@ std::vector<uint8_t> classifyCandidates(const std::vector<uint8_t>& shape,
   return classes;
 }
 
-std::vector<uint8_t> inflationDeflationCandidates(const float* key, const GridDims& dims,
+std::vector<uint8_t> inflationDeflationCandidates(ScalarField key, const GridDims& dims,
   const std::vector<uint8_t>& shape, std::vector<uint8_t> kernel,
   std::vector<uint8_t> neighbourhood, Connectivity connectivity, const ProgressRange& progress,
   CandidateStatistics* statistics)

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "Grid.h"
+#include "ScalarField.h"
 #include "Progress.h"
 #include "TopologyPreservingFront.h"
 
@@ -52,7 +53,7 @@ struct CandidateStatistics
 /// `key`; what remains outside the shape is fill candidates. Components of the
 /// neighbourhood without shape voxels, and fill voxels not 26-adjacent to the
 /// shape, can never help and become plain neighbourhood.
-std::vector<uint8_t> inflationDeflationCandidates(const float* key, const GridDims& dims,
+std::vector<uint8_t> inflationDeflationCandidates(ScalarField key, const GridDims& dims,
   const std::vector<uint8_t>& shape, std::vector<uint8_t> kernelSeed,
   std::vector<uint8_t> neighbourhood, Connectivity connectivity, const ProgressRange& progress,
   CandidateStatistics* statistics = nullptr);
@@ -64,10 +65,10 @@ std::vector<uint8_t> inflationDeflationCandidates(const float* key, const GridDi
 /// neighbourhood (united with the shape, components without shape voxels
 /// dropped) after shrinking. classifyCandidates: the classes (kernel, cut,
 /// fill, neighbourhood), fill voxels that touch no shape voxel dropped.
-std::vector<uint8_t> inflateKernel(const float* key, const GridDims& dims,
+std::vector<uint8_t> inflateKernel(ScalarField key, const GridDims& dims,
   const std::vector<uint8_t>& shape, std::vector<uint8_t> seed, Connectivity connectivity,
   const ProgressRange& progress, CandidateStatistics* statistics = nullptr);
-std::vector<uint8_t> deflateNeighbourhood(const float* key, const GridDims& dims,
+std::vector<uint8_t> deflateNeighbourhood(ScalarField key, const GridDims& dims,
   const std::vector<uint8_t>& shape, std::vector<uint8_t> neighbourhood, Connectivity connectivity,
   const ProgressRange& progress, CandidateStatistics* statistics = nullptr);
 std::vector<uint8_t> classifyCandidates(const std::vector<uint8_t>& shape,

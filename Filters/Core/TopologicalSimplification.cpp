@@ -86,7 +86,7 @@ LabellingResult solveWithBridges(TopologyGraph& graph, std::vector<uint8_t>& cla
   return solution;
 }
 
-SimplificationResult simplifyTopology(const float* intensity, const GridDims& dims,
+SimplificationResult simplifyTopology(ScalarField intensity, const GridDims& dims,
   const double spacing[3], const SimplificationParameters& p, const uint8_t* kernelMask,
   const uint8_t* neighbourhoodMask, ProgressSink* sink)
 {
@@ -105,8 +105,10 @@ SimplificationResult simplifyTopology(const float* intensity, const GridDims& di
   SimplificationResult r;
   Clock::time_point t = Clock::now();
   std::vector<uint8_t> shape(n);
-  for (size_t i = 0; i < n; ++i)
-    shape[i] = intensity[i] >= p.shapeThreshold;
+  intensity.visit([&](const auto* values) {
+    for (size_t i = 0; i < n; ++i)
+      shape[i] = values[i] >= p.shapeThreshold;
+  });
   r.before = computeBettiNumbers(shape.data(), dims, p.connectivity);
 
   std::vector<uint8_t> classes;
@@ -119,18 +121,23 @@ SimplificationResult simplifyTopology(const float* intensity, const GridDims& di
   else
   {
     std::vector<uint8_t> seed(n), neighbourhood(n);
-    for (size_t i = 0; i < n; ++i)
+    if (p.method == CandidateMethod::Masks)
     {
-      if (p.method == CandidateMethod::Masks)
+      for (size_t i = 0; i < n; ++i)
       {
         seed[i] = kernelMask[i] != 0;
         neighbourhood[i] = neighbourhoodMask[i] != 0;
       }
-      else
-      {
-        seed[i] = intensity[i] >= p.kernelThreshold;
-        neighbourhood[i] = intensity[i] >= p.neighbourhoodThreshold;
-      }
+    }
+    else
+    {
+      intensity.visit([&](const auto* values) {
+        for (size_t i = 0; i < n; ++i)
+        {
+          seed[i] = values[i] >= p.kernelThreshold;
+          neighbourhood[i] = values[i] >= p.neighbourhoodThreshold;
+        }
+      });
     }
     int64_t protectedVoxels = 0;
     for (size_t i = 0; i < n; ++i)
@@ -175,9 +182,9 @@ SimplificationResult simplifyTopology(const float* intensity, const GridDims& di
   r.solver = solution.statistics;
 
   t = Clock::now();
-  r.label.resize(n);
-  r.edit.assign(n, 0);
-  r.candidateMap.resize(n);
+  r.label = VoxelArray<uint8_t>::uninitialised(n);
+  r.edit = VoxelArray<int8_t>(n, 0);
+  r.candidateMap = VoxelArray<uint8_t>::uninitialised(n);
   for (size_t i = 0; i < n; ++i)
   {
     const int32_t s = graph.nodeOfVoxel[i];

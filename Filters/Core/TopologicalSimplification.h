@@ -5,10 +5,12 @@
 #include "BettiNumbers.h"
 #include "GeometricCost.h"
 #include "Grid.h"
+#include "ScalarField.h"
 #include "LabellingSolver.h"
 #include "Progress.h"
 #include "SimplificationCandidates.h"
 #include "TopologyGraph.h"
+#include "VoxelArray.h"
 
 #include <cstdint>
 #include <vector>
@@ -59,10 +61,11 @@ struct SimplificationTimings
 
 struct SimplificationResult
 {
-  std::vector<uint8_t> label;        // 1 = shape
-  std::vector<int8_t> edit;          // +1 filled, -1 cut, 0 unchanged
-  std::vector<uint8_t> candidateMap; // CandidateCode per voxel
-  std::vector<int32_t> nodeOfVoxel;  // graph node of every voxel
+  // Per voxel (buffers the VTK filter adopts without a copy):
+  VoxelArray<uint8_t> label;        // 1 = shape
+  VoxelArray<int8_t> edit;          // +1 filled, -1 cut, 0 unchanged
+  VoxelArray<uint8_t> candidateMap; // CandidateCode
+  VoxelArray<int32_t> nodeOfVoxel;  // graph node
   BettiNumbers before;               // of {I >= S}
   BettiNumbers after;                // of `label`, recomputed from the voxels
   double geometricCost = 0;          // of the changed voxels
@@ -89,7 +92,7 @@ LabellingResult solveWithBridges(TopologyGraph& graph, std::vector<uint8_t>& cla
 /// are ignored otherwise. Throws std::invalid_argument on bad parameters
 /// (thresholds out of order, no shape voxel in the kernel), Aborted on request, and std::logic_error if the
 /// topology of the result disagrees with what the graph predicted (a bug).
-SimplificationResult simplifyTopology(const float* intensity, const GridDims& dims,
+SimplificationResult simplifyTopology(ScalarField intensity, const GridDims& dims,
   const double spacing[3], const SimplificationParameters& parameters,
   const uint8_t* kernelMask, const uint8_t* neighbourhoodMask, ProgressSink* progress);
 

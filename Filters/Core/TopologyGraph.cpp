@@ -33,7 +33,7 @@ struct Ranks
 // the middle classes in index order; their node is -1 until labelled.
 void labelByRConnectivity(const std::vector<uint8_t>& classes, const GridDims& d,
   const Ranks& ranks, uint8_t voxelClass, const std::vector<int64_t>& voxels,
-  std::vector<int32_t>& node, int32_t& nodes)
+  VoxelArray<int32_t>& node, int32_t& nodes)
 {
   const int rank = ranks.of(voxelClass);
   auto rankAt = [&](int64_t x, int64_t y, int64_t z) {
@@ -118,7 +118,7 @@ private:
 
 TopologyGraph buildTopologyGraph(const std::vector<uint8_t>& classes, const GridDims& d,
   Connectivity connectivity, const GeometricCost& cost, const ProgressRange& progress,
-  std::vector<int32_t> reuse)
+  VoxelArray<int32_t> reuse)
 {
   if (classes.size() != static_cast<size_t>(d.voxelCount()))
     throw std::invalid_argument("voxel classes must cover the grid");
@@ -127,8 +127,9 @@ TopologyGraph buildTopologyGraph(const std::vector<uint8_t>& classes, const Grid
   g.connectivity = connectivity;
   // Every voxel gets its node below (kernel and neighbourhood by runs, the
   // middle classes by search), so a reused buffer needs no clearing.
-  g.nodeOfVoxel = std::move(reuse);
-  g.nodeOfVoxel.resize(classes.size());
+  g.nodeOfVoxel = reuse.size() == classes.size()
+    ? std::move(reuse)
+    : VoxelArray<int32_t>::uninitialised(classes.size());
   std::vector<int64_t> middle, nonNeighbourhood;
   for (size_t i = 0; i < classes.size(); ++i)
   {

@@ -5,6 +5,7 @@
 #include "Grid.h"
 #include "Progress.h"
 #include "SimplificationCandidates.h"
+#include "VoxelArray.h"
 
 #include <cstdint>
 #include <vector>
@@ -35,7 +36,7 @@ struct TopologyGraph
   std::vector<int64_t> offsets;
   std::vector<int32_t> adjacency;
   // Node of every voxel.
-  std::vector<int32_t> nodeOfVoxel;
+  VoxelArray<int32_t> nodeOfVoxel;
   int32_t outsideNode = -1; // the neighbourhood node of the world beyond the grid
 
   int32_t nodeCount() const { return static_cast<int32_t>(this->type.size()); }
@@ -52,6 +53,6 @@ struct TopologyGraph
 /// grid: rebuilding then touches no new memory.
 TopologyGraph buildTopologyGraph(const std::vector<uint8_t>& classes, const GridDims& dims,
   Connectivity connectivity, const GeometricCost& cost, const ProgressRange& progress,
-  std::vector<int32_t> reuse = {});
+  VoxelArray<int32_t> reuse = {});
 
 } // namespace toporoot

@@ -32,7 +32,7 @@ struct ShrinkOrder // lowest key first, then lowest index
 };
 
 template <typename Order>
-FrontStatistics run(std::vector<uint8_t>& mask, const uint8_t* region, const float* key,
+FrontStatistics run(std::vector<uint8_t>& mask, const uint8_t* region, ScalarField key,
   const GridDims& d, Connectivity connectivity, bool grow, const ProgressRange& progress,
   const std::function<bool(int64_t)>& keep)
 {
@@ -104,7 +104,7 @@ FrontStatistics run(std::vector<uint8_t>& mask, const uint8_t* region, const flo
 }
 } // namespace
 
-FrontStatistics propagateFront(std::vector<uint8_t>& mask, const uint8_t* region, const float* key,
+FrontStatistics propagateFront(std::vector<uint8_t>& mask, const uint8_t* region, ScalarField key,
   const GridDims& dims, Connectivity connectivity, FrontDirection direction,
   const ProgressRange& progress, const std::function<bool(int64_t)>& keep)
 {

@@ -8,6 +8,7 @@
 #pragma once
 
 #include "Grid.h"
+#include "ScalarField.h"
 #include "Progress.h"
 
 #include <cstdint>
@@ -37,7 +38,7 @@ struct FrontStatistics
 /// that did not change is tested again whenever one of its 26 neighbours
 /// changes, so at the end no voxel of the region can change. Voxels outside
 /// `region` never change. Throws Aborted on request.
-FrontStatistics propagateFront(std::vector<uint8_t>& mask, const uint8_t* region, const float* key,
+FrontStatistics propagateFront(std::vector<uint8_t>& mask, const uint8_t* region, ScalarField key,
   const GridDims& dims, Connectivity connectivity, FrontDirection direction,
   const ProgressRange& progress, const std::function<bool(int64_t index)>& keep = {});
 

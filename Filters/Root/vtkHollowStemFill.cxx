@@ -57,11 +57,12 @@ int vtkHollowStemFill::RequestData(
     vtkErrorMacro(<< error);
     return 0;
   }
-  const std::vector<float> intensity = input.Intensities();
+  std::vector<float> converted; // only for array types the core does not read as they are
+  const toporoot::ScalarField intensity = input.Field(converted);
   double n = this->NeighbourhoodThreshold;
   if (this->AutomaticNeighbourhoodThreshold)
   {
-    const toporoot::Histogram histogram(intensity.data(), input.GetDims().voxelCount());
+    const toporoot::Histogram histogram(intensity, input.GetDims().voxelCount());
     n = toporoot::autoNeighbourhoodThreshold(histogram, this->ShapeThreshold);
   }
   if (!(n <= this->ShapeThreshold))
@@ -75,7 +76,7 @@ int vtkHollowStemFill::RequestData(
   toporoot::HollowFillResult fill;
   try
   {
-    fill = toporoot::findHollowFill(intensity.data(), input.GetDims(), n, this->ShapeThreshold,
+    fill = toporoot::findHollowFill(intensity, input.GetDims(), n, this->ShapeThreshold,
       input.GetConnectivity(),
       toporoot::ProgressRange(&progress, 0.0, 1.0));
   }

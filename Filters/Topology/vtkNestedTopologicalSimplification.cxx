@@ -204,7 +204,7 @@ int vtkNestedTopologicalSimplification::RequestData(
   double spacing[3];
   image->GetSpacing(spacing);
 
-  std::vector<float> intensity;
+  std::vector<float> converted; // only for array types the core does not read as they are
   std::vector<uint8_t> kernel, neighbourhood;
   toporoot::NestedShapes shapes;
   try
@@ -216,8 +216,7 @@ int vtkNestedTopologicalSimplification::RequestData(
         vtkErrorMacro(<< "No levels are set: give the levels whose level sets form the shapes.");
         return 0;
       }
-      intensity = input.Intensities();
-      shapes = toporoot::nestedShapesFromLevels(intensity.data(), dims, spacing, this->Levels);
+      shapes = toporoot::nestedShapesFromLevels(input.Field(converted), dims, spacing, this->Levels);
       const double highest = shapes.levels.front(), lowest = shapes.levels.back();
       if (this->UseKernelThreshold)
       {

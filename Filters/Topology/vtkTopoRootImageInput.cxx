@@ -162,6 +162,41 @@ bool vtkTopoRootImageInput::IsBinary() const
   return binary;
 }
 
+toporoot::ScalarField vtkTopoRootImageInput::Field(std::vector<float>& storage) const
+{
+  if (this->Scalars->HasStandardMemoryLayout())
+  {
+    const void* values = this->Scalars->GetVoidPointer(0);
+    switch (this->Scalars->GetDataType())
+    {
+      case VTK_SIGNED_CHAR:
+        return static_cast<const int8_t*>(values);
+      case VTK_CHAR: // plain char: signed on the platforms we build for, checked here
+        if (std::numeric_limits<char>::is_signed)
+          return static_cast<const int8_t*>(values);
+        return static_cast<const uint8_t*>(values);
+      case VTK_UNSIGNED_CHAR:
+        return static_cast<const uint8_t*>(values);
+      case VTK_SHORT:
+        return static_cast<const int16_t*>(values);
+      case VTK_UNSIGNED_SHORT:
+        return static_cast<const uint16_t*>(values);
+      case VTK_INT:
+        return static_cast<const int32_t*>(values);
+      case VTK_UNSIGNED_INT:
+        return static_cast<const uint32_t*>(values);
+      case VTK_FLOAT:
+        return static_cast<const float*>(values);
+      case VTK_DOUBLE:
+        return static_cast<const double*>(values);
+      default:
+        break;
+    }
+  }
+  storage = this->Intensities();
+  return storage.data();
+}
+
 std::vector<float> vtkTopoRootImageInput::Intensities() const
 {
   std::vector<float> values(static_cast<size_t>(this->Dims.voxelCount()));

@@ -12,6 +12,7 @@
 #define vtkTopoRootImageInput_h
 
 #include "Grid.h"
+#include "ScalarField.h"
 #include "TopoRootFiltersTopologyModule.h" // for export macro
 
 #include <cstdint>
@@ -49,8 +50,13 @@ public:
   /// True when the values are 0 and at most one other, positive, value (a
   /// binary mask as a segmentation writes it).
   bool IsBinary() const;
+  /// The values in their own type, without a copy, for the common array
+  /// types (8-, 16- and 32-bit integers, float, double, contiguous); other
+  /// arrays (64-bit integers, bit or implicit arrays) are converted into
+  /// `storage`, which must outlive the view.
+  toporoot::ScalarField Field(std::vector<float>& storage) const;
   /// The values as float (exact for integer types up to 24 bits). A full
-  /// copy at 4 bytes per voxel: the masks above need none.
+  /// copy at 4 bytes per voxel: the masks and Field() above need none.
   std::vector<float> Intensities() const;
 
   /// Error sentence for a threshold that leaves the shape empty or full, or "".

@@ -67,16 +67,16 @@ bool maskFromArray(vtkImageData* image, int association, const std::string& name
   return true;
 }
 
-// The values as a VTK array with its range stored; `values` is released
-// right away so that at most one full-grid copy exists at a time.
+// A VTK array that takes over the core's buffer (no copy), its range stored.
 template <typename ArrayType, typename Value>
-vtkSmartPointer<ArrayType> makeArray(const char* name, std::vector<Value>& values)
+vtkSmartPointer<ArrayType> adoptArray(const char* name, toporoot::VoxelArray<Value>& values)
 {
+  static_assert(sizeof(typename ArrayType::ValueType) == sizeof(Value), "same layout");
   auto a = vtkSmartPointer<ArrayType>::New();
   a->SetName(name);
-  a->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
-  std::copy(values.begin(), values.end(), a->GetPointer(0));
-  std::vector<Value>().swap(values);
+  const vtkIdType count = static_cast<vtkIdType>(values.size());
+  a->SetArray(reinterpret_cast<typename ArrayType::ValueType*>(values.release()), count, 0,
+    vtkAbstractArray::VTK_DATA_ARRAY_FREE);
   vtkTopoRootArrayRange::Store(a);
   return a;
 }
@@ -147,7 +147,8 @@ int vtkTopologicalSimplification::RequestData(
     vtkErrorMacro(<< error);
     return 0;
   }
-  std::vector<float> intensity = input.Intensities();
+  std::vector<float> converted; // only for array types the core does not read as they are
+  const toporoot::ScalarField intensity = input.Field(converted);
   const toporoot::GridDims dims = input.GetDims();
 
   toporoot::SimplificationParameters p;
@@ -175,7 +176,7 @@ int vtkTopologicalSimplification::RequestData(
   }
   else if (p.method == toporoot::CandidateMethod::Thresholds)
   {
-    const toporoot::Histogram histogram(intensity.data(), dims.voxelCount());
+    const toporoot::Histogram histogram(intensity, dims.voxelCount());
     p.neighbourhoodThreshold = this->AutomaticNeighbourhoodThreshold
       ? toporoot::autoNeighbourhoodThreshold(histogram, p.shapeThreshold)
       : this->NeighbourhoodThreshold;
@@ -193,7 +194,7 @@ int vtkTopologicalSimplification::RequestData(
   toporoot::SimplificationResult r;
   try
   {
-    r = toporoot::simplifyTopology(intensity.data(), dims, spacing, p,
+    r = toporoot::simplifyTopology(intensity, dims, spacing, p,
       kernelMask.empty() ? nullptr : kernelMask.data(),
       neighbourhoodMask.empty() ? nullptr : neighbourhoodMask.data(), &progress);
   }
@@ -206,7 +207,7 @@ int vtkTopologicalSimplification::RequestData(
     vtkErrorMacro(<< vtkTopoRootProgress::Sentence(e));
     return 0;
   }
-  std::vector<float>().swap(intensity); // before the outputs are made
+  std::vector<float>().swap(converted); // before the outputs are made
   if (p.method == toporoot::CandidateMethod::Morphological && r.candidates.kernelVoxels == 0 &&
     r.cutsRemoved > 0)
   {
@@ -228,11 +229,11 @@ int vtkTopologicalSimplification::RequestData(
       first = false;
     }
   };
-  auto node = makeArray<vtkIntArray>("NodeId", r.nodeOfVoxel); // the largest first
-  auto label = makeArray<vtkUnsignedCharArray>("Label", r.label);
-  auto edit = makeArray<vtkSignedCharArray>("Edit", r.edit);
+  auto label = adoptArray<vtkUnsignedCharArray>("Label", r.label);
+  auto edit = adoptArray<vtkSignedCharArray>("Edit", r.edit);
   attach(segmentation, { label, edit });
-  auto code = makeArray<vtkUnsignedCharArray>("Candidate", r.candidateMap);
+  auto code = adoptArray<vtkUnsignedCharArray>("Candidate", r.candidateMap);
+  auto node = adoptArray<vtkIntArray>("NodeId", r.nodeOfVoxel);
   attach(candidates, { code, node });
 
   for (vtkImageData* out : { segmentation, candidates })
