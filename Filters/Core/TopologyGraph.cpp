@@ -90,12 +90,24 @@ void labelByRConnectivity(const std::vector<uint8_t>& classes, const GridDims& d
 class EdgeCollector
 {
 public:
+  EdgeCollector()
+    : Recent(kRecent, ~uint64_t(0))
+  {
+  }
   void add(int32_t a, int32_t b)
   {
     if (a > b)
       std::swap(a, b);
-    this->Pairs.push_back((static_cast<uint64_t>(a) << 32) | static_cast<uint32_t>(b));
-    if (this->Pairs.size() >= this->Compacted + (1u << 24))
+    const uint64_t pair = (static_cast<uint64_t>(a) << 32) | static_cast<uint32_t>(b);
+    // Neighbouring cells report the same few pairs over and over (tens of
+    // millions of reports for ~10^5 edges on a CT scan): a small table of
+    // recent pairs drops most repeats before they are stored and sorted.
+    uint64_t& recent = this->Recent[(pair * 0x9E3779B97F4A7C15ull) >> (64 - kRecentBits)];
+    if (recent == pair)
+      return;
+    recent = pair;
+    this->Pairs.push_back(pair);
+    if (this->Pairs.size() >= this->Compacted + (1u << 22))
       this->compact();
   }
   std::vector<uint64_t>& finish()
@@ -111,6 +123,9 @@ private:
     this->Pairs.erase(std::unique(this->Pairs.begin(), this->Pairs.end()), this->Pairs.end());
     this->Compacted = this->Pairs.size();
   }
+  static constexpr int kRecentBits = 12;
+  static constexpr size_t kRecent = size_t(1) << kRecentBits;
+  std::vector<uint64_t> Recent;
   std::vector<uint64_t> Pairs;
   size_t Compacted = 0;
 };
@@ -131,6 +146,10 @@ TopologyGraph buildTopologyGraph(const std::vector<uint8_t>& classes, const Grid
     ? std::move(reuse)
     : VoxelArray<int32_t>::uninitialised(classes.size());
   std::vector<int64_t> middle, nonNeighbourhood;
+  {
+    const int64_t outside = std::count(classes.begin(), classes.end(), kNeighbourhood);
+    nonNeighbourhood.reserve(classes.size() - static_cast<size_t>(outside));
+  }
   for (size_t i = 0; i < classes.size(); ++i)
   {
     const uint8_t c = classes[i];
@@ -230,6 +249,16 @@ TopologyGraph buildTopologyGraph(const std::vector<uint8_t>& classes, const Grid
     {
       // Lattice vertex (i, j, k); v sits at block position 7 - corner.
       const int64_t i = x + (corner & 1), j = y + ((corner >> 1) & 1), k = z + ((corner >> 2) & 1);
+      // The block is handled by its first non-neighbourhood voxel: skip it
+      // as soon as one comes before v (most blocks of a solid region).
+      bool earlier = false;
+      for (int p = 0; p < 7 - corner && !earlier; ++p)
+      {
+        const int64_t xx = i - 1 + (p & 1), yy = j - 1 + ((p >> 1) & 1), zz = k - 1 + ((p >> 2) & 1);
+        earlier = d.contains(xx, yy, zz) && classes[d.index(xx, yy, zz)] != kNeighbourhood;
+      }
+      if (earlier)
+        continue;
       std::array<int32_t, 8> blockNode;
       std::array<int, 8> blockRank;
       int firstNonNeighbourhood = -1;
