@@ -222,6 +222,9 @@ SimplificationResult simplifyTopology(ScalarField intensity, const GridDims& dim
       ++r.fillsAdded;
   }
   r.nodeOfVoxel = std::move(graph.nodeOfVoxel);
+  // The last full-grid temporaries go before the check allocates its own.
+  std::vector<uint8_t>().swap(shape);
+  std::vector<uint8_t>().swap(classes);
   r.after = computeBettiNumbers(r.label.data(), dims, p.connectivity);
   r.seconds.betti = since(t);
   if (r.after.b0 != solution.b0 || r.after.b1 != solution.b1 || r.after.b2 != solution.b2)
