@@ -9,6 +9,7 @@ add_library(TopoRootCore STATIC
   CycleBreaking.cpp
   CurveSkeleton.cpp
   DistanceTransform.cpp
+  MaskedValues.cpp
   FileSeries.cpp
   GeometricCost.cpp
   Grid.cpp

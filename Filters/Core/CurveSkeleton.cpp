@@ -109,18 +109,34 @@ void smooth(std::vector<Sample>& line, const Sample& a, const Sample& b, int ite
 }
 } // namespace
 
-void thinToCurves(std::vector<uint8_t>& mask, const std::vector<float>& distance2,
-  const GridDims& d, Connectivity connectivity, const ProgressRange& progress)
+namespace
 {
-  // Distance-ordered deletion of simple points is a shrinking front keyed by
-  // the distance; curve ends (and isolated voxels) are held back, and left to
-  // the pruning to judge.
-  propagateFront(mask, nullptr, distance2.data(), d, connectivity, FrontDirection::Shrink, progress,
+// Distance-ordered deletion of simple points is a shrinking front keyed by
+// the distance; curve ends (and isolated voxels) are held back, and left to
+// the pruning to judge.
+template <typename Key>
+void thin(std::vector<uint8_t>& mask, const Key& distance2, const GridDims& d,
+  Connectivity connectivity, const ProgressRange& progress)
+{
+  propagateFront(mask, nullptr, distance2, d, connectivity, FrontDirection::Shrink, progress,
     [&](int64_t i) {
       int neighbours = 0;
       d.forEachNeighbourOf(i, connectivity, [&](int64_t j) { neighbours += mask[j] != 0; });
       return neighbours <= 1;
     });
+}
+} // namespace
+
+void thinToCurves(std::vector<uint8_t>& mask, ScalarField distance2, const GridDims& d,
+  Connectivity connectivity, const ProgressRange& progress)
+{
+  thin(mask, distance2, d, connectivity, progress);
+}
+
+void thinToCurves(std::vector<uint8_t>& mask, const MaskedValues& distance2, const GridDims& d,
+  Connectivity connectivity, const ProgressRange& progress)
+{
+  thin(mask, distance2, d, connectivity, progress);
 }
 
 Skeleton computeCurveSkeleton(const uint8_t* input, const GridDims& d, const double spacing[3],
@@ -146,7 +162,8 @@ Skeleton computeCurveSkeleton(std::vector<uint8_t>&& shape, const GridDims& d,
     throw std::invalid_argument(
       "pruning ratio, minimum length, noise length and smoothing must not be negative");
 
-  const std::vector<float> distance2 = squaredDistanceTransform(mask.data(), d, spacing, false, true);
+  // On the shape's voxels only: a quarter of a byte per grid voxel, not 4.
+  const MaskedValues distance2 = squaredDistanceInside(mask.data(), d, spacing, true);
   progress.update(0.15);
   thinToCurves(mask, distance2, d, p.connectivity, progress.sub(0.15, 0.85));
 

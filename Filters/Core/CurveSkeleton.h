@@ -12,6 +12,8 @@
 #pragma once
 
 #include "Grid.h"
+#include "MaskedValues.h"
+#include "ScalarField.h"
 #include "Progress.h"
 
 #include <array>
@@ -83,7 +85,10 @@ struct Skeleton
 
 /// Thins `mask` (nonzero = shape) in place to one-voxel-thin curves.
 /// `distance2` (squared distance to the background) orders the deletions.
-void thinToCurves(std::vector<uint8_t>& mask, const std::vector<float>& distance2,
+void thinToCurves(std::vector<uint8_t>& mask, ScalarField distance2,
+  const GridDims& dims, Connectivity connectivity, const ProgressRange& progress);
+/// The same with the distances stored on the shape's voxels only.
+void thinToCurves(std::vector<uint8_t>& mask, const MaskedValues& distance2,
   const GridDims& dims, Connectivity connectivity, const ProgressRange& progress);
 
 /// The whole pipeline: distance transform, thinning, graph, pruning, smoothing.

@@ -65,17 +65,15 @@ void envelope(const float* g, float* f, int64_t n, double w, bool outside, std::
     f[i] = static_cast<float>(d * d + value[s]);
   }
 }
-} // namespace
 
-std::vector<float> squaredDistanceTransform(const uint8_t* mask, const GridDims& dims,
-  const double spacing[3], bool target, bool outsideIsTarget)
+// The three separable passes. `load(start, stride, length, line)` fills a
+// line and returns false when the line needs no work (all zero: a line of
+// target voxels stays zero); `store(start, stride, length, line)` writes it back.
+template <typename Load, typename Store>
+void separablePasses(const GridDims& dims, const double spacing[3], bool outsideIsTarget,
+  Load&& load, Store&& store)
 {
   const int64_t nx = dims.nx, ny = dims.ny, nz = dims.nz;
-  std::vector<float> dist(static_cast<size_t>(dims.voxelCount()));
-  for (int64_t i = 0; i < dims.voxelCount(); ++i)
-    dist[i] = ((mask[i] != 0) == target) ? 0.0f : kInfinity;
-
-  // Pass along one axis: lines are gathered into a buffer, transformed, scattered back.
   auto pass = [&](int64_t length, int64_t stride, int64_t lines, auto&& lineStart, double w) {
     parallelFor(lines, [&](int64_t begin, int64_t end) {
       std::vector<float> in(length), out(length);
@@ -83,25 +81,70 @@ std::vector<float> squaredDistanceTransform(const uint8_t* mask, const GridDims&
       for (int64_t l = begin; l < end; ++l)
       {
         const int64_t start = lineStart(l);
-        bool allZero = true;
-        for (int64_t i = 0; i < length; ++i)
-        {
-          in[i] = dist[start + i * stride];
-          allZero = allZero && in[i] == 0.0f;
-        }
-        // A line of target voxels only stays zero; on a root scan most
-        // lines are background, so this skips most of the work.
-        if (allZero)
+        if (!load(start, stride, length, in.data()))
           continue;
         envelope(in.data(), out.data(), length, w, outsideIsTarget, site, value, boundary);
-        for (int64_t i = 0; i < length; ++i)
-          dist[start + i * stride] = out[i];
+        store(start, stride, length, out.data());
       }
     });
   };
   pass(nx, 1, ny * nz, [&](int64_t l) { return l * nx; }, spacing[0]);
   pass(ny, nx, nx * nz, [&](int64_t l) { return (l % nx) + (l / nx) * nx * ny; }, spacing[1]);
   pass(nz, nx * ny, nx * ny, [&](int64_t l) { return l; }, spacing[2]);
+}
+} // namespace
+
+std::vector<float> squaredDistanceTransform(const uint8_t* mask, const GridDims& dims,
+  const double spacing[3], bool target, bool outsideIsTarget)
+{
+  std::vector<float> dist(static_cast<size_t>(dims.voxelCount()));
+  for (int64_t i = 0; i < dims.voxelCount(); ++i)
+    dist[i] = ((mask[i] != 0) == target) ? 0.0f : kInfinity;
+  separablePasses(dims, spacing, outsideIsTarget,
+    [&](int64_t start, int64_t stride, int64_t length, float* line) {
+      bool allZero = true;
+      for (int64_t i = 0; i < length; ++i)
+      {
+        line[i] = dist[start + i * stride];
+        allZero = allZero && line[i] == 0.0f;
+      }
+      return !allZero;
+    },
+    [&](int64_t start, int64_t stride, int64_t length, const float* line) {
+      for (int64_t i = 0; i < length; ++i)
+        dist[start + i * stride] = line[i];
+    });
+  return dist;
+}
+
+MaskedValues squaredDistanceInside(
+  const uint8_t* mask, const GridDims& dims, const double spacing[3], bool outsideIsBackground)
+{
+  // The background are the targets: their value is 0 before and after every
+  // pass, so only the mask's voxels carry numbers, and only they are stored.
+  MaskedValues dist(mask, dims);
+  std::vector<float>& values = dist.values();
+  std::fill(values.begin(), values.end(), kInfinity);
+  separablePasses(dims, spacing, outsideIsBackground,
+    [&](int64_t start, int64_t stride, int64_t length, float* line) {
+      bool any = false;
+      for (int64_t i = 0; i < length; ++i)
+      {
+        const int64_t v = start + i * stride;
+        const bool inside = dist.contains(v);
+        line[i] = inside ? values[static_cast<size_t>(dist.rank(v))] : 0.0f;
+        any = any || inside;
+      }
+      return any;
+    },
+    [&](int64_t start, int64_t stride, int64_t length, const float* line) {
+      for (int64_t i = 0; i < length; ++i)
+      {
+        const int64_t v = start + i * stride;
+        if (dist.contains(v))
+          values[static_cast<size_t>(dist.rank(v))] = line[i];
+      }
+    });
   return dist;
 }
 

@@ -77,7 +77,7 @@ void SkeletonGraph::mergeThrough(int n)
 
 // Builds the graph of a thinned voxel set.
 SkeletonGraph buildSkeletonGraph(const std::vector<uint8_t>& skeleton,
-  const std::vector<float>& distance2, const GridDims& d, const double spacing[3],
+  const MaskedValues& distance2, const GridDims& d, const double spacing[3],
   const double origin[3], Connectivity connectivity)
 {
   std::vector<int64_t> voxels;

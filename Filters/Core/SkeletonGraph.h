@@ -4,6 +4,7 @@
 #pragma once
 
 #include "Grid.h"
+#include "MaskedValues.h"
 #include "RootSkeleton.h"
 
 #include <array>
@@ -61,7 +62,7 @@ public:
 /// through a cluster and back become loops closed along the cluster, and
 /// holes inside a cluster (b1 of its voxels) become loops around them.
 SkeletonGraph buildSkeletonGraph(const std::vector<uint8_t>& skeleton,
-  const std::vector<float>& distance2, const GridDims& dims, const double spacing[3],
+  const MaskedValues& distance2, const GridDims& dims, const double spacing[3],
   const double origin[3], Connectivity connectivity);
 
 } // namespace skeleton

@@ -31,8 +31,8 @@ struct ShrinkOrder // lowest key first, then lowest index
   }
 };
 
-template <typename Order>
-FrontStatistics run(std::vector<uint8_t>& mask, const uint8_t* region, ScalarField key,
+template <typename Order, typename Key>
+FrontStatistics run(std::vector<uint8_t>& mask, const uint8_t* region, const Key& key,
   const GridDims& d, Connectivity connectivity, bool grow, const ProgressRange& progress,
   const std::function<bool(int64_t)>& keep)
 {
@@ -102,9 +102,8 @@ FrontStatistics run(std::vector<uint8_t>& mask, const uint8_t* region, ScalarFie
   progress.update(1.0);
   return stats;
 }
-} // namespace
-
-FrontStatistics propagateFront(std::vector<uint8_t>& mask, const uint8_t* region, ScalarField key,
+template <typename Key>
+FrontStatistics propagate(std::vector<uint8_t>& mask, const uint8_t* region, const Key& key,
   const GridDims& dims, Connectivity connectivity, FrontDirection direction,
   const ProgressRange& progress, const std::function<bool(int64_t)>& keep)
 {
@@ -113,6 +112,21 @@ FrontStatistics propagateFront(std::vector<uint8_t>& mask, const uint8_t* region
   if (direction == FrontDirection::Grow)
     return run<GrowOrder>(mask, region, key, dims, connectivity, true, progress, keep);
   return run<ShrinkOrder>(mask, region, key, dims, connectivity, false, progress, keep);
+}
+} // namespace
+
+FrontStatistics propagateFront(std::vector<uint8_t>& mask, const uint8_t* region, ScalarField key,
+  const GridDims& dims, Connectivity connectivity, FrontDirection direction,
+  const ProgressRange& progress, const std::function<bool(int64_t)>& keep)
+{
+  return propagate(mask, region, key, dims, connectivity, direction, progress, keep);
+}
+
+FrontStatistics propagateFront(std::vector<uint8_t>& mask, const uint8_t* region,
+  const MaskedValues& key, const GridDims& dims, Connectivity connectivity,
+  FrontDirection direction, const ProgressRange& progress, const std::function<bool(int64_t)>& keep)
+{
+  return propagate(mask, region, key, dims, connectivity, direction, progress, keep);
 }
 
 } // namespace toporoot

@@ -8,6 +8,7 @@
 #pragma once
 
 #include "Grid.h"
+#include "MaskedValues.h"
 #include "ScalarField.h"
 #include "Progress.h"
 
@@ -41,5 +42,10 @@ struct FrontStatistics
 FrontStatistics propagateFront(std::vector<uint8_t>& mask, const uint8_t* region, ScalarField key,
   const GridDims& dims, Connectivity connectivity, FrontDirection direction,
   const ProgressRange& progress, const std::function<bool(int64_t index)>& keep = {});
+/// The same with keys stored on a mask's voxels only (voxels outside it key 0).
+FrontStatistics propagateFront(std::vector<uint8_t>& mask, const uint8_t* region,
+  const MaskedValues& key, const GridDims& dims, Connectivity connectivity,
+  FrontDirection direction, const ProgressRange& progress,
+  const std::function<bool(int64_t index)>& keep = {});
 
 } // namespace toporoot

@@ -247,7 +247,7 @@ TEST(CurveSkeleton, ThinningKeepsTopologyAndLeavesCurves)
   ASSERT_EQ(computeBettiNumbers(v.data(), v.dims, Connectivity::TwentySix), (BettiNumbers{ 2, 1, 0, 1 }));
   std::vector<uint8_t> mask = v.voxels;
   const std::vector<float> d2(mask.size(), 1.f);
-  thinToCurves(mask, d2, v.dims, Connectivity::TwentySix, ProgressRange(nullptr, 0, 1));
+  thinToCurves(mask, d2.data(), v.dims, Connectivity::TwentySix, ProgressRange(nullptr, 0, 1));
   EXPECT_EQ(computeBettiNumbers(mask.data(), v.dims, Connectivity::TwentySix),
     computeBettiNumbers(v.data(), v.dims, Connectivity::TwentySix));
   // Every remaining voxel is an end point or not simple, and the result is
