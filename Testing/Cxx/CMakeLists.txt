@@ -12,7 +12,8 @@ add_executable(TopoRootCoreTests
   TestRootArchitecture.cpp
   TestSimplification.cpp
   TestSimplePoint.cpp
-  TestSyntheticRoots.cpp)
+  TestSyntheticRoots.cpp
+  TestVoxelStorage.cpp)
 target_link_libraries(TopoRootCoreTests PRIVATE toporoot::Core GTest::gtest_main)
 toporoot_use_popcnt(TopoRootCoreTests)
 gtest_discover_tests(TopoRootCoreTests

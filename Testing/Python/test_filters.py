@@ -6,7 +6,7 @@ from vtkmodules.vtkCommonCore import vtkFloatArray
 from vtkmodules.vtkCommonDataModel import vtkImageData
 
 import toporoot
-from toporoot_testing import ErrorCatcher, run_tests
+from toporoot_testing import ErrorCatcher, as_array, run_tests
 
 
 def torus_image():
@@ -144,6 +144,55 @@ class BettiFilterTest(unittest.TestCase):
         f.Update()
         row = toporoot.table_row(f.GetOutput())
         self.assertEqual((row["Beta0"], row["Beta1"], row["Beta2"]), (1, 0, 0))
+
+
+def noisy_torus(dtype, scale=1):
+    """The torus with +-40 noise (handles and islands to remove), as `dtype`."""
+    rng = numpy.random.default_rng(4)
+    x, y, z = numpy.mgrid[0:40, 0:40, 0:16]
+    rho = numpy.hypot(x - 19.5, y - 19.5) - 12
+    inside = rho ** 2 + (z - 7.5) ** 2 <= 4.5 ** 2
+    values = numpy.where(inside, 140, 60) + rng.integers(-40, 41, size=inside.shape)
+    return toporoot.image_from_array((values * scale).astype(dtype))
+
+
+class StorageTest(unittest.TestCase):
+    """Intensities read in their own type (or converted when the core cannot
+    read the type as it is), outputs adopted from the core, ranges stored."""
+
+    def simplify(self, image, scale=1):
+        f = toporoot.vtkTopologicalSimplification()
+        f.SetInputData(image)
+        f.SetShapeThreshold(100 * scale)
+        f.AutomaticNeighbourhoodThresholdOff()
+        f.AutomaticKernelThresholdOff()
+        f.SetNeighbourhoodThreshold(80 * scale)
+        f.SetKernelThreshold(120 * scale)
+        f.Update()
+        return f
+
+    def test_every_input_type_gives_the_same_result(self):
+        reference = self.simplify(noisy_torus(numpy.uint8))
+        label = as_array(reference.GetOutput(0), "Label")
+        self.assertGreater(int(numpy.abs(as_array(reference.GetOutput(0), "Edit")).sum()), 0)
+        # int64 has no view in the core: it goes through the float copy.
+        for dtype, scale in ((numpy.int16, 1), (numpy.uint16, 100), (numpy.float32, 0.01),
+                             (numpy.float64, 1), (numpy.int64, 1)):
+            other = self.simplify(noisy_torus(dtype, scale), scale)
+            numpy.testing.assert_array_equal(as_array(other.GetOutput(0), "Label"), label, err_msg=str(dtype))
+
+    def test_output_ranges_are_the_values_ranges(self):
+        f = self.simplify(noisy_torus(numpy.uint8))
+        for port, name in ((0, "Label"), (0, "Edit"), (1, "Candidate"), (1, "NodeId")):
+            out = f.GetOutput(port)
+            values = as_array(out, name)
+            self.assertEqual(tuple(out.GetPointData().GetArray(name).GetRange()),
+                             (float(values.min()), float(values.max())), name)
+        # A modified array gets its range recomputed, not the stored one.
+        edit = f.GetOutput(0).GetPointData().GetArray("Edit")
+        edit.SetValue(0, 5)
+        edit.Modified()
+        self.assertEqual(edit.GetRange()[1], 5.0)
 
 
 if __name__ == "__main__":
