@@ -65,6 +65,9 @@ int runSimplify(const Arguments& args)
   if (cl.has("fill-hollow"))
   {
     hollow->SetInputConnection(reader->GetOutputPort());
+    // The fill's output replaces the scan (same values but the filled
+    // voxels): the scan is freed as soon as the fill has read it.
+    reader->ReleaseDataFlagOn();
     hollow->SetShapeThreshold(s);
     hollow->SetConnectivity(connectivity);
     if (cl.has("N"))
@@ -136,6 +139,8 @@ int runSimplify(const Arguments& args)
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   vtkImageData* segmentation = simplify->GetOutput(0);
+  if (!cl.has("candidates"))
+    simplify->GetOutputDataObject(1)->Initialize(); // 5 bytes per voxel nobody asked for
   writeData(segmentation, out);
   if (cl.has("candidates"))
     writeData(simplify->GetOutputDataObject(1), cl.text("candidates"));

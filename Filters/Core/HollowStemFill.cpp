@@ -31,18 +31,24 @@ HollowFillResult findHollowFill(ScalarField intensity, const GridDims& d,
   // Cavities: background components (dual connectivity) away from the border.
   const ConnectedComponents background(
     low.data(), d, false, dualConnectivity(connectivity), true);
-  std::vector<int32_t> labels = background.labels();
   progress.update(0.9);
   HollowFillResult r;
   r.voids = background.count() - 1;
   if (r.voids == 0)
     return r;
+  // Voxels of the cavities (labels > 0: label 0 is the background reaching
+  // the border), a byte each rather than a full-grid label image.
+  std::vector<uint8_t> cavity(n, 0);
+  background.forEachRun([&](int64_t first, int64_t last, int32_t label) {
+    if (label > 0)
+      std::fill(cavity.begin() + first, cavity.begin() + last + 1, uint8_t(1));
+  });
   for (int64_t z = 0; z < d.nz; ++z)
     for (int64_t y = 0; y < d.ny; ++y)
       for (int64_t x = 0; x < d.nx; ++x)
       {
         const int64_t i = d.index(x, y, z);
-        if (labels[i] > 0)
+        if (cavity[i])
         {
           r.voxels.push_back(i);
           continue;
@@ -50,7 +56,7 @@ HollowFillResult findHollowFill(ScalarField intensity, const GridDims& d,
         if (!low[i] || intensity[i] >= shapeThreshold)
           continue;
         bool lid = false;
-        d.forEachNeighbour26(x, y, z, [&](int64_t j) { lid = lid || labels[j] > 0; });
+        d.forEachNeighbour26(x, y, z, [&](int64_t j) { lid = lid || cavity[j]; });
         if (lid)
           r.voxels.push_back(i);
       }

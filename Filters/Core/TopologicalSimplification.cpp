@@ -153,6 +153,9 @@ SimplificationResult simplifyTopology(ScalarField intensity, const GridDims& dim
       std::move(neighbourhood), p.connectivity, candidatePhase, &r.candidates);
   }
   r.seconds.candidates = since(t);
+  // The shape is the kernel and cut voxels from here on (bridges only ever
+  // change fills): its own copy goes before the graph's buffers come.
+  std::vector<uint8_t>().swap(shape);
 
   t = Clock::now();
   // Morphological candidates use unit costs, as in the thesis (2.7.2).
@@ -207,7 +210,7 @@ SimplificationResult simplifyTopology(ScalarField intensity, const GridDims& dim
         break;
     }
     r.candidateMap[i] = static_cast<uint8_t>(code);
-    if (l != shape[i])
+    if (l != TopologyGraph::originalLabel(static_cast<VoxelClass>(classes[i])))
     {
       r.edit[i] = l ? 1 : -1;
       (l ? r.voxelsFilled : r.voxelsCut)++;
@@ -222,8 +225,7 @@ SimplificationResult simplifyTopology(ScalarField intensity, const GridDims& dim
       ++r.fillsAdded;
   }
   r.nodeOfVoxel = std::move(graph.nodeOfVoxel);
-  // The last full-grid temporaries go before the check allocates its own.
-  std::vector<uint8_t>().swap(shape);
+  // The last full-grid temporary goes before the check allocates its own.
   std::vector<uint8_t>().swap(classes);
   r.after = computeBettiNumbers(r.label.data(), dims, p.connectivity);
   r.seconds.betti = since(t);
