@@ -8,6 +8,8 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <type_traits>
+#include <algorithm>
 
 namespace
 {
@@ -16,30 +18,68 @@ std::string arrayName(vtkDataArray* a)
   return a->GetName() ? std::string("'") + a->GetName() + "'" : std::string("(unnamed)");
 }
 
-// Applies `visit(index, value)` to every value, reading the buffer directly
-// when the array is a plain contiguous one of a numeric type (all arrays our
-// readers make), and through GetComponent otherwise (bit arrays, implicit
-// and structure-of-arrays layouts), so that no array is silently skipped.
-template <typename Visit>
-void forEachValue(vtkDataArray* array, Visit&& visit)
+// Calls `typed(values, n)` with the buffer in its own type when the array is
+// a plain contiguous one of a numeric type (all arrays our readers make), and
+// `generic()` otherwise (bit arrays, implicit and structure-of-arrays
+// layouts), so that no array is silently skipped.
+template <typename Typed, typename Generic>
+void dispatch(vtkDataArray* array, Typed&& typed, Generic&& generic)
 {
   const vtkIdType n = array->GetNumberOfTuples();
   if (array->HasStandardMemoryLayout())
   {
     switch (array->GetDataType())
     {
-      vtkTemplateMacro({
-        const auto* values = static_cast<const VTK_TT*>(array->GetVoidPointer(0));
-        for (vtkIdType i = 0; i < n; ++i)
-          visit(i, static_cast<double>(values[i]));
-        return;
-      });
+      vtkTemplateMacro(typed(static_cast<const VTK_TT*>(array->GetVoidPointer(0)), n); return;);
       default:
         break;
     }
   }
-  for (vtkIdType i = 0; i < n; ++i)
-    visit(i, array->GetComponent(i, 0));
+  generic();
+}
+
+// Applies `visit(index, value)` to every value (as double).
+template <typename Visit>
+void forEachValue(vtkDataArray* array, Visit&& visit)
+{
+  const vtkIdType n = array->GetNumberOfTuples();
+  dispatch(
+    array,
+    [&](const auto* values, vtkIdType count) {
+      for (vtkIdType i = 0; i < count; ++i)
+        visit(i, static_cast<double>(values[i]));
+    },
+    [&] {
+      for (vtkIdType i = 0; i < n; ++i)
+        visit(i, array->GetComponent(i, 0));
+    });
+}
+
+// mask[i] = values[i] >= threshold, compared in the values' own type for
+// integers (v >= t is v >= ceil(t) for a whole number v), which the compiler
+// turns into a vector loop; a 530 M-voxel scan is thresholded in a few tenths.
+template <typename T>
+void thresholdTyped(const T* values, vtkIdType n, double threshold, uint8_t* mask)
+{
+  if constexpr (std::is_integral<T>::value)
+  {
+    const double bound = std::ceil(threshold);
+    if (bound > static_cast<double>(std::numeric_limits<T>::max()))
+    {
+      std::fill(mask, mask + n, uint8_t(0));
+      return;
+    }
+    const T t = bound <= static_cast<double>(std::numeric_limits<T>::lowest())
+      ? std::numeric_limits<T>::lowest()
+      : static_cast<T>(bound);
+    for (vtkIdType i = 0; i < n; ++i)
+      mask[i] = values[i] >= t;
+  }
+  else
+  {
+    for (vtkIdType i = 0; i < n; ++i)
+      mask[i] = static_cast<double>(values[i]) >= threshold;
+  }
 }
 } // namespace
 
@@ -107,20 +147,48 @@ void vtkTopoRootImageInput::ScanValues()
   double lo = std::numeric_limits<double>::infinity();
   double hi = -lo;
   bool nan = false, infinite = false;
-  forEachValue(this->Scalars, [&](vtkIdType, double v) {
-    if (std::isnan(v))
-    {
-      nan = true;
-      return;
-    }
-    if (std::isinf(v))
-    {
-      infinite = true;
-      return;
-    }
-    lo = v < lo ? v : lo;
-    hi = v > hi ? v : hi;
-  });
+  dispatch(
+    this->Scalars,
+    [&](const auto* values, vtkIdType n) {
+      using T = std::remove_cv_t<std::remove_pointer_t<decltype(values)>>;
+      if constexpr (std::is_integral<T>::value)
+      {
+        // No NaN or infinity to look for: a plain min/max (vectorised).
+        T l = std::numeric_limits<T>::max(), h = std::numeric_limits<T>::lowest();
+        for (vtkIdType i = 0; i < n; ++i)
+        {
+          l = values[i] < l ? values[i] : l;
+          h = values[i] > h ? values[i] : h;
+        }
+        lo = static_cast<double>(l);
+        hi = static_cast<double>(h);
+      }
+      else
+      {
+        for (vtkIdType i = 0; i < n; ++i)
+        {
+          const double v = static_cast<double>(values[i]);
+          nan = nan || std::isnan(v);
+          infinite = infinite || std::isinf(v);
+          if (std::isfinite(v))
+          {
+            lo = v < lo ? v : lo;
+            hi = v > hi ? v : hi;
+          }
+        }
+      }
+    },
+    [&] {
+      forEachValue(this->Scalars, [&](vtkIdType, double v) {
+        nan = nan || std::isnan(v);
+        infinite = infinite || std::isinf(v);
+        if (std::isfinite(v))
+        {
+          lo = v < lo ? v : lo;
+          hi = v > hi ? v : hi;
+        }
+      });
+    });
   if (nan)
   {
     this->Error = "Array " + arrayName(this->Scalars) +
@@ -140,7 +208,12 @@ void vtkTopoRootImageInput::ScanValues()
 std::vector<uint8_t> vtkTopoRootImageInput::ThresholdMask(double threshold) const
 {
   std::vector<uint8_t> mask(static_cast<size_t>(this->Dims.voxelCount()));
-  forEachValue(this->Scalars, [&](vtkIdType i, double v) { mask[i] = v >= threshold ? 1 : 0; });
+  dispatch(
+    this->Scalars,
+    [&](const auto* values, vtkIdType n) { thresholdTyped(values, n, threshold, mask.data()); },
+    [&] {
+      forEachValue(this->Scalars, [&](vtkIdType i, double v) { mask[i] = v >= threshold ? 1 : 0; });
+    });
   return mask;
 }
 
