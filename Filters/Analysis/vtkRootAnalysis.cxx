@@ -6,6 +6,7 @@
 #include "vtkRootSkeleton.h"
 #include "vtkRootTraits.h"
 #include "vtkTopoRootFieldData.h"
+#include "vtkTopoRootThreads.h"
 #include "vtkTopoRootImageInput.h"
 #include "vtkTopoRootProgress.h"
 #include "vtkTopologicalSimplification.h"
@@ -262,6 +263,7 @@ int vtkRootAnalysis::RequestUpdateExtent(
 int vtkRootAnalysis::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  vtkTopoRootThreads::Apply();
   vtkImageData* input = vtkImageData::GetData(inputVector[0]);
   int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
   vtkDataArray* scalars = this->GetInputArrayToProcess(0, inputVector, association);

@@ -3,6 +3,7 @@
 #include "vtkRSMLReader.h"
 #include "vtkRootSkeletonData.h"
 #include "vtkTopoRootArrayRange.h"
+#include "vtkTopoRootThreads.h"
 #include "vtkTopoRootFieldData.h"
 #include "vtkTopoRootProgress.h"
 
@@ -200,6 +201,7 @@ int vtkRootPhantomSource::RequestInformation(
 int vtkRootPhantomSource::RequestData(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
+  vtkTopoRootThreads::Apply();
   if (!this->Current && !this->MakeArchitecture())
     return 0;
   const Architecture& a = *this->Current;

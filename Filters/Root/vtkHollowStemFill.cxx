@@ -1,6 +1,7 @@
 #include "vtkHollowStemFill.h"
 
 #include "vtkTopoRootArrayRange.h"
+#include "vtkTopoRootThreads.h"
 #include "vtkTopoRootFieldData.h"
 #include "vtkTopoRootImageInput.h"
 #include "vtkTopoRootProgress.h"
@@ -41,6 +42,7 @@ void vtkHollowStemFill::PrintSelf(ostream& os, vtkIndent indent)
 int vtkHollowStemFill::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  vtkTopoRootThreads::Apply();
   vtkImageData* image = vtkImageData::GetData(inputVector[0]);
   vtkImageData* output = vtkImageData::GetData(outputVector);
   int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;

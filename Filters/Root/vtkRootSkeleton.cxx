@@ -1,6 +1,7 @@
 #include "vtkRootSkeleton.h"
 
 #include "vtkTopoRootFieldData.h"
+#include "vtkTopoRootThreads.h"
 #include "vtkTopoRootImageInput.h"
 #include "vtkTopoRootProgress.h"
 
@@ -53,6 +54,7 @@ int vtkRootSkeleton::FillInputPortInformation(int, vtkInformation* info)
 int vtkRootSkeleton::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  vtkTopoRootThreads::Apply();
   vtkImageData* image = vtkImageData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;

@@ -2,6 +2,7 @@
 
 #include "vtkRootSkeletonData.h"
 #include "vtkTopoRootFieldData.h"
+#include "vtkTopoRootThreads.h"
 #include "vtkTopoRootImageInput.h"
 #include "vtkTopoRootProgress.h"
 
@@ -69,6 +70,7 @@ void column(vtkTable* t, const char* name, const std::vector<Row>& rows, Value&&
 int vtkRootTraits::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  vtkTopoRootThreads::Apply();
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   toporoot::RootSkeleton skeleton;
   toporoot::HierarchyResult hierarchy;

@@ -7,5 +7,6 @@ vtk_module_add_module(TopoRoot::FiltersTopology
     vtkTopoRootArrayRange
     vtkTopoRootFieldData
     vtkTopoRootImageInput
-    vtkTopoRootProgress)
+    vtkTopoRootProgress
+    vtkTopoRootThreads)
 vtk_module_link(TopoRoot::FiltersTopology PUBLIC toporoot::Core)

@@ -1,6 +1,7 @@
 #include "vtkBettiNumbers.h"
 
 #include "vtkTopoRootFieldData.h"
+#include "vtkTopoRootThreads.h"
 #include "vtkTopoRootImageInput.h"
 #include "vtkTopoRootProgress.h"
 
@@ -44,6 +45,7 @@ int vtkBettiNumbers::FillInputPortInformation(int, vtkInformation* info)
 int vtkBettiNumbers::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  vtkTopoRootThreads::Apply();
   vtkImageData* image = vtkImageData::GetData(inputVector[0]);
   vtkTable* output = vtkTable::GetData(outputVector);
 

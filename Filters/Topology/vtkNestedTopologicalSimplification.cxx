@@ -1,6 +1,7 @@
 #include "vtkNestedTopologicalSimplification.h"
 
 #include "vtkTopoRootArrayRange.h"
+#include "vtkTopoRootThreads.h"
 #include "vtkTopoRootFieldData.h"
 #include "vtkTopoRootImageInput.h"
 #include "vtkTopoRootProgress.h"
@@ -177,6 +178,7 @@ int vtkNestedTopologicalSimplification::RequestInformation(
 int vtkNestedTopologicalSimplification::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  vtkTopoRootThreads::Apply();
   vtkImageData* image = vtkImageData::GetData(inputVector[0], 0);
   vtkImageData* output = vtkImageData::GetData(outputVector, 0);
   vtkTable* table = vtkTable::GetData(outputVector, 1);

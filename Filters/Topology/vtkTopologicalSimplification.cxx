@@ -1,6 +1,7 @@
 #include "vtkTopologicalSimplification.h"
 
 #include "vtkTopoRootArrayRange.h"
+#include "vtkTopoRootThreads.h"
 #include "vtkTopoRootFieldData.h"
 #include "vtkTopoRootImageInput.h"
 #include "vtkTopoRootProgress.h"
@@ -129,6 +130,7 @@ int vtkTopologicalSimplification::RequestInformation(
 int vtkTopologicalSimplification::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  vtkTopoRootThreads::Apply();
   vtkImageData* image = vtkImageData::GetData(inputVector[0]);
   vtkImageData* segmentation = vtkImageData::GetData(outputVector, 0);
   vtkImageData* candidates = vtkImageData::GetData(outputVector, 1);

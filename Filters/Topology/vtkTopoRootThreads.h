@@ -1,0 +1,30 @@
+/**
+ * @class   vtkTopoRootThreads
+ * @brief   Applies VTK's thread settings to the core's parallel parts.
+ *
+ * The core's parallel loops (distance transform, phantom rasteriser, Betti
+ * numbers' background labelling) run on std::thread, as many as
+ * toporoot::setWorkerCount allows. Filters call Apply() before they compute,
+ * so that the settings a VTK or ParaView user already knows hold here too:
+ * - VTK_SMP_MAX_THREADS (read by vtkSMPTools and ParaView) caps the threads;
+ * - with a threaded vtkSMPTools backend (TBB, STDThread, OpenMP) the core
+ *   uses vtkSMPTools::GetEstimatedNumberOfThreads(), which follows
+ *   vtkSMPTools::Initialize(n);
+ * - with the Sequential backend (Debian's VTK) and no variable set, the
+ *   hardware's threads: following a backend that never runs in parallel
+ *   would make every filter single-threaded.
+ * Results do not depend on the count (tested bit for bit).
+ */
+#ifndef vtkTopoRootThreads_h
+#define vtkTopoRootThreads_h
+
+#include "TopoRootFiltersTopologyModule.h" // for export macro
+
+class TOPOROOTFILTERSTOPOLOGY_EXPORT vtkTopoRootThreads
+{
+public:
+  /// Sets the core's worker count as above and returns it.
+  static int Apply();
+};
+
+#endif
