@@ -4,6 +4,10 @@
 
 #include "BettiNumbers.h"
 #include "CurveSkeleton.h"
+#include "DistanceTransform.h"
+#include "Parallel.h"
+#include "RootRasterizer.h"
+#include "SyntheticRootSystem.h"
 #include "Histogram.h"
 #include "HollowStemFill.h"
 #include "RootPhantom.h"
@@ -16,6 +20,8 @@
 #include "vtkNew.h"
 #include "vtkPointData.h"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -292,6 +298,52 @@ void phantomSkeleton(int64_t size)
       " roots, Betti " + std::to_string(b.b0) + "/" + std::to_string(b.b1) + "/" + std::to_string(b.b2) + ")",
     phantom.mask, phantom.dims, spacing, phantom.totalLength());
 }
+
+// Median seconds of `runs` calls of `work` with the core limited to `threads`.
+double medianSeconds(int threads, int runs, const std::function<void()>& work)
+{
+  setWorkerCount(threads);
+  std::vector<double> t;
+  for (int r = 0; r < runs; ++r)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    work();
+    t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  setWorkerCount(0);
+  std::sort(t.begin(), t.end());
+  return t[t.size() / 2];
+}
+
+// Each parallel phase of the core at 1 and 2 threads (median of 5).
+void threadSpeedups(const LoadedMask& ct)
+{
+  auto report = [](const std::string& phase, const std::string& input, int64_t voxels,
+                  const std::function<void()>& work) {
+    Measurement m("threads/" + phase, input, voxels);
+    const double one = medianSeconds(1, 5, work), two = medianSeconds(2, 5, work);
+    m.set("seconds_1_thread", one);
+    m.set("seconds_2_threads", two);
+    m.set("speedup", one / two);
+    m.finish();
+  };
+  const double unit[3] = { 1, 1, 1 };
+  const std::string input = ct.name + " (threshold 15)";
+  report("distance transform (full grid)", input, ct.dims.voxelCount(),
+    [&] { squaredDistanceTransform(ct.mask.data(), ct.dims, unit, false, true); });
+  report("distance transform (on the shape)", input, ct.dims.voxelCount(),
+    [&] { squaredDistanceInside(ct.mask.data(), ct.dims, unit, true); });
+  report("betti numbers", input, ct.dims.voxelCount(),
+    [&] { computeBettiNumbers(ct.mask.data(), ct.dims, Connectivity::TwentySix); });
+  SyntheticRootParameters sp;
+  sp.seed = 1;
+  const SyntheticRootSystem sys = makeSyntheticRootSystem(sp);
+  const RasterGrid g = gridAround(sys.skeleton, 0.05, 0.3, int64_t(1) << 30);
+  RasterParameters rp;
+  rp.noise = 0.02;
+  report("phantom rasteriser", "synthetic crown at 0.05 cm, e = 0.02", g.dims.voxelCount(),
+    [&] { rasterizeSignedDistance(sys.skeleton, g, rp, ProgressRange(nullptr, 0, 1)); });
+}
 } // namespace
 
 int main(int argc, char** argv)
@@ -318,7 +370,8 @@ int main(int argc, char** argv)
   }
   LoadedImage ctImage;
   const bool needCt =
-    wanted(o, "betti") || wanted(o, "simple-point") || wanted(o, "simplify") || wanted(o, "skeleton");
+    wanted(o, "betti") || wanted(o, "simple-point") || wanted(o, "simplify") || wanted(o, "skeleton") ||
+    wanted(o, "threads");
   if (needCt && loadImage(o, "ct-maize-root-crown", ctImage))
   {
     const LoadedMask ct = thresholded(ctImage, 15);
@@ -333,6 +386,8 @@ int main(int argc, char** argv)
     if (wanted(o, "betti"))
       for (Connectivity c : { Connectivity::TwentySix, Connectivity::Six })
         bettiOf(ct, c);
+    if (wanted(o, "threads"))
+      threadSpeedups(ct);
   }
   const double automatic = std::nan("");
   const SolverMode modes[] = { SolverMode::Global, SolverMode::CutOnly, SolverMode::FillOnly,
