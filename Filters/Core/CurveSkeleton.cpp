@@ -55,25 +55,21 @@ void prune(SkeletonGraph& g, const SkeletonParameters& p, double voxelSize, int6
       const Sample& centre = g.nodes[junction].sample;
       double reach = g.nodes[b.a == junction ? b.b : b.a].sample.radius +
         distance(g.nodes[b.a == junction ? b.b : b.a].sample.position, centre.position);
-      // The branch's own thickness is that of its part outside the
-      // junction's ball: inside it the samples measure the parent (a nodal
-      // root's first centimetre runs through the stem), and how much of the
-      // branch lies inside depends on where the voxel graph put the junction.
+      // The branch's own thickness is the largest radius of its part outside
+      // the junction's ball: inside it the samples measure the parent (a
+      // nodal root's first centimetre runs through the stem), and how much of
+      // the branch lies inside depends on where the voxel graph put the
+      // junction; the largest, not the mean, because a bump tapers to its tip.
       const Sample& end = g.nodes[b.a == junction ? b.b : b.a].sample;
-      double radiusSum = end.radius;
-      int outside = 1;
+      double branchRadius = end.radius;
       for (const Sample& sample : b.interior)
       {
         const double d = distance(sample.position, centre.position);
         reach = std::max(reach, sample.radius + d);
         if (d > centre.radius)
-        {
-          radiusSum += sample.radius;
-          ++outside;
-        }
+          branchRadius = std::max(branchRadius, static_cast<double>(sample.radius));
       }
       const double protrusion = reach - centre.radius;
-      const double branchRadius = radiusSum / outside;
       const double aspectLimit = branchRadius < 0.5 * thickest ? p.minimumAspectRatio * branchRadius : 0.0;
       const double limit = std::max({ floor, p.pruneRatio * centre.radius, aspectLimit });
       if (protrusion < limit)
