@@ -4,7 +4,7 @@ reading and writing included, /usr/bin/time -v, median of --runs), paired in
 the same run with the tool a user would pick instead, and the ratio of ours
 to theirs:
   betti     toporoot betti <CT> --threshold 15   vs  scipy labelling + cell-count chi (peers/betti_scipy.py)
-  simplify  toporoot simplify <CT> --S 15 --N 11 --K 19 --fill-hollow   (no peer; phases from the field data)
+  simplify  toporoot simplify <CT> --S 15 --N 11 --K 19 [--fill-hollow]  (no peer; phases from the field data)
   skeleton  toporoot skeleton seg.vti            vs  scikit-image skeletonize (peers/skeleton_skimage.py)
   analyze   toporoot analyze <CT> --S 15 --N 11 --K 19   (no peer; steps from summary.json)
 One JSON line each.
@@ -60,6 +60,13 @@ def main():
            median_run([cli, "betti", ct, "--threshold", "15", "--format", "csv"], args.runs),
            median_run([python, os.path.join(HERE, "peers", "betti_scipy.py"), ct, "15"], args.runs),
            "scipy.ndimage.label + cell-count Euler characteristic (slices read with scikit-image)")
+
+    plain = os.path.join(work, "plain.vti")
+    report("toporoot simplify --S 15 --N 11 --K 19",
+           median_run([cli, "simplify", ct, "--S", "15", "--N", "11", "--K", "19", "--out", plain,
+                       "--format", "csv", "--no-progress"], args.runs),
+           extra={"phases_seconds": field(plain, ["SecondsCandidates", "SecondsGraph", "SecondsSolve",
+                                                  "SecondsBetti"])})
 
     seg = os.path.join(work, "seg.vti")
     simplify = median_run([cli, "simplify", ct, "--S", "15", "--N", "11", "--K", "19", "--fill-hollow", "--out", seg,

@@ -248,7 +248,10 @@ void prepareOutputFolder(const std::string& input, const std::string& dir)
     throw UsageError("--out '" + dir + "' is a file, not a folder.");
   if (!fs::exists(dir, ec))
   {
-    const fs::path parent = fs::path(dir).parent_path();
+    fs::path path(dir);
+    if (!path.has_filename()) // "crown/": the folder is crown, its parent the current one
+      path = path.parent_path();
+    const fs::path parent = path.parent_path();
     if (!parent.empty() && !fs::is_directory(parent, ec))
       throw UsageError("the folder above --out ('" + parent.string() + "') does not exist.");
     if (!fs::create_directory(dir, ec) || ec)

@@ -197,6 +197,17 @@ class CliTest(unittest.TestCase):
         self.assertOneSentenceError(code, err, "not writable")
         self.assertEqual([f for f in os.listdir(self.tmp) if f.startswith(".toporoot")], [])
 
+    def test_output_folder_with_a_trailing_slash(self):
+        # "DIR/" names DIR itself: its parent is the working folder, which exists.
+        p = subprocess.run([cli(), "phantom", "--out", "slash/", "--whorls", "1", "--nodal", "3", "--max-level", "1",
+                            "--nodal-length", "1,2", "--no-progress", "--format", "csv"],
+                           cwd=self.tmp, capture_output=True, text=True)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertTrue(os.path.exists(os.path.join(self.tmp, "slash", "image.vti")))
+        p = subprocess.run([cli(), "phantom", "--out", "missing/below/", "--no-progress"], cwd=self.tmp,
+                           capture_output=True, text=True)
+        self.assertOneSentenceError(p.returncode, p.stderr, "does not exist", expected_code=2)
+
     def test_fill_hollow_and_simplify_share_one_automatic_n(self):
         path = self.tube()
         code, stdout, err = run("fill-hollow", path, "--S", "80", "--out",
