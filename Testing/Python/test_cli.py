@@ -197,6 +197,36 @@ class CliTest(unittest.TestCase):
         self.assertOneSentenceError(code, err, "not writable")
         self.assertEqual([f for f in os.listdir(self.tmp) if f.startswith(".toporoot")], [])
 
+    def test_thread_count_from_vtk_settings_changes_no_result(self):
+        # VTK_SMP_MAX_THREADS caps the core's threads (vtkTopoRootThreads); a
+        # noisy phantom goes through the parallel rasteriser, distance
+        # transform and Betti numbers at 1 and 2 threads.
+        outputs = []
+        for threads in ("1", "2"):
+            folder = os.path.join(self.tmp, "threads" + threads)
+            env = dict(os.environ, VTK_SMP_MAX_THREADS=threads)
+            for cmd in ([cli(), "phantom", "--out", folder, "--whorls", "1", "--nodal", "4", "--max-level", "2",
+                         "--nodal-length", "1,2", "--noise", "0.02", "--no-progress"],
+                        [cli(), "simplify", os.path.join(folder, "image.vti"), "--S", "0", "--N=-0.05", "--K", "0.05",
+                         "--out", os.path.join(folder, "seg.vti"), "--no-progress"],
+                        [cli(), "skeleton", os.path.join(folder, "seg.vti"), "--out", os.path.join(folder, "skel.vtp"),
+                         "--no-progress"]):
+                p = subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=300)
+                self.assertEqual(p.returncode, 0, p.stderr)
+            # The skeleton file also carries the simplification's timings: compare its geometry.
+            from vtkmodules.util.numpy_support import vtk_to_numpy
+            from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+            reader = vtkXMLPolyDataReader()
+            reader.SetFileName(os.path.join(folder, "skel.vtp"))
+            reader.Update()
+            skeleton = reader.GetOutput()
+            outputs.append((digest(os.path.join(folder, "image.vti")),
+                            vtk_to_numpy(skeleton.GetPoints().GetData()).tobytes(),
+                            vtk_to_numpy(skeleton.GetPointData().GetArray("Radius")).tobytes(),
+                            vtk_to_numpy(skeleton.GetLines().GetConnectivityArray()).tobytes()))
+        self.assertGreater(len(outputs[0][1]), 0)
+        self.assertEqual(outputs[0], outputs[1])
+
     def test_output_folder_with_a_trailing_slash(self):
         # "DIR/" names DIR itself: its parent is the working folder, which exists.
         p = subprocess.run([cli(), "phantom", "--out", "slash/", "--whorls", "1", "--nodal", "3", "--max-level", "1",
