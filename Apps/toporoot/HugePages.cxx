@@ -2,15 +2,54 @@
 
 #include <cstdlib>
 #include <cstring>
+#include <cstdint>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #if defined(__linux__) && defined(__GLIBC__)
+#include <sys/stat.h>
 #include <unistd.h>
 #endif
 
 namespace toporootcli
 {
+
+#if defined(__linux__) && defined(__GLIBC__) && (__GLIBC__ > 2 || __GLIBC_MINOR__ >= 35)
+namespace
+{
+// True when /proc/self/exe is the file this code was loaded from. It is not
+// when a launcher runs the program (valgrind's tool, `ld.so toporoot ...`):
+// exec'ing /proc/self/exe would then start the launcher with our arguments.
+// The file is that of the mapping holding this function (/proc/self/maps;
+// dladdr names the main program "").
+bool runningOurOwnBinary()
+{
+  const auto here = reinterpret_cast<uintptr_t>(&runningOurOwnBinary);
+  std::ifstream maps("/proc/self/maps");
+  std::string line;
+  while (std::getline(maps, line))
+  {
+    // start-end perms offset dev inode path
+    std::istringstream fields(line);
+    std::string range, perms, offset, device, inode, path;
+    fields >> range >> perms >> offset >> device >> inode;
+    std::getline(fields >> std::ws, path);
+    const size_t dash = range.find('-');
+    if (dash == std::string::npos || path.empty() || path[0] != '/')
+      continue;
+    const uintptr_t start = std::stoull(range.substr(0, dash), nullptr, 16);
+    const uintptr_t end = std::stoull(range.substr(dash + 1), nullptr, 16);
+    if (here < start || here >= end)
+      continue;
+    struct stat self, ours;
+    return stat("/proc/self/exe", &self) == 0 && stat(path.c_str(), &ours) == 0 &&
+      self.st_dev == ours.st_dev && self.st_ino == ours.st_ino;
+  }
+  return false;
+}
+} // namespace
+#endif
 
 void restartWithHugePages(char** argv)
 {
@@ -25,6 +64,8 @@ void restartWithHugePages(char** argv)
   std::ifstream mode("/sys/kernel/mm/transparent_hugepage/enabled");
   std::string setting;
   if (!std::getline(mode, setting) || setting.find("[never]") != std::string::npos)
+    return;
+  if (!runningOurOwnBinary())
     return;
   std::string value = "glibc.malloc.hugetlb=1";
   if (tunables && *tunables)

@@ -11,7 +11,9 @@ namespace toporootcli
 /// but only through GLIBC_TUNABLES read at start-up, so this re-executes the
 /// program once with glibc.malloc.hugetlb=1 added. It does nothing when the
 /// tunable is already set, when TOPOROOT_HUGE_PAGES=0, when the kernel has
-/// transparent huge pages off, or off glibc; if exec fails the run goes on as is.
+/// transparent huge pages off, when a launcher runs the program (valgrind,
+/// ld.so: /proc/self/exe is then not this binary), or off glibc; if exec
+/// fails the run goes on as is.
 void restartWithHugePages(char** argv);
 
 } // namespace toporootcli

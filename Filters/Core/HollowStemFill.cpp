@@ -18,11 +18,13 @@ HollowFillResult findHollowFill(ScalarField intensity, const GridDims& d,
       std::to_string(neighbourhoodThreshold) + ", S = " + std::to_string(shapeThreshold) + ")");
   const size_t n = static_cast<size_t>(d.voxelCount());
   std::vector<uint8_t> low(n), erodible(n);
+  // Compared as float, like every value the algorithms read (ScalarField).
   intensity.visit([&](const auto* values) {
     for (size_t i = 0; i < n; ++i)
     {
-      low[i] = values[i] >= neighbourhoodThreshold;
-      erodible[i] = low[i] && values[i] < shapeThreshold;
+      const float v = static_cast<float>(values[i]);
+      low[i] = v >= neighbourhoodThreshold;
+      erodible[i] = low[i] && v < shapeThreshold;
     }
   });
   propagateFront(low, erodible.data(), intensity, d, connectivity, FrontDirection::Shrink,

@@ -11,8 +11,12 @@ namespace toporoot
 /// nothing needs. The algorithms read intensities through this view: one
 /// value at a time as float (the fronts' keys, the geometric cost), or whole
 /// passes with visit(), which calls `f(const T* values)` with the real type
-/// so that the loop is compiled for it. Implicit from a pointer of any of
-/// the supported types, so `simplifyTopology(floats.data(), ...)` still reads.
+/// so that the loop is compiled for it. Values are always compared as float
+/// (cast each one in a visit() loop): the automatic thresholds come from a
+/// float histogram, and a double voxel that rounds up in float must still
+/// reach the threshold of its own bin. (Exact for integers up to 2^24.)
+/// Implicit from a pointer of any of the supported types, so
+/// `simplifyTopology(floats.data(), ...)` still reads.
 class ScalarField
 {
 public:

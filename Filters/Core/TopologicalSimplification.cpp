@@ -107,7 +107,7 @@ SimplificationResult simplifyTopology(ScalarField intensity, const GridDims& dim
   std::vector<uint8_t> shape(n);
   intensity.visit([&](const auto* values) {
     for (size_t i = 0; i < n; ++i)
-      shape[i] = values[i] >= p.shapeThreshold;
+      shape[i] = static_cast<float>(values[i]) >= p.shapeThreshold;
   });
   r.before = computeBettiNumbers(shape.data(), dims, p.connectivity);
 
@@ -134,8 +134,9 @@ SimplificationResult simplifyTopology(ScalarField intensity, const GridDims& dim
       intensity.visit([&](const auto* values) {
         for (size_t i = 0; i < n; ++i)
         {
-          seed[i] = values[i] >= p.kernelThreshold;
-          neighbourhood[i] = values[i] >= p.neighbourhoodThreshold;
+          const float v = static_cast<float>(values[i]);
+          seed[i] = v >= p.kernelThreshold;
+          neighbourhood[i] = v >= p.neighbourhoodThreshold;
         }
       });
     }

@@ -64,7 +64,13 @@ void thresholdTyped(const T* values, vtkIdType n, double threshold, uint8_t* mas
   if constexpr (std::is_integral<T>::value)
   {
     const double bound = std::ceil(threshold);
-    if (bound > static_cast<double>(std::numeric_limits<T>::max()))
+    // 64-bit maxima round up to 2^63 / 2^64 as doubles: a bound equal to
+    // that is already above every value (and would not convert back).
+    const double top = static_cast<double>(std::numeric_limits<T>::max());
+    const bool aboveAll = std::numeric_limits<T>::digits <= std::numeric_limits<double>::digits
+      ? bound > top
+      : bound >= top;
+    if (aboveAll)
     {
       std::fill(mask, mask + n, uint8_t(0));
       return;

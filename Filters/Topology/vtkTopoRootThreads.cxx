@@ -4,17 +4,23 @@
 
 #include "vtkSMPTools.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
+#include <thread>
 
 int vtkTopoRootThreads::Apply()
 {
+  // Never more than the hardware's threads, as VTK's own backends clamp.
+  const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
   int count = 0; // the hardware's
   const char* cap = std::getenv("VTK_SMP_MAX_THREADS");
-  if (cap && std::atoi(cap) > 0)
-    count = std::atoi(cap);
+  char* end = nullptr;
+  const long asked = cap ? std::strtol(cap, &end, 10) : 0;
+  if (cap && end != cap && *end == '\0' && asked > 0)
+    count = static_cast<int>(std::min<long>(asked, hardware));
   else if (std::strcmp(vtkSMPTools::GetBackend(), "Sequential") != 0)
-    count = vtkSMPTools::GetEstimatedNumberOfThreads();
+    count = std::min(vtkSMPTools::GetEstimatedNumberOfThreads(), static_cast<int>(hardware));
   toporoot::setWorkerCount(count);
   return toporoot::workerCount();
 }

@@ -6,7 +6,8 @@
  * numbers' background labelling) run on std::thread, as many as
  * toporoot::setWorkerCount allows. Filters call Apply() before they compute,
  * so that the settings a VTK or ParaView user already knows hold here too:
- * - VTK_SMP_MAX_THREADS (read by vtkSMPTools and ParaView) caps the threads;
+ * - VTK_SMP_MAX_THREADS (read by vtkSMPTools and ParaView; a positive whole
+ *   number, else ignored) caps the threads, at most the hardware's;
  * - with a threaded vtkSMPTools backend (TBB, STDThread, OpenMP) the core
  *   uses vtkSMPTools::GetEstimatedNumberOfThreads(), which follows
  *   vtkSMPTools::Initialize(n);

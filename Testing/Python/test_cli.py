@@ -227,6 +227,16 @@ class CliTest(unittest.TestCase):
         self.assertGreater(len(outputs[0][1]), 0)
         self.assertEqual(outputs[0], outputs[1])
 
+    def test_runs_under_a_launcher(self):
+        # The huge-pages restart must not exec the launcher (ld.so here,
+        # valgrind alike) with our arguments.
+        loader = "/lib64/ld-linux-x86-64.so.2"
+        if not os.path.exists(loader):
+            self.skipTest("no x86-64 dynamic loader at " + loader)
+        p = subprocess.run([loader, cli(), "--version"], capture_output=True, text=True, timeout=60)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertTrue(p.stdout.startswith("toporoot "), p.stdout)
+
     def test_output_folder_with_a_trailing_slash(self):
         # "DIR/" names DIR itself: its parent is the working folder, which exists.
         p = subprocess.run([cli(), "phantom", "--out", "slash/", "--whorls", "1", "--nodal", "3", "--max-level", "1",

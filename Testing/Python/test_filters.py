@@ -181,6 +181,22 @@ class StorageTest(unittest.TestCase):
             other = self.simplify(noisy_torus(dtype, scale), scale)
             numpy.testing.assert_array_equal(as_array(other.GetOutput(0), "Label"), label, err_msg=str(dtype))
 
+    def test_automatic_thresholds_select_their_own_bin_for_doubles(self):
+        # Values such as 10.1 round up in float; the automatic N and K come from
+        # a float histogram, so float64 data must segment as its float32 copy.
+        values = as_array(noisy_torus(numpy.float64), "Intensity") / 10.0
+        for s in (9.0, 9.7, 10.0, 11.0):
+            results = []
+            for dtype in (numpy.float32, numpy.float64):
+                f = toporoot.vtkTopologicalSimplification()
+                f.SetInputData(toporoot.image_from_array(values.astype(dtype)))
+                f.SetShapeThreshold(s)
+                f.Update()
+                results.append(as_array(f.GetOutput(0), "Label"))
+                kernel = f.GetOutput(0).GetFieldData().GetArray("KernelThreshold").GetValue(0)
+                self.assertGreater(kernel, s)
+            numpy.testing.assert_array_equal(results[0], results[1], err_msg="S = %g" % s)
+
     def test_output_ranges_are_the_values_ranges(self):
         f = self.simplify(noisy_torus(numpy.uint8))
         for port, name in ((0, "Label"), (0, "Edit"), (1, "Candidate"), (1, "NodeId")):
