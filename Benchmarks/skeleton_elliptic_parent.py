@@ -6,9 +6,9 @@ perpendicularly, along the ellipse's major or minor axis, protruding
 branch lengths with the default pruning and with pruning off. A round
 parent, or a lateral along the minor axis, gives 3 ends (the parent's two and
 the lateral's); along the major axis of a 12 x 6 parent the skeleton has 2
-ends and one branch of 78-87 voxels: one of the three arms is lost at the
-junction (next to the parent's medial sheet), pruning or not of the short
-spurs.
+ends and one branch of 78-87 voxels: the lateral's branch slides along the
+parent's medial sheet (equal distances, ties by voxel index) and meets the
+axis near the parent's end, and that short arm is pruned.
 
     PYTHONPATH=build/lib/python3/dist-packages python3 Benchmarks/skeleton_elliptic_parent.py
 """
