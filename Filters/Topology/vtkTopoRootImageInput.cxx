@@ -5,11 +5,11 @@
 #include "vtkImageData.h"
 #include "vtkPointData.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
 #include <type_traits>
-#include <algorithm>
 
 namespace
 {
@@ -153,6 +153,15 @@ void vtkTopoRootImageInput::ScanValues()
   double lo = std::numeric_limits<double>::infinity();
   double hi = -lo;
   bool nan = false, infinite = false;
+  auto take = [&](double v) {
+    nan = nan || std::isnan(v);
+    infinite = infinite || std::isinf(v);
+    if (std::isfinite(v))
+    {
+      lo = v < lo ? v : lo;
+      hi = v > hi ? v : hi;
+    }
+  };
   dispatch(
     this->Scalars,
     [&](const auto* values, vtkIdType n) {
@@ -172,29 +181,10 @@ void vtkTopoRootImageInput::ScanValues()
       else
       {
         for (vtkIdType i = 0; i < n; ++i)
-        {
-          const double v = static_cast<double>(values[i]);
-          nan = nan || std::isnan(v);
-          infinite = infinite || std::isinf(v);
-          if (std::isfinite(v))
-          {
-            lo = v < lo ? v : lo;
-            hi = v > hi ? v : hi;
-          }
-        }
+          take(static_cast<double>(values[i]));
       }
     },
-    [&] {
-      forEachValue(this->Scalars, [&](vtkIdType, double v) {
-        nan = nan || std::isnan(v);
-        infinite = infinite || std::isinf(v);
-        if (std::isfinite(v))
-        {
-          lo = v < lo ? v : lo;
-          hi = v > hi ? v : hi;
-        }
-      });
-    });
+    [&] { forEachValue(this->Scalars, [&](vtkIdType, double v) { take(v); }); });
   if (nan)
   {
     this->Error = "Array " + arrayName(this->Scalars) +
