@@ -16,10 +16,16 @@ paraview_add_plugin(TopoRoot
     RootPhantomSource.xml
     RootSkeleton.xml
     RootTraits.xml
-    TopologicalSimplification.xml)
+    TopologicalSimplification.xml
+  # On load: arrays named Level get the hierarchy's categorical colours.
+  SOURCES             TopoRootLevelColours.cxx TopoRootLevelColours.h
+  EXTRA_INCLUDES      TopoRootLevelColours.h
+  INITIALIZERS        TopoRootRegisterLevelColours)
+target_link_libraries(TopoRoot PRIVATE ParaView::RemotingServerManager)
+target_include_directories(TopoRoot PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 
-# The categorical colour preset of the hierarchy levels, next to the plugin
-# (Color Map Editor -> Choose Preset -> Import).
+# The same colours as a preset file, next to the plugin, for sessions without
+# it (Color Map Editor -> Choose Preset -> Import); pvpython.plugin checks both agree.
 configure_file(TopoRootLevels.json
   "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/TopoRoot/TopoRootLevels.json" COPYONLY)
 install(FILES TopoRootLevels.json

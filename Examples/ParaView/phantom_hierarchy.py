@@ -31,9 +31,8 @@ view.ViewSize = [800, 600]
 view.UseColorPaletteForBackground = 0
 view.Background = [1, 1, 1]
 view.OrientationAxesVisibility = 0
+# Coloured by Level by default: the plugin gives Level the thesis' colours.
 hierarchy = Show(OutputPort(analysis, 2), view)
-ColorBy(hierarchy, ("CELLS", "LevelColour"))
-hierarchy.MapScalars = 0  # LevelColour holds the thesis' RGB colours
 hierarchy.LineWidth = 3
 surface = Contour(Input=OutputPort(analysis, 0), ContourBy=["POINTS", "Label"], Isosurfaces=[0.5])
 shell = Show(surface, view)

@@ -175,18 +175,6 @@ bool vtkRootSkeletonData::HierarchyToCore(vtkPolyData* input, toporoot::RootSkel
 
 namespace
 {
-// The thesis' colours (Fig. 3.9): stem dark blue, nodal light blue, then
-// green, orange, red, dark red for level 5 and beyond; grey when unassigned.
-void levelColour(int level, unsigned char rgb[3])
-{
-  static const unsigned char colours[6][3] = { { 0, 0, 139 }, { 135, 206, 250 }, { 0, 160, 0 },
-    { 255, 140, 0 }, { 220, 0, 0 }, { 139, 0, 0 } };
-  static const unsigned char grey[3] = { 128, 128, 128 };
-  const unsigned char* c = level < 0 ? grey : colours[level < 5 ? level : 5];
-  for (int k = 0; k < 3; ++k)
-    rgb[k] = c[k];
-}
-
 vtkSmartPointer<vtkUnsignedCharArray> coloursOf(vtkIntArray* levels)
 {
   auto colours = vtkSmartPointer<vtkUnsignedCharArray>::New();
@@ -196,7 +184,7 @@ vtkSmartPointer<vtkUnsignedCharArray> coloursOf(vtkIntArray* levels)
   for (vtkIdType i = 0; i < levels->GetNumberOfTuples(); ++i)
   {
     unsigned char rgb[3];
-    levelColour(levels->GetValue(i), rgb);
+    vtkRootSkeletonData::GetLevelColour(levels->GetValue(i), rgb);
     colours->SetTypedTuple(i, rgb);
   }
   return colours;
@@ -286,4 +274,28 @@ void vtkRootSkeletonData::AddHierarchy(const toporoot::HierarchyResult& h, vtkPo
     counts->InsertNextValue(c);
   fd->RemoveArray("RootsPerLevel");
   fd->AddArray(counts);
+}
+
+//------------------------------------------------------------------------------
+void vtkRootSkeletonData::GetLevelColour(int level, unsigned char rgb[3])
+{
+  static const unsigned char colours[NumberOfLevelColours][3] = { { 0, 0, 139 }, { 135, 206, 250 },
+    { 0, 160, 0 }, { 255, 140, 0 }, { 220, 0, 0 }, { 139, 0, 0 } };
+  static const unsigned char grey[3] = { 128, 128, 128 };
+  const unsigned char* c =
+    level < 0 ? grey : colours[level < NumberOfLevelColours ? level : NumberOfLevelColours - 1];
+  for (int k = 0; k < 3; ++k)
+    rgb[k] = c[k];
+}
+
+//------------------------------------------------------------------------------
+std::string vtkRootSkeletonData::GetLevelName(int level)
+{
+  if (level < 0)
+    return "unassigned";
+  if (level == 0)
+    return "stem";
+  if (level == 1)
+    return "nodal";
+  return "lateral " + std::to_string(level - 1);
 }

@@ -53,6 +53,16 @@ public:
 
   /// Points and the point array Radius of `s` into `output`.
   static void FromCore(const toporoot::RootSkeleton& s, vtkPolyData* output);
+
+  /// The thesis' level colours (Fig. 3.9), the one source of LevelColour and
+  /// of the ParaView plugin's default colour map for Level: stem dark blue,
+  /// nodal light blue, then green, orange, red, and dark red for level 5 and
+  /// beyond; grey for a negative (unassigned) level.
+  static void GetLevelColour(int level, unsigned char rgb[3]);
+  /// "stem", "nodal", "lateral 1" (level 2), "lateral 2" ...; "unassigned" below 0.
+  static std::string GetLevelName(int level);
+  /// Levels with a colour of their own (0 .. NumberOfLevelColours - 1).
+  static constexpr int NumberOfLevelColours = 6;
 };
 
 #endif

@@ -261,6 +261,54 @@ out.GetPointData().AddArray(radius)
     check(steps.GetNumberOfRows() >= 6, "the analysis logs its steps")
     tree = servermanager.Fetch(analysis, idx=2)
     check(tree.GetCellData().GetArray("LevelColour") is not None, "the hierarchy output is coloured by level")
+    check_level_colour_map(analysis, tree)
+
+
+def check_level_colour_map(analysis, tree):
+    """Shown, the hierarchy is coloured by Level with the categorical level
+    colours (set by the plugin on load): the same RGB as LevelColour, the
+    same as the preset file beside the plugin; the user's settings win."""
+    import builtins
+    import json
+    from paraview.simple import GetActiveViewOrCreate, GetColorTransferFunction, Show
+    view = GetActiveViewOrCreate("RenderView")
+    shown = Show(OutputPort(analysis, 2), view)
+    check(list(shown.ColorArrayName) == ["POINTS", "Level"], "shown, the hierarchy is coloured by Level, got %s"
+          % list(shown.ColorArrayName))
+    lut = shown.LookupTable
+    check(lut is not None and lut.InterpretValuesAsCategories == 1, "the Level colour map is categorical")
+    if lut is None:
+        return
+    annotations = list(lut.Annotations)
+    check(annotations[:6] == ["0", "stem", "1", "nodal", "2", "lateral 1"],
+          "the Level colour map names the levels, got %s" % annotations[:6])
+    indexed = list(lut.IndexedColors)
+    level, colour = tree.GetCellData().GetArray("Level"), tree.GetCellData().GetArray("LevelColour")
+    seen = set()
+    for c in range(tree.GetNumberOfCells()):
+        lv = int(level.GetValue(c))
+        if lv < 0 or lv in seen:
+            continue
+        seen.add(lv)
+        slot = annotations[0::2].index(str(lv))
+        expected = [colour.GetComponent(c, k) / 255.0 for k in range(3)]
+        got = indexed[3 * slot:3 * slot + 3]
+        check(builtins.all(abs(a - b) < 1e-3 for a, b in zip(expected, got)),
+              "level %d: colour map %s, LevelColour %s" % (lv, got, expected))
+    check(len(seen) >= 3, "the phantom's hierarchy has levels 0, 1, 2, got %s" % sorted(seen))
+    preset = json.load(open(os.path.join(os.path.dirname(plugin), "TopoRootLevels.json")))[0]
+    check(preset["Annotations"] == annotations, "TopoRootLevels.json names the levels as the default map")
+    check(builtins.all(abs(a - b) < 1e-3 for a, b in zip(preset["IndexedColors"], indexed))
+          and len(preset["IndexedColors"]) == len(indexed), "TopoRootLevels.json has the default map's colours")
+    # A user's settings (priority 1, ParaView's user file) override the plugin's.
+    from paraview.modules.vtkRemotingServerManager import vtkSMSettings
+    from paraview.simple import ResetSession
+    vtkSMSettings.GetInstance().AddCollectionFromString(
+        '{"array_lookup_tables": {"Level": {"PVLookupTable": {"IndexedColors": [1, 1, 0]}}}}', 1.0)
+    ResetSession()
+    user = GetColorTransferFunction("Level")
+    check(list(user.IndexedColors) == [1, 1, 0], "the user's Level colours win over the plugin's, got %s"
+          % list(user.IndexedColors)[:6])
 
 
 def run_real_data(ct):
