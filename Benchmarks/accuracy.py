@@ -11,11 +11,20 @@ relative error |ours - truth| / truth over the systems, writes the same as
 accuracy.csv and accuracy.md, and plots accuracy.png. `--config small` is the
 CI smoke configuration (one whorl of 6 nodal roots with laterals, ~160^3).
 
-Thresholds (stated, the thesis used S = 0 with N below and K above): S = 0,
-N = -h and K = +h for a voxel size h, at every noise level. N = -h lets the
-simplification fill one voxel around the roots, enough to join the dotted
-image of a lateral thinner than a voxel; K = +h keeps roots at least two
-voxels thick out of reach of cuts.
+Parameters (stated; the thesis used S = 0 with N below and K above): S = -h/4,
+N = -h and K = +h for a voxel size h, at every noise level, and the skeleton's
+aspect rule at 4 (`--min-aspect 4`; the CLI's default is 5). S = -h/4 keeps
+a voxel whose centre lies within a quarter voxel outside a root, i.e. one
+at least about a quarter inside it: a root thinner than a voxel (the fine
+laterals, 0.02 cm at h = 0.05 cm) then shows as a chain of voxels instead of
+isolated dots, which the simplification would delete as islands. N = -h
+lets the simplification fill one voxel around the roots to join what is
+left of such chains; K = +h keeps roots at least two voxels thick out of
+reach of cuts. The distance transform measures a one-voxel-thick root as
+about one voxel thick whatever its true radius, so the aspect rule asks such
+a branch for a protrusion of 5 voxels at 5 and 4 at 4: the fine laterals are
+0.2-0.6 cm (4-12 voxels). README "Synthetic roots and the accuracy protocol"
+has the tables of each choice.
 """
 import argparse
 import csv
@@ -103,13 +112,16 @@ def main():
     parser.add_argument("--config", choices=sorted(CONFIGS), default="full")
     parser.add_argument("--keep", action="store_true", help="keep the images and analyses")
     parser.add_argument("--extra", default="", help="more options for 'toporoot analyze'")
+    parser.add_argument("--S", type=float, help="shape threshold (default: minus a quarter of the voxel size)")
     parser.add_argument("--N", type=float, help="neighbourhood threshold (default: minus the voxel size)")
     parser.add_argument("--K", type=float, help="kernel threshold (default: the voxel size)")
+    parser.add_argument("--min-aspect", type=float, default=4.0,
+                        help="skeleton: prune end branches shorter than this many times their radius (default 4)")
     args = parser.parse_args()
     noise_levels = [float(e) for e in args.noise.split(",")]
     os.makedirs(args.out, exist_ok=True)
     voxel = float(CONFIGS[args.config][1])
-    thresholds = ["--S", "0", "--N", repr(-voxel if args.N is None else args.N),
+    thresholds = ["--S", repr(-voxel / 4 if args.S is None else args.S), "--N", repr(-voxel if args.N is None else args.N),
                   "--K", repr(voxel if args.K is None else args.K)]
     errors = {}  # (noise, trait) -> [relative errors]
     runs = []
@@ -121,7 +133,8 @@ def main():
                  "--format", "csv", "--no-progress"] + CONFIGS[args.config])
             analysis = os.path.join(case, "analysis")
             run([args.toporoot, "analyze", os.path.join(case, "image.vti"), "--out", analysis, "--unit", "cm",
-                 "--format", "csv", "--no-progress"] + thresholds + args.extra.split())
+                 "--format", "csv", "--no-progress", "--min-aspect", repr(args.min_aspect)]
+                + thresholds + args.extra.split())
             truth = trait_values(os.path.join(case, "truth"))
             ours = trait_values(analysis)
             summary = json.load(open(os.path.join(analysis, "summary.json")))
@@ -179,7 +192,8 @@ def main():
         lines.append("| " + " | ".join(cells) + " |")
     table = "\n".join(lines)
     with open(os.path.join(args.out, "accuracy.md"), "w") as f:
-        f.write(f"config {args.config}, {args.systems} systems, thresholds {' '.join(thresholds)}\n\n{table}\n")
+        f.write(f"config {args.config}, {args.systems} systems, thresholds {' '.join(thresholds)}, "
+                f"--min-aspect {args.min_aspect:g} {args.extra}\n\n{table}\n")
     print(table)
 
     try:

@@ -15,12 +15,18 @@ from toporoot_testing import cli, run_tests
 SCRIPT = os.path.join(os.path.dirname(__file__), "..", "..", "Benchmarks", "accuracy.py")
 
 # trait -> (largest mean relative error at e = 0, at e = 0.04), in %.
+# Measured with the protocol's stated parameters (S = -h/4, aspect 4): 0 / 0
+# for the counts, total length 1.8 / 4.8, lateral length 3.5 / 5.2, nodal
+# average length 2.7 / 6.4, tip angle 1.0 / 1.8. With the thresholds of the
+# previous round (S = 0, aspect 5) the total root count was 5 / 20, the lateral
+# length 18 / 25 and the tip angle 0.6 / 22: these bounds fail there.
 BOUNDS = {
-    "nodal root count": (10, 20),
-    "total root count": (15, 35),
-    "total length": (10, 20),
-    "nodal average length": (10, 20),
-    "first-order lateral tip angle": (15, 25),
+    "nodal root count": (5, 10),
+    "total root count": (5, 10),
+    "total length": (6, 10),
+    "lateral total length": (8, 12),
+    "nodal average length": (6, 12),
+    "first-order lateral tip angle": (5, 8),
 }
 
 
