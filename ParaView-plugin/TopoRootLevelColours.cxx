@@ -3,6 +3,7 @@
 #include "vtkRootSkeletonData.h"
 #include "vtkSMSettings.h"
 
+#include <locale>
 #include <sstream>
 
 namespace
@@ -18,7 +19,11 @@ constexpr double SettingsPriority = 0.1;
 
 std::string TopoRootLevelColourSettings()
 {
-  std::ostringstream annotations, colours;
+  // JSON wants '.' decimals whatever locale the application set.
+  std::ostringstream annotations, colours, json;
+  annotations.imbue(std::locale::classic());
+  colours.imbue(std::locale::classic());
+  json.imbue(std::locale::classic());
   for (int level = 0; level < AnnotatedLevels; ++level)
   {
     unsigned char rgb[3];
@@ -30,7 +35,6 @@ std::string TopoRootLevelColourSettings()
   }
   unsigned char grey[3];
   vtkRootSkeletonData::GetLevelColour(-1, grey);
-  std::ostringstream json;
   json << "{ \"array_lookup_tables\": { \"Level\": { \"PVLookupTable\": {"
        << " \"IndexedLookup\": 1,"
        << " \"Annotations\": [" << annotations.str() << "],"
