@@ -13,7 +13,8 @@ CI smoke configuration (one whorl of 6 nodal roots with laterals, ~160^3).
 
 Parameters (stated; the thesis used S = 0 with N below and K above): S = -h/4,
 N = -h and K = +h for a voxel size h, at every noise level, and the skeleton's
-aspect rule at 4 (`--min-aspect 4`; the CLI's default is 5). S = -h/4 keeps
+aspect rule at 4 (`--min-aspect 4`: the skeleton's pruning of bumps and
+cycle breaking's of detached pieces; the CLI's default is 5). S = -h/4 keeps
 a voxel whose centre lies within a quarter voxel outside a root, i.e. one
 at least about a quarter inside it: a root thinner than a voxel (the fine
 laterals, 0.02 cm at h = 0.05 cm) then shows as a chain of voxels instead of
@@ -193,7 +194,7 @@ def main():
     table = "\n".join(lines)
     with open(os.path.join(args.out, "accuracy.md"), "w") as f:
         f.write(f"config {args.config}, {args.systems} systems, thresholds {' '.join(thresholds)}, "
-                f"--min-aspect {args.min_aspect:g} {args.extra}\n\n{table}\n")
+                f"--min-aspect {args.min_aspect:g} {args.extra}".rstrip() + f"\n\n{table}\n")
     print(table)
 
     try:

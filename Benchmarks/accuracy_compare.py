@@ -36,7 +36,8 @@ def main():
         for label, _ in runs:
             v = means.get((label, trait), [])
             low = [m for e, m in v if e <= 0.04 + 1e-9]
-            cells.append(f"{statistics.mean(low):.1f} / {statistics.mean(m for _, m in v):.1f}" if low else "-")
+            high = [m for e, m in v if e <= 0.08 + 1e-9]
+            cells.append(f"{statistics.mean(low):.1f} / {statistics.mean(high):.1f}" if low else "-")
         cells.append(" / ".join(THESIS[trait]))
         print(f"| {trait} | " + " | ".join(cells) + " |")
 

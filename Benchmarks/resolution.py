@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Resolution independence: the same synthetic root systems rendered at a
 voxel size h and at h / 2 (noise of the same world amplitude, drawn per voxel
-at each), analysed with the accuracy protocol's thresholds (S = 0, N = -h,
-K = +h), and compared with each other and with the ground truth:
+at each), analysed with thresholds S = 0, N = -h, K = +h (the accuracy protocol's
+of the round that made results/resolution.md; the protocol now states S = -h/4
+and aspect 4, see Benchmarks/accuracy.py), and compared with each other and with the ground truth:
 skeleton branches and length, root count and total root length.
 
     python3 Benchmarks/resolution.py --toporoot build/bin/toporoot --out Benchmarks/results/resolution.md

@@ -8,12 +8,14 @@
 
 namespace
 {
-// Levels annotated in the colour map; deeper levels share the last colour but
-// keep their own name, so the legend still tells them apart.
+// Levels 0-9 are annotated (5 and deeper share dark red but keep their own
+// names in the legend); a level beyond, and -1 (unassigned), show the grey
+// NaN colour: maize hierarchies stop far earlier.
 constexpr int AnnotatedLevels = 10;
 
-// Below the site (0.5) and user (1.0) settings files: their choices win, and
-// ParaView never saves this collection into the user's file.
+// Below the site (1.0) and user (VTK_DOUBLE_MAX) settings files of
+// vtkInitializationHelper: their choices win, and ParaView never saves this
+// collection into the user's file.
 constexpr double SettingsPriority = 0.1;
 }
 

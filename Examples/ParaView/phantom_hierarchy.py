@@ -31,8 +31,11 @@ view.ViewSize = [800, 600]
 view.UseColorPaletteForBackground = 0
 view.Background = [1, 1, 1]
 view.OrientationAxesVisibility = 0
-# Coloured by Level by default: the plugin gives Level the thesis' colours.
+# Shown, the hierarchy is coloured by point Level in the thesis' colours (the
+# plugin's default map); by cell Level each root has one colour to its base
+# (point colours fade over a root's first segment, whose base is its parent's).
 hierarchy = Show(OutputPort(analysis, 2), view)
+ColorBy(hierarchy, ("CELLS", "Level"))
 hierarchy.LineWidth = 3
 surface = Contour(Input=OutputPort(analysis, 0), ContourBy=["POINTS", "Label"], Isosurfaces=[0.5])
 shell = Show(surface, view)

@@ -17,20 +17,21 @@ foreach(_name accuracy analysis architecture betti_oracle filters nested reader 
 endforeach()
 
 if(TOPOROOT_USE_PARAVIEW)
+  # --dr: the tester's own ParaView settings (a saved colour map, say) stay out.
   find_program(TOPOROOT_PVPYTHON pvpython REQUIRED)
   add_test(NAME pvpython.plugin
-    COMMAND "${TOPOROOT_PVPYTHON}" --force-offscreen-rendering
+    COMMAND "${TOPOROOT_PVPYTHON}" --dr --force-offscreen-rendering
       "${CMAKE_CURRENT_SOURCE_DIR}/test_plugin.py" "${TOPOROOT_PLUGIN_FILE}")
   add_test(NAME pvpython.plugin_real_data
-    COMMAND "${TOPOROOT_PVPYTHON}" --force-offscreen-rendering
+    COMMAND "${TOPOROOT_PVPYTHON}" --dr --force-offscreen-rendering
       "${CMAKE_CURRENT_SOURCE_DIR}/test_plugin.py" "${TOPOROOT_PLUGIN_FILE}" --real-data)
   find_program(TOPOROOT_PVSERVER pvserver REQUIRED)
   add_test(NAME pvpython.client_server
-    COMMAND "${TOPOROOT_PVPYTHON}" --force-offscreen-rendering
+    COMMAND "${TOPOROOT_PVPYTHON}" --dr --force-offscreen-rendering
       "${CMAKE_CURRENT_SOURCE_DIR}/test_client_server.py" "${TOPOROOT_PLUGIN_FILE}" "${TOPOROOT_PVSERVER}")
   find_program(TOPOROOT_XVFB_RUN xvfb-run REQUIRED)
   add_test(NAME pvpython.rendering
-    COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/run_with_xvfb.sh" "${TOPOROOT_XVFB_RUN}" "${TOPOROOT_PVPYTHON}"
+    COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/run_with_xvfb.sh" "${TOPOROOT_XVFB_RUN}" "${TOPOROOT_PVPYTHON}" --dr
       "${CMAKE_CURRENT_SOURCE_DIR}/test_rendering.py" "${TOPOROOT_PLUGIN_FILE}"
       "${CMAKE_SOURCE_DIR}/Examples/ParaView/phantom_hierarchy.py" "${CMAKE_CURRENT_BINARY_DIR}/rendering")
   set_tests_properties(pvpython.plugin pvpython.plugin_real_data pvpython.client_server pvpython.rendering PROPERTIES

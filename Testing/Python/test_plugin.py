@@ -290,6 +290,9 @@ def check_level_colour_map(analysis, tree):
         if lv < 0 or lv in seen:
             continue
         seen.add(lv)
+        if str(lv) not in annotations[0::2]:
+            check(False, "level %d has no entry in the Level colour map" % lv)
+            continue
         slot = annotations[0::2].index(str(lv))
         expected = [colour.GetComponent(c, k) / 255.0 for k in range(3)]
         got = indexed[3 * slot:3 * slot + 3]
@@ -300,7 +303,7 @@ def check_level_colour_map(analysis, tree):
     check(preset["Annotations"] == annotations, "TopoRootLevels.json names the levels as the default map")
     check(builtins.all(abs(a - b) < 1e-3 for a, b in zip(preset["IndexedColors"], indexed))
           and len(preset["IndexedColors"]) == len(indexed), "TopoRootLevels.json has the default map's colours")
-    # A user's settings (priority 1, ParaView's user file) override the plugin's.
+    # Settings at ParaView's site-file priority (1; the user's file is higher) override the plugin's.
     from paraview.modules.vtkRemotingServerManager import vtkSMSettings
     from paraview.simple import ResetSession
     vtkSMSettings.GetInstance().AddCollectionFromString(
