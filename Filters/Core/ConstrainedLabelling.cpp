@@ -246,7 +246,10 @@ bool ConstrainedLabelling::solve(const std::vector<std::pair<int32_t, uint8_t>>&
       {
         std::vector<uint8_t> kept(static_cast<size_t>(piece.size()));
         for (int v = 0; v < piece.size(); ++v)
-          kept[v] = labels[this->CandidateOfNode[piece.nodes[v]]] = (*start)[this->CandidateOfNode[piece.nodes[v]]];
+        {
+          const int32_t c = this->CandidateOfNode[piece.nodes[v]];
+          kept[v] = labels[c] = (*start)[c];
+        }
         pieceEnergies[p] = this->pieceEnergy(p, kept);
         continue;
       }

@@ -6,32 +6,6 @@
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
 
-#include <cmath>
-#include <limits>
-#include <type_traits>
-
-namespace
-{
-template <typename T>
-bool rangeOf(const T* values, vtkIdType n, double range[2])
-{
-  T lo = std::numeric_limits<T>::max(), hi = std::numeric_limits<T>::lowest();
-  bool any = false;
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    const T v = values[i];
-    if (std::is_floating_point<T>::value && std::isnan(static_cast<double>(v)))
-      continue;
-    lo = v < lo ? v : lo;
-    hi = v > hi ? v : hi;
-    any = true;
-  }
-  range[0] = static_cast<double>(lo);
-  range[1] = static_cast<double>(hi);
-  return any;
-}
-} // namespace
-
 void vtkTopoRootArrayRange::Store(vtkDataArray* array)
 {
   if (!array || array->GetNumberOfComponents() != 1 || !array->HasStandardMemoryLayout() ||
@@ -41,7 +15,7 @@ void vtkTopoRootArrayRange::Store(vtkDataArray* array)
   bool any = false;
   switch (array->GetDataType())
   {
-    vtkTemplateMacro(any = rangeOf(static_cast<const VTK_TT*>(array->GetVoidPointer(0)),
+    vtkTemplateMacro(any = Compute(static_cast<const VTK_TT*>(array->GetVoidPointer(0)),
                        array->GetNumberOfTuples(), range));
     default:
       return;

@@ -13,6 +13,11 @@
 #define vtkTopoRootArrayRange_h
 
 #include "TopoRootFiltersTopologyModule.h" // for export macro
+#include "vtkType.h"                        // for vtkIdType
+
+#include <cmath>
+#include <limits>
+#include <type_traits>
 
 class vtkDataArray;
 
@@ -23,6 +28,38 @@ public:
   /// (NaN skipped, as VTK does) as the cached component range. Other arrays
   /// are left to VTK.
   static void Store(vtkDataArray* array);
+
+  /// Smallest and largest of `n` values into `range`, NaN skipped; false
+  /// when there is no number among them. A plain loop the compiler
+  /// vectorises for integer types.
+  template <typename T>
+  static bool Compute(const T* values, vtkIdType n, double range[2])
+  {
+    T lo = std::numeric_limits<T>::max(), hi = std::numeric_limits<T>::lowest();
+    bool any = n > 0;
+    if constexpr (std::is_floating_point<T>::value)
+    {
+      any = false;
+      for (vtkIdType i = 0; i < n; ++i)
+        if (!std::isnan(values[i]))
+        {
+          lo = values[i] < lo ? values[i] : lo;
+          hi = values[i] > hi ? values[i] : hi;
+          any = true;
+        }
+    }
+    else
+    {
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        lo = values[i] < lo ? values[i] : lo;
+        hi = values[i] > hi ? values[i] : hi;
+      }
+    }
+    range[0] = static_cast<double>(lo);
+    range[1] = static_cast<double>(hi);
+    return any;
+  }
 };
 
 #endif

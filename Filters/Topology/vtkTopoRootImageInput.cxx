@@ -4,6 +4,7 @@
 #include "vtkDataObject.h"
 #include "vtkImageData.h"
 #include "vtkPointData.h"
+#include "vtkTopoRootArrayRange.h"
 
 #include <algorithm>
 #include <cmath>
@@ -169,14 +170,10 @@ void vtkTopoRootImageInput::ScanValues()
       if constexpr (std::is_integral<T>::value)
       {
         // No NaN or infinity to look for: a plain min/max (vectorised).
-        T l = std::numeric_limits<T>::max(), h = std::numeric_limits<T>::lowest();
-        for (vtkIdType i = 0; i < n; ++i)
-        {
-          l = values[i] < l ? values[i] : l;
-          h = values[i] > h ? values[i] : h;
-        }
-        lo = static_cast<double>(l);
-        hi = static_cast<double>(h);
+        double range[2];
+        vtkTopoRootArrayRange::Compute(values, n, range);
+        lo = range[0];
+        hi = range[1];
       }
       else
       {
