@@ -35,6 +35,13 @@
         <BooleanDomain name="bool"/>
         <Documentation>A stem in every thick part (several tillers, e.g. sorghum).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="Continuation" command="SetContinuation" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Geometry"/>
+          <Entry value="1" text="Reach (thesis)"/>
+        </EnumerationDomain>
+        <Documentation>Which child continues a root at a junction: the one that best continues its direction and thickness, or the thesis' deepest child (ties by the farthest reach).</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="Taproot" command="SetTaproot" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool"/>
         <Documentation>A taproot system (dicots): the primary root instead of a stem.</Documentation>

@@ -36,6 +36,8 @@ void addHierarchyOptions(CommandLine& cl)
   cl.addFlag("tillers", "a stem in every thick part (several tillers, e.g. sorghum)");
   cl.addFlag("taproot", "a taproot system: the primary root instead of a stem");
   cl.addOption("growth", "x,y,z", "direction of growth (default: along the stem, from its free end)");
+  cl.addOption("continuation", "geometry|reach",
+    "which child continues a root: straightest and most alike in thickness, or the thesis' deepest", "geometry");
 }
 
 HierarchyOptions hierarchyOptions(const CommandLine& cl)
@@ -53,6 +55,10 @@ HierarchyOptions hierarchyOptions(const CommandLine& cl)
     throw UsageError("--stem-region must be at least 1.");
   o.tillers = cl.has("tillers");
   o.taproot = cl.has("taproot");
+  const std::string continuation = cl.text("continuation");
+  if (continuation != "geometry" && continuation != "reach")
+    throw UsageError("--continuation must be geometry or reach.");
+  o.reach = continuation == "reach";
   if (cl.has("growth"))
   {
     double* g = o.growth;
@@ -121,6 +127,7 @@ void configureAnalysis(const CommandLine& cl, vtkRootAnalysis* a)
   a->SetTaproot(h.taproot);
   a->SetMultipleTillers(h.tillers);
   a->SetGrowthDirection(h.growth);
+  a->SetContinuation(h.reach ? 1 : 0);
 }
 
 } // namespace toporootcli

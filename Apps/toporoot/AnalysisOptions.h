@@ -8,13 +8,14 @@ namespace toporootcli
 class CommandLine;
 
 /// Cycle breaking and hierarchy: --lambda, --stem-lower, --stem-upper,
-/// --stem-region, --tillers, --taproot, --growth.
+/// --stem-region, --tillers, --taproot, --growth, --continuation.
 void addHierarchyOptions(CommandLine& cl);
 
 struct HierarchyOptions
 {
   double lambda = 1, stemLower = 0.2, stemUpper = 0.9, stemRegion = 1.6;
   bool tillers = false, taproot = false;
+  bool reach = false; // --continuation reach: the thesis' rule
   double growth[3] = { 0, 0, 0 }; // all zero: from the stem
 };
 /// The parsed hierarchy options, checked (UsageError with one sentence).

@@ -116,6 +116,7 @@ int runHierarchy(const Arguments& args)
     hierarchy->SetStemRegionFactor(options.stemRegion);
     hierarchy->SetMultipleTillers(options.tillers);
     hierarchy->SetTaproot(options.taproot);
+    hierarchy->SetContinuation(options.reach ? vtkRootHierarchy::Reach : vtkRootHierarchy::Geometry);
     hierarchy->SetGrowthDirection(options.growth);
     tree = hierarchy;
   }

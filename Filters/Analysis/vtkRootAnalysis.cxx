@@ -188,6 +188,7 @@ void vtkRootAnalysis::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "StemRegionFactor: " << this->StemRegionFactor << "\n";
   os << indent << "Taproot: " << this->Taproot << "\n";
   os << indent << "MultipleTillers: " << this->MultipleTillers << "\n";
+  os << indent << "Continuation: " << this->Continuation << "\n";
   os << indent << "GrowthDirection: " << this->GrowthDirection[0] << " " << this->GrowthDirection[1] << " "
      << this->GrowthDirection[2] << "\n";
 }
@@ -435,6 +436,7 @@ int vtkRootAnalysis::RequestData(
   hierarchy->SetStemRegionFactor(this->StemRegionFactor);
   hierarchy->SetTaproot(this->Taproot);
   hierarchy->SetMultipleTillers(this->MultipleTillers);
+  hierarchy->SetContinuation(this->Continuation);
   hierarchy->SetGrowthDirection(this->GrowthDirection);
   if (!runner.run(hierarchy, 0.9, 0.95))
     return fail("hierarchy");

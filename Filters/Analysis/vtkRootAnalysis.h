@@ -131,6 +131,13 @@ public:
   vtkGetVector3Macro(GrowthDirection, double);
   ///@}
 
+  ///@{
+  /// Which child continues a root at a junction: vtkRootHierarchy::Geometry
+  /// (0, default) or vtkRootHierarchy::Reach (1, the thesis' rule).
+  vtkSetClampMacro(Continuation, int, 0, 1);
+  vtkGetMacro(Continuation, int);
+  ///@}
+
   vtkImageData* GetSegmentation();
   vtkPolyData* GetSkeleton();
   vtkPolyData* GetHierarchy();
@@ -172,6 +179,7 @@ protected:
   double StemRegionFactor = 1.6;
   bool Taproot = false;
   bool MultipleTillers = false;
+  int Continuation = 0;
   double GrowthDirection[3] = { 0, 0, 0 };
 
 private:

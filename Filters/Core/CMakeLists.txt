@@ -25,6 +25,7 @@ add_library(TopoRootCore STATIC
   PieceDecomposition.cpp
   PieceState.cpp
   PointGraph.cpp
+  RootContinuation.cpp
   RootHierarchy.cpp
   RootPhantom.cpp
   RootRasterizer.cpp

@@ -1,6 +1,7 @@
 #include "RootHierarchy.h"
 
 #include "PointGraph.h"
+#include "RootContinuation.h"
 #include "SkeletonBranches.h"
 
 #include <algorithm>
@@ -13,19 +14,6 @@ namespace toporoot
 {
 namespace
 {
-struct Branch
-{
-  std::vector<int32_t> points; // from its start (base or junction) to its end
-  int parent = -1;             // branch index, or -1 when it starts on the base set
-  std::vector<int> children;
-  double length = 0;
-  int depth = 0;          // d(b) of the thesis
-  double reach = 0;       // l(b)
-  int associated = -1;    // the child continuing the same root
-  int level = 0;
-  int root = -1;
-};
-
 // The primary root of a taproot system: from the end point nearest the
 // thickest point (geodesically) to the point farthest from it.
 std::vector<int32_t> primaryRoot(const RootSkeleton& s, const PointGraph& g)
@@ -157,7 +145,7 @@ HierarchyResult computeHierarchy(const RootSkeleton& s, const HierarchyParameter
   }
 
   // Branches of the forest hanging off the base set, parents before children.
-  std::vector<Branch> branches;
+  std::vector<TreeBranch> branches;
   std::vector<uint8_t> seen(n, 0);
   for (int32_t q = 0; q < n; ++q)
     seen[q] = baseOf[q] >= 0;
@@ -177,7 +165,7 @@ HierarchyResult computeHierarchy(const RootSkeleton& s, const HierarchyParameter
   for (size_t next = 0; next < stack.size(); ++next)
   {
     const Start start = stack[next];
-    Branch b;
+    TreeBranch b;
     b.parent = start.parent;
     b.points = { start.from };
     int32_t previous = start.from, current = start.first;
@@ -206,57 +194,40 @@ HierarchyResult computeHierarchy(const RootSkeleton& s, const HierarchyParameter
     branches.push_back(std::move(b));
   }
 
-  // Bottom-up: each parent continues into its deepest child (ties: the one
-  // reaching farthest, then the first).
-  for (int k = static_cast<int>(branches.size()) - 1; k >= 0; --k)
-  {
-    Branch& b = branches[k];
-    if (b.children.empty())
-    {
-      b.depth = 0;
-      b.reach = b.length;
-      continue;
-    }
-    int best = -1;
-    for (int c : b.children)
-      if (best < 0 || branches[c].depth > branches[best].depth ||
-        (branches[c].depth == branches[best].depth && branches[c].reach > branches[best].reach))
-        best = c;
-    b.associated = best;
-    b.depth = branches[best].depth + 1;
-    b.reach = branches[best].reach + b.length;
-  }
-  // Top-down: levels, and roots as chains of associated branches.
+  // Which child continues each branch's root, then top-down levels, and
+  // roots as chains of continued branches.
+  const std::vector<int> continuation = chooseContinuations(s, branches, p.continuation);
+  std::vector<int> branchLevel(branches.size(), 0), branchRoot(branches.size(), -1);
   for (size_t k = 0; k < branches.size(); ++k)
   {
-    Branch& b = branches[k];
+    const TreeBranch& b = branches[k];
     if (b.parent < 0)
-      b.level = baseLevel + 1;
-    const bool continues = b.parent >= 0 && branches[b.parent].associated == static_cast<int>(k);
+      branchLevel[k] = baseLevel + 1;
+    const bool continues = b.parent >= 0 && continuation[b.parent] == static_cast<int>(k);
     if (continues)
     {
-      b.root = branches[b.parent].root;
-      auto& points = r.roots[b.root].points;
+      branchRoot[k] = branchRoot[b.parent];
+      auto& points = r.roots[branchRoot[k]].points;
       points.insert(points.end(), b.points.begin() + 1, b.points.end());
     }
     else
     {
       HierarchyRoot root;
       root.id = static_cast<int32_t>(r.roots.size());
-      root.level = b.level;
-      root.parent = b.parent >= 0 ? branches[b.parent].root : baseOf[b.points.front()];
+      root.level = branchLevel[k];
+      root.parent = b.parent >= 0 ? branchRoot[b.parent] : baseOf[b.points.front()];
       root.points = b.points;
-      b.root = root.id;
+      branchRoot[k] = root.id;
       r.roots.push_back(std::move(root));
     }
     for (int c : b.children)
-      branches[c].level = c == b.associated ? b.level : b.level + 1;
+      branchLevel[c] = c == continuation[k] ? branchLevel[k] : branchLevel[k] + 1;
     for (size_t i = 1; i < b.points.size(); ++i)
     {
-      r.level[b.points[i]] = b.level;
-      r.rootId[b.points[i]] = b.root;
+      r.level[b.points[i]] = branchLevel[k];
+      r.rootId[b.points[i]] = branchRoot[k];
     }
-    r.levels = std::max(r.levels, b.level);
+    r.levels = std::max(r.levels, branchLevel[k]);
   }
   r.levels = std::max(r.levels, baseLevel);
 

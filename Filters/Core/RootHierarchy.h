@@ -3,6 +3,7 @@
 // parent branch with its deepest child and a top-down level assignment.
 #pragma once
 
+#include "RootContinuation.h"
 #include "RootSkeleton.h"
 #include "StemDetection.h"
 
@@ -24,6 +25,8 @@ struct HierarchyParameters
   /// stem path, from its free end towards the root mass (in taproot mode
   /// along the primary root, from the top to its tip).
   Point3 growth{ 0, 0, 0 };
+  /// Which child continues a root at a junction.
+  ContinuationParameters continuation;
 };
 
 struct HierarchyRoot

@@ -33,6 +33,7 @@ void vtkRootHierarchy::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "StemRegionFactor: " << this->StemRegionFactor << "\n";
   os << indent << "MultipleTillers: " << this->MultipleTillers << "\n";
   os << indent << "Taproot: " << this->Taproot << "\n";
+  os << indent << "Continuation: " << (this->Continuation == Reach ? "Reach" : "Geometry") << "\n";
   os << indent << "GrowthDirection: " << this->GrowthDirection[0] << " " << this->GrowthDirection[1] << " "
      << this->GrowthDirection[2] << "\n";
 }
@@ -61,6 +62,8 @@ int vtkRootHierarchy::RequestData(
   p.stem.regionFactor = this->StemRegionFactor;
   p.stem.multipleTillers = this->MultipleTillers;
   p.taproot = this->Taproot;
+  p.continuation.rule =
+    this->Continuation == Reach ? toporoot::ContinuationRule::Reach : toporoot::ContinuationRule::Geometry;
   p.growth = { this->GrowthDirection[0], this->GrowthDirection[1], this->GrowthDirection[2] };
   toporoot::HierarchyResult h;
   this->UpdateProgress(0.1);
@@ -85,6 +88,7 @@ int vtkRootHierarchy::RequestData(
   F::SetNumber(fd, "StemRegionFactor", this->StemRegionFactor);
   F::SetNumber(fd, "MultipleTillers", this->MultipleTillers ? 1 : 0);
   F::SetNumber(fd, "Taproot", this->Taproot ? 1 : 0);
+  F::SetString(fd, "Continuation", this->Continuation == Reach ? "reach" : "geometry");
   F::SetVersion(fd);
   this->UpdateProgress(1.0);
   return 1;

@@ -7,11 +7,12 @@
  * StemLowerFraction x the largest radius thick, in the part that reaches
  * StemUpperFraction); the stem region is every point within StemRegionFactor
  * x the local radius of the stem path and connected to it through such
- * points. Both are level 0. Then, from the tips towards the stem, each parent
- * branch is associated with its child of greatest depth (ties: the longest),
- * and from the stem outwards levels are assigned: branches on the stem region
- * 1 (nodal roots), the associated child the parent's level, the others one
- * more. A root is a chain of associated branches, from its base on its parent
+ * points. Both are level 0. At each junction one child continues the
+ * parent's root (Continuation: by default the child that best continues its
+ * direction and thickness; or the thesis' rule, the child of greatest depth,
+ * ties by the longest), and from the stem outwards levels are assigned:
+ * branches on the stem region 1 (nodal roots), the continuing child the
+ * parent's level, the others one more. A root is a chain of associated branches, from its base on its parent
  * to its tip. Taproot: no stem; the longest path from the top (the end point
  * nearest the thickest point) is the primary root, level 1. MultipleTillers:
  * a stem in every thick part.
@@ -67,6 +68,19 @@ public:
   ///@}
 
   ///@{
+  /// Which child continues a root at a junction: Geometry (0, the default:
+  /// least turning plus radius change) or Reach (1: the thesis' Fig. 3.6,
+  /// the child of greatest depth, ties by the farthest reach).
+  enum ContinuationRules
+  {
+    Geometry = 0,
+    Reach = 1,
+  };
+  vtkSetClampMacro(Continuation, int, Geometry, Reach);
+  vtkGetMacro(Continuation, int);
+  ///@}
+
+  ///@{
   /// Direction of growth (any length); (0, 0, 0), the default, takes it from
   /// the stem path, from its free end towards the root mass.
   vtkSetVector3Macro(GrowthDirection, double);
@@ -84,6 +98,7 @@ protected:
   double StemUpperFraction = 0.9;
   double StemRegionFactor = 1.6;
   bool MultipleTillers = false;
+  int Continuation = Geometry;
   bool Taproot = false;
   double GrowthDirection[3] = { 0, 0, 0 };
 

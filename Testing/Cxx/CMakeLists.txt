@@ -10,6 +10,7 @@ add_executable(TopoRootCoreTests
   TestLabellingSolver.cpp
   TestNestedSimplification.cpp
   TestRootArchitecture.cpp
+  TestRootIdentity.cpp
   TestSimplification.cpp
   TestSimplePoint.cpp
   TestSyntheticRoots.cpp

@@ -1,0 +1,284 @@
+#include "RootContinuation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace toporoot
+{
+namespace
+{
+double median(std::vector<double> v)
+{
+  if (v.empty())
+    return 0;
+  const size_t half = v.size() / 2;
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(half), v.end());
+  return v[half];
+}
+
+double medianSpacing(const RootSkeleton& s, const std::vector<TreeBranch>& branches)
+{
+  std::vector<double> lengths;
+  for (const TreeBranch& b : branches)
+    for (size_t i = 1; i < b.points.size(); ++i)
+      lengths.push_back(distance(s.points[b.points[i - 1]], s.points[b.points[i]]));
+  return median(std::move(lengths));
+}
+
+// A stretch of the skeleton next to a junction: its chord (unit, pointing
+// away from the junction for a child, towards it for the arriving root) and
+// its median radius.
+struct Stretch
+{
+  Point3 direction{ 0, 0, 0 };
+  double radius = 0;
+};
+
+class StretchMeter
+{
+public:
+  StretchMeter(const RootSkeleton& s, const std::vector<TreeBranch>& b, const std::vector<int>& continuation)
+    : S(s)
+    , Branches(b)
+    , Continuation(continuation)
+    , Spacing(medianSpacing(s, b))
+  {
+  }
+
+  // The root arriving at the last point of branch `b`, walked backwards
+  // through the branches continued into it.
+  Stretch arriving(int b) const
+  {
+    const int32_t junction = this->Branches[b].points.back();
+    Walk w(this->S, junction, this->window(junction));
+    int current = b;
+    for (int i = static_cast<int>(this->Branches[current].points.size()) - 2; !w.done;)
+    {
+      if (i < 0)
+      {
+        const int parent = this->Branches[current].parent;
+        if (parent < 0 || this->Continuation[parent] != current)
+          break;
+        current = parent;
+        i = static_cast<int>(this->Branches[current].points.size()) - 2;
+        continue;
+      }
+      w.visit(this->Branches[current].points[i--]);
+    }
+    Stretch st = w.result();
+    st.direction = scaled(st.direction, -1.0); // towards the junction
+    return st;
+  }
+
+  // The branches of `path` from their junction, run on into the
+  // straightest descendant where they are shorter than the stretch.
+  Stretch leaving(const std::vector<int>& path) const
+  {
+    const int32_t junction = this->Branches[path.front()].points.front();
+    Walk w(this->S, junction, this->window(junction));
+    size_t step = 0;
+    int current = path.front();
+    for (size_t i = 1; !w.done;)
+    {
+      if (i >= this->Branches[current].points.size())
+      {
+        const auto& children = this->Branches[current].children;
+        if (++step < path.size())
+          current = path[step];
+        else if (children.empty())
+          break;
+        else
+          current = this->straightest(children, w.heading());
+        i = 1;
+        continue;
+      }
+      w.visit(this->Branches[current].points[i++]);
+    }
+    return w.result();
+  }
+
+  // Where the root at the end of `b` can go on: its children, and in place
+  // of a child that ends before its stretch does (the voxel graph splits a
+  // crossing or two close branchings into junctions a voxel or two apart),
+  // that child's own outlets. Each outlet is the chain of branches from the
+  // junction to it.
+  std::vector<std::vector<int>> outlets(int b) const
+  {
+    const int32_t junction = this->Branches[b].points.back();
+    std::vector<std::vector<int>> out, open;
+    for (int c : this->Branches[b].children)
+      open.push_back({ c });
+    while (!open.empty())
+    {
+      std::vector<int> path = std::move(open.back());
+      open.pop_back();
+      const TreeBranch& last = this->Branches[path.back()];
+      const bool within =
+        distance(this->S.points[last.points.back()], this->S.points[junction]) < this->window(junction);
+      if (within && !last.children.empty() && path.size() < 8)
+        for (int c : last.children)
+        {
+          path.push_back(c);
+          open.push_back(path);
+          path.pop_back();
+        }
+      else
+        out.push_back(std::move(path));
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+  }
+
+private:
+  double window(int32_t junction) const { return 2 * this->S.radius[junction] + 4 * this->Spacing; }
+
+  int straightest(const std::vector<int>& children, const Point3& heading) const
+  {
+    int next = children.front();
+    double best = -2;
+    for (int child : children)
+    {
+      const auto& pts = this->Branches[child].points;
+      const size_t ahead = std::min<size_t>(pts.size() - 1, 3);
+      const double alignment = dot(heading, unit(subtract(this->S.points[pts[ahead]], this->S.points[pts[0]])));
+      if (alignment > best)
+        best = alignment, next = child;
+    }
+    return next;
+  }
+
+  // Points visited away from a junction: those inside its ball are passed
+  // over (there the skeleton measures the parent), the stretch runs from
+  // the first point outside it for `length`.
+  struct Walk
+  {
+    Walk(const RootSkeleton& s, int32_t junction, double length)
+      : S(s)
+      , Junction(junction)
+      , Ball(s.radius[junction])
+      , Length(length)
+    {
+    }
+    void visit(int32_t q)
+    {
+      if (this->Near < 0)
+      {
+        this->Inside.push_back(this->S.radius[q]);
+        this->Last = q;
+        if (distance(this->S.points[q], this->S.points[this->Junction]) > this->Ball)
+        {
+          this->Near = q;
+          this->Radii.push_back(this->S.radius[q]);
+        }
+        return;
+      }
+      this->Along += distance(this->S.points[this->Last], this->S.points[q]);
+      this->Last = q;
+      this->Radii.push_back(this->S.radius[q]);
+      this->done = this->Along >= this->Length;
+    }
+    Point3 heading() const
+    {
+      const int32_t from = this->Near >= 0 && this->Near != this->Last ? this->Near : this->Junction;
+      return this->Last >= 0 ? unit(subtract(this->S.points[this->Last], this->S.points[from])) : Point3{ 0, 0, 0 };
+    }
+    Stretch result() const
+    {
+      Stretch st;
+      st.direction = this->heading();
+      st.radius = median(this->Radii.empty() ? this->Inside : this->Radii);
+      return st;
+    }
+
+    const RootSkeleton& S;
+    int32_t Junction;
+    double Ball, Length;
+    int32_t Near = -1, Last = -1;
+    double Along = 0;
+    std::vector<double> Radii, Inside;
+    bool done = false;
+  };
+
+  const RootSkeleton& S;
+  const std::vector<TreeBranch>& Branches;
+  const std::vector<int>& Continuation;
+  double Spacing;
+};
+} // namespace
+
+std::vector<int> chooseContinuations(
+  const RootSkeleton& s, const std::vector<TreeBranch>& branches, const ContinuationParameters& p)
+{
+  if (!(p.radiusWeight >= 0) || !std::isfinite(p.radiusWeight) || !(p.tieTolerance >= 0))
+    throw std::invalid_argument("the continuation's radius weight and tie tolerance must be numbers >= 0");
+  const int count = static_cast<int>(branches.size());
+  // Bottom-up: depth (junctions below, the thesis' d(b)) and reach along the
+  // deepest chain (l(b)), and the farthest reach below each branch.
+  std::vector<int> depth(count, 0), deepest(count, -1);
+  std::vector<double> reach(count, 0), farthest(count, 0);
+  for (int k = count - 1; k >= 0; --k)
+  {
+    const TreeBranch& b = branches[k];
+    reach[k] = farthest[k] = b.length;
+    for (int c : b.children)
+    {
+      farthest[k] = std::max(farthest[k], b.length + farthest[c]);
+      if (deepest[k] < 0 || depth[c] > depth[deepest[k]] ||
+        (depth[c] == depth[deepest[k]] && reach[c] > reach[deepest[k]]))
+        deepest[k] = c;
+    }
+    if (deepest[k] >= 0)
+    {
+      depth[k] = depth[deepest[k]] + 1;
+      reach[k] = reach[deepest[k]] + b.length;
+    }
+  }
+  if (p.rule == ContinuationRule::Reach)
+    return deepest;
+
+  std::vector<int> continuation(count, -1);
+  std::vector<uint8_t> decided(count, 0); // inside a junction's ball, by the junction before it
+  const StretchMeter meter(s, branches, continuation);
+  for (int k = 0; k < count; ++k)
+  {
+    const TreeBranch& b = branches[k];
+    if (b.children.empty() || decided[k])
+      continue;
+    if (b.children.size() == 1)
+    {
+      continuation[k] = b.children.front();
+      continue;
+    }
+    const Stretch in = meter.arriving(k);
+    const std::vector<std::vector<int>> outlets = meter.outlets(k);
+    std::vector<double> cost;
+    for (const auto& path : outlets)
+    {
+      const Stretch out = meter.leaving(path);
+      double radiusChange = 0;
+      if (in.radius > 0 && out.radius > 0)
+        radiusChange = std::abs(std::log(out.radius / in.radius));
+      cost.push_back(1 - dot(in.direction, out.direction) + p.radiusWeight * radiusChange);
+    }
+    const double least = *std::min_element(cost.begin(), cost.end());
+    size_t chosen = outlets.size();
+    for (size_t i = 0; i < outlets.size(); ++i)
+      if (cost[i] <= least + p.tieTolerance &&
+        (chosen == outlets.size() || farthest[outlets[i].back()] > farthest[outlets[chosen].back()]))
+        chosen = i;
+    // The chain to the chosen outlet continues the root; the junctions on
+    // it are decided with this one.
+    int from = k;
+    for (int next : outlets[chosen])
+    {
+      continuation[from] = next;
+      decided[from] = 1;
+      from = next;
+    }
+  }
+  return continuation;
+}
+
+} // namespace toporoot

@@ -1,0 +1,152 @@
+// Root identity on skeletons built in code: which child continues a root at
+// a junction, where the answer follows from the construction.
+#include "PointGraph.h"
+#include "RootHierarchy.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using namespace toporoot;
+
+namespace
+{
+constexpr double kPi = 3.14159265358979323846;
+
+struct Builder
+{
+  RootSkeleton s;
+  int32_t point(const Point3& p, double r)
+  {
+    s.points.push_back(p);
+    s.radius.push_back(r);
+    return s.pointCount() - 1;
+  }
+  /// A polyline from existing point `from` through `steps` unit steps along
+  /// unit `d`, turning by `bend` (a vector added to the direction per step).
+  std::vector<int32_t> line(int32_t from, Point3 d, int steps, double r, const Point3& bend = { 0, 0, 0 })
+  {
+    std::vector<int32_t> ids{ from };
+    Point3 x = this->s.points[from];
+    for (int t = 1; t <= steps; ++t)
+    {
+      x = add(x, d);
+      ids.push_back(this->point(x, r));
+      d = unit(add(d, bend));
+    }
+    this->s.polylines.push_back(ids);
+    return ids;
+  }
+  std::vector<int32_t> stem(int length, double r)
+  {
+    const int32_t top = this->point({ 0, 0, 0 }, r);
+    return this->line(top, { 0, 0, 1 }, length, r);
+  }
+};
+
+Point3 direction(double polarDegrees, double azimuthDegrees)
+{
+  const double t = polarDegrees * kPi / 180, a = azimuthDegrees * kPi / 180;
+  return { std::sin(t) * std::cos(a), std::sin(t) * std::sin(a), std::cos(t) };
+}
+
+HierarchyResult hierarchyOf(const RootSkeleton& s, ContinuationRule rule)
+{
+  HierarchyParameters p;
+  p.continuation.rule = rule;
+  return computeHierarchy(s, p);
+}
+} // namespace
+
+// A nodal root with a long lateral near its tip that bends down and carries
+// laterals of its own, so it is deeper than what is left of the nodal root
+// and reaches farther: the thesis' rule continues the nodal root into it,
+// the geometric rule keeps the nodal root straight on to its own tip.
+TEST(RootContinuation, ALateralReachingBeyondItsParentStaysALateral)
+{
+  Builder b;
+  const std::vector<int32_t> stem = b.stem(60, 8);
+  const std::vector<int32_t> nodal = b.line(stem[30], direction(60, 0), 100, 1.5);
+  const std::vector<int32_t> lateral = b.line(nodal[80], direction(90, 90), 120, 0.5, { 0, 0, 0.02 });
+  for (int t : { 30, 60, 90 })
+    b.line(lateral[t], direction(90, 0), 12, 0.3);
+  ASSERT_EQ(PointGraph(b.s).topology().cycles, 0);
+
+  const HierarchyResult geometry = hierarchyOf(b.s, ContinuationRule::Geometry);
+  EXPECT_EQ(geometry.level[nodal.back()], 1);
+  EXPECT_EQ(geometry.rootId[nodal.back()], geometry.rootId[nodal[50]]);
+  EXPECT_EQ(geometry.level[lateral.back()], 2);
+  EXPECT_EQ(geometry.levels, 3);
+
+  const HierarchyResult reach = hierarchyOf(b.s, ContinuationRule::Reach);
+  EXPECT_EQ(reach.level[lateral.back()], 1);
+  EXPECT_EQ(reach.rootId[lateral.back()], reach.rootId[nodal[50]]);
+  EXPECT_EQ(reach.level[nodal.back()], 2);
+}
+
+// The voxel graph often splits a branching into two junctions a voxel or
+// two apart: the root arrives at J1, a short piece leads to J2, where the
+// root goes on beside a thin spur that points the way the short piece does;
+// a thin lateral leaves J1. The root must go through the short piece and on
+// along itself, not into the spur nor the lateral.
+TEST(RootContinuation, JunctionsSplitByTheVoxelGraphAreOneDecision)
+{
+  Builder b;
+  const std::vector<int32_t> stem = b.stem(60, 8);
+  const Point3 d = direction(60, 0);
+  const std::vector<int32_t> in = b.line(stem[30], d, 50, 1.5);
+  const int32_t j1 = in.back();
+  // The short piece: 1.2 long, 50 degrees off the root's axis.
+  const Point3 off = unit(add(d, scaled(direction(90, 90), 1.2)));
+  const int32_t j2 = b.point(add(b.s.points[j1], scaled(off, 1.2)), 1.5);
+  b.s.polylines.push_back({ j1, j2 });
+  const std::vector<int32_t> spur = b.line(j2, off, 8, 0.5);
+  const std::vector<int32_t> on = b.line(j2, d, 60, 1.5);
+  const std::vector<int32_t> lateral = b.line(j1, direction(90, -90), 30, 0.4);
+  ASSERT_EQ(PointGraph(b.s).topology().cycles, 0);
+
+  const HierarchyResult h = hierarchyOf(b.s, ContinuationRule::Geometry);
+  EXPECT_EQ(h.rootId[on.back()], h.rootId[in[30]]);
+  EXPECT_EQ(h.level[on.back()], 1);
+  EXPECT_EQ(h.level[spur.back()], 2);
+  EXPECT_EQ(h.level[lateral.back()], 2);
+}
+
+// Many nodal roots, each with laterals at random places whose lengths are
+// drawn up to twice what is left of the parent (so many reach beyond its
+// tip) and which carry laterals of their own, and a random wander of every
+// direction: the geometric rule keeps every nodal root whole from the stem
+// to its tip; the thesis' rule loses most of them to a lateral.
+TEST(RootContinuation, NodalRootsStayWholeOnRandomCrowns)
+{
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0, 1);
+  Builder b;
+  const std::vector<int32_t> stem = b.stem(120, 8);
+  std::vector<std::vector<int32_t>> nodal;
+  for (int k = 0; k < 60; ++k)
+  {
+    const Point3 bend{ 0.01 * (u(rng) - 0.5), 0.01 * (u(rng) - 0.5), 0.004 };
+    nodal.push_back(b.line(stem[20 + k % 90], direction(55 + 20 * u(rng), 6 * k), 120, 1.5, bend));
+    for (int t = 15 + static_cast<int>(10 * u(rng)); t < 110; t += 8 + static_cast<int>(10 * u(rng)))
+    {
+      const int left = 120 - t;
+      const int length = 4 + static_cast<int>(2 * left * u(rng));
+      const Point3 sideways = direction(70 + 40 * u(rng), 360 * u(rng));
+      const std::vector<int32_t> lateral = b.line(nodal.back()[t], sideways, length, 0.5, { 0, 0, 0.01 });
+      for (int s = 6; s + 4 < length; s += 10)
+        b.line(lateral[s], direction(90, 360 * u(rng)), 5, 0.3);
+    }
+  }
+  ASSERT_EQ(PointGraph(b.s).topology().cycles, 0);
+  auto wholeNodalRoots = [&](ContinuationRule rule) {
+    const HierarchyResult h = hierarchyOf(b.s, rule);
+    int whole = 0;
+    for (const auto& n : nodal)
+      whole += h.level[n.back()] == 1 && h.rootId[n.back()] == h.rootId[n[20]];
+    return whole;
+  };
+  EXPECT_EQ(wholeNodalRoots(ContinuationRule::Geometry), 60);
+  EXPECT_LT(wholeNodalRoots(ContinuationRule::Reach), 30);
+}
