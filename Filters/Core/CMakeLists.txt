@@ -26,6 +26,7 @@ add_library(TopoRootCore STATIC
   PieceState.cpp
   PointGraph.cpp
   RootContinuation.cpp
+  RootCrossings.cpp
   RootHierarchy.cpp
   RootPhantom.cpp
   RootRasterizer.cpp

@@ -1,7 +1,9 @@
 #include "CycleBreaking.h"
 
 #include "PointGraph.h"
+#include "RootCrossings.h"
 #include "SkeletonBranches.h"
+#include "SkeletonStretch.h"
 #include "UnionFind.h"
 
 #include <algorithm>
@@ -49,17 +51,6 @@ Point3 tangentInto(const RootSkeleton& s, const std::vector<int32_t>& branch, bo
   return t;
 }
 
-double medianEdgeLength(const RootSkeleton& s)
-{
-  std::vector<double> lengths;
-  for (const auto& line : s.polylines)
-    for (size_t i = 1; i < line.size(); ++i)
-      lengths.push_back(distance(s.points[line[i - 1]], s.points[line[i]]));
-  if (lengths.empty())
-    return 0;
-  std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
-  return lengths[lengths.size() / 2];
-}
 } // namespace
 
 CycleBreakingResult breakCycles(const RootSkeleton& s, const CycleBreakingParameters& p)
@@ -96,13 +87,37 @@ CycleBreakingResult breakCycles(const RootSkeleton& s, const CycleBreakingParame
   r.componentsDropped = count - 1;
   r.cyclesBefore = keptEdges - keptPoints + 1;
 
-  const std::vector<std::vector<int32_t>> branches = splitIntoBranches(g, inKept);
-  r.branches = static_cast<int64_t>(branches.size());
   if (!p.taproot)
     r.stem = detectStems(s, g, inKept, p.stem);
 
+  // Crossings first: one root of each passes over the other (not in the
+  // stem region, where the nodal roots' bases meet). Then the rest works on
+  // that skeleton, whose points are the input's and the crossings' copies.
+  std::vector<uint8_t> stemRegion(n, 0);
+  for (int32_t q = 0; q < n && !r.stem.stemOf.empty(); ++q)
+    stemRegion[q] = r.stem.stemOf[q] >= 0;
+  CrossingResult crossed;
+  if (p.passOverCrossings)
+    crossed = passOverCrossings(s, inKept, stemRegion, p.crossings);
+  else
+  {
+    crossed.skeleton.points = s.points;
+    crossed.skeleton.radius = s.radius;
+    crossed.skeleton.polylines = splitIntoBranches(g, inKept);
+    crossed.sourcePoint.resize(n);
+    std::iota(crossed.sourcePoint.begin(), crossed.sourcePoint.end(), 0);
+  }
+  r.crossingsPassedOver = crossed.crossings;
+  const RootSkeleton& w = crossed.skeleton;
+  const int32_t m = w.pointCount();
+  const PointGraph wg(w);
+  const std::vector<uint8_t> all;
+  const std::vector<std::vector<int32_t>> branches = splitIntoBranches(wg, all);
+  r.branches = static_cast<int64_t>(branches.size());
+  auto inStemRegion = [&](int32_t q) { return stemRegion[crossed.sourcePoint[q]] != 0; };
+
   // Stem-path points, and each junction's distance to the nearest of them.
-  std::vector<uint8_t> onStem(n, 0);
+  std::vector<uint8_t> onStem(m, 0);
   std::vector<int32_t> stemPoints;
   for (const auto& path : r.stem.paths)
     for (int32_t q : path)
@@ -110,10 +125,10 @@ CycleBreakingResult breakCycles(const RootSkeleton& s, const CycleBreakingParame
       onStem[q] = 1;
       stemPoints.push_back(q);
     }
-  std::vector<int32_t> junctionOf(n, -1); // point -> junction index
+  std::vector<int32_t> junctionOf(m, -1); // point -> junction index
   std::vector<int32_t> junctionPoints;
-  for (int32_t a = 0; a < n; ++a)
-    if (inKept[a] && g.degree(a) >= 3)
+  for (int32_t a = 0; a < m; ++a)
+    if (wg.degree(a) >= 3)
     {
       junctionOf[a] = static_cast<int32_t>(junctionPoints.size());
       junctionPoints.push_back(a);
@@ -121,7 +136,7 @@ CycleBreakingResult breakCycles(const RootSkeleton& s, const CycleBreakingParame
   // A ring without junctions has an anchor (degree 2) at both ends of its branch.
   for (const auto& b : branches)
     for (int32_t end : { b.front(), b.back() })
-      if (junctionOf[end] < 0 && g.degree(end) >= 2)
+      if (junctionOf[end] < 0 && wg.degree(end) >= 2)
       {
         junctionOf[end] = static_cast<int32_t>(junctionPoints.size());
         junctionPoints.push_back(end);
@@ -134,13 +149,13 @@ CycleBreakingResult breakCycles(const RootSkeleton& s, const CycleBreakingParame
     {
       double d = std::numeric_limits<double>::infinity();
       for (int32_t q : stemPoints)
-        d = std::min(d, distance(s.points[junctionPoints[j]], s.points[q]));
+        d = std::min(d, distance(w.points[junctionPoints[j]], w.points[q]));
       stemDistance[j] = d;
       farthest = std::max(farthest, d);
     }
 
   // Arcs and their weights (Eq. 3.2, 3.3).
-  const double spacing = medianEdgeLength(s);
+  const double spacing = medianEdgeLength(w);
   std::vector<Arc> arcs;
   std::vector<std::vector<int>> arcsAt(junctionPoints.size());
   for (size_t b = 0; b < branches.size(); ++b)
@@ -158,7 +173,7 @@ CycleBreakingResult breakCycles(const RootSkeleton& s, const CycleBreakingParame
       a.junction = end;
       a.branch = static_cast<int32_t>(b);
       a.atFront = front;
-      a.tangent = tangentInto(s, branch, front, 2 * s.radius[end] + 2 * spacing);
+      a.tangent = tangentInto(w, branch, front, 2 * w.radius[end] + 2 * spacing);
       a.forced = branchOnStem && onStem[end];
       arcsAt[junctionOf[end]].push_back(static_cast<int>(arcs.size()));
       arcs.push_back(a);
@@ -177,7 +192,15 @@ CycleBreakingResult breakCycles(const RootSkeleton& s, const CycleBreakingParame
         1 + a.tangent[0] * o.tangent[0] + a.tangent[1] * o.tangent[1] + a.tangent[2] * o.tangent[2]);
     }
     const double dis = farthest > 0 ? stemDistance[j] / farthest : 0;
-    a.weight = a.forced ? -1 : std::max(0.0, angle) + p.lambda * dis;
+    // Arcs in the stem region (where nodal roots leave the stem) come right
+    // after the stem path's own: a cycle through the stem region is broken
+    // outside it, so a nodal root stays on the stem.
+    if (a.forced)
+      a.weight = -2;
+    else if (inStemRegion(a.junction))
+      a.weight = -1 + std::max(0.0, angle) / 3;
+    else
+      a.weight = std::max(0.0, angle) + p.lambda * dis;
   }
   r.arcs = static_cast<int64_t>(arcs.size());
 
@@ -192,10 +215,9 @@ CycleBreakingResult breakCycles(const RootSkeleton& s, const CycleBreakingParame
     keep[k] = uf.unite(junctionOf[arcs[k].junction], J + arcs[k].branch);
 
   // The tree: detached ends get a copy of their junction point.
-  r.tree.points = s.points;
-  r.tree.radius = s.radius;
-  r.sourcePoint.resize(n);
-  std::iota(r.sourcePoint.begin(), r.sourcePoint.end(), 0);
+  r.tree.points = w.points;
+  r.tree.radius = w.radius;
+  r.sourcePoint = crossed.sourcePoint;
   r.tree.polylines = branches;
   for (size_t k = 0; k < arcs.size(); ++k)
   {
@@ -203,9 +225,9 @@ CycleBreakingResult breakCycles(const RootSkeleton& s, const CycleBreakingParame
       continue;
     const Arc& a = arcs[k];
     const int32_t copy = r.tree.pointCount();
-    r.tree.points.push_back(s.points[a.junction]);
-    r.tree.radius.push_back(s.radius[a.junction]);
-    r.sourcePoint.push_back(a.junction);
+    r.tree.points.push_back(w.points[a.junction]);
+    r.tree.radius.push_back(w.radius[a.junction]);
+    r.sourcePoint.push_back(crossed.sourcePoint[a.junction]);
     auto& line = r.tree.polylines[a.branch];
     (a.atFront ? line.front() : line.back()) = copy;
     ++r.arcsDetached;

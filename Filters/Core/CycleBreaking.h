@@ -4,6 +4,7 @@
 // junction-branch pairs whose arcs the tree leaves out.
 #pragma once
 
+#include "RootCrossings.h"
 #include "RootSkeleton.h"
 #include "StemDetection.h"
 
@@ -30,6 +31,9 @@ struct CycleBreakingParameters
   /// when it is shorter than this many times its mean radius (a piece of a
   /// small loop, not a root; the skeleton's rule for bumps). 0 keeps them.
   double minimumAspectRatio = 5.0;
+  /// Where two roots cross, one passes over the other (RootCrossings.h).
+  bool passOverCrossings = true;
+  CrossingParameters crossings;
 };
 
 struct CycleBreakingResult
@@ -47,6 +51,7 @@ struct CycleBreakingResult
   int64_t junctions = 0, branches = 0;
   int64_t arcs = 0, arcsDetached = 0;
   int64_t detachedPiecesRemoved = 0; // short detached branches (minimumAspectRatio)
+  int64_t crossingsPassedOver = 0;
   StemResult stem;                  // found on the kept component (empty in taproot mode)
 };
 

@@ -1,5 +1,7 @@
 #include "RootContinuation.h"
 
+#include "SkeletonStretch.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -9,33 +11,6 @@ namespace toporoot
 {
 namespace
 {
-double median(std::vector<double> v)
-{
-  if (v.empty())
-    return 0;
-  const size_t half = v.size() / 2;
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(half), v.end());
-  return v[half];
-}
-
-double medianSpacing(const RootSkeleton& s, const std::vector<TreeBranch>& branches)
-{
-  std::vector<double> lengths;
-  for (const TreeBranch& b : branches)
-    for (size_t i = 1; i < b.points.size(); ++i)
-      lengths.push_back(distance(s.points[b.points[i - 1]], s.points[b.points[i]]));
-  return median(std::move(lengths));
-}
-
-// A stretch of the skeleton next to a junction: its chord (unit, pointing
-// away from the junction for a child, towards it for the arriving root) and
-// its median radius.
-struct Stretch
-{
-  Point3 direction{ 0, 0, 0 };
-  double radius = 0;
-};
-
 class StretchMeter
 {
 public:
@@ -43,7 +18,7 @@ public:
     : S(s)
     , Branches(b)
     , Continuation(continuation)
-    , Spacing(medianSpacing(s, b))
+    , Spacing(medianEdgeLength(s))
   {
   }
 
@@ -52,9 +27,9 @@ public:
   Stretch arriving(int b) const
   {
     const int32_t junction = this->Branches[b].points.back();
-    Walk w(this->S, junction, this->window(junction));
+    StretchWalk w(this->S, this->S.points[junction], this->S.radius[junction], this->window(junction));
     int current = b;
-    for (int i = static_cast<int>(this->Branches[current].points.size()) - 2; !w.done;)
+    for (int i = static_cast<int>(this->Branches[current].points.size()) - 2; !w.done();)
     {
       if (i < 0)
       {
@@ -77,10 +52,10 @@ public:
   Stretch leaving(const std::vector<int>& path) const
   {
     const int32_t junction = this->Branches[path.front()].points.front();
-    Walk w(this->S, junction, this->window(junction));
+    StretchWalk w(this->S, this->S.points[junction], this->S.radius[junction], this->window(junction));
     size_t step = 0;
     int current = path.front();
-    for (size_t i = 1; !w.done;)
+    for (size_t i = 1; !w.done();)
     {
       if (i >= this->Branches[current].points.size())
       {
@@ -148,58 +123,6 @@ private:
     }
     return next;
   }
-
-  // Points visited away from a junction: those inside its ball are passed
-  // over (there the skeleton measures the parent), the stretch runs from
-  // the first point outside it for `length`.
-  struct Walk
-  {
-    Walk(const RootSkeleton& s, int32_t junction, double length)
-      : S(s)
-      , Junction(junction)
-      , Ball(s.radius[junction])
-      , Length(length)
-    {
-    }
-    void visit(int32_t q)
-    {
-      if (this->Near < 0)
-      {
-        this->Inside.push_back(this->S.radius[q]);
-        this->Last = q;
-        if (distance(this->S.points[q], this->S.points[this->Junction]) > this->Ball)
-        {
-          this->Near = q;
-          this->Radii.push_back(this->S.radius[q]);
-        }
-        return;
-      }
-      this->Along += distance(this->S.points[this->Last], this->S.points[q]);
-      this->Last = q;
-      this->Radii.push_back(this->S.radius[q]);
-      this->done = this->Along >= this->Length;
-    }
-    Point3 heading() const
-    {
-      const int32_t from = this->Near >= 0 && this->Near != this->Last ? this->Near : this->Junction;
-      return this->Last >= 0 ? unit(subtract(this->S.points[this->Last], this->S.points[from])) : Point3{ 0, 0, 0 };
-    }
-    Stretch result() const
-    {
-      Stretch st;
-      st.direction = this->heading();
-      st.radius = median(this->Radii.empty() ? this->Inside : this->Radii);
-      return st;
-    }
-
-    const RootSkeleton& S;
-    int32_t Junction;
-    double Ball, Length;
-    int32_t Near = -1, Last = -1;
-    double Along = 0;
-    std::vector<double> Radii, Inside;
-    bool done = false;
-  };
 
   const RootSkeleton& S;
   const std::vector<TreeBranch>& Branches;

@@ -98,6 +98,7 @@ int vtkRootCycleBreaking::RequestData(
   F::SetNumber(fd, "Arcs", static_cast<double>(r.arcs));
   F::SetNumber(fd, "ArcsDetached", static_cast<double>(r.arcsDetached));
   F::SetNumber(fd, "DetachedPiecesRemoved", static_cast<double>(r.detachedPiecesRemoved));
+  F::SetNumber(fd, "CrossingsPassedOver", static_cast<double>(r.crossingsPassedOver));
   F::SetNumber(fd, "MinimumAspectRatio", this->MinimumAspectRatio);
   F::SetNumber(fd, "StemPathPoints", r.stem.paths.empty() ? 0.0 : static_cast<double>(r.stem.paths[0].size()));
   F::SetNumber(fd, "Lambda", this->Lambda);

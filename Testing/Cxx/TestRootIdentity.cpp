@@ -1,5 +1,7 @@
 // Root identity on skeletons built in code: which child continues a root at
-// a junction, where the answer follows from the construction.
+// a junction, and crossing roots passing over each other, where the answer
+// follows from the construction.
+#include "CycleBreaking.h"
 #include "PointGraph.h"
 #include "RootHierarchy.h"
 
@@ -149,4 +151,83 @@ TEST(RootContinuation, NodalRootsStayWholeOnRandomCrowns)
   };
   EXPECT_EQ(wholeNodalRoots(ContinuationRule::Geometry), 60);
   EXPECT_LT(wholeNodalRoots(ContinuationRule::Reach), 30);
+}
+
+// Two nodal roots whose paths cross far from the stem, fused at the
+// crossing as an image fuses them: the skeleton has a junction with four
+// arms in two straight pairs there, once as one junction and once as two
+// junctions a unit apart (as the voxel graph often makes them). One root
+// passes over the other, so both stay whole nodal roots; without it the
+// spanning tree breaks the cycle at a root's base and that root hangs from
+// the other.
+TEST(RootCrossings, CrossingRootsBothStayWhole)
+{
+  for (bool split : { false, true })
+  {
+    Builder b;
+    const std::vector<int32_t> stem = b.stem(60, 8);
+    // Root A leaves at azimuth 0 going out along +x and bends towards +y;
+    // root B leaves at azimuth 90 going along +y, bending towards +x: both
+    // pass through the point X, where they cross at about 90 degrees.
+    const Point3 x{ 40, 40, 45 };
+    // From a stem point straight to just before `through` (not on the polyline yet).
+    auto rootTo = [&](int32_t base, const Point3& through) {
+      std::vector<int32_t> ids{ base };
+      const Point3 from = b.s.points[base];
+      const int steps = static_cast<int>(distance(from, through));
+      for (int t = 1; t < steps; ++t)
+        ids.push_back(b.point(add(from, scaled(subtract(through, from), double(t) / steps)), 1.5));
+      return ids;
+    };
+    std::vector<int32_t> a = rootTo(stem[20], x);
+    std::vector<int32_t> c = rootTo(stem[40], x);
+    int32_t xa = b.point(x, 1.5), xc = xa;
+    if (split)
+      xc = b.point(add(x, { 0.7, 0.7, 0 }), 1.5);
+    a.push_back(xa);
+    c.push_back(xc);
+    b.s.polylines.push_back(a);
+    b.s.polylines.push_back(c);
+    if (split)
+      b.s.polylines.push_back({ xa, xc });
+    const Point3 da = unit(subtract(x, b.s.points[a.front()])), dc = unit(subtract(x, b.s.points[c.front()]));
+    const std::vector<int32_t> aOut = b.line(split ? xc : xa, da, 60, 1.5);
+    const std::vector<int32_t> cOut = b.line(xa, dc, 60, 1.5);
+    for (int t : { 15, 35 })
+    {
+      b.line(a[t], direction(90, 90), 12, 0.4);
+      b.line(cOut[t], direction(0, 0), 12, 0.4);
+    }
+    ASSERT_EQ(PointGraph(b.s).topology().cycles, 1);
+
+    for (bool passOver : { true, false })
+    {
+      CycleBreakingParameters cp;
+      cp.passOverCrossings = passOver;
+      const CycleBreakingResult cb = breakCycles(b.s, cp);
+      EXPECT_EQ(cb.crossingsPassedOver, passOver ? 1 : 0);
+      const HierarchyResult h = computeHierarchy(cb.tree, {});
+      const bool whole = h.level[aOut.back()] == 1 && h.level[cOut.back()] == 1 &&
+        h.rootId[aOut.back()] == h.rootId[a[20]] && h.rootId[cOut.back()] == h.rootId[c[20]];
+      EXPECT_EQ(whole, passOver) << (split ? "two junctions" : "one junction");
+    }
+  }
+}
+
+// Two laterals leaving a nodal root at one point on opposite sides make a
+// junction of four arms in two straight pairs too, but no cycle: passing
+// either pair over would cut the laterals off, so nothing changes.
+TEST(RootCrossings, OppositeLateralsAreNoCrossing)
+{
+  Builder b;
+  const std::vector<int32_t> stem = b.stem(60, 8);
+  const std::vector<int32_t> nodal = b.line(stem[30], direction(60, 0), 100, 1.5);
+  const std::vector<int32_t> left = b.line(nodal[50], direction(90, 90), 30, 1.2);
+  const std::vector<int32_t> right = b.line(nodal[50], direction(90, -90), 30, 1.2);
+  const CycleBreakingResult cb = breakCycles(b.s, {});
+  EXPECT_EQ(cb.crossingsPassedOver, 0);
+  const HierarchyResult h = computeHierarchy(cb.tree, {});
+  EXPECT_EQ(h.level[nodal.back()], 1);
+  EXPECT_EQ(h.level[left.back()], 2);
+  EXPECT_EQ(h.level[right.back()], 2);
 }
