@@ -11,6 +11,7 @@
 #include "vtkRootTraits.h"
 #include "vtkTable.h"
 
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 
@@ -29,6 +30,9 @@ int runPhantom(const Arguments& args)
     "roots.csv, system.csv, roots.rsml. Analyse it with --S -h/4 --N -h --K h --min-aspect 4 for\n"
     "a voxel size h (README: 'Synthetic roots and the accuracy protocol').");
   cl.addOption("out", "DIR", "folder for the image and the truth (created if missing)");
+  cl.addOption("species", "protocol|maize|taproot",
+    "the thesis' crowns, or a plant at its real size (README: 'Synthetic roots')", "protocol");
+  cl.addOption("excavation", "d", "maize, taproot: cut every root d cm below the seed (0: whole plant)", "0");
   cl.addOption("seed", "n", "random seed of the architecture and of the noise", "1");
   cl.addOption("whorls", "n", "whorls of nodal roots (0: 5 or 6, drawn)", "0");
   cl.addOption("nodal", "n", "nodal roots (0: 31 to 69, drawn)", "0");
@@ -71,6 +75,18 @@ int runPhantom(const Arguments& args)
   const double h = cl.number("voxel-size"), noise = cl.number("noise"), margin = cl.number("margin");
   if (!(h > 0) || !(noise >= 0) || !(margin >= 0))
     throw UsageError("--voxel-size must be positive, --noise and --margin not negative.");
+  const std::string species = cl.text("species");
+  if (species != "protocol" && species != "maize" && species != "taproot")
+    throw UsageError("--species must be protocol, maize or taproot.");
+  phantom->SetSpecies(species == "maize" ? vtkRootPhantomSource::Maize
+      : species == "taproot"              ? vtkRootPhantomSource::Taproot
+                                          : vtkRootPhantomSource::Protocol);
+  const double excavation = cl.number("excavation");
+  if (!(excavation >= 0) || !std::isfinite(excavation))
+    throw UsageError("--excavation must be a number >= 0 (cm below the seed; 0: the whole plant).");
+  if (excavation > 0 && species == "protocol")
+    throw UsageError("--excavation applies to --species maize or taproot (the protocol's crowns are cut by --nodal-length).");
+  phantom->SetExcavationDepth(excavation);
   phantom->SetSeed(seed);
   phantom->SetWhorls(whorls);
   phantom->SetNodalRoots(nodal);

@@ -7,6 +7,7 @@
 #include "vtkTopoRootFieldData.h"
 #include "vtkTopoRootProgress.h"
 
+#include "PlantRootSystem.h"
 #include "RootRasterizer.h"
 #include "SyntheticRootSystem.h"
 
@@ -105,6 +106,9 @@ void vtkRootPhantomSource::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumLevel: " << this->MaximumLevel << "\n";
   os << indent << "StemDiameter: " << this->StemDiameter << "\n";
   os << indent << "NodalLengthRange: " << this->NodalLengthRange[0] << " " << this->NodalLengthRange[1] << "\n";
+  os << indent << "Species: " << (this->Species == Maize ? "Maize" : this->Species == Taproot ? "Taproot" : "Protocol")
+     << "\n";
+  os << indent << "ExcavationDepth: " << this->ExcavationDepth << "\n";
   os << indent << "RSMLFileName: " << this->RSMLFileName << "\n";
   os << indent << "DefaultRadius: " << this->DefaultRadius << "\n";
   os << indent << "VoxelSize: " << this->VoxelSize << "\n";
@@ -153,6 +157,17 @@ bool vtkRootPhantomSource::MakeArchitecture()
       a->skeleton.polylines.clear();
       for (const auto& root : a->truth.roots)
         a->skeleton.polylines.push_back(root.points);
+    }
+    else if (this->Species != Protocol)
+    {
+      toporoot::PlantRootParameters p;
+      p.species = this->Species == Maize ? toporoot::PlantSpecies::Maize : toporoot::PlantSpecies::Taproot;
+      p.seed = static_cast<uint64_t>(this->Seed);
+      p.maxLevel = this->MaximumLevel;
+      p.excavationDepth = this->ExcavationDepth;
+      toporoot::SyntheticRootSystem system = toporoot::makePlantRootSystem(p);
+      a->skeleton = std::move(system.skeleton);
+      a->truth = std::move(system.hierarchy);
     }
     else
     {
@@ -246,6 +261,9 @@ int vtkRootPhantomSource::RequestData(
     F::SetNumber(fd, "Roots", static_cast<double>(a.truth.roots.size()));
     if (!this->RSMLFileName.empty())
       F::SetString(fd, "Architecture", this->RSMLFileName);
+    else
+      F::SetString(fd, "Architecture", this->Species == Maize ? "maize" : this->Species == Taproot ? "taproot" : "protocol");
+    F::SetNumber(fd, "ExcavationDepth", this->ExcavationDepth);
     F::SetVersion(fd);
   }
   vtkRootSkeletonData::FromCore(a.skeleton, truth);

@@ -5,7 +5,9 @@
  * Generates a maize root crown after the thesis' protocol (a 2 cm stem, 5-6
  * whorls of 31-69 nodal roots tapering from 0.3 to 0.1 cm, laterals of
  * 0.04 cm and fine laterals of 0.02 cm every 0.3-0.7 cm, bending down; world
- * units are cm, z up), or takes the architecture of an RSML file
+ * units are cm, z up), a plant at its real size (Species Maize or Taproot:
+ * PlantRootSystem.h; whole, or excavated at ExcavationDepth below the
+ * seed), or takes the architecture of an RSML file
  * (RSMLFileName; its own units, roots without a diameter get DefaultRadius),
  * and renders it as a signed distance image: positive inside the roots,
  * negative outside, in world units, plus uniform per-voxel noise of
@@ -56,6 +58,25 @@ public:
   ///@}
 
   ///@{
+  /// What to generate: Protocol (0, the default: the thesis' crowns, with
+  /// the parameters above), Maize (1) or Taproot (2): plants at their real
+  /// size whose sizes, counts and angles are drawn per seed (only Seed and
+  /// MaximumLevel apply to them).
+  enum SpeciesType
+  {
+    Protocol = 0,
+    Maize = 1,
+    Taproot = 2,
+  };
+  vtkSetClampMacro(Species, int, Protocol, Taproot);
+  vtkGetMacro(Species, int);
+  /// Maize and Taproot: an excavated crown, every root cut this far below
+  /// the seed (cm); 0, the default, keeps the whole plant.
+  vtkSetClampMacro(ExcavationDepth, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(ExcavationDepth, double);
+  ///@}
+
+  ///@{
   /// An RSML file to render instead of the generator (empty: generate).
   vtkSetStdStringFromCharMacro(RSMLFileName);
   vtkGetCharFromStdStringMacro(RSMLFileName);
@@ -101,6 +122,8 @@ protected:
   int MaximumLevel = 3;
   double StemDiameter = 2.0;
   double NodalLengthRange[2] = { 7, 12 };
+  int Species = Protocol;
+  double ExcavationDepth = 0;
   std::string RSMLFileName;
   double DefaultRadius = 0;
   double VoxelSize = 0.05;

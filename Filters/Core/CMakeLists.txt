@@ -24,8 +24,10 @@ add_library(TopoRootCore STATIC
   NestedSimplification.cpp
   PieceDecomposition.cpp
   PieceState.cpp
+  PlantRootSystem.cpp
   PointGraph.cpp
   RootContinuation.cpp
+  RootDrafts.cpp
   RootCrossings.cpp
   RootHierarchy.cpp
   RootPhantom.cpp

@@ -30,6 +30,65 @@ int32_t farthest(const std::vector<double>& d)
 }
 } // namespace
 
+RadiusChangePoint radiusChangePoint(const RootSkeleton& s, const std::vector<int32_t>& path)
+{
+  RadiusChangePoint cp;
+  const size_t m = path.size();
+  cp.end = m == 0 ? 0 : m - 1;
+  if (m < 3)
+    return cp;
+  // Weighted prefix sums of log radius, each point weighing half its edges.
+  std::vector<double> w(m, 0), W(m + 1, 0), WY(m + 1, 0), WYY(m + 1, 0);
+  for (size_t k = 1; k < m; ++k)
+  {
+    const double l = distance(s.points[path[k - 1]], s.points[path[k]]);
+    w[k - 1] += l / 2;
+    w[k] += l / 2;
+  }
+  for (size_t k = 0; k < m; ++k)
+  {
+    const double y = std::log(std::max(s.radius[path[k]], 1e-12));
+    W[k + 1] = W[k] + w[k];
+    WY[k + 1] = WY[k] + w[k] * y;
+    WYY[k + 1] = WYY[k] + w[k] * y * y;
+  }
+  auto sse = [](double w, double wy, double wyy) { return w > 0 ? wyy - wy * wy / w : 0.0; };
+  double best = sse(W[m], WY[m], WYY[m]);
+  size_t bi = 0, bj = m - 1;
+  for (size_t i = 0; i < m; ++i)
+    for (size_t j = i; j < m; ++j)
+    {
+      const double wm = W[j + 1] - W[i], ym = WY[j + 1] - WY[i], yym = WYY[j + 1] - WYY[i];
+      const double wo = W[m] - wm, yo = WY[m] - ym, yyo = WYY[m] - yym;
+      if (!(wm > 0) || !(wo > 0) || ym / wm <= yo / wo)
+        continue;
+      const double e = sse(wm, ym, yym) + sse(wo, yo, yyo);
+      if (e < best)
+        best = e, bi = i, bj = j;
+    }
+  if (bi == 0 && bj == m - 1)
+    return cp;
+  std::vector<double> inner, outer;
+  for (size_t k = 0; k < m; ++k)
+    (k >= bi && k <= bj ? inner : outer).push_back(s.radius[path[k]]);
+  std::sort(inner.begin(), inner.end());
+  std::sort(outer.begin(), outer.end());
+  const double middle = inner[inner.size() / 2];
+  const double thin = outer[outer.size() / 2];
+  cp.innerLow = inner[inner.size() / 4];
+  cp.outerHigh = outer[std::min(outer.size() - 1, outer.size() * 9 / 10)];
+  // Ends shorter than two stem radii are the stem's own taper, and stay.
+  const double front = W[bi], back = W[m] - W[bj + 1];
+  const bool cutFront = front >= 2 * middle, cutBack = back >= 2 * middle;
+  cp.drop = (cutFront || cutBack) && middle >= 1.5 * thin;
+  if (cp.drop)
+  {
+    cp.begin = cutFront ? bi : 0;
+    cp.end = cutBack ? bj : m - 1;
+  }
+  return cp;
+}
+
 StemResult detectStems(const RootSkeleton& s, const PointGraph& g, const std::vector<uint8_t>& allowed,
   const StemParameters& p)
 {
@@ -37,7 +96,6 @@ StemResult detectStems(const RootSkeleton& s, const PointGraph& g, const std::ve
   const int32_t n = s.pointCount();
   auto usable = [&](int32_t q) { return g.degree(q) > 0 && (allowed.empty() || allowed[q]); };
   StemResult r;
-  r.stemOf.assign(n, -1);
   int32_t thickest = -1;
   Point3 centroid{ 0, 0, 0 };
   int64_t used = 0;
@@ -56,62 +114,114 @@ StemResult detectStems(const RootSkeleton& s, const PointGraph& g, const std::ve
   for (double& c : centroid)
     c /= static_cast<double>(used);
   r.maxRadius = s.radius[thickest];
-  std::vector<uint8_t> thick(n, 0);
-  for (int32_t q = 0; q < n; ++q)
-    thick[q] = usable(q) && s.radius[q] >= p.lowerFraction * r.maxRadius;
-  // Without contrast in thickness there is no stem to tell from the roots.
-  double thickLength = 0, totalLength = 0;
-  for (int32_t a = 0; a < n; ++a)
-    if (usable(a))
-      g.forEachNeighbour(a, [&](int32_t b, double l) {
-        if (a < b && usable(b))
-        {
-          totalLength += l;
-          thickLength += thick[a] && thick[b] ? l : 0;
-        }
-      });
-  if (thickLength > 0.9 * totalLength)
-    throw std::invalid_argument("no stem: " + std::to_string(static_cast<int>(100 * thickLength / totalLength)) +
-      " % of the skeleton is at least " + std::to_string(p.lowerFraction) +
-      " of the largest radius, so no thick part stands out; for a taproot system use taproot mode");
+  auto thickAt = [&](double t) {
+    std::vector<uint8_t> thick(n, 0);
+    for (int32_t q = 0; q < n; ++q)
+      thick[q] = usable(q) && s.radius[q] >= t;
+    return thick;
+  };
+  // The longest geodesic through the thick part of `seed`, and the part.
+  auto longestPath = [&](int32_t seed, const std::vector<uint8_t>& thick, std::vector<uint8_t>* reached) {
+    const std::vector<double> fromSeed = g.distancesFrom({ seed }, thick);
+    if (reached)
+      for (int32_t q = 0; q < n; ++q)
+        (*reached)[q] = (*reached)[q] || std::isfinite(fromSeed[q]);
+    const int32_t a = farthest(fromSeed);
+    std::vector<int32_t> previous;
+    const std::vector<double> fromA = g.distancesFrom({ a }, thick, &previous);
+    std::vector<int32_t> path;
+    for (int32_t q = farthest(fromA); q >= 0; q = previous[q])
+      path.push_back(q);
+    return path;
+  };
 
   // Seeds of the thick parts, thickest first.
   std::vector<int32_t> seeds;
   for (int32_t q = 0; q < n; ++q)
-    if (thick[q] && s.radius[q] >= p.upperFraction * r.maxRadius)
+    if (usable(q) && s.radius[q] >= p.upperFraction * r.maxRadius)
       seeds.push_back(q);
   std::stable_sort(seeds.begin(), seeds.end(), [&](int32_t a, int32_t b) { return s.radius[a] > s.radius[b]; });
   std::vector<uint8_t> claimed(n, 0);
+  std::vector<std::vector<int32_t>> paths;
   for (int32_t seed : seeds)
   {
     if (claimed[seed])
       continue;
-    const std::vector<double> fromSeed = g.distancesFrom({ seed }, thick);
-    for (int32_t q = 0; q < n; ++q)
-      claimed[q] = claimed[q] || std::isfinite(fromSeed[q]);
-    const int32_t a = farthest(fromSeed);
-    std::vector<int32_t> previous;
-    const std::vector<double> fromA = g.distancesFrom({ a }, thick, &previous);
-    const int32_t b = farthest(fromA);
-    std::vector<int32_t> path;
-    for (int32_t q = b; q >= 0; q = previous[q])
-      path.push_back(q);
-    if (!(fromA[b] >= 2 * r.maxRadius))
+    // Raise the threshold above the roots the path runs on into.
+    double t = p.lowerFraction * r.maxRadius;
+    int raised = 0;
+    std::vector<uint8_t> thick = thickAt(t);
+    std::vector<int32_t> path = longestPath(seed, thick, nullptr);
+    for (; raised < 8; ++raised)
     {
-      if (r.paths.empty())
+      const RadiusChangePoint cp = radiusChangePoint(s, path);
+      const double next = 1.05 * cp.outerHigh;
+      if (!cp.drop || !(next > t) || next >= cp.innerLow || !(s.radius[seed] >= next))
+        break;
+      t = next;
+      thick = thickAt(t);
+      path = longestPath(seed, thick, nullptr);
+    }
+    longestPath(seed, thick, &claimed);
+    if (paths.empty())
+    {
+      // Without contrast in thickness there is no stem to tell from the roots.
+      double thickLength = 0, totalLength = 0;
+      for (int32_t a = 0; a < n; ++a)
+        if (usable(a))
+          g.forEachNeighbour(a, [&](int32_t b, double l) {
+            if (a < b && usable(b))
+            {
+              totalLength += l;
+              thickLength += thick[a] && thick[b] ? l : 0;
+            }
+          });
+      if (thickLength > 0.9 * totalLength)
+        throw std::invalid_argument("no stem: " + std::to_string(static_cast<int>(100 * thickLength / totalLength)) +
+          " % of the skeleton is at least " + std::to_string(t / r.maxRadius) +
+          " of the largest radius, so no thick part stands out; for a taproot system use taproot mode");
+      r.threshold = t;
+      r.raised = raised;
+    }
+    const RadiusChangePoint cp = radiusChangePoint(s, path);
+    if (cp.drop)
+      path = std::vector<int32_t>(path.begin() + static_cast<std::ptrdiff_t>(cp.begin),
+        path.begin() + static_cast<std::ptrdiff_t>(cp.end) + 1);
+    if (!(polylineLength(s, path) >= 2 * r.maxRadius))
+    {
+      if (paths.empty())
         throw std::invalid_argument("no stem: the thickest part of the skeleton (radius " +
-          std::to_string(r.maxRadius) + ") is not elongated (its longest path is " + std::to_string(fromA[b]) +
-          " long, less than twice its radius); for a taproot system use taproot mode");
+          std::to_string(r.maxRadius) + ") is not elongated (its longest path is " +
+          std::to_string(polylineLength(s, path)) + " long, less than twice its radius); for a taproot system use "
+          "taproot mode");
       continue; // a thick blob beside the stems found already: no tiller
     }
     // Top first: the end farther from the centroid of the skeleton.
     if (distance(s.points[path.back()], centroid) > distance(s.points[path.front()], centroid))
       std::reverse(path.begin(), path.end());
-    r.paths.push_back(std::move(path));
+    paths.push_back(std::move(path));
     if (!p.multipleTillers)
       break;
   }
+  StemResult regions = stemsFromPaths(s, g, allowed, std::move(paths), p);
+  regions.maxRadius = r.maxRadius;
+  regions.threshold = r.threshold;
+  regions.raised = r.raised;
+  return regions;
+}
 
+StemResult stemsFromPaths(const RootSkeleton& s, const PointGraph& g, const std::vector<uint8_t>& allowed,
+  std::vector<std::vector<int32_t>> paths, const StemParameters& p)
+{
+  validateStemParameters(p);
+  const int32_t n = s.pointCount();
+  auto usable = [&](int32_t q) { return g.degree(q) > 0 && (allowed.empty() || allowed[q]); };
+  StemResult r;
+  r.stemOf.assign(n, -1);
+  r.paths = std::move(paths);
+  for (const auto& path : r.paths)
+    for (int32_t q : path)
+      r.maxRadius = std::max(r.maxRadius, s.radius[q]);
   // Stem regions: points inside the tube around a path, connected to it
   // through such points (so a root passing close by is not taken).
   for (size_t k = 0; k < r.paths.size(); ++k)

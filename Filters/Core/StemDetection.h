@@ -15,8 +15,10 @@ struct StemParameters
 {
   /// Thickness thresholds relative to the thickest skeleton point, R_max:
   /// a stem must reach upperFraction x R_max somewhere (that is where stems
-  /// are), and runs through points at least lowerFraction x R_max thick
-  /// (that is how far it extends). Defaults 0.2 and 0.9.
+  /// are), and the search for its path starts among the points at least
+  /// lowerFraction x R_max thick. Defaults 0.2 and 0.9. Where the path found
+  /// there runs on into thinner roots, the threshold rises above them and
+  /// the stem ends where its radius profile drops (detectStems).
   double lowerFraction = 0.2;
   double upperFraction = 0.9;
   /// Stem region: skeleton points within regionFactor x r(q) of a point q of
@@ -34,18 +36,49 @@ struct StemResult
   std::vector<std::vector<int32_t>> paths;
   std::vector<int32_t> stemOf; // per point: the stem whose region holds it, or -1
   double maxRadius = 0;
+  /// The thickness threshold the first stem's path was found at, and how
+  /// many times it was raised above roots the path ran into.
+  double threshold = 0;
+  int raised = 0;
 };
 
 /// Stems of the points with `allowed` nonzero (all when empty). In each thick
-/// part (the component, among points at least lowerFraction x R_max thick, of
-/// a point at least upperFraction x R_max thick; the one of the thickest point
-/// unless multipleTillers) the stem path is the longest geodesic: the
-/// shortest path between the ends of a double sweep, a non-branching
-/// sequence of skeleton edges. Throws std::invalid_argument when there is no
-/// elongated thick part (a stem path shorter than 2 R_max), naming taproot
-/// mode as the way out.
+/// part (the component, among points at least t thick, of a point at least
+/// upperFraction x R_max thick; the one of the thickest point unless
+/// multipleTillers) the stem path is the longest geodesic: the shortest path
+/// between the ends of a double sweep, a non-branching sequence of skeleton
+/// edges. t starts at lowerFraction x R_max; where the path's log radius is
+/// better told as a thick middle between thin ends (a change point, each
+/// thin end at least two stem radii long and the middle at least 1.5 times
+/// thicker) the path has run on into roots, and t rises just above them
+/// (1.05 x the 90th percentile of their radii) until it does not. The path
+/// found last ends where its profile drops. Throws std::invalid_argument when
+/// no thick part stands out (over 90 % of the skeleton's length at least t
+/// thick) or it is not elongated (a stem path shorter than 2 R_max), naming
+/// taproot mode as the way out.
 StemResult detectStems(const RootSkeleton& s, const PointGraph& g, const std::vector<uint8_t>& allowed,
   const StemParameters& p);
+
+/// The stem regions of given stem paths (each from its top to its bottom):
+/// the points within regionFactor x r(q) of a path point q, connected to the
+/// path through such points.
+StemResult stemsFromPaths(const RootSkeleton& s, const PointGraph& g, const std::vector<uint8_t>& allowed,
+  std::vector<std::vector<int32_t>> paths, const StemParameters& p);
+
+/// Where a path's radius profile drops (for the stem: where it has run on
+/// into thinner roots): the middle [begin, end] of the best split of the
+/// path's log radius into a thick middle and thin ends. `drop` when the thin
+/// ends are at least twice the middle's median radius long together and the
+/// middle is at least 1.5 times thicker; an end shorter than that is kept
+/// (a stem's own taper at its cut end).
+struct RadiusChangePoint
+{
+  size_t begin = 0, end = 0;
+  bool drop = false;
+  double innerLow = 0;  // 25th percentile of the middle's radii
+  double outerHigh = 0; // 90th percentile of the ends' radii
+};
+RadiusChangePoint radiusChangePoint(const RootSkeleton& s, const std::vector<int32_t>& path);
 
 /// Whether the parameters are usable; throws std::invalid_argument otherwise.
 void validateStemParameters(const StemParameters& p);
