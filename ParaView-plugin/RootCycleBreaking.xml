@@ -31,6 +31,14 @@
         <DoubleRangeDomain name="range" min="0.01" max="1"/>
         <Documentation>A stem reaches this fraction of the thickest radius somewhere.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="StemRegionFactor" command="SetStemRegionFactor" number_of_elements="1" default_values="1.6">
+        <DoubleRangeDomain name="range" min="1" max="5"/>
+        <Documentation>The stem region (within this many local radii of the stem path), where arcs are kept first and crossings are not sought.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MultipleTillers" command="SetMultipleTillers" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>A stem in every thick part (several tillers, e.g. sorghum).</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="Taproot" command="SetTaproot" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool"/>
         <Documentation>A taproot system (dicots): the primary root instead of a stem.</Documentation>

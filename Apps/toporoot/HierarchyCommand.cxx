@@ -105,6 +105,8 @@ int runHierarchy(const Arguments& args)
     breaking->SetLambda(options.lambda);
     breaking->SetStemLowerFraction(options.stemLower);
     breaking->SetStemUpperFraction(options.stemUpper);
+    breaking->SetStemRegionFactor(options.stemRegion);
+    breaking->SetMultipleTillers(options.tillers);
     breaking->SetTaproot(options.taproot);
     const double aspect = cl.number("min-aspect");
     if (!(aspect >= 0))

@@ -423,6 +423,8 @@ int vtkRootAnalysis::RequestData(
   breaking->SetLambda(this->Lambda);
   breaking->SetStemLowerFraction(this->StemLowerFraction);
   breaking->SetStemUpperFraction(this->StemUpperFraction);
+  breaking->SetStemRegionFactor(this->StemRegionFactor);
+  breaking->SetMultipleTillers(this->MultipleTillers);
   breaking->SetTaproot(this->Taproot);
   breaking->SetMinimumAspectRatio(this->MinimumAspectRatio);
   if (!runner.run(breaking, 0.85, 0.9))

@@ -38,6 +38,7 @@ add_library(TopoRootCore STATIC
   SimplificationCandidates.cpp
   SkeletonBranches.cpp
   SkeletonGraph.cpp
+  SkeletonTips.cpp
   StemDetection.cpp
   SyntheticRootSystem.cpp
   TopologicalSimplification.cpp

@@ -2,11 +2,14 @@
 
 #include "DistanceTransform.h"
 #include "SkeletonGraph.h"
-#include "TopologyPreservingFront.h"
+#include "SkeletonTips.h"
+#include "SimplePoint.h"
 #include "UnionFind.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
 #include <stdexcept>
 
 namespace toporoot
@@ -117,19 +120,131 @@ void smooth(std::vector<Sample>& line, const Sample& a, const Sample& b, int ite
 
 namespace
 {
-// Distance-ordered deletion of simple points is a shrinking front keyed by
-// the distance; curve ends (and isolated voxels) are held back, and left to
-// the pruning to judge.
+// Distance-ordered thinning with directional passes for equal distances.
+//
+// Boundary voxels are deleted in order of increasing distance, only when
+// they are simple points and not curve ends (at most one neighbour). Voxels
+// of equal distance are taken together, in rounds of six passes (+x, -x,
+// +y, -y, +z, -z), each pass deleting only the voxels whose neighbour on
+// its side was background when the pass began and none of whose neighbours
+// went earlier in the pass. Deleted one by one in index order instead, a
+// plateau of equal distances is eaten in that order: a root two voxels
+// thick (all its voxels one voxel from the background) lost up to 22
+// voxels at its tip, and its skeleton hooked sideways, depending on the
+// root's direction. By passes, such a tip loses a few voxels while the root
+// thins to one voxel.
 template <typename Key>
-void thin(std::vector<uint8_t>& mask, const Key& distance2, const GridDims& d,
-  Connectivity connectivity, const ProgressRange& progress)
+void thin(std::vector<uint8_t>& mask, const Key& distance2, const GridDims& d, Connectivity connectivity,
+  const ProgressRange& progress)
 {
-  propagateFront(mask, nullptr, distance2, d, connectivity, FrontDirection::Shrink, progress,
-    [&](int64_t i) {
-      int neighbours = 0;
-      d.forEachNeighbourOf(i, connectivity, [&](int64_t j) { neighbours += mask[j] != 0; });
-      return neighbours <= 1;
-    });
+  const int64_t n = d.voxelCount();
+  std::vector<uint64_t> queuedBits(static_cast<size_t>((n + 63) / 64), 0);
+  auto queued = [&](int64_t i) { return (queuedBits[static_cast<size_t>(i >> 6)] >> (i & 63)) & 1u; };
+  auto setQueued = [&](int64_t i, bool on) {
+    const uint64_t bit = uint64_t(1) << (i & 63);
+    uint64_t& word = queuedBits[static_cast<size_t>(i >> 6)];
+    word = on ? (word | bit) : (word & ~bit);
+  };
+  // Voxels next to one deleted in the current pass wait for the next pass:
+  // a pass then deletes no two neighbours, as a parallel step would, and
+  // cannot run along a row it opens up.
+  std::vector<uint64_t> frozenBits(static_cast<size_t>((n + 63) / 64), 0);
+  auto frozen = [&](int64_t i) { return (frozenBits[static_cast<size_t>(i >> 6)] >> (i & 63)) & 1u; };
+  auto setFrozen = [&](int64_t i, bool on) {
+    const uint64_t bit = uint64_t(1) << (i & 63);
+    uint64_t& word = frozenBits[static_cast<size_t>(i >> 6)];
+    word = on ? (word | bit) : (word & ~bit);
+  };
+  // Pending voxels by key, smallest first.
+  std::map<float, std::vector<int64_t>> pending;
+  auto enqueue = [&](int64_t i) {
+    setQueued(i, true);
+    pending[distance2[i]].push_back(i);
+  };
+  for (int64_t z = 0; z < d.nz; ++z)
+    for (int64_t y = 0; y < d.ny; ++y)
+      for (int64_t x = 0; x < d.nx; ++x)
+      {
+        const int64_t i = d.index(x, y, z);
+        if (!mask[i])
+          continue;
+        bool touches = d.onBorder(x, y, z);
+        d.forEachNeighbour26(x, y, z, [&](int64_t j) { touches = touches || !mask[j]; });
+        if (touches)
+          enqueue(i);
+      }
+  auto isEnd = [&](int64_t i) {
+    int neighbours = 0;
+    d.forEachNeighbourOf(i, connectivity, [&](int64_t j) { neighbours += mask[j] != 0; });
+    return neighbours <= 1;
+  };
+  // Background (or outside the grid) on side `side` (0..5: +x, -x, +y, -y, +z, -z) of voxel i.
+  auto openOn = [&](int64_t i, int side) {
+    std::array<int64_t, 3> c = d.coordinates(i);
+    c[side / 2] += side % 2 == 0 ? 1 : -1;
+    return !d.contains(c[0], c[1], c[2]) || !mask[d.index(c[0], c[1], c[2])];
+  };
+  const double initial = static_cast<double>(std::max<size_t>(1, pending.size()));
+  double levels = 0;
+  while (!pending.empty())
+  {
+    const float key = pending.begin()->first;
+    std::vector<int64_t> batch = std::move(pending.begin()->second);
+    pending.erase(pending.begin());
+    for (bool changed = true; changed;)
+    {
+      changed = false;
+      std::sort(batch.begin(), batch.end());
+      batch.erase(std::unique(batch.begin(), batch.end()), batch.end());
+      for (int side = 0; side < 6; ++side)
+      {
+        std::vector<int64_t> open;
+        for (int64_t i : batch)
+          if (mask[i] && openOn(i, side))
+            open.push_back(i);
+        std::vector<int64_t> touched;
+        for (int64_t i : open)
+        {
+          const std::array<int64_t, 3> c = d.coordinates(i);
+          if (!mask[i] || frozen(i) || isEnd(i) ||
+            !isSimplePoint(neighbourhoodCode(mask.data(), d, c[0], c[1], c[2]), connectivity))
+            continue;
+          mask[i] = 0;
+          changed = true;
+          d.forEachNeighbour26(c[0], c[1], c[2], [&](int64_t j) {
+            if (!mask[j])
+              return;
+            if (!frozen(j))
+            {
+              setFrozen(j, true);
+              touched.push_back(j);
+            }
+            if (queued(j))
+              return;
+            setQueued(j, true);
+            if (distance2[j] <= key)
+              batch.push_back(j); // this level's next round
+            else
+              pending[distance2[j]].push_back(j);
+          });
+        }
+        for (int64_t j : touched)
+          setFrozen(j, false);
+      }
+      std::vector<int64_t> left;
+      for (int64_t i : batch)
+        if (mask[i])
+          left.push_back(i);
+      batch = std::move(left);
+    }
+    // What is left of this level waits for a neighbour to change.
+    for (int64_t i : batch)
+      setQueued(i, false);
+    levels += 1;
+    if (std::fmod(levels, 64.0) == 0)
+      progress.update(std::min(0.99, levels / (levels + initial)));
+  }
+  progress.update(1.0);
 }
 } // namespace
 
@@ -185,6 +300,9 @@ Skeleton computeCurveSkeleton(std::vector<uint8_t>&& shape, const GridDims& d,
   for (size_t n = 0; n < g.nodes.size(); ++n)
     if (g.nodes[n].alive && g.nodes[n].junction && g.degree(static_cast<int>(n)) == 2)
       g.mergeThrough(static_cast<int>(n));
+  // Tips the thinning ate into come back out first, so that the pruning
+  // sees how far each branch really reaches.
+  s.tipsExtended = skeleton::extendTips(g, distance2, d, spacing, origin);
   prune(g, p, (spacing[0] + spacing[1] + spacing[2]) / 3.0, s.prunedBranches);
 
   // Export: node points first (as they are used), then interiors.

@@ -6,9 +6,10 @@
 // the middle of the shape with exactly the shape's topology (for shapes
 // without cavities; a cavity leaves a closed surface around it). The voxels
 // become a graph of ends, junctions (clusters of adjacent junction voxels
-// collapsed to one) and branches; end branches that are short for the radius
-// where they attach are pruned (never changing the topology), and branch
-// points may be smoothed with ends and junctions fixed.
+// collapsed to one) and branches; ends are brought out to where the shape
+// ends (thinning eats into thin tips); end branches that are short for the
+// radius where they attach are pruned (never changing the topology), and
+// branch points may be smoothed with ends and junctions fixed.
 #pragma once
 
 #include "Grid.h"
@@ -80,6 +81,7 @@ struct Skeleton
 
   int64_t junctions = 0, ends = 0, components = 0, cycles = 0;
   int64_t skeletonVoxels = 0, prunedBranches = 0;
+  int64_t tipsExtended = 0; // ends brought out to where the shape ends (SkeletonTips.h)
   double totalLength = 0;
 };
 

@@ -34,7 +34,13 @@ public:
       if (i < 0)
       {
         const int parent = this->Branches[current].parent;
-        if (parent < 0 || this->Continuation[parent] != current)
+        if (parent < 0)
+        {
+          for (size_t k = 0; k < this->Branches[current].leadIn.size() && !w.done(); ++k)
+            w.visit(this->Branches[current].leadIn[k]);
+          break;
+        }
+        if (this->Continuation[parent] != current)
           break;
         current = parent;
         i = static_cast<int>(this->Branches[current].points.size()) - 2;

@@ -19,6 +19,11 @@ struct TreeBranch
   int parent = -1; // branch index, or -1 when it starts on the base set
   std::vector<int> children;
   double length = 0;
+  /// For a branch starting on the base set: the points before its first
+  /// one, nearest first (a nodal root's way in from the stem path through
+  /// the stem region), so that a root whose first branch is short still has
+  /// a direction to continue.
+  std::vector<int32_t> leadIn;
 };
 
 enum class ContinuationRule
@@ -49,7 +54,8 @@ struct ContinuationParameters
 /// Geometry rule, decided from the stem outwards: at the junction J that ends
 /// branch b, the root arriving there is the chain of branches already
 /// continued into b. Its direction and radius are measured on the last
-/// stretch of that chain before J, each child's on its first stretch after J
+/// stretch of that chain before J (running back into its lead-in where the
+/// chain is shorter), each child's on its first stretch after J
 /// (running on into the child's straightest descendant when the child is
 /// short): both stretches start outside J's ball (radius r(J): inside it the
 /// skeleton measures the parent, not the child) and are 2 r(J) + 4 point

@@ -2,6 +2,7 @@
 
 #include "PointGraph.h"
 #include "RootContinuation.h"
+#include "SkeletonStretch.h"
 #include "SkeletonBranches.h"
 
 #include <algorithm>
@@ -14,9 +15,11 @@ namespace toporoot
 {
 namespace
 {
-// The primary root of a taproot system: from the end point nearest the
-// thickest point (geodesically) to the point farthest from it.
-std::vector<int32_t> primaryRoot(const RootSkeleton& s, const PointGraph& g)
+// The top of a taproot system: the end point whose branch (up to its first
+// junction) is thickest (median radius), the free end of the primary root;
+// ties go to the end nearest the thickest point. The thickest point itself
+// when there is no end.
+int32_t taprootTop(const RootSkeleton& s, const PointGraph& g)
 {
   int32_t thickest = -1;
   for (int32_t q = 0; q < s.pointCount(); ++q)
@@ -24,22 +27,30 @@ std::vector<int32_t> primaryRoot(const RootSkeleton& s, const PointGraph& g)
       thickest = q;
   const std::vector<double> fromThickest = g.distancesFrom({ thickest }, {});
   int32_t top = -1;
+  double topRadius = 0;
   for (int32_t q = 0; q < s.pointCount(); ++q)
-    if (g.degree(q) == 1 && (top < 0 || fromThickest[q] < fromThickest[top]))
-      top = q;
-  if (top < 0)
-    top = thickest;
-  std::vector<int32_t> previous;
-  const std::vector<double> fromTop = g.distancesFrom({ top }, {}, &previous);
-  int32_t tip = top;
-  for (int32_t q = 0; q < s.pointCount(); ++q)
-    if (std::isfinite(fromTop[q]) && fromTop[q] > fromTop[tip])
-      tip = q;
-  std::vector<int32_t> path;
-  for (int32_t q = tip; q >= 0; q = previous[q])
-    path.push_back(q);
-  std::reverse(path.begin(), path.end());
-  return path;
+  {
+    if (g.degree(q) != 1)
+      continue;
+    std::vector<double> radii{ s.radius[q] };
+    for (int32_t previous = q, current = q; radii.size() < 100000;)
+    {
+      int32_t next = -1;
+      g.forEachNeighbour(current, [&](int32_t t, double) {
+        if (t != previous && next < 0)
+          next = t;
+      });
+      if (next < 0 || g.degree(next) != 2)
+        break;
+      previous = current;
+      current = next;
+      radii.push_back(s.radius[current]);
+    }
+    const double r = medianOf(std::move(radii));
+    if (top < 0 || r > topRadius || (r == topRadius && fromThickest[q] < fromThickest[top]))
+      top = q, topRadius = r;
+  }
+  return top < 0 ? thickest : top;
 }
 } // namespace
 
@@ -99,21 +110,15 @@ HierarchyResult computeHierarchy(const RootSkeleton& s, const HierarchyParameter
   HierarchyResult r;
   r.level.assign(n, -1);
   r.rootId.assign(n, -1);
-  // The base set: stem regions, or the primary root.
-  std::vector<int32_t> baseOf(n, -1); // the base root (stem or primary) a point belongs to
-  if (p.taproot)
+  // The base set: stem regions; in taproot mode the top, from which the
+  // primary root is continued as any root is.
+  std::vector<int32_t> baseOf(n, -1); // the stem a point's region belongs to
+  std::vector<int32_t> stemPoints;
+  const int32_t top = p.taproot ? taprootTop(s, g) : -1;
+  if (!p.taproot)
   {
-    HierarchyRoot primary;
-    primary.id = 0;
-    primary.level = 1;
-    primary.points = primaryRoot(s, g);
-    for (int32_t q : primary.points)
-      baseOf[q] = 0;
-    r.roots.push_back(std::move(primary));
-  }
-  else
-  {
-    const StemResult stems = detectStems(s, g, {}, p.stem);
+    const StemResult stems = p.stemPaths.empty() ? detectStems(s, g, {}, p.stem)
+                                                 : stemsFromPaths(s, g, {}, p.stemPaths, p.stem);
     baseOf = stems.stemOf;
     for (size_t k = 0; k < stems.paths.size(); ++k)
     {
@@ -121,34 +126,25 @@ HierarchyResult computeHierarchy(const RootSkeleton& s, const HierarchyParameter
       stem.id = static_cast<int32_t>(k);
       stem.level = 0;
       stem.points = stems.paths[k];
+      stemPoints.insert(stemPoints.end(), stem.points.begin(), stem.points.end());
       r.roots.push_back(std::move(stem));
     }
     r.stems = static_cast<int32_t>(stems.paths.size());
+    r.stemThreshold = stems.threshold;
+    r.stemThresholdRaised = stems.raised;
   }
-  const int baseLevel = p.taproot ? 1 : 0;
   for (int32_t q = 0; q < n; ++q)
     if (baseOf[q] >= 0)
     {
-      r.level[q] = baseLevel;
+      r.level[q] = 0;
       r.rootId[q] = baseOf[q];
     }
-  // Growth direction.
-  const bool given = p.growth[0] != 0 || p.growth[1] != 0 || p.growth[2] != 0;
-  if (given)
-  {
-    r.growth = unit(p.growth);
-    r.growthFromSkeleton = false;
-  }
-  else
-  {
-    r.growth = axisOf(s, r.roots[0].points);
-  }
 
   // Branches of the forest hanging off the base set, parents before children.
   std::vector<TreeBranch> branches;
   std::vector<uint8_t> seen(n, 0);
   for (int32_t q = 0; q < n; ++q)
-    seen[q] = baseOf[q] >= 0;
+    seen[q] = baseOf[q] >= 0 || q == top;
   struct Start
   {
     int32_t from, first;
@@ -156,9 +152,9 @@ HierarchyResult computeHierarchy(const RootSkeleton& s, const HierarchyParameter
   };
   std::vector<Start> stack;
   for (int32_t q = n - 1; q >= 0; --q)
-    if (baseOf[q] >= 0)
+    if (baseOf[q] >= 0 || q == top)
       g.forEachNeighbour(q, [&](int32_t t, double) {
-        if (baseOf[t] < 0)
+        if (baseOf[t] < 0 && t != top)
           stack.push_back({ q, t, -1 });
       });
   std::reverse(stack.begin(), stack.end());
@@ -194,6 +190,20 @@ HierarchyResult computeHierarchy(const RootSkeleton& s, const HierarchyParameter
     branches.push_back(std::move(b));
   }
 
+  // A nodal root's way in: from the stem path through the stem region.
+  if (!stemPoints.empty())
+  {
+    std::vector<uint8_t> region(n, 0);
+    for (int32_t q = 0; q < n; ++q)
+      region[q] = baseOf[q] >= 0;
+    std::vector<int32_t> previous;
+    g.distancesFrom(stemPoints, region, &previous);
+    for (TreeBranch& b : branches)
+      if (b.parent < 0)
+        for (int32_t q = previous[b.points.front()]; q >= 0 && b.leadIn.size() < 64; q = previous[q])
+          b.leadIn.push_back(q);
+  }
+
   // Which child continues each branch's root, then top-down levels, and
   // roots as chains of continued branches.
   const std::vector<int> continuation = chooseContinuations(s, branches, p.continuation);
@@ -202,7 +212,7 @@ HierarchyResult computeHierarchy(const RootSkeleton& s, const HierarchyParameter
   {
     const TreeBranch& b = branches[k];
     if (b.parent < 0)
-      branchLevel[k] = baseLevel + 1;
+      branchLevel[k] = 1;
     const bool continues = b.parent >= 0 && continuation[b.parent] == static_cast<int>(k);
     if (continues)
     {
@@ -229,11 +239,26 @@ HierarchyResult computeHierarchy(const RootSkeleton& s, const HierarchyParameter
     }
     r.levels = std::max(r.levels, branchLevel[k]);
   }
-  r.levels = std::max(r.levels, baseLevel);
+  if (p.taproot)
+  {
+    r.level[top] = 1;
+    r.rootId[top] = r.roots.empty() ? -1 : 0;
+  }
+
+  // Growth direction: given, or along the stem (the primary root) from its
+  // free end (its top) towards the roots.
+  const bool given = p.growth[0] != 0 || p.growth[1] != 0 || p.growth[2] != 0;
+  if (given)
+  {
+    r.growth = unit(p.growth);
+    r.growthFromSkeleton = false;
+  }
+  else if (!r.roots.empty())
+    r.growth = axisOf(s, r.roots[0].points);
 
   // Renumber the non-base roots by (level, parent, base position along the
   // growth direction), so that ids read like the hierarchy.
-  const int32_t bases = static_cast<int32_t>(p.taproot ? 1 : r.stems);
+  const int32_t bases = r.stems;
   std::vector<int32_t> order;
   for (int32_t k = bases; k < static_cast<int32_t>(r.roots.size()); ++k)
     order.push_back(k);

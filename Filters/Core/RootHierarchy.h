@@ -16,11 +16,15 @@ namespace toporoot
 struct HierarchyParameters
 {
   StemParameters stem;
-  /// Taproot systems (dicots): no stem; the primary root, the longest path
-  /// from the top (the end nearest the thickest point), is level 1 and its
-  /// laterals level 2, 3, ... as for maize (the level numbers keep their
-  /// meaning: 1 main root, 2 first-order lateral).
+  /// Taproot systems (dicots): no stem; the primary root, continued from the
+  /// top (the end nearest the thickest point) as any root is continued, is
+  /// level 1 and its laterals level 2, 3, ... as for maize (the level
+  /// numbers keep their meaning: 1 main root, 2 first-order lateral).
   bool taproot = false;
+  /// The stem paths, each from its top to its bottom, when already found
+  /// (by cycle breaking, on the skeleton before its cycles were broken);
+  /// empty: detected here.
+  std::vector<std::vector<int32_t>> stemPaths;
   /// The direction of growth (need not be unit), or all zero: taken from the
   /// stem path, from its free end towards the root mass (in taproot mode
   /// along the primary root, from the top to its tip).
@@ -50,6 +54,11 @@ struct HierarchyResult
   Point3 growth{ 0, 0, 1 }; // unit
   bool growthFromSkeleton = true;
   int32_t levels = 0; // highest level
+  /// The thickness threshold the stem path was found at, and how many times
+  /// it was raised above roots the path ran into (StemResult; 0 when the
+  /// paths were given).
+  double stemThreshold = 0;
+  int stemThresholdRaised = 0;
 };
 
 /// Throws std::invalid_argument when `tree` is not a tree (one component, no

@@ -26,6 +26,8 @@ void vtkRootCycleBreaking::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Lambda: " << this->Lambda << "\n";
   os << indent << "StemLowerFraction: " << this->StemLowerFraction << "\n";
   os << indent << "StemUpperFraction: " << this->StemUpperFraction << "\n";
+  os << indent << "StemRegionFactor: " << this->StemRegionFactor << "\n";
+  os << indent << "MultipleTillers: " << this->MultipleTillers << "\n";
   os << indent << "Taproot: " << this->Taproot << "\n";
   os << indent << "MinimumAspectRatio: " << this->MinimumAspectRatio << "\n";
 }
@@ -46,6 +48,8 @@ int vtkRootCycleBreaking::RequestData(
   p.lambda = this->Lambda;
   p.stem.lowerFraction = this->StemLowerFraction;
   p.stem.upperFraction = this->StemUpperFraction;
+  p.stem.regionFactor = this->StemRegionFactor;
+  p.stem.multipleTillers = this->MultipleTillers;
   p.taproot = this->Taproot;
   p.minimumAspectRatio = this->MinimumAspectRatio;
   toporoot::CycleBreakingResult r;
@@ -68,6 +72,23 @@ int vtkRootCycleBreaking::RequestData(
   for (int32_t i = 0; i < r.tree.pointCount(); ++i)
     detached->SetValue(i, i >= skeleton.pointCount() ? 1 : 0);
   output->GetPointData()->AddArray(detached);
+  // The stem found here, for the hierarchy to use (its region is recomputed
+  // from the path): which stem path a point is on, and where along it.
+  vtkNew<vtkIntArray> stemPath, stemOrder;
+  stemPath->SetName("StemPath");
+  stemOrder->SetName("StemPathOrder");
+  stemPath->SetNumberOfTuples(r.tree.pointCount());
+  stemOrder->SetNumberOfTuples(r.tree.pointCount());
+  stemPath->FillValue(-1);
+  stemOrder->FillValue(-1);
+  for (size_t k = 0; k < r.stem.paths.size(); ++k)
+    for (size_t i = 0; i < r.stem.paths[k].size(); ++i)
+    {
+      stemPath->SetValue(r.stem.paths[k][i], static_cast<int>(k));
+      stemOrder->SetValue(r.stem.paths[k][i], static_cast<int>(i));
+    }
+  output->GetPointData()->AddArray(stemPath);
+  output->GetPointData()->AddArray(stemOrder);
   vtkNew<vtkCellArray> lines;
   vtkNew<vtkIntArray> branchId;
   branchId->SetName("BranchId");
@@ -104,6 +125,10 @@ int vtkRootCycleBreaking::RequestData(
   F::SetNumber(fd, "Lambda", this->Lambda);
   F::SetNumber(fd, "StemLowerFraction", this->StemLowerFraction);
   F::SetNumber(fd, "StemUpperFraction", this->StemUpperFraction);
+  F::SetNumber(fd, "StemRegionFactor", this->StemRegionFactor);
+  F::SetNumber(fd, "MultipleTillers", this->MultipleTillers ? 1 : 0);
+  F::SetNumber(fd, "StemThreshold", r.stem.threshold);
+  F::SetNumber(fd, "StemThresholdRaised", r.stem.raised);
   F::SetNumber(fd, "Taproot", this->Taproot ? 1 : 0);
   F::SetVersion(fd);
   this->UpdateProgress(1.0);

@@ -49,6 +49,14 @@ public:
   vtkGetMacro(StemLowerFraction, double);
   vtkSetClampMacro(StemUpperFraction, double, 0.0, 1.0);
   vtkGetMacro(StemUpperFraction, double);
+  /// The stem region (within this many local radii of the stem path,
+  /// default 1.6), where arcs are kept first and crossings are not sought.
+  vtkSetClampMacro(StemRegionFactor, double, 1.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(StemRegionFactor, double);
+  /// A stem in every thick part (several tillers). Default off.
+  vtkSetMacro(MultipleTillers, bool);
+  vtkGetMacro(MultipleTillers, bool);
+  vtkBooleanMacro(MultipleTillers, bool);
   ///@}
 
   ///@{
@@ -76,6 +84,8 @@ protected:
   double Lambda = 1.0;
   double StemLowerFraction = 0.2;
   double StemUpperFraction = 0.9;
+  double StemRegionFactor = 1.6;
+  bool MultipleTillers = false;
   bool Taproot = false;
   double MinimumAspectRatio = 5.0;
 

@@ -8,6 +8,7 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
+#include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
@@ -20,7 +21,9 @@
 #include "vtkSmartPointer.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 vtkStandardNewMacro(vtkRootHierarchy);
 
@@ -65,6 +68,36 @@ int vtkRootHierarchy::RequestData(
   p.continuation.rule =
     this->Continuation == Reach ? toporoot::ContinuationRule::Reach : toporoot::ContinuationRule::Geometry;
   p.growth = { this->GrowthDirection[0], this->GrowthDirection[1], this->GrowthDirection[2] };
+  // The stem cycle breaking found (StemPath, StemPathOrder), if any: found
+  // once, on the skeleton with its cycles, and handed on.
+  std::string stemSource = "detected";
+  vtkDataArray* stemPath = input->GetPointData()->GetArray("StemPath");
+  vtkDataArray* stemOrder = input->GetPointData()->GetArray("StemPathOrder");
+  if (!this->Taproot && stemPath && stemOrder && stemPath->GetNumberOfTuples() == skeleton.pointCount() &&
+    stemOrder->GetNumberOfTuples() == skeleton.pointCount())
+  {
+    std::vector<std::vector<std::pair<int, int32_t>>> ordered;
+    for (int32_t q = 0; q < skeleton.pointCount(); ++q)
+    {
+      const double k = stemPath->GetComponent(q, 0), i = stemOrder->GetComponent(q, 0);
+      if (!(k >= 0) || !(i >= 0) || k > 1000 || i > 1e9)
+        continue;
+      if (ordered.size() <= static_cast<size_t>(k))
+        ordered.resize(static_cast<size_t>(k) + 1);
+      ordered[static_cast<size_t>(k)].emplace_back(static_cast<int>(i), q);
+    }
+    for (auto& path : ordered)
+    {
+      std::sort(path.begin(), path.end());
+      std::vector<int32_t> ids;
+      for (const auto& entry : path)
+        ids.push_back(entry.second);
+      if (ids.size() >= 2)
+        p.stemPaths.push_back(std::move(ids));
+    }
+    if (!p.stemPaths.empty())
+      stemSource = "cycle breaking";
+  }
   toporoot::HierarchyResult h;
   this->UpdateProgress(0.1);
   try
@@ -89,6 +122,7 @@ int vtkRootHierarchy::RequestData(
   F::SetNumber(fd, "MultipleTillers", this->MultipleTillers ? 1 : 0);
   F::SetNumber(fd, "Taproot", this->Taproot ? 1 : 0);
   F::SetString(fd, "Continuation", this->Continuation == Reach ? "reach" : "geometry");
+  F::SetString(fd, "StemSource", stemSource);
   F::SetVersion(fd);
   this->UpdateProgress(1.0);
   return 1;

@@ -164,6 +164,7 @@ int vtkRootSkeleton::RequestData(
   F::SetIntegers(fd, "Cycles", { s.cycles });
   F::SetNumber(fd, "TotalLength", s.totalLength);
   F::SetIntegers(fd, "PrunedBranches", { s.prunedBranches });
+  F::SetIntegers(fd, "TipsExtended", { s.tipsExtended });
   F::SetIntegers(fd, "SkeletonVoxels", { s.skeletonVoxels });
   F::SetNumber(fd, "PruneRatio", this->PruneRatio);
   F::SetNumber(fd, "MinimumLength", this->MinimumLength);
