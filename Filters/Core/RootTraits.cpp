@@ -57,6 +57,41 @@ double meanRadius(const RootSkeleton& s, const std::vector<int32_t>& ids, size_t
   return s.radius[ids[std::min(first, ids.size() - 1)]];
 }
 
+// Arc length along the root from its base to where it first leaves the
+// union of its parent's balls (each point with its radius), interpolated
+// between samples; the root's length when it never does.
+double exitFromBalls(const RootSkeleton& s, const std::vector<int32_t>& parent, const std::vector<int32_t>& ids,
+  double length)
+{
+  const Point3& base = s.points[ids.front()];
+  double reach = 0;
+  for (int32_t q : parent)
+    reach = std::max(reach, s.radius[q]);
+  std::vector<int32_t> near; // parent points that can hold the root's first part
+  for (int32_t q : parent)
+    if (distance(s.points[q], base) <= 4 * reach + s.radius[q])
+      near.push_back(q);
+  auto inside = [&](const Point3& x) {
+    double d = std::numeric_limits<double>::infinity();
+    for (int32_t q : near)
+      d = std::min(d, distance(x, s.points[q]) - s.radius[q]);
+    return d;
+  };
+  double along = 0, previous = inside(base);
+  if (previous >= 0)
+    return 0;
+  for (size_t k = 1; k < ids.size() && along <= 4 * reach; ++k)
+  {
+    const double step = distance(s.points[ids[k - 1]], s.points[ids[k]]);
+    const double d = inside(s.points[ids[k]]);
+    if (d >= 0)
+      return along + (step > 0 ? step * (-previous) / (d - previous) : 0);
+    along += step;
+    previous = d;
+  }
+  return length;
+}
+
 // How much longer a root is from where it leaves its parent's surface than
 // from its base: the signed distance, along the line of its first part,
 // from the base back to the parent's surface (the cylinder of the parent's
@@ -108,10 +143,19 @@ double gapToSurface(const RootSkeleton& s, const std::vector<int32_t>& parent, c
       // Inside: the exit ahead (the positive root); outside, heading away:
       // the nearer crossing behind (the larger of two negative roots).
       const double t = (-B + root) / (2 * A);
-      if ((C < 0 && t >= 0) || (C >= 0 && t <= 0))
+      if (C >= 0 && t <= 0)
         return -t;
+      // Inside the cylinder, the parent's end may be nearer: a primary root
+      // leaving the stem's lower end runs along the stem's axis, and the
+      // cylinder would hold it for centimetres. The parent is its balls
+      // (each point's radius around it): the root leaves it at most where
+      // it leaves them.
+      if (C < 0 && t >= 0)
+        return -std::min(t, exitFromBalls(s, parent, ids, length));
     }
   }
+  if (best < radius)
+    return -std::min(radius - best, exitFromBalls(s, parent, ids, length));
   return best - radius;
 }
 
