@@ -112,6 +112,20 @@ public:
     return out;
   }
 
+  // How much thinner `out` is than `in`: ln(r_in / r_out), 0 when not
+  // thinner, with half a point spacing added to both radii. A root keeps
+  // its radius where it goes on; a lateral is thinner. A child measured
+  // thicker is no evidence against it (junctions inflate radii), and at the
+  // voxel scale radii come in steps (1, 1.41, 1.73 voxels) that are not a
+  // change of the root.
+  double thinning(const Stretch& in, const Stretch& out) const
+  {
+    const double pad = 0.5 * this->Spacing;
+    if (!(in.radius > 0) || !(out.radius > 0))
+      return 0;
+    return std::max(0.0, std::log((in.radius + pad) / (out.radius + pad)));
+  }
+
 private:
   double window(int32_t junction) const { return 2 * this->S.radius[junction] + 4 * this->Spacing; }
 
@@ -186,10 +200,7 @@ std::vector<int> chooseContinuations(
     for (const auto& path : outlets)
     {
       const Stretch out = meter.leaving(path);
-      double radiusChange = 0;
-      if (in.radius > 0 && out.radius > 0)
-        radiusChange = std::abs(std::log(out.radius / in.radius));
-      cost.push_back(1 - dot(in.direction, out.direction) + p.radiusWeight * radiusChange);
+      cost.push_back(1 - dot(in.direction, out.direction) + p.radiusWeight * meter.thinning(in, out));
     }
     const double least = *std::min_element(cost.begin(), cost.end());
     size_t chosen = outlets.size();

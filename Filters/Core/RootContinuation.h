@@ -39,9 +39,10 @@ enum class ContinuationRule
 struct ContinuationParameters
 {
   ContinuationRule rule = ContinuationRule::Geometry;
-  /// Weight of the radius change |ln(r_child / r_root)| against the turning
-  /// cost 1 - cos(angle) (0 straight on, 1 at a right angle, 2 doubling
-  /// back). 1: halving the radius weighs like turning 72 degrees.
+  /// Weight of the thinning max(0, ln(r_root / r_child)) (radii padded by
+  /// half a point spacing) against the turning cost 1 - cos(angle) (0
+  /// straight on, 1 at a right angle, 2 doubling back). 1: halving the
+  /// radius weighs like turning 72 degrees.
   double radiusWeight = 1.0;
   /// Children whose costs differ by less than this are tied; ties go to the
   /// one reaching farthest (the longest path below it), then the first.
@@ -55,15 +56,17 @@ struct ContinuationParameters
 /// branch b, the root arriving there is the chain of branches already
 /// continued into b. Its direction and radius are measured on the last
 /// stretch of that chain before J (running back into its lead-in where the
-/// chain is shorter), each child's on its first stretch after J
-/// (running on into the child's straightest descendant when the child is
-/// short): both stretches start outside J's ball (radius r(J): inside it the
-/// skeleton measures the parent, not the child) and are 2 r(J) + 4 point
-/// spacings long; the direction is the chord of the stretch, the radius its
-/// median. The child of least cost 1 - cos(turn) + radiusWeight |ln(r_child /
-/// r_root)| continues the root. A tree's junctions are independent, so the
-/// choice is also the one that minimises the sum of the costs over the whole
-/// tree: the global consistency the thesis (ch. 5) asks for, decided exactly.
+/// chain is shorter), each child's on its first stretch after J (a child
+/// that ends before its stretch does is replaced by its own children: the
+/// voxel graph splits one branching into junctions a voxel or two apart;
+/// a dead end is measured as far as it goes): both stretches start outside
+/// J's ball (radius r(J): inside it the skeleton measures the parent, not
+/// the child) and are 2 r(J) + 4 point spacings long; the direction is the
+/// chord of the stretch, the radius its median. The child of least cost
+/// 1 - cos(turn) + radiusWeight x thinning continues the root. A tree's
+/// junctions are independent, so the choice is also the one that minimises
+/// the sum of the costs over the whole tree: the global consistency the
+/// thesis (ch. 5) asks for, decided exactly.
 std::vector<int> chooseContinuations(
   const RootSkeleton& s, const std::vector<TreeBranch>& branches, const ContinuationParameters& p);
 

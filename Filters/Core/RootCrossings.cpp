@@ -74,18 +74,57 @@ public:
 private:
   bool isJunction(int32_t q) const { return this->Ends[q] >= 3; }
 
-  // Junctions joined by branches no longer than their radii, with their arms.
+  // The ends of branches at each junction, as arms.
+  std::vector<std::vector<Arm>> armsAt() const
+  {
+    std::vector<std::vector<Arm>> at(this->S.points.size());
+    for (size_t k = 0; k < this->Branches.size(); ++k)
+    {
+      const auto& b = this->Branches[k];
+      if (this->isJunction(b.front()))
+        at[b.front()].push_back({ static_cast<int>(k), true });
+      if (this->isJunction(b.back()))
+        at[b.back()].push_back({ static_cast<int>(k), false });
+    }
+    return at;
+  }
+
+  // Whether junction q (of three arms) is where two roots running side by
+  // side merge into the fused branch `k`: its two other arms leave it the
+  // same way, within `maximumSpread` degrees of each other.
+  bool mergesInto(int32_t q, int k, const std::vector<std::vector<Arm>>& at) const
+  {
+    if (at[q].size() != 3)
+      return false;
+    std::vector<Stretch> others;
+    for (const Arm& arm : at[q])
+      if (arm.branch != k)
+        others.push_back(this->measure(arm, this->S.points[q], this->S.radius[q]));
+    return others.size() == 2 &&
+      dot(others[0].direction, others[1].direction) >= std::cos(this->P.maximumSpread * M_PI / 180);
+  }
+
+  // Junctions joined by branches no longer than their radii, or by a fused
+  // stretch of two roots (a branch at most fusedLength radii long between
+  // two junctions where two arms merge into it), with their arms.
   std::vector<Cluster> clusters()
   {
     const int32_t n = this->S.pointCount();
     UnionFind uf(static_cast<size_t>(n));
     std::vector<uint8_t> joining(this->Branches.size(), 0);
+    const std::vector<std::vector<Arm>> at = this->armsAt();
     for (size_t k = 0; k < this->Branches.size(); ++k)
     {
       const auto& b = this->Branches[k];
       const int32_t a = b.front(), c = b.back();
-      if (a != c && this->isJunction(a) && this->isJunction(c) &&
-        polylineLength(this->S, b) <= std::max(this->S.radius[a], this->S.radius[c]))
+      if (a == c || !this->isJunction(a) || !this->isJunction(c))
+        continue;
+      const double radius = std::max(this->S.radius[a], this->S.radius[c]);
+      const double length = polylineLength(this->S, b);
+      const bool shortJoin = length <= radius;
+      const bool fused = !shortJoin && length <= this->P.fusedLength * radius &&
+        this->mergesInto(a, static_cast<int>(k), at) && this->mergesInto(c, static_cast<int>(k), at);
+      if (shortJoin || fused)
       {
         uf.unite(a, c);
         joining[k] = 1;
@@ -126,6 +165,8 @@ private:
     return out;
   }
 
+  // The arm's direction away from its junction (at `centre`, ball `ball`),
+  // outside the ball.
   Stretch measure(const Arm& arm, const Point3& centre, double ball) const
   {
     const auto& b = this->Branches[arm.branch];
@@ -144,16 +185,16 @@ private:
 
   int64_t passOver(const Cluster& c)
   {
-    Point3 centre{ 0, 0, 0 };
     double ball = 0;
     for (int32_t q : c.members)
-    {
-      centre = add(centre, scaled(this->S.points[q], 1.0 / static_cast<double>(c.members.size())));
       ball = std::max(ball, this->S.radius[q]);
-    }
     std::array<Stretch, 4> st;
     for (int k = 0; k < 4; ++k)
-      st[k] = this->measure(c.arms[k], centre, ball);
+    {
+      const auto& line = this->Branches[c.arms[k].branch];
+      const int32_t at = c.arms[k].atFront ? line.front() : line.back();
+      st[k] = this->measure(c.arms[k], this->S.points[at], ball);
+    }
     static const int pairings[3][4] = { { 0, 1, 2, 3 }, { 0, 2, 1, 3 }, { 0, 3, 1, 2 } };
     int best = -1;
     double bestTurn = 0;
@@ -176,17 +217,42 @@ private:
       auto& line = this->Branches[arm.branch];
       return arm.atFront ? line.front() : line.back();
     };
-    // The copy: of the member nearest the middle of the pair's two ends.
-    const Point3 middle = scaled(add(this->S.points[end(a)], this->S.points[end(b)]), 0.5);
-    int32_t source = c.members.front();
-    for (int32_t m : c.members)
-      if (distance(this->S.points[m], middle) < distance(this->S.points[source], middle))
-        source = m;
-
-    // Try it: re-attach the pair to the copy, drop the cluster's branches
-    // left hanging, and keep it only if the points stay connected.
-    const int32_t copy = static_cast<int32_t>(this->Points.size());
+    // The pair's way through the cluster: a copy of the cluster's branches
+    // between its two ends (a fused stretch of two roots belongs to both),
+    // or, where the ends are closer than the junctions' radii, one copy
+    // point (of the member nearest the middle of the two ends) that both
+    // ends share.
     const int32_t oldA = end(a), oldB = end(b);
+    std::vector<int32_t> through = this->internalPath(c, oldA, oldB);
+    const size_t pointsBefore = this->Points.size(), branchesBefore = this->Branches.size();
+    auto copyOf = [&](int32_t q) {
+      this->Points.push_back(this->S.points[q]);
+      this->Radius.push_back(this->S.radius[q]);
+      this->Source.push_back(q);
+      return static_cast<int32_t>(this->Points.size()) - 1;
+    };
+    if (through.size() < 2 || polylineLength(this->S, through) <= ball)
+    {
+      const Point3 middle = scaled(add(this->S.points[oldA], this->S.points[oldB]), 0.5);
+      int32_t source = c.members.front();
+      for (int32_t m : c.members)
+        if (distance(this->S.points[m], middle) < distance(this->S.points[source], middle))
+          source = m;
+      end(a) = end(b) = copyOf(source);
+    }
+    else
+    {
+      std::vector<int32_t> line;
+      for (int32_t q : through)
+        line.push_back(copyOf(q));
+      end(a) = line.front();
+      end(b) = line.back();
+      this->Branches.push_back(std::move(line));
+      this->Live.push_back(1);
+    }
+
+    // Drop the cluster's branches left hanging, and keep the change only if
+    // the points stay connected.
     std::vector<int> ends = this->Ends; // a local count, members only matter
     --ends[oldA], --ends[oldB];
     std::vector<int> dropped;
@@ -208,22 +274,64 @@ private:
     }
     for (int k : dropped)
       this->Live[k] = 0;
-    end(a) = copy;
-    end(b) = copy;
-    if (!this->connected(copy + 1))
+    if (!this->connected(static_cast<int32_t>(this->Points.size())))
     {
       end(a) = oldA;
       end(b) = oldB;
       for (int k : dropped)
         this->Live[k] = 1;
+      this->Points.resize(pointsBefore);
+      this->Radius.resize(pointsBefore);
+      this->Source.resize(pointsBefore);
+      this->Branches.resize(branchesBefore);
+      this->Live.resize(branchesBefore);
       return 0;
     }
     this->Ends = std::move(ends);
-    this->Ends.push_back(2);
-    this->Points.push_back(this->S.points[source]);
-    this->Radius.push_back(this->S.radius[source]);
-    this->Source.push_back(source);
+    this->Ends.resize(this->Points.size(), 0);
+    for (size_t k = branchesBefore; k < this->Branches.size(); ++k)
+      ++this->Ends[this->Branches[k].front()], ++this->Ends[this->Branches[k].back()];
+    ++this->Ends[end(a)], ++this->Ends[end(b)];
     return 1;
+  }
+
+  // The points from member `from` to member `to` along the cluster's own
+  // branches (empty when none joins them; the one point when they are one).
+  std::vector<int32_t> internalPath(const Cluster& c, int32_t from, int32_t to) const
+  {
+    if (from == to)
+      return { from };
+    // Breadth first over the members, through live internal branches.
+    std::vector<int32_t> order{ from };
+    std::vector<int> via{ -1 };
+    std::vector<size_t> parentOf{ 0 };
+    for (size_t i = 0; i < order.size(); ++i)
+      for (int k : c.internal)
+      {
+        if (!this->Live[k])
+          continue;
+        const auto& line = this->Branches[k];
+        const int32_t next = line.front() == order[i] ? line.back() : line.back() == order[i] ? line.front() : -1;
+        if (next < 0 || std::find(order.begin(), order.end(), next) != order.end())
+          continue;
+        order.push_back(next);
+        via.push_back(k);
+        parentOf.push_back(i);
+        if (next == to)
+        {
+          std::vector<int32_t> path{ to };
+          for (size_t j = order.size() - 1; j > 0; j = parentOf[j])
+          {
+            const auto& l = this->Branches[via[j]];
+            const bool forward = l.back() == order[j];
+            for (size_t t = 1; t < l.size(); ++t)
+              path.push_back(forward ? l[l.size() - 1 - t] : l[t]);
+          }
+          std::reverse(path.begin(), path.end());
+          return path;
+        }
+      }
+    return {};
   }
 
   // Whether the live branches form one component (points 0 .. count - 1).

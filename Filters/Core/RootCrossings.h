@@ -24,6 +24,12 @@ struct CrossingParameters
   double maximumTurn = 35;
   /// and when the thicker arm's radius is at most this many times the thinner's.
   double maximumRadiusRatio = 2.0;
+  /// Two roots that run side by side fuse over a stretch: a branch between
+  /// two junctions where two arms merge into it (leaving within
+  /// maximumSpread degrees of each other), at most fusedLength times the
+  /// junctions' radius long, joins them into one crossing.
+  double maximumSpread = 50;
+  double fusedLength = 12;
 };
 
 struct CrossingResult
@@ -38,11 +44,14 @@ struct CrossingResult
 
 /// Finds the crossings among the points with `allowed` nonzero and lets one
 /// pair pass over each: a junction cluster (junctions joined by branches no
-/// longer than their radii) with exactly four arms that pair up into two
+/// longer than their radii, or by a fused stretch) with exactly four arms
+/// that pair up into two
 /// straight pairs (each measured on a stretch outside the cluster's ball:
 /// SkeletonStretch.h), of alike radii within each pair, none of its points
-/// `fixed` (the stem region). The thinner pair passes over; branches inside
-/// the cluster left with a free end are dropped. A crossing is passed over
+/// `fixed` (the stem region). The thinner pair passes over, on copies of the
+/// cluster's points between its two arms (one shared copy where the arms
+/// meet within the junctions' radii); branches inside the cluster left with
+/// a free end are dropped. A crossing is passed over
 /// only when that keeps the allowed points connected (two laterals leaving
 /// a root at one point, on opposite sides, are no crossing).
 CrossingResult passOverCrossings(const RootSkeleton& s, const std::vector<uint8_t>& allowed,
