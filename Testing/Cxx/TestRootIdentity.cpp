@@ -231,3 +231,53 @@ TEST(RootCrossings, OppositeLateralsAreNoCrossing)
   EXPECT_EQ(h.level[left.back()], 2);
   EXPECT_EQ(h.level[right.back()], 2);
 }
+
+// Two nodal roots that converge, run fused side by side for a stretch (one
+// skeleton branch between a merge and a split junction) and part again:
+// the stretch belongs to both, so the thinner passes over on a copy of it
+// and both stay whole, each continuing on its own side.
+TEST(RootCrossings, FusedStretchBelongsToBothRoots)
+{
+  Builder b;
+  const std::vector<int32_t> stem = b.stem(60, 8);
+  const Point3 y1{ 40, 0, 45 };
+  const Point3 along = unit(Point3{ 1, 0, -0.4 });
+  const Point3 y2 = add(y1, scaled(along, 8));
+  // Both roots reach y1 from stem points 10 apart, 20 degrees apart.
+  auto straightTo = [&](int32_t from, const Point3& to, double r) {
+    std::vector<int32_t> ids{ from };
+    const Point3 start = b.s.points[from];
+    const int steps = static_cast<int>(distance(start, to));
+    for (int t = 1; t < steps; ++t)
+      ids.push_back(b.point(add(start, scaled(subtract(to, start), double(t) / steps)), r));
+    return ids;
+  };
+  std::vector<int32_t> a = straightTo(stem[25], y1, 1.5), c = straightTo(stem[35], y1, 1.2);
+  const int32_t j1 = b.point(y1, 1.8), j2 = b.point(y2, 1.8);
+  a.push_back(j1);
+  c.push_back(j1);
+  b.s.polylines.push_back(a);
+  b.s.polylines.push_back(c);
+  std::vector<int32_t> fused{ j1 };
+  for (int t = 1; t < 8; ++t)
+    fused.push_back(b.point(add(y1, scaled(along, t)), 1.8));
+  fused.push_back(j2);
+  b.s.polylines.push_back(fused);
+  // They part on either side of the stretch's direction, each going on the
+  // way it came.
+  const Point3 da = unit(subtract(y1, b.s.points[a.front()])), dc = unit(subtract(y1, b.s.points[c.front()]));
+  const std::vector<int32_t> aOut = b.line(j2, da, 50, 1.5), cOut = b.line(j2, dc, 50, 1.2);
+  ASSERT_EQ(PointGraph(b.s).topology().cycles, 1);
+
+  for (bool passOver : { true, false })
+  {
+    CycleBreakingParameters cp;
+    cp.passOverCrossings = passOver;
+    const CycleBreakingResult cb = breakCycles(b.s, cp);
+    EXPECT_EQ(cb.crossingsPassedOver, passOver ? 1 : 0);
+    const HierarchyResult h = computeHierarchy(cb.tree, {});
+    const bool whole = h.level[aOut.back()] == 1 && h.level[cOut.back()] == 1 &&
+      h.rootId[aOut.back()] == h.rootId[a[20]] && h.rootId[cOut.back()] == h.rootId[c[20]];
+    EXPECT_EQ(whole, passOver);
+  }
+}
