@@ -8,11 +8,15 @@ by `toporoot analyze`, each trait compared with the ground truth.
 
 prints, per noise level and trait, the mean and standard deviation of the
 relative error |ours - truth| / truth over the systems, writes the same as
-accuracy.csv and accuracy.md, and plots accuracy.png. `--config small` is the
-CI smoke configuration (one whorl of 6 nodal roots with laterals, ~160^3).
+accuracy.csv and accuracy.md, and plots accuracy.png. Counts hide missed and
+surplus roots that cancel, so every analysis is also judged per root: found
+roots matched one to one to true roots by tip (Benchmarks/root_matching.py:
+recall, precision, nodal recall and precision, level agreement), in
+identity.csv and a second table of accuracy.md. `--config small` is the CI
+smoke configuration (one whorl of 6 nodal roots with laterals, ~160^3).
 
 Parameters (stated; the thesis used S = 0 with N below and K above): S = -h/4,
-N = -h and K = +h for a voxel size h, at every noise level, and the skeleton's
+N = -h and K = 0 for a voxel size h, at every noise level, and the skeleton's
 aspect rule at 4 (`--min-aspect 4`: the skeleton's pruning of bumps and
 cycle breaking's of detached pieces; the CLI's default is 5). S = -h/4 keeps
 a voxel whose centre lies within a quarter voxel outside a root, i.e. one
@@ -20,12 +24,16 @@ at least about a quarter inside it: a root thinner than a voxel (the fine
 laterals, 0.02 cm at h = 0.05 cm) then shows as a chain of voxels instead of
 isolated dots, which the simplification would delete as islands. N = -h
 lets the simplification fill one voxel around the roots to join what is
-left of such chains; K = +h keeps roots at least two voxels thick out of
-reach of cuts. The distance transform measures a one-voxel-thick root as
+left of such chains. The distance transform measures a one-voxel-thick root as
 about one voxel thick whatever its true radius, so the aspect rule asks such
 a branch for a protrusion of 5 voxels at 5 and 4 at 4: the fine laterals are
-0.2-0.6 cm (4-12 voxels). README "Synthetic roots and the accuracy protocol"
-has the tables of each choice.
+0.2-0.6 cm (4-12 voxels). K = 0 (it was +h): the kernel is then every voxel
+inside a root, so the simplification cannot cut a root thinner than a voxel
+where roots touch (it cut the primary root of a maize plant below the stem);
+the handles it leaves are broken on the skeleton, where crossings pass over
+(chosen on Benchmarks/identity.py's seeds 1-2: recall 0.842 -> 0.878, nodal
+recall 0.764 -> 0.832, level agreement 0.683 -> 0.735). README "Synthetic
+roots and the accuracy protocol" has the tables of each choice.
 """
 import argparse
 import csv
@@ -36,6 +44,9 @@ import statistics
 import subprocess
 import sys
 import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import root_matching  # noqa: E402
 
 # Trait name -> how to read it from an analysis or truth folder.
 TRAITS = [
@@ -115,7 +126,7 @@ def main():
     parser.add_argument("--extra", default="", help="more options for 'toporoot analyze'")
     parser.add_argument("--S", type=float, help="shape threshold (default: minus a quarter of the voxel size)")
     parser.add_argument("--N", type=float, help="neighbourhood threshold (default: minus the voxel size)")
-    parser.add_argument("--K", type=float, help="kernel threshold (default: the voxel size)")
+    parser.add_argument("--K", type=float, help="kernel threshold (default: 0)")
     parser.add_argument("--min-aspect", type=float, default=4.0,
                         help="skeleton: prune end branches shorter than this many times their radius (default 4)")
     args = parser.parse_args()
@@ -123,9 +134,10 @@ def main():
     os.makedirs(args.out, exist_ok=True)
     voxel = float(CONFIGS[args.config][1])
     thresholds = ["--S", repr(-voxel / 4 if args.S is None else args.S), "--N", repr(-voxel if args.N is None else args.N),
-                  "--K", repr(voxel if args.K is None else args.K)]
+                  "--K", repr(0.0 if args.K is None else args.K)]
     errors = {}  # (noise, trait) -> [relative errors]
     runs = []
+    identity = []  # one row of per-root figures per analysis
     for seed in range(1, args.systems + 1):
         for e in noise_levels:
             case = os.path.join(args.out, f"seed{seed}-e{e:g}")
@@ -138,6 +150,8 @@ def main():
                 + thresholds + args.extra.split())
             truth = trait_values(os.path.join(case, "truth"))
             ours = trait_values(analysis)
+            matched = root_matching.match_folders(os.path.join(case, "truth"), analysis, voxel)
+            identity.append({"seed": seed, "noise": e, **{k: matched[k] for k in root_matching.SUMMARY}})
             summary = json.load(open(os.path.join(analysis, "summary.json")))
             for name, *_ in TRAITS:
                 t, o = truth[name], ours[name]
@@ -150,7 +164,9 @@ def main():
             print(f"seed {seed} e {e:g}: nodal {ours['nodal root count']:g}/{truth['nodal root count']:g}, "
                   f"roots {ours['total root count']:g}/{truth['total root count']:g}, "
                   f"length {ours['total length']:.1f}/{truth['total length']:.1f}, "
-                  f"{summary['seconds']:.1f} s", flush=True)
+                  f"recall {matched['recall']:.3f}, precision {matched['precision']:.3f}, "
+                  f"nodal {matched['nodal_recall']:.3f}/{matched['nodal_precision']:.3f}, "
+                  f"level {matched['level_agreement']:.3f}, {summary['seconds']:.1f} s", flush=True)
             if not args.keep:
                 for root, dirs, files in os.walk(case, topdown=False):
                     for f in files:
@@ -172,6 +188,10 @@ def main():
         w = csv.DictWriter(f, fieldnames=list(runs[0]))
         w.writeheader()
         w.writerows(runs)
+    with open(os.path.join(args.out, "identity.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(identity[0]))
+        w.writeheader()
+        w.writerows(identity)
 
     # The table: mean (sd) relative error in %, one column per noise level,
     # and the mean up to e = 0.04 cm next to the thesis' figure.
@@ -192,10 +212,23 @@ def main():
         cells.append(f"{THESIS[name]:.1f}" if name in THESIS else "")
         lines.append("| " + " | ".join(cells) + " |")
     table = "\n".join(lines)
+    # Per root: the mean over the systems at each noise level.
+    shown = ["recall", "precision", "f1", "nodal_recall", "nodal_precision", "level_agreement",
+             "matched_length_error", "matched_emergence_angle_error", "matched_tip_angle_error"]
+    lines = ["| per root | " + " | ".join(f"e={e:g}" for e in noise_levels) + " |",
+             "|" + "---|" * (len(noise_levels) + 1)]
+    for key in shown:
+        cells = [key]
+        for e in noise_levels:
+            m = root_matching.mean_of([r for r in identity if r["noise"] == e], key)
+            cells.append("-" if math.isnan(m) else f"{m:.3f}")
+        lines.append("| " + " | ".join(cells) + " |")
+    per_root = "\n".join(lines)
     with open(os.path.join(args.out, "accuracy.md"), "w") as f:
         f.write(f"config {args.config}, {args.systems} systems, thresholds {' '.join(thresholds)}, "
-                f"--min-aspect {args.min_aspect:g} {args.extra}".rstrip() + f"\n\n{table}\n")
+                f"--min-aspect {args.min_aspect:g} {args.extra}".rstrip() + f"\n\n{table}\n\n{per_root}\n")
     print(table)
+    print(per_root)
 
     try:
         import matplotlib

@@ -216,13 +216,13 @@ void architecturePipeline(ResultTable& table)
   vtkNew<vtkRootAnalysis> analysis;
   analysis->SetInputConnection(phantom->GetOutputPort(0));
   // The accuracy protocol's stated parameters (Benchmarks/accuracy.py) for
-  // voxels of h = 0.05 cm: S = -h/4, N = -h, K = +h, aspect rule 4.
+  // voxels of h = 0.05 cm: S = -h/4, N = -h, K = 0, aspect rule 4.
   analysis->AutomaticShapeThresholdOff();
   analysis->SetShapeThreshold(-0.0125);
   analysis->AutomaticNeighbourhoodThresholdOff();
   analysis->SetNeighbourhoodThreshold(-0.05);
   analysis->AutomaticKernelThresholdOff();
-  analysis->SetKernelThreshold(0.05);
+  analysis->SetKernelThreshold(0.0);
   analysis->SetMinimumAspectRatio(4);
   runPipeline(truth, false);
   runPipeline(analysis, false);

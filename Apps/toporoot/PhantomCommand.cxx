@@ -27,7 +27,7 @@ int runPhantom(const Arguments& args)
     "architecture of an RSML file. Rendered as a signed distance image (inside > 0,\n"
     "world units) with uniform per-voxel noise in [-e, e]. Writes DIR/image.vti and the\n"
     "ground truth with the names 'analyze' uses: DIR/truth/hierarchy.vtp, traits.csv,\n"
-    "roots.csv, system.csv, roots.rsml. Analyse it with --S -h/4 --N -h --K h --min-aspect 4 for\n"
+    "roots.csv, system.csv, roots.rsml. Analyse it with --S -h/4 --N -h --K 0 --min-aspect 4 for\n"
     "a voxel size h (README: 'Synthetic roots and the accuracy protocol').");
   cl.addOption("out", "DIR", "folder for the image and the truth (created if missing)");
   cl.addOption("species", "protocol|maize|taproot",

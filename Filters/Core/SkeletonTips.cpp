@@ -33,13 +33,19 @@ int64_t extendTips(SkeletonGraph& g, const MaskedValues& shape, const GridDims& 
     // The branch's direction at the end: its chord over the last 3 voxels.
     const Vec& tip = end.sample.position;
     Vec inner = g.nodes[atA ? b.b : b.a].sample.position;
+    double r = end.sample.radius; // the root's radius there: the largest over the same samples
     for (size_t k = 0; k < b.interior.size(); ++k)
     {
-      const Vec& p = b.interior[atA ? k : b.interior.size() - 1 - k].position;
-      inner = p;
-      if (std::sqrt(dotOf(minus(tip, p), minus(tip, p))) >= 3 * h)
+      const Sample& sample = b.interior[atA ? k : b.interior.size() - 1 - k];
+      inner = sample.position;
+      r = std::max(r, static_cast<double>(sample.radius));
+      if (std::sqrt(dotOf(minus(tip, inner), minus(tip, inner))) >= 3 * h)
         break;
     }
+    // Only thin roots lose their tips; a thick one's end (the stem's cut
+    // top) sits about a radius inside its cap already.
+    if (r > 2.5 * h)
+      continue;
     Vec dir = minus(tip, inner);
     const double norm = std::sqrt(dotOf(dir, dir));
     if (!(norm >= 1.5 * h))
@@ -47,7 +53,6 @@ int64_t extendTips(SkeletonGraph& g, const MaskedValues& shape, const GridDims& 
     for (double& c : dir)
       c /= norm;
 
-    const double r = end.sample.radius;
     const double tube = std::max(1.5 * r, r + h), ahead = 40 * h;
     int64_t start[3];
     for (int a = 0; a < 3; ++a)
@@ -93,6 +98,53 @@ int64_t extendTips(SkeletonGraph& g, const MaskedValues& shape, const GridDims& 
     else
       b.interior.insert(b.interior.end(), added.begin(), added.end());
     end.sample.position = newTip;
+    ++moved;
+  }
+  return moved;
+}
+
+int64_t trimCaps(SkeletonGraph& g, double h)
+{
+  int64_t moved = 0;
+  for (size_t n = 0; n < g.nodes.size(); ++n)
+  {
+    Node& end = g.nodes[n];
+    if (!end.alive || end.junction || g.degree(static_cast<int>(n)) != 1)
+      continue;
+    Branch& b = g.branches[end.branches.front()];
+    if (!b.alive || b.a == b.b || b.interior.empty())
+      continue;
+    const bool atA = b.a == static_cast<int>(n);
+    // Samples from the end inwards: the end, then the interior.
+    std::vector<const Sample*> line{ &end.sample };
+    for (size_t k = 0; k < b.interior.size(); ++k)
+      line.push_back(&b.interior[atA ? k : b.interior.size() - 1 - k]);
+    auto contains = [&](const Sample& p, const Sample& q) {
+      const Vec d = minus(q.position, p.position);
+      return std::sqrt(dotOf(d, d)) + q.radius <= p.radius + std::max(2 * h, 0.15 * p.radius);
+    };
+    size_t cut = 0; // line[cut] becomes the end
+    for (size_t i = 1; i < line.size(); ++i)
+    {
+      const Sample& p = *line[i];
+      if (p.radius < 3 * h)
+        continue; // a thin root's cap is a voxel
+      if (std::sqrt(dotOf(minus(p.position, end.sample.position), minus(p.position, end.sample.position))) >
+        2 * p.radius + h)
+        break; // beyond any cap of this thickness
+      bool holds = true;
+      for (size_t j = 0; j < i && holds; ++j)
+        holds = contains(p, *line[j]);
+      if (holds)
+        cut = i;
+    }
+    if (cut == 0)
+      continue;
+    end.sample = *line[cut];
+    if (atA)
+      b.interior.erase(b.interior.begin(), b.interior.begin() + static_cast<std::ptrdiff_t>(cut));
+    else
+      b.interior.erase(b.interior.end() - static_cast<std::ptrdiff_t>(cut), b.interior.end());
     ++moved;
   }
   return moved;
