@@ -73,7 +73,7 @@ def protocol_thresholds(h, k_over_h):
     return ["--S", repr(-h / 4), "--N", repr(-h), "--K", repr(k_over_h * h), "--min-aspect", "4"]
 
 
-def analyse_case(toporoot, family, seed, noise_voxels, out, k_over_h, extra):
+def analyse_case(toporoot, family, seed, noise_voxels, out, k_over_h, extra, analyzer=None):
     spec = FAMILIES[family]
     h = spec["voxel"](seed) if spec["voxel"] else PLANT_VOXELS[(seed - 1) % len(PLANT_VOXELS)]
     e = noise_voxels * h
@@ -85,7 +85,7 @@ def analyse_case(toporoot, family, seed, noise_voxels, out, k_over_h, extra):
     if p.returncode != 0:
         raise RuntimeError("phantom failed: " + p.stderr)
     analysis = os.path.join(case, "analysis")
-    a = run([toporoot, "analyze", os.path.join(case, "image.vti"), "--out", analysis, "--unit", "cm", "--format", "csv",
+    a = run([analyzer or toporoot, "analyze", os.path.join(case, "image.vti"), "--out", analysis, "--unit", "cm", "--format", "csv",
              "--no-progress"] + protocol_thresholds(h, k_over_h) + spec["analyze"] + extra)
     row = {"family": family, "seed": seed, "voxel": h, "noise": e, "noise_voxels": noise_voxels}
     if a.returncode != 0:
@@ -134,6 +134,8 @@ def main():
     parser.add_argument("--K", type=float, default=0.0, help="kernel threshold in voxels (default 0)")
     parser.add_argument("--extra", default="", help="more options for 'toporoot analyze'")
     parser.add_argument("--keep", action="store_true", help="keep the truth and analyses")
+    parser.add_argument("--analyzer", help="another toporoot to run 'analyze' with (an earlier build, say); "
+                        "the phantoms still come from --toporoot")
     args = parser.parse_args()
     families = args.families.split(",")
     for f in families:
@@ -144,7 +146,7 @@ def main():
     for family in families:
         for seed in seeds_of(args.seeds):
             for nv in [float(x) for x in args.noise.split(",")]:
-                row = analyse_case(args.toporoot, family, seed, nv, args.out, args.K, args.extra.split())
+                row = analyse_case(args.toporoot, family, seed, nv, args.out, args.K, args.extra.split(), args.analyzer)
                 rows.append(row)
                 print(f"{family} seed {seed} noise {nv:g} voxel: recall {row['recall']:.3f} precision "
                       f"{row['precision']:.3f} nodal {row['nodal_recall']:.3f}/{row['nodal_precision']:.3f} "

@@ -68,24 +68,24 @@ RadiusChangePoint radiusChangePoint(const RootSkeleton& s, const std::vector<int
     }
   if (bi == 0 && bj == m - 1)
     return cp;
+  // Only the end towards the roots (the back) is judged: the free end may
+  // narrow (the shoot above a crown is thinner than the crown) and stays.
+  if (bj == m - 1)
+    return cp;
   std::vector<double> inner, outer;
-  for (size_t k = 0; k < m; ++k)
-    (k >= bi && k <= bj ? inner : outer).push_back(s.radius[path[k]]);
+  for (size_t k = bi; k < m; ++k)
+    (k <= bj ? inner : outer).push_back(s.radius[path[k]]);
   std::sort(inner.begin(), inner.end());
   std::sort(outer.begin(), outer.end());
   const double middle = inner[inner.size() / 2];
   const double thin = outer[outer.size() / 2];
   cp.innerLow = inner[inner.size() / 4];
   cp.outerHigh = outer[std::min(outer.size() - 1, outer.size() * 9 / 10)];
-  // Ends shorter than two stem radii are the stem's own taper, and stay.
-  const double front = W[bi], back = W[m] - W[bj + 1];
-  const bool cutFront = front >= 2 * middle, cutBack = back >= 2 * middle;
-  cp.drop = (cutFront || cutBack) && middle >= 1.5 * thin;
+  // A back end shorter than two stem radii is the stem's own taper, and stays.
+  const double back = W[m] - W[bj + 1];
+  cp.drop = back >= 2 * middle && middle >= 1.5 * thin;
   if (cp.drop)
-  {
-    cp.begin = cutFront ? bi : 0;
-    cp.end = cutBack ? bj : m - 1;
-  }
+    cp.end = bj;
   return cp;
 }
 
@@ -135,6 +135,13 @@ StemResult detectStems(const RootSkeleton& s, const PointGraph& g, const std::ve
     return path;
   };
 
+  // Top first: the end farther from the centroid of the skeleton.
+  auto topFirst = [&](std::vector<int32_t> path) {
+    if (!path.empty() && distance(s.points[path.back()], centroid) > distance(s.points[path.front()], centroid))
+      std::reverse(path.begin(), path.end());
+    return path;
+  };
+
   // Seeds of the thick parts, thickest first.
   std::vector<int32_t> seeds;
   for (int32_t q = 0; q < n; ++q)
@@ -151,7 +158,8 @@ StemResult detectStems(const RootSkeleton& s, const PointGraph& g, const std::ve
     double t = p.lowerFraction * r.maxRadius;
     int raised = 0;
     std::vector<uint8_t> thick = thickAt(t);
-    std::vector<int32_t> path = longestPath(seed, thick, nullptr);
+    std::vector<int32_t> path = topFirst(longestPath(seed, thick, nullptr));
+    const std::vector<int32_t> first = path;
     for (; raised < 8; ++raised)
     {
       const RadiusChangePoint cp = radiusChangePoint(s, path);
@@ -160,7 +168,7 @@ StemResult detectStems(const RootSkeleton& s, const PointGraph& g, const std::ve
         break;
       t = next;
       thick = thickAt(t);
-      path = longestPath(seed, thick, nullptr);
+      path = topFirst(longestPath(seed, thick, nullptr));
     }
     longestPath(seed, thick, &claimed);
     if (paths.empty())
@@ -185,8 +193,36 @@ StemResult detectStems(const RootSkeleton& s, const PointGraph& g, const std::ve
     }
     const RadiusChangePoint cp = radiusChangePoint(s, path);
     if (cp.drop)
-      path = std::vector<int32_t>(path.begin() + static_cast<std::ptrdiff_t>(cp.begin),
-        path.begin() + static_cast<std::ptrdiff_t>(cp.end) + 1);
+      path.resize(cp.end + 1);
+    // A raised threshold loses a free end thinner than the stem's thick part
+    // (the shoot above a crown): the first path, where it runs on beyond the
+    // final path's top, gives it back.
+    if (raised > 0)
+    {
+      // Where the first path passes the final top (within the top's radius),
+      // its part before that point, joined to the top through the first
+      // threshold's thick part.
+      size_t k = 0;
+      for (size_t i = 1; i < first.size(); ++i)
+        if (distance(s.points[first[i]], s.points[path.front()]) < distance(s.points[first[k]], s.points[path.front()]))
+          k = i;
+      if (k > 0 && distance(s.points[first[k]], s.points[path.front()]) <= s.radius[path.front()] &&
+        distance(s.points[first.front()], centroid) > distance(s.points[path.front()], centroid))
+      {
+        std::vector<int32_t> previous;
+        const std::vector<double> d = g.distancesFrom({ first[k] }, thickAt(p.lowerFraction * r.maxRadius), &previous);
+        if (std::isfinite(d[path.front()]))
+        {
+          std::vector<int32_t> joined(first.begin(), first.begin() + static_cast<std::ptrdiff_t>(k));
+          std::vector<int32_t> bridge;
+          for (int32_t q = path.front(); q >= 0; q = previous[q])
+            bridge.push_back(q);
+          joined.insert(joined.end(), bridge.rbegin(), bridge.rend() - 1);
+          joined.insert(joined.end(), path.begin(), path.end());
+          path = std::move(joined);
+        }
+      }
+    }
     if (!(polylineLength(s, path) >= 2 * r.maxRadius))
     {
       if (paths.empty())
@@ -196,9 +232,6 @@ StemResult detectStems(const RootSkeleton& s, const PointGraph& g, const std::ve
           "taproot mode");
       continue; // a thick blob beside the stems found already: no tiller
     }
-    // Top first: the end farther from the centroid of the skeleton.
-    if (distance(s.points[path.back()], centroid) > distance(s.points[path.front()], centroid))
-      std::reverse(path.begin(), path.end());
     paths.push_back(std::move(path));
     if (!p.multipleTillers)
       break;

@@ -47,12 +47,15 @@ struct StemResult
 /// upperFraction x R_max thick; the one of the thickest point unless
 /// multipleTillers) the stem path is the longest geodesic: the shortest path
 /// between the ends of a double sweep, a non-branching sequence of skeleton
-/// edges. t starts at lowerFraction x R_max; where the path's log radius is
-/// better told as a thick middle between thin ends (a change point, each
-/// thin end at least two stem radii long and the middle at least 1.5 times
-/// thicker) the path has run on into roots, and t rises just above them
-/// (1.05 x the 90th percentile of their radii) until it does not. The path
-/// found last ends where its profile drops. Throws std::invalid_argument when
+/// edges, oriented from its free end (farther from the skeleton's centroid)
+/// to the roots. t starts at lowerFraction x R_max; where the path's log
+/// radius is better told as a thick middle with a thin end towards the roots
+/// (a change point; the thin end at least two stem radii long, the middle at
+/// least 1.5 times thicker) the path has run on into roots, and t rises just
+/// above them (1.05 x the 90th percentile of their radii) until it does not.
+/// The path found last ends where its profile drops; where a raised t cut
+/// off a thinner free end (the shoot above a crown), the first path's part
+/// beyond the top is kept. Throws std::invalid_argument when
 /// no thick part stands out (over 90 % of the skeleton's length at least t
 /// thick) or it is not elongated (a stem path shorter than 2 R_max), naming
 /// taproot mode as the way out.
@@ -65,12 +68,13 @@ StemResult detectStems(const RootSkeleton& s, const PointGraph& g, const std::ve
 StemResult stemsFromPaths(const RootSkeleton& s, const PointGraph& g, const std::vector<uint8_t>& allowed,
   std::vector<std::vector<int32_t>> paths, const StemParameters& p);
 
-/// Where a path's radius profile drops (for the stem: where it has run on
-/// into thinner roots): the middle [begin, end] of the best split of the
-/// path's log radius into a thick middle and thin ends. `drop` when the thin
-/// ends are at least twice the middle's median radius long together and the
-/// middle is at least 1.5 times thicker; an end shorter than that is kept
-/// (a stem's own taper at its cut end).
+/// Where a path's radius profile drops towards its back (for the stem,
+/// oriented top first: where it has run on into thinner roots): the best
+/// split of the path's log radius into a thick middle and thin ends, of
+/// which only the back is judged (a free end may narrow: the shoot above a
+/// crown). `drop` when the back end is at least twice the middle's median
+/// radius long and the middle at least 1.5 times thicker than it; then the
+/// stem is [begin = 0, end].
 struct RadiusChangePoint
 {
   size_t begin = 0, end = 0;
