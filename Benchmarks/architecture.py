@@ -23,7 +23,7 @@ def run(command):
         sys.exit("failed: %s\n%s" % (" ".join(command), p.stderr))
 
 
-def hierarchy(cli, skeleton, out, runs):
+def hierarchy(cli, skeleton, out, runs, extra=()):
     outputs = ["--out", os.path.join(out, "tree.vtp"), "--traits", os.path.join(out, "traits.csv"),
                "--roots", os.path.join(out, "roots.csv"), "--rsml", os.path.join(out, "roots.rsml")]
     times, peaks, stdout = [], [], ""
@@ -37,7 +37,8 @@ def hierarchy(cli, skeleton, out, runs):
             "dt = time.perf_counter() - t\n"
             "sys.stdout.write('%f %f\\n' % (dt, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024))\n"
             "sys.stdout.write(p.stdout)\n"
-            "sys.exit(p.returncode)\n"), cli, "hierarchy", skeleton, *outputs, "--format", "json", "--no-progress"],
+            "sys.exit(p.returncode)\n"), cli, "hierarchy", skeleton, *outputs, "--format", "json", "--no-progress",
+            *extra],
             capture_output=True, text=True)
         if probe.returncode != 0:
             sys.exit("failed on %s:\n%s" % (skeleton, probe.stderr))
@@ -91,13 +92,17 @@ def main():
             print("architecture.py: %s not found; skipping the CT crown" % ct, file=sys.stderr)
         ply = os.path.join(args.data, "toporoot-output", "591-4-topo-with-plane.ply")
         if os.path.exists(ply):
-            seconds, peak, per_level = hierarchy(cli, ply, tmp, args.runs)
-            share, original_nodal = agreement(args.build, os.path.join(tmp, "tree.vtp"), ply)
-            print(json.dumps({"name": "architecture", "input": "591-4 skeleton of the original TopoRoot",
-                              "seconds": round(seconds, 3), "peak_rss_mib": round(peak, 1),
-                              "roots_per_level": per_level, "level_agreement_percent": round(share, 1),
-                              "nodal_roots_ours": per_level.get("level 1"),
-                              "nodal_roots_original": original_nodal}))
+            # The thesis' labelling (--continuation reach, with its stem) as the
+            # original tool has it, and ours (the defaults).
+            for label, extra in (("thesis' labelling (--continuation reach)", ["--continuation", "reach"]),
+                                 ("default labelling", [])):
+                seconds, peak, per_level = hierarchy(cli, ply, tmp, args.runs, extra)
+                share, original_nodal = agreement(args.build, os.path.join(tmp, "tree.vtp"), ply)
+                print(json.dumps({"name": "architecture", "input": "591-4 skeleton of the original TopoRoot",
+                                  "labelling": label, "seconds": round(seconds, 3), "peak_rss_mib": round(peak, 1),
+                                  "roots_per_level": per_level, "level_agreement_percent": round(share, 1),
+                                  "nodal_roots_ours": per_level.get("level 1"),
+                                  "nodal_roots_original": original_nodal}))
         else:
             print("architecture.py: %s not found; skipping 591-4" % ply, file=sys.stderr)
 

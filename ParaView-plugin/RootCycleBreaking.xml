@@ -39,6 +39,13 @@
         <BooleanDomain name="bool"/>
         <Documentation>A stem in every thick part (several tillers, e.g. sorghum).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="StemEnd" command="SetStemEnd" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Profile"/>
+          <Entry value="1" text="Threshold (thesis)"/>
+        </EnumerationDomain>
+        <Documentation>Where the stem ends: where its radius profile drops (the path having run on into thinner roots), or the whole longest path through points at least StemLowerFraction of the thickest (the thesis' stem, as the original tool does).</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="Taproot" command="SetTaproot" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool"/>
         <Documentation>A taproot system (dicots): the primary root instead of a stem.</Documentation>

@@ -38,6 +38,9 @@ void addHierarchyOptions(CommandLine& cl)
   cl.addOption("growth", "x,y,z", "direction of growth (default: along the stem, from its free end)");
   cl.addOption("continuation", "geometry|reach",
     "which child continues a root: straightest and most alike in thickness, or the thesis' deepest", "geometry");
+  cl.addOption("stem-end", "profile|threshold",
+    "stem: end where its radius drops, or run through all points above --stem-lower (the thesis'; "
+    "the default with --continuation reach)");
 }
 
 HierarchyOptions hierarchyOptions(const CommandLine& cl)
@@ -59,6 +62,10 @@ HierarchyOptions hierarchyOptions(const CommandLine& cl)
   if (continuation != "geometry" && continuation != "reach")
     throw UsageError("--continuation must be geometry or reach.");
   o.reach = continuation == "reach";
+  const std::string stemEnd = cl.has("stem-end") ? cl.text("stem-end") : (o.reach ? "threshold" : "profile");
+  if (stemEnd != "profile" && stemEnd != "threshold")
+    throw UsageError("--stem-end must be profile or threshold.");
+  o.thresholdStem = stemEnd == "threshold";
   if (cl.has("growth"))
   {
     double* g = o.growth;
@@ -128,6 +135,7 @@ void configureAnalysis(const CommandLine& cl, vtkRootAnalysis* a)
   a->SetMultipleTillers(h.tillers);
   a->SetGrowthDirection(h.growth);
   a->SetContinuation(h.reach ? 1 : 0);
+  a->SetStemEnd(h.thresholdStem ? 1 : 0);
 }
 
 } // namespace toporootcli

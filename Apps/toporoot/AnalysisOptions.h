@@ -15,7 +15,8 @@ struct HierarchyOptions
 {
   double lambda = 1, stemLower = 0.2, stemUpper = 0.9, stemRegion = 1.6;
   bool tillers = false, taproot = false;
-  bool reach = false; // --continuation reach: the thesis' rule
+  bool reach = false;          // --continuation reach: the thesis' rule
+  bool thresholdStem = false;  // --stem-end threshold (the default with --continuation reach)
   double growth[3] = { 0, 0, 0 }; // all zero: from the stem
 };
 /// The parsed hierarchy options, checked (UsageError with one sentence).

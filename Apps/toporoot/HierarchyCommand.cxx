@@ -108,6 +108,7 @@ int runHierarchy(const Arguments& args)
     breaking->SetStemRegionFactor(options.stemRegion);
     breaking->SetMultipleTillers(options.tillers);
     breaking->SetTaproot(options.taproot);
+    breaking->SetStemEnd(options.thresholdStem ? vtkRootCycleBreaking::Threshold : vtkRootCycleBreaking::Profile);
     const double aspect = cl.number("min-aspect");
     if (!(aspect >= 0))
       throw UsageError("--min-aspect must not be negative.");
@@ -119,6 +120,7 @@ int runHierarchy(const Arguments& args)
     hierarchy->SetMultipleTillers(options.tillers);
     hierarchy->SetTaproot(options.taproot);
     hierarchy->SetContinuation(options.reach ? vtkRootHierarchy::Reach : vtkRootHierarchy::Geometry);
+    hierarchy->SetStemEnd(options.thresholdStem ? vtkRootHierarchy::Threshold : vtkRootHierarchy::Profile);
     hierarchy->SetGrowthDirection(options.growth);
     tree = hierarchy;
   }

@@ -189,6 +189,7 @@ void vtkRootAnalysis::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Taproot: " << this->Taproot << "\n";
   os << indent << "MultipleTillers: " << this->MultipleTillers << "\n";
   os << indent << "Continuation: " << this->Continuation << "\n";
+  os << indent << "StemEnd: " << this->StemEnd << "\n";
   os << indent << "GrowthDirection: " << this->GrowthDirection[0] << " " << this->GrowthDirection[1] << " "
      << this->GrowthDirection[2] << "\n";
 }
@@ -426,6 +427,7 @@ int vtkRootAnalysis::RequestData(
   breaking->SetStemRegionFactor(this->StemRegionFactor);
   breaking->SetMultipleTillers(this->MultipleTillers);
   breaking->SetTaproot(this->Taproot);
+  breaking->SetStemEnd(this->StemEnd);
   breaking->SetMinimumAspectRatio(this->MinimumAspectRatio);
   if (!runner.run(breaking, 0.85, 0.9))
     return fail("cycle breaking");
@@ -439,6 +441,7 @@ int vtkRootAnalysis::RequestData(
   hierarchy->SetTaproot(this->Taproot);
   hierarchy->SetMultipleTillers(this->MultipleTillers);
   hierarchy->SetContinuation(this->Continuation);
+  hierarchy->SetStemEnd(this->StemEnd);
   hierarchy->SetGrowthDirection(this->GrowthDirection);
   if (!runner.run(hierarchy, 0.9, 0.95))
     return fail("hierarchy");

@@ -136,6 +136,10 @@ public:
   /// (0, default) or vtkRootHierarchy::Reach (1, the thesis' rule).
   vtkSetClampMacro(Continuation, int, 0, 1);
   vtkGetMacro(Continuation, int);
+  /// Where the stem ends: vtkRootHierarchy::Profile (0, default) or
+  /// vtkRootHierarchy::Threshold (1, the thesis' stem).
+  vtkSetClampMacro(StemEnd, int, 0, 1);
+  vtkGetMacro(StemEnd, int);
   ///@}
 
   vtkImageData* GetSegmentation();
@@ -180,6 +184,7 @@ protected:
   bool Taproot = false;
   bool MultipleTillers = false;
   int Continuation = 0;
+  int StemEnd = 0;
   double GrowthDirection[3] = { 0, 0, 0 };
 
 private:

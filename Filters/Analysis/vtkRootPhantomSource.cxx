@@ -226,6 +226,10 @@ int vtkRootPhantomSource::RequestData(
   rp.band = this->Band;
   rp.noise = this->Noise;
   rp.seed = static_cast<uint64_t>(this->Seed);
+  // A generated stem (or taproot) is cut at its top, as an excavated plant
+  // is; its truth starts there.
+  if (this->RSMLFileName.empty())
+    rp.flatStarts = { 0 };
   std::vector<float> values;
   try
   {

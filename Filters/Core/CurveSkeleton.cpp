@@ -304,7 +304,6 @@ Skeleton computeCurveSkeleton(std::vector<uint8_t>&& shape, const GridDims& d,
   // sees how far each branch really reaches.
   s.tipsExtended = skeleton::extendTips(g, distance2, d, spacing, origin);
   prune(g, p, (spacing[0] + spacing[1] + spacing[2]) / 3.0, s.prunedBranches);
-  s.capsTrimmed = skeleton::trimCaps(g, (spacing[0] + spacing[1] + spacing[2]) / 3.0);
 
   // Export: node points first (as they are used), then interiors.
   std::vector<int32_t> pointOfNode(g.nodes.size(), -1);

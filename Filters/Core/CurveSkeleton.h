@@ -82,7 +82,6 @@ struct Skeleton
   int64_t junctions = 0, ends = 0, components = 0, cycles = 0;
   int64_t skeletonVoxels = 0, prunedBranches = 0;
   int64_t tipsExtended = 0; // ends brought out to where the shape ends (SkeletonTips.h)
-  int64_t capsTrimmed = 0;  // thick ends taken back out of their caps (SkeletonTips.h)
   double totalLength = 0;
 };
 

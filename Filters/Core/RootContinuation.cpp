@@ -118,6 +118,8 @@ public:
   // thicker is no evidence against it (junctions inflate radii), and at the
   // voxel scale radii come in steps (1, 1.41, 1.73 voxels) that are not a
   // change of the root.
+  double spacing() const { return this->Spacing; }
+
   double thinning(const Stretch& in, const Stretch& out) const
   {
     const double pad = 0.5 * this->Spacing;
@@ -154,8 +156,9 @@ private:
 std::vector<int> chooseContinuations(
   const RootSkeleton& s, const std::vector<TreeBranch>& branches, const ContinuationParameters& p)
 {
-  if (!(p.radiusWeight >= 0) || !std::isfinite(p.radiusWeight) || !(p.tieTolerance >= 0))
-    throw std::invalid_argument("the continuation's radius weight and tie tolerance must be numbers >= 0");
+  if (!(p.radiusWeight >= 0) || !std::isfinite(p.radiusWeight) || !(p.tieTolerance >= 0) ||
+    !(p.reachWeight >= 0) || !std::isfinite(p.reachWeight))
+    throw std::invalid_argument("the continuation's radius and reach weights and tie tolerance must be numbers >= 0");
   const int count = static_cast<int>(branches.size());
   // Bottom-up: depth (junctions below, the thesis' d(b)) and reach along the
   // deepest chain (l(b)), and the farthest reach below each branch.
@@ -196,11 +199,23 @@ std::vector<int> chooseContinuations(
     }
     const Stretch in = meter.arriving(k);
     const std::vector<std::vector<int>> outlets = meter.outlets(k);
-    std::vector<double> cost;
+    // How far each outlet reaches (its chain, then the longest way below it).
+    std::vector<double> reachOf;
     for (const auto& path : outlets)
     {
-      const Stretch out = meter.leaving(path);
-      cost.push_back(1 - dot(in.direction, out.direction) + p.radiusWeight * meter.thinning(in, out));
+      double l = farthest[path.back()];
+      for (size_t i = 0; i + 1 < path.size(); ++i)
+        l += branches[path[i]].length;
+      reachOf.push_back(l);
+    }
+    const double longest = *std::max_element(reachOf.begin(), reachOf.end());
+    const double pad = 4 * meter.spacing();
+    std::vector<double> cost;
+    for (size_t i = 0; i < outlets.size(); ++i)
+    {
+      const Stretch out = meter.leaving(outlets[i]);
+      cost.push_back(1 - dot(in.direction, out.direction) + p.radiusWeight * meter.thinning(in, out) +
+        p.reachWeight * std::log((longest + pad) / (reachOf[i] + pad)));
     }
     const double least = *std::min_element(cost.begin(), cost.end());
     size_t chosen = outlets.size();

@@ -44,6 +44,15 @@ struct ContinuationParameters
   /// straight on, 1 at a right angle, 2 doubling back). 1: halving the
   /// radius weighs like turning 72 degrees.
   double radiusWeight = 1.0;
+  /// Weight of how much less far a child reaches than the farthest-reaching
+  /// one, ln((l_max + 4 s) / (l + 4 s)) for reaches l along the longest way
+  /// below each (s the point spacing): the thesis' preference for long roots
+  /// high in the hierarchy, as a soft term. It keeps a root that wiggles on
+  /// course where a short side branch happens to run straighter, while a
+  /// lateral that reaches beyond its parent's tip still turns and thins too
+  /// much to win (a lateral three times as long as what is left of the parent
+  /// weighs 0.3 ln 3 = 0.33 against a turn of 60-90 degrees and the thinning).
+  double reachWeight = 0.3;
   /// Children whose costs differ by less than this are tied; ties go to the
   /// one reaching farthest (the longest path below it), then the first.
   double tieTolerance = 0.02;
@@ -63,7 +72,8 @@ struct ContinuationParameters
 /// J's ball (radius r(J): inside it the skeleton measures the parent, not
 /// the child) and are 2 r(J) + 4 point spacings long; the direction is the
 /// chord of the stretch, the radius its median. The child of least cost
-/// 1 - cos(turn) + radiusWeight x thinning continues the root. A tree's
+/// 1 - cos(turn) + radiusWeight x thinning + reachWeight x reach deficit
+/// continues the root. A tree's
 /// junctions are independent, so the choice is also the one that minimises
 /// the sum of the costs over the whole tree: the global consistency the
 /// thesis (ch. 5) asks for, decided exactly.

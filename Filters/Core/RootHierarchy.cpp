@@ -52,6 +52,64 @@ int32_t taprootTop(const RootSkeleton& s, const PointGraph& g)
   }
   return top < 0 ? thickest : top;
 }
+// Roots without laterals that reach less than twice their radius plus two
+// point spacings beyond their base are no roots: stubs where the stem
+// region's edge cuts through the skeleton of a junction (a nodal root's
+// base widens into the stem), which would count as nodal roots of a
+// millimetre (and of zero length once measured from the parent's surface).
+// Their points go to their parent.
+void dropStubs(const RootSkeleton& s, HierarchyResult& r)
+{
+  const double spacing = medianEdgeLength(s);
+  std::vector<uint8_t> keep(r.roots.size(), 1);
+  for (bool changed = true; changed;)
+  {
+    changed = false;
+    std::vector<int> children(r.roots.size(), 0);
+    for (size_t k = 0; k < r.roots.size(); ++k)
+      if (keep[k] && r.roots[k].parent >= 0)
+        ++children[static_cast<size_t>(r.roots[k].parent)];
+    for (size_t k = static_cast<size_t>(r.stems); k < r.roots.size(); ++k)
+    {
+      HierarchyRoot& root = r.roots[k];
+      if (!keep[k] || children[k] > 0 || root.parent < 0 || root.points.size() < 2)
+        continue;
+      std::vector<double> radii;
+      for (size_t i = 1; i < root.points.size(); ++i)
+        radii.push_back(s.radius[root.points[i]]);
+      if (polylineLength(s, root.points) >= 2 * medianOf(radii) + 2 * spacing)
+        continue;
+      keep[k] = 0;
+      changed = true;
+      const HierarchyRoot& parent = r.roots[static_cast<size_t>(root.parent)];
+      for (size_t i = 1; i < root.points.size(); ++i)
+      {
+        r.level[root.points[i]] = parent.level;
+        r.rootId[root.points[i]] = parent.id;
+      }
+    }
+  }
+  std::vector<int32_t> newIndex(r.roots.size(), -1);
+  std::vector<HierarchyRoot> kept;
+  for (size_t k = 0; k < r.roots.size(); ++k)
+    if (keep[k])
+    {
+      newIndex[k] = static_cast<int32_t>(kept.size());
+      kept.push_back(std::move(r.roots[k]));
+    }
+  for (HierarchyRoot& root : kept)
+  {
+    root.id = newIndex[static_cast<size_t>(root.id)];
+    root.parent = root.parent >= 0 ? newIndex[static_cast<size_t>(root.parent)] : -1;
+  }
+  for (int32_t& id : r.rootId)
+    if (id >= 0)
+      id = newIndex[static_cast<size_t>(id)];
+  r.roots = std::move(kept);
+  r.levels = 0;
+  for (const HierarchyRoot& root : r.roots)
+    r.levels = std::max(r.levels, root.level);
+}
 } // namespace
 
 // The direction of a stem path, from its free end towards the root mass:
@@ -244,6 +302,7 @@ HierarchyResult computeHierarchy(const RootSkeleton& s, const HierarchyParameter
     r.level[top] = 1;
     r.rootId[top] = r.roots.empty() ? -1 : 0;
   }
+  dropStubs(s, r);
 
   // Growth direction: given, or along the stem (the primary root) from its
   // free end (its top) towards the roots.

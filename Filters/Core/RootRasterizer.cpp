@@ -65,11 +65,22 @@ std::vector<float> rasterizeSignedDistance(
   {
     Point3 a, b;
     double ra, rb;
+    // A cut: the tube ends at the plane through `cut` across `normal` (unit,
+    // pointing into the tube), so the value is at most (x - cut) . normal.
+    bool clipped = false;
+    Point3 cut, normal;
   };
   std::vector<Segment> segments;
-  for (const auto& line : s.polylines)
+  for (size_t l = 0; l < s.polylines.size(); ++l)
+  {
+    const auto& line = s.polylines[l];
+    const bool flat =
+      line.size() >= 2 && std::find(p.flatStarts.begin(), p.flatStarts.end(), static_cast<int>(l)) != p.flatStarts.end();
+    const Point3 normal = flat ? unit(subtract(s.points[line[1]], s.points[line[0]])) : Point3{ 0, 0, 0 };
     for (size_t k = 1; k < line.size(); ++k)
-      segments.push_back({ s.points[line[k - 1]], s.points[line[k]], s.radius[line[k - 1]], s.radius[line[k]] });
+      segments.push_back({ s.points[line[k - 1]], s.points[line[k]], s.radius[line[k - 1]], s.radius[line[k]], flat,
+        s.points[line[0]], normal });
+  }
 
   const double h = g.spacing;
   auto voxelRange = [&](double lo, double hi, int axis, int64_t& first, int64_t& last) {
@@ -111,7 +122,10 @@ std::vector<float> rasterizeSignedDistance(
                 double u = l2 > 0 ? (v[0] * ab[0] + v[1] * ab[1] + v[2] * ab[2]) / l2 : 0;
                 u = std::clamp(u, 0.0, 1.0);
                 const double cx = v[0] - u * ab[0], cy = v[1] - u * ab[1], cz = v[2] - u * ab[2];
-                const double value = sg.ra + u * (sg.rb - sg.ra) - std::sqrt(cx * cx + cy * cy + cz * cz);
+                double value = sg.ra + u * (sg.rb - sg.ra) - std::sqrt(cx * cx + cy * cy + cz * cz);
+                if (sg.clipped)
+                  value = std::min(value, (g.origin[0] + x * h - sg.cut[0]) * sg.normal[0] +
+                      (g.origin[1] + y * h - sg.cut[1]) * sg.normal[1] + (g.origin[2] + z * h - sg.cut[2]) * sg.normal[2]);
                 float& out = image[static_cast<size_t>(d.index(x, y, z))];
                 if (value > out)
                   out = static_cast<float>(value);

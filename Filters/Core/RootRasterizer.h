@@ -37,6 +37,11 @@ struct RasterParameters
   /// thesis' perturbation e, 0 to 0.08 cm).
   double noise = 0;
   uint64_t seed = 1;
+  /// Polylines whose first point is a straight cut across the tube (an
+  /// excavated crown's stem, a taproot's top) instead of a rounded end: the
+  /// tube ends at the plane through that point across the polyline's first
+  /// direction (for a straight root; the plane clips the whole polyline).
+  std::vector<int> flatStarts;
 };
 
 /// Signed distance to the union of the tubes along `s.polylines` (each

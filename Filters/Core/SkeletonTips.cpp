@@ -30,22 +30,26 @@ int64_t extendTips(SkeletonGraph& g, const MaskedValues& shape, const GridDims& 
     if (!b.alive || b.a == b.b)
       continue;
     const bool atA = b.a == static_cast<int>(n);
-    // The branch's direction at the end: its chord over the last 3 voxels.
+    // The branch's direction at the end: its chord over the last 3 voxels,
+    // or over a radius for a thick root.
     const Vec& tip = end.sample.position;
-    Vec inner = g.nodes[atA ? b.b : b.a].sample.position;
     double r = end.sample.radius; // the root's radius there: the largest over the same samples
-    for (size_t k = 0; k < b.interior.size(); ++k)
+    Vec inner = tip;
+    for (double window = 3 * h;;)
     {
-      const Sample& sample = b.interior[atA ? k : b.interior.size() - 1 - k];
-      inner = sample.position;
-      r = std::max(r, static_cast<double>(sample.radius));
-      if (std::sqrt(dotOf(minus(tip, inner), minus(tip, inner))) >= 3 * h)
+      inner = g.nodes[atA ? b.b : b.a].sample.position;
+      for (size_t k = 0; k < b.interior.size(); ++k)
+      {
+        const Sample& sample = b.interior[atA ? k : b.interior.size() - 1 - k];
+        inner = sample.position;
+        r = std::max(r, static_cast<double>(sample.radius));
+        if (std::sqrt(dotOf(minus(tip, inner), minus(tip, inner))) >= window)
+          break;
+      }
+      if (window >= r)
         break;
+      window = r;
     }
-    // Only thin roots lose their tips; a thick one's end (the stem's cut
-    // top) sits about a radius inside its cap already.
-    if (r > 2.5 * h)
-      continue;
     Vec dir = minus(tip, inner);
     const double norm = std::sqrt(dotOf(dir, dir));
     if (!(norm >= 1.5 * h))
@@ -53,13 +57,15 @@ int64_t extendTips(SkeletonGraph& g, const MaskedValues& shape, const GridDims& 
     for (double& c : dir)
       c /= norm;
 
-    const double tube = std::max(1.5 * r, r + h), ahead = 40 * h;
+    const double tube = std::max(1.5 * r, r + h), ahead = std::max(40 * h, 2 * r);
+    const double deepest2 = (1.2 * r + h) * (1.2 * r + h);
     int64_t start[3];
     for (int a = 0; a < 3; ++a)
       start[a] = std::llround((tip[a] - origin[a]) / spacing[a]);
     if (!d.contains(start[0], start[1], start[2]) || !shape.contains(d.index(start[0], start[1], start[2])))
       continue;
     double farthest = 0;
+    std::vector<std::pair<double, double>> reached; // (ahead, across) of each voxel
     std::vector<int64_t> open{ d.index(start[0], start[1], start[2]) };
     std::unordered_set<int64_t> seen(open.begin(), open.end());
     while (!open.empty())
@@ -75,14 +81,33 @@ int64_t extendTips(SkeletonGraph& g, const MaskedValues& shape, const GridDims& 
         const Vec rel = minus(x, tip);
         const double t = dotOf(rel, dir);
         const double across2 = dotOf(rel, rel) - t * t;
-        if (t < -h || t > ahead || across2 > tube * tube)
+        // Only through the root's own tube: a voxel deeper inside the shape
+        // than the root is thick belongs to something thicker (a spur
+        // pointing into the stem would run on through it).
+        if (t < -h || t > ahead || across2 > tube * tube || shape[j] > deepest2)
           return;
         seen.insert(j);
         open.push_back(j);
         farthest = std::max(farthest, t);
+        reached.emplace_back(t, std::sqrt(std::max(0.0, across2)));
       });
     }
-    const double extension = farthest - r;
+    // Where the centreline ends: a radius inside a rounded end; at a cut
+    // end (a flat face, where the symmetric thinning stops a radius short,
+    // as a medial axis does) on the face. The shape's width 1.5 voxels below
+    // the farthest point tells them apart: a hemisphere is sqrt(3 r h) wide
+    // there, a cut as wide as the root.
+    double flat = 0;
+    if (r > 2.5 * h)
+    {
+      double width = 0;
+      for (const auto& [t, across] : reached)
+        if (t >= farthest - 1.5 * h)
+          width = std::max(width, across);
+      const double hemisphere = std::sqrt(3 * r * h);
+      flat = std::clamp((width - hemisphere) / (r - hemisphere), 0.0, 1.0);
+    }
+    const double extension = farthest - (1 - flat) * r;
     if (!(extension >= h))
       continue;
     // The old end becomes a sample; new samples every voxel out to the new end.
@@ -98,53 +123,6 @@ int64_t extendTips(SkeletonGraph& g, const MaskedValues& shape, const GridDims& 
     else
       b.interior.insert(b.interior.end(), added.begin(), added.end());
     end.sample.position = newTip;
-    ++moved;
-  }
-  return moved;
-}
-
-int64_t trimCaps(SkeletonGraph& g, double h)
-{
-  int64_t moved = 0;
-  for (size_t n = 0; n < g.nodes.size(); ++n)
-  {
-    Node& end = g.nodes[n];
-    if (!end.alive || end.junction || g.degree(static_cast<int>(n)) != 1)
-      continue;
-    Branch& b = g.branches[end.branches.front()];
-    if (!b.alive || b.a == b.b || b.interior.empty())
-      continue;
-    const bool atA = b.a == static_cast<int>(n);
-    // Samples from the end inwards: the end, then the interior.
-    std::vector<const Sample*> line{ &end.sample };
-    for (size_t k = 0; k < b.interior.size(); ++k)
-      line.push_back(&b.interior[atA ? k : b.interior.size() - 1 - k]);
-    auto contains = [&](const Sample& p, const Sample& q) {
-      const Vec d = minus(q.position, p.position);
-      return std::sqrt(dotOf(d, d)) + q.radius <= p.radius + std::max(2 * h, 0.15 * p.radius);
-    };
-    size_t cut = 0; // line[cut] becomes the end
-    for (size_t i = 1; i < line.size(); ++i)
-    {
-      const Sample& p = *line[i];
-      if (p.radius < 3 * h)
-        continue; // a thin root's cap is a voxel
-      if (std::sqrt(dotOf(minus(p.position, end.sample.position), minus(p.position, end.sample.position))) >
-        2 * p.radius + h)
-        break; // beyond any cap of this thickness
-      bool holds = true;
-      for (size_t j = 0; j < i && holds; ++j)
-        holds = contains(p, *line[j]);
-      if (holds)
-        cut = i;
-    }
-    if (cut == 0)
-      continue;
-    end.sample = *line[cut];
-    if (atA)
-      b.interior.erase(b.interior.begin(), b.interior.begin() + static_cast<std::ptrdiff_t>(cut));
-    else
-      b.interior.erase(b.interior.end() - static_cast<std::ptrdiff_t>(cut), b.interior.end());
     ++moved;
   }
   return moved;

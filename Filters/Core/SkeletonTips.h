@@ -17,27 +17,24 @@ namespace skeleton
 /// tip voxel goes its neighbour along the axis is the next tip (measured on
 /// a maize phantom: nodal root tips 0.3-0.8 cm short at 0.04 cm voxels, 8
 /// to 20 voxels, which also made short laterals look like spurs to the
-/// pruning). Each end node of a root at most 2.5 voxels thick (r: the
-/// largest radius over its last 3 voxels) is moved out along its branch's
-/// direction (its chord over those voxels) to where the shape ends: the
-/// farthest shape voxel reached from the end voxel through shape voxels
-/// within a cylinder of radius max(1.5 r, r + h) around that line, at most
-/// 40 voxels ahead, less r (a tube's centreline ends a radius inside its
-/// rounded tip). Ends reaching out less than a voxel stay. The end's
+/// pruning). Each end node is moved out along its branch's direction (its
+/// chord over the last 3 voxels, or over a radius r for a root thicker than
+/// 2.5 voxels; r the largest radius there) to where the shape ends: the
+/// farthest shape voxel reached from the end voxel through shape voxels no
+/// deeper than 1.2 r + h (the root's own tube, not a thicker root it points
+/// into) within a cylinder of radius max(1.5 r, r + h) around that line, at most
+/// max(40 voxels, 2 r) ahead, less r (a tube's centreline ends a radius
+/// inside its rounded tip). A thick root's end may be a cut (the stem of an
+/// excavated crown): there the symmetric thinning stops a radius short of
+/// the face, as a medial axis does, and the end goes to the face; the
+/// shape's width 1.5 voxels below its farthest point tells a cut (as wide
+/// as the root) from a rounded end (sqrt(3 r h)), in proportion. Ends
+/// reaching out less than a voxel stay. The end's
 /// old position becomes a sample of the branch, with samples every voxel
 /// out to the new one (radius r). `shape` holds the shape's voxels (the
 /// distance map built on it). Returns the number of ends moved.
 int64_t extendTips(SkeletonGraph& g, const MaskedValues& shape, const GridDims& dims, const double spacing[3],
   const double origin[3]);
-
-/// A thick root's free end (the stem's cut top, a rounded end) makes the
-/// skeleton run on into its cap, often curling: samples whose balls lie
-/// inside the ball of a sample p before them, |q - p| + r(q) <= r(p) +
-/// max(2h, 0.15 r(p)) (a rough surface and voxel-centre distances run
-/// over), add length no centreline has (a tube's centreline ends where its
-/// cap begins). Each end node goes back to the innermost such p at least 3
-/// voxels thick (a thin root's cap is a voxel). Returns the ends moved.
-int64_t trimCaps(SkeletonGraph& g, double voxelSize);
 
 } // namespace skeleton
 } // namespace toporoot

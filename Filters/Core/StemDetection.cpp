@@ -160,7 +160,7 @@ StemResult detectStems(const RootSkeleton& s, const PointGraph& g, const std::ve
     std::vector<uint8_t> thick = thickAt(t);
     std::vector<int32_t> path = topFirst(longestPath(seed, thick, nullptr));
     const std::vector<int32_t> first = path;
-    for (; raised < 8; ++raised)
+    for (; raised < 8 && p.profileEnd; ++raised)
     {
       const RadiusChangePoint cp = radiusChangePoint(s, path);
       const double next = 1.05 * cp.outerHigh;
@@ -192,7 +192,7 @@ StemResult detectStems(const RootSkeleton& s, const PointGraph& g, const std::ve
       r.raised = raised;
     }
     const RadiusChangePoint cp = radiusChangePoint(s, path);
-    if (cp.drop)
+    if (cp.drop && p.profileEnd)
       path.resize(cp.end + 1);
     // A raised threshold loses a free end thinner than the stem's thick part
     // (the shoot above a crown): the first path, where it runs on beyond the

@@ -21,6 +21,11 @@ struct StemParameters
   /// the stem ends where its radius profile drops (detectStems).
   double lowerFraction = 0.2;
   double upperFraction = 0.9;
+  /// End the stem where its radius profile drops (the default), or keep the
+  /// whole longest path through points at least lowerFraction x R_max thick
+  /// (the thesis' [14], as the original tool does: it runs on into nodal
+  /// roots of more than that radius).
+  bool profileEnd = true;
   /// Stem region: skeleton points within regionFactor x r(q) of a point q of
   /// the stem path (thesis: 1.6, chosen so that every nodal root's junction
   /// falls inside), and connected to the path through such points.

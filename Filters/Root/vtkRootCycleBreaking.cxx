@@ -26,6 +26,7 @@ void vtkRootCycleBreaking::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Lambda: " << this->Lambda << "\n";
   os << indent << "StemLowerFraction: " << this->StemLowerFraction << "\n";
   os << indent << "StemUpperFraction: " << this->StemUpperFraction << "\n";
+  os << indent << "StemEnd: " << (this->StemEnd == Threshold ? "Threshold" : "Profile") << "\n";
   os << indent << "StemRegionFactor: " << this->StemRegionFactor << "\n";
   os << indent << "MultipleTillers: " << this->MultipleTillers << "\n";
   os << indent << "Taproot: " << this->Taproot << "\n";
@@ -48,6 +49,7 @@ int vtkRootCycleBreaking::RequestData(
   p.lambda = this->Lambda;
   p.stem.lowerFraction = this->StemLowerFraction;
   p.stem.upperFraction = this->StemUpperFraction;
+  p.stem.profileEnd = this->StemEnd == Profile;
   p.stem.regionFactor = this->StemRegionFactor;
   p.stem.multipleTillers = this->MultipleTillers;
   p.taproot = this->Taproot;
@@ -125,6 +127,7 @@ int vtkRootCycleBreaking::RequestData(
   F::SetNumber(fd, "Lambda", this->Lambda);
   F::SetNumber(fd, "StemLowerFraction", this->StemLowerFraction);
   F::SetNumber(fd, "StemUpperFraction", this->StemUpperFraction);
+  F::SetString(fd, "StemEnd", this->StemEnd == Threshold ? "threshold" : "profile");
   F::SetNumber(fd, "StemRegionFactor", this->StemRegionFactor);
   F::SetNumber(fd, "MultipleTillers", this->MultipleTillers ? 1 : 0);
   F::SetNumber(fd, "StemThreshold", r.stem.threshold);

@@ -33,6 +33,7 @@ void vtkRootHierarchy::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "StemLowerFraction: " << this->StemLowerFraction << "\n";
   os << indent << "StemUpperFraction: " << this->StemUpperFraction << "\n";
+  os << indent << "StemEnd: " << (this->StemEnd == Threshold ? "Threshold" : "Profile") << "\n";
   os << indent << "StemRegionFactor: " << this->StemRegionFactor << "\n";
   os << indent << "MultipleTillers: " << this->MultipleTillers << "\n";
   os << indent << "Taproot: " << this->Taproot << "\n";
@@ -62,6 +63,7 @@ int vtkRootHierarchy::RequestData(
   toporoot::HierarchyParameters p;
   p.stem.lowerFraction = this->StemLowerFraction;
   p.stem.upperFraction = this->StemUpperFraction;
+  p.stem.profileEnd = this->StemEnd == Profile;
   p.stem.regionFactor = this->StemRegionFactor;
   p.stem.multipleTillers = this->MultipleTillers;
   p.taproot = this->Taproot;
@@ -118,6 +120,7 @@ int vtkRootHierarchy::RequestData(
   vtkFieldData* fd = output->GetFieldData();
   F::SetNumber(fd, "StemLowerFraction", this->StemLowerFraction);
   F::SetNumber(fd, "StemUpperFraction", this->StemUpperFraction);
+  F::SetString(fd, "StemEnd", this->StemEnd == Threshold ? "threshold" : "profile");
   F::SetNumber(fd, "StemRegionFactor", this->StemRegionFactor);
   F::SetNumber(fd, "MultipleTillers", this->MultipleTillers ? 1 : 0);
   F::SetNumber(fd, "Taproot", this->Taproot ? 1 : 0);

@@ -87,6 +87,20 @@ public:
   vtkGetVector3Macro(GrowthDirection, double);
   ///@}
 
+  ///@{
+  /// Where the stem ends: Profile (0, the default: where its radius profile
+  /// drops, the path having run on into thinner roots) or Threshold (1: the
+  /// whole longest path through points at least StemLowerFraction of the
+  /// thickest, the thesis' [14] as the original tool does).
+  enum StemEnds
+  {
+    Profile = 0,
+    Threshold = 1,
+  };
+  vtkSetClampMacro(StemEnd, int, Profile, Threshold);
+  vtkGetMacro(StemEnd, int);
+  ///@}
+
 protected:
   vtkRootHierarchy() = default;
   ~vtkRootHierarchy() override = default;
@@ -96,6 +110,7 @@ protected:
 
   double StemLowerFraction = 0.2;
   double StemUpperFraction = 0.9;
+  int StemEnd = Profile;
   double StemRegionFactor = 1.6;
   bool MultipleTillers = false;
   int Continuation = Geometry;

@@ -165,7 +165,6 @@ int vtkRootSkeleton::RequestData(
   F::SetNumber(fd, "TotalLength", s.totalLength);
   F::SetIntegers(fd, "PrunedBranches", { s.prunedBranches });
   F::SetIntegers(fd, "TipsExtended", { s.tipsExtended });
-  F::SetIntegers(fd, "CapsTrimmed", { s.capsTrimmed });
   F::SetIntegers(fd, "SkeletonVoxels", { s.skeletonVoxels });
   F::SetNumber(fd, "PruneRatio", this->PruneRatio);
   F::SetNumber(fd, "MinimumLength", this->MinimumLength);

@@ -305,9 +305,19 @@ class OriginalTopoRootTest(unittest.TestCase):
         self.assertIsNotNone(out.GetPointData().GetArray("StemPath"))
 
     def test_our_hierarchy_agrees_with_the_original(self):
+        # The thesis' labelling (the deepest child continues a root, the stem
+        # through every point above the threshold), as the original tool has it.
         _, reader = self.read()
-        _, h, errors = hierarchy_of(reader.GetOutput())
-        self.assertEqual(errors, [])
+        breaking = toporoot.vtkRootCycleBreaking()
+        breaking.SetInputData(reader.GetOutput())
+        breaking.SetStemEnd(toporoot.vtkRootCycleBreaking.Threshold)
+        h = toporoot.vtkRootHierarchy()
+        h.SetInputConnection(breaking.GetOutputPort())
+        h.SetContinuation(toporoot.vtkRootHierarchy.Reach)
+        h.SetStemEnd(toporoot.vtkRootHierarchy.Threshold)
+        catcher = ErrorCatcher(h)
+        h.Update()
+        self.assertEqual(catcher.messages, [])
         out = h.GetOutput()
         ours = out.GetPointData().GetArray("Level")
         theirs = reader.GetOutput().GetPointData().GetArray("OriginalLevel")
@@ -315,7 +325,7 @@ class OriginalTopoRootTest(unittest.TestCase):
         agree = sum(ours.GetValue(i) == max(theirs.GetValue(i) - 1, 0) for i in range(theirs.GetNumberOfTuples()))
         share = agree / theirs.GetNumberOfTuples()
         print("per-vertex level agreement with the original TopoRoot: %.1f %%" % (100 * share))
-        self.assertGreater(share, 0.85)  # measured 90.6 % (Benchmarks/architecture.py)
+        self.assertGreaterEqual(share, 0.90)  # measured 90.6 % (Benchmarks/architecture.py)
 
     def test_wrong_header(self):
         tmp = tempfile.mkdtemp()
