@@ -5,6 +5,7 @@
 #include "JsonObject.h"
 #include "Pipeline.h"
 #include "ResultTable.h"
+#include "ThresholdSweep.h"
 
 #include "ProcessMemory.h"
 #include "Version.h"
@@ -57,6 +58,10 @@ int runAnalyze(const Arguments& args)
   cl.addImageInput();
   cl.addOption("out", "DIR", "folder for the results (created if missing; its parent must exist)");
   addAnalysisOptions(cl);
+  cl.addOption("sweep", "from:to:step|auto",
+    "first analyse at every S of the range (auto: S-3 to S+3 for 8- and 16-bit scans), find where nodal roots and "
+    "length hold within 10 %, and use S there unless --S is given (sweep.csv, sweep.svg)");
+  cl.addFlag("sweep-margins", "with --sweep, also vary N and K around their values at the chosen S");
   cl.addSummaryOptions();
   if (cl.parseOrHelp(args))
     return 0;
@@ -76,6 +81,12 @@ int runAnalyze(const Arguments& args)
   auto path = [&](const char* name) { return (fs::path(dir) / name).string(); };
   for (const char* name : kAnalysisFiles)
     checkOutputPath(input, path(name), "out", fs::path(name).extension().string().c_str());
+  const bool sweep = cl.has("sweep");
+  if (sweep)
+    for (const char* name : { "sweep.csv", "sweep.svg" })
+      checkOutputPath(input, path(name), "out", fs::path(name).extension().string().c_str());
+  if (cl.has("sweep-margins") && !sweep)
+    throw UsageError("--sweep-margins goes with --sweep.");
 
   // Until this run's summary.json is written, the folder does not claim a
   // finished analysis (batch skips folders that have one).
@@ -91,6 +102,43 @@ int runAnalyze(const Arguments& args)
   vtkImageData* image = reader->GetOutput();
 
   analysis->SetInputConnection(reader->GetOutputPort());
+  SweepReport sweepReport;
+  std::vector<std::string> sweepWarnings;
+  if (sweep)
+  {
+    SweepRange range;
+    if (cl.text("sweep") == "auto")
+    {
+      vtkDataArray* scalars = image->GetPointData()->GetScalars();
+      if (!scalars || scalars->GetDataType() == VTK_FLOAT || scalars->GetDataType() == VTK_DOUBLE)
+        throw UsageError("--sweep auto is for 8- and 16-bit scans; give --sweep from:to:step for this "
+                         "floating-point image.");
+      double s0 = analysis->GetShapeThreshold();
+      if (!cl.has("S"))
+      {
+        runPipeline(analysis, progress); // the automatic S
+        s0 = fieldValue(analysis->GetSegmentation(), "ShapeThreshold");
+      }
+      range = { s0 - 3, s0 + 3, 1 };
+    }
+    else
+      range = parseSweepRange(cl.text("sweep"));
+    sweepReport = runThresholdSweep(analysis, range, cl.has("sweep-margins"), true);
+    if (!cl.has("S") && sweepReport.chosen)
+    {
+      analysis->AutomaticShapeThresholdOff();
+      analysis->SetShapeThreshold(sweepReport.chosenS);
+    }
+    const toporoot::Plateau& pl = sweepReport.plateau;
+    if (!pl.found)
+      sweepWarnings.push_back("the sweep found no plateau (no three thresholds in a row whose nodal root counts and "
+                              "total lengths agree within 10 %): the results depend on S, so read them with care "
+                              "(sweep.csv), or widen the sweep.");
+    else if (cl.has("S") && (cl.number("S") < sweepReport.rows[pl.first].s || cl.number("S") > sweepReport.rows[pl.last].s))
+      sweepWarnings.push_back("S = " + cl.text("S") + " lies outside the plateau of the sweep (S " +
+        numberText(sweepReport.rows[pl.first].s) + " to " + numberText(sweepReport.rows[pl.last].s) +
+        "), where the results change with S: S = " + numberText(sweepReport.chosenS) + " is in it.");
+  }
   runPipeline(analysis, progress);
   vtkTable* log = analysis->GetSteps();
   for (vtkIdType r = 0; r < log->GetNumberOfRows(); ++r)
@@ -105,6 +153,8 @@ int runAnalyze(const Arguments& args)
   writeData(hierarchy, path("hierarchy.vtp"));
   writeTraitTables(analysis->GetLevelTraits(), analysis->GetRootTraits(), analysis->GetSystemTraits(), dir);
   writeRsml(hierarchy, path("roots.rsml"), cl.text("unit"));
+  if (sweep)
+    writeSweep(sweepReport, dir);
   stepList.push_back(stepJson("write", secondsSince(writing), toporoot::peakMemoryMB()));
 
   JsonObject in;
@@ -118,6 +168,40 @@ int runAnalyze(const Arguments& args)
     .numbers("spacing", { spacing[0], spacing[1], spacing[2] })
     .text("type", scalars ? scalars->GetDataTypeAsString() : "none");
   JsonObject parameters = JsonObject::fromFieldData(hierarchy->GetFieldData());
+  std::vector<std::string> warnings = sweepWarnings;
+  if (auto* w = vtkStringArray::SafeDownCast(hierarchy->GetFieldData()->GetAbstractArray("Warnings")))
+    for (vtkIdType i = 0; i < w->GetNumberOfValues(); ++i)
+      warnings.push_back(w->GetValue(i));
+  // What was decided, and from what.
+  auto text = [&](const char* name) {
+    auto* a = vtkStringArray::SafeDownCast(hierarchy->GetFieldData()->GetAbstractArray(name));
+    return a && a->GetNumberOfValues() > 0 ? a->GetValue(0) : std::string();
+  };
+  JsonObject decisions;
+  const bool taproot = fieldValue(hierarchy, "Taproot") != 0;
+  decisions.text("mode", taproot ? "taproot (--taproot): the primary root, continued from the end of the thickest "
+                                   "branch, is level 1"
+                                 : "crown: a stem (level 0), nodal roots from its region (level 1)");
+  if (!taproot)
+    decisions
+      .text("stem", "found " + (text("StemSource") == "cycle breaking" ? std::string("once, by cycle breaking") : "by the hierarchy") +
+        " as the longest path through points at least " + numberText(fieldValue(hierarchy, "StemThreshold")) +
+        " thick (" + numberText(fieldValue(hierarchy, "StemThresholdRaised")) +
+        " times raised above roots the path ran into), ending " +
+        (text("StemEnd") == "threshold" ? "where that threshold does (--stem-end threshold)"
+                                        : "where its radius profile drops"))
+      .number("stem_threshold", fieldValue(hierarchy, "StemThreshold"));
+  decisions.text("shape_threshold", sweep && sweepReport.chosen && !cl.has("S")
+      ? "chosen in the plateau of the sweep (the middle of S " + numberText(sweepReport.rows[sweepReport.plateau.first].s) +
+        " to " + numberText(sweepReport.rows[sweepReport.plateau.last].s) + ")"
+      : cl.has("S") ? "given (--S)" : "Otsu's threshold of the image's histogram");
+  decisions.text("growth_direction",
+    fieldValue(hierarchy, "GrowthFromSkeleton") != 0
+      ? std::string(taproot ? "the primary root's axis" : "the stem's axis") + ", from its free end towards the roots"
+      : "given (--growth)");
+  decisions.text("continuation", text("Continuation") == "reach"
+      ? "the thesis' rule: the deepest child continues a root (--continuation reach)"
+      : "the child that best continues a root's direction and thickness");
   JsonObject summary;
   summary.text("toporoot_version", toporoot::kVersion)
     .object("input", in)
@@ -127,6 +211,11 @@ int runAnalyze(const Arguments& args)
     .object("segmentation", JsonObject::fromFieldData(segmentation->GetFieldData()))
     .object("skeleton", JsonObject::fromFieldData(analysis->GetSkeleton()->GetFieldData()))
     .object("hierarchy", parameters)
+    .object("decisions", decisions)
+    .texts("warnings", warnings);
+  if (sweep)
+    summary.object("sweep", sweepJson(sweepReport));
+  summary
     .object("system", JsonObject::fromTableRow(analysis->GetSystemTraits(), 0))
     .objects("steps", stepList)
     .number("seconds", secondsSince(start))
@@ -138,6 +227,8 @@ int runAnalyze(const Arguments& args)
             << numberText(fieldValue(segmentation, "KernelThreshold")) << "; Betti "
             << bettiText(segmentation, "BettiBefore") << " -> " << bettiText(segmentation, "BettiAfter") << "; "
             << numberText(std::round(secondsSince(start) * 100) / 100) << " s; results in " << dir << "\n";
+  for (const std::string& w : warnings)
+    std::cerr << "toporoot analyze: warning: " << w << "\n";
   printLevelTraits(analysis->GetLevelTraits(), std::cout, format);
   return 0;
 }

@@ -17,6 +17,7 @@ add_executable(toporoot
   ResultTable.cxx
   SimplifyCommand.cxx
   SkeletonCommand.cxx
+  ThresholdSweep.cxx
   main.cxx)
 target_link_libraries(toporoot PRIVATE
   toporoot::Core

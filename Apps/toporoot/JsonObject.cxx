@@ -49,6 +49,15 @@ JsonObject& JsonObject::numbers(const std::string& key, const std::vector<double
   return *this;
 }
 
+JsonObject& JsonObject::texts(const std::string& key, const std::vector<std::string>& values)
+{
+  std::string s = "[";
+  for (size_t i = 0; i < values.size(); ++i)
+    s += (i ? ", " : "") + jsonString(values[i]);
+  this->Members.emplace_back(key, s + "]");
+  return *this;
+}
+
 JsonObject& JsonObject::object(const std::string& key, const JsonObject& value)
 {
   // Nested objects are indented when printed: keep the object, mark it.

@@ -17,6 +17,7 @@ public:
   JsonObject& number(const std::string& key, double value);
   JsonObject& text(const std::string& key, const std::string& value);
   JsonObject& numbers(const std::string& key, const std::vector<double>& values);
+  JsonObject& texts(const std::string& key, const std::vector<std::string>& values);
   JsonObject& object(const std::string& key, const JsonObject& value);
   JsonObject& objects(const std::string& key, const std::vector<JsonObject>& values);
 

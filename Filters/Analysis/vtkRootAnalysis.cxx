@@ -11,10 +11,13 @@
 #include "vtkTopoRootProgress.h"
 #include "vtkTopologicalSimplification.h"
 
+#include "AnalysisWarnings.h"
 #include "Histogram.h"
 #include "ProcessMemory.h"
 
 #include "vtkCallbackCommand.h"
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -477,6 +480,61 @@ int vtkRootAnalysis::RequestData(
   F::SetVersion(fd);
   F::SetNumber(vtkImageData::GetData(outputVector, SEGMENTATION)->GetFieldData(), "AutomaticShapeThreshold",
     this->AutomaticShapeThreshold ? 1 : 0);
+
+  // What makes the result doubtful, each with what to try.
+  toporoot::AnalysisFigures figures;
+  auto value = [](vtkDataObject* o, const char* name, int component = 0) {
+    vtkDataArray* a = vtkDataArray::SafeDownCast(o->GetFieldData()->GetAbstractArray(name));
+    return a && a->GetNumberOfTuples() > 0 && component < a->GetNumberOfComponents() * a->GetNumberOfTuples()
+      ? a->GetComponent(component / a->GetNumberOfComponents(), component % a->GetNumberOfComponents())
+      : 0.0;
+  };
+  for (int k = 0; k < 3; ++k)
+    figures.bettiAfter[static_cast<size_t>(k)] = static_cast<int64_t>(value(segmentation, "BettiAfter", k));
+  figures.timeLimitReached = value(segmentation, "TimeLimitReached") != 0;
+  figures.timeLimit = this->TimeLimit;
+  figures.shapeThreshold = s;
+  figures.neighbourhoodThreshold = value(segmentation, "NeighbourhoodThreshold");
+  figures.kernelThreshold = value(segmentation, "KernelThreshold");
+  figures.integerScan = this->DownsampleFactor == 1 && scalars->GetDataType() != VTK_FLOAT &&
+    scalars->GetDataType() != VTK_DOUBLE;
+  figures.automaticNeighbourhood = this->AutomaticNeighbourhoodThreshold;
+  figures.automaticKernel = this->AutomaticKernelThreshold;
+  figures.componentsDropped = static_cast<int64_t>(value(breaking->GetOutput(), "ComponentsDropped"));
+  figures.lengthDropped = value(breaking->GetOutput(), "LengthDropped");
+  figures.lengthKept = value(breaking->GetOutput(), "LengthKept");
+  figures.taproot = this->Taproot;
+  for (int k = 0; k < 3; ++k)
+    figures.growth[static_cast<size_t>(k)] = value(tree, "GrowthDirection", k);
+  figures.growthGiven = value(tree, "GrowthFromSkeleton") == 0;
+  if (vtkTable* system = vtkTable::GetData(outputVector, SYSTEM_TRAITS))
+    if (system->GetNumberOfRows() > 0 && system->GetColumnByName("root_count"))
+      figures.roots = system->GetValueByName(0, "root_count").ToLongLong();
+  // The stem's (primary root's) top: the first point of the first polyline.
+  if (tree->GetNumberOfLines() > 0 && tree->GetPointData()->GetArray("Radius"))
+  {
+    vtkIdType count = 0;
+    const vtkIdType* ids = nullptr;
+    tree->GetLines()->InitTraversal();
+    if (tree->GetLines()->GetNextCell(count, ids) && count > 0)
+    {
+      double top[3], bounds[6];
+      tree->GetPoint(ids[0], top);
+      segmentation->GetBounds(bounds);
+      const double r = tree->GetPointData()->GetArray("Radius")->GetComponent(ids[0], 0);
+      double margin = r;
+      for (int a = 0; a < 3; ++a)
+        margin = std::max(margin, r + segmentation->GetSpacing()[a]);
+      for (int a = 0; a < 3; ++a)
+        figures.stemTopAtBorder = figures.stemTopAtBorder || top[a] - bounds[2 * a] <= margin ||
+          bounds[2 * a + 1] - top[a] <= margin;
+    }
+  }
+  vtkNew<vtkStringArray> warnings;
+  warnings->SetName("Warnings");
+  for (const std::string& w : toporoot::analysisWarnings(figures))
+    warnings->InsertNextValue(w);
+  fd->AddArray(warnings);
   this->UpdateProgress(1.0);
   return 1;
 }

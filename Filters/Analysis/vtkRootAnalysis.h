@@ -19,7 +19,11 @@
  * traits, 4 the per-root traits, 5 the whole-system traits (vtkTable each,
  * as vtkRootTraits documents), 6 the steps: one row per step with columns
  * step, seconds, peak_memory_mb (the process's peak resident memory at the
- * end of the step; -1 where the system does not say).
+ * end of the step; -1 where the system does not say). The hierarchy's field
+ * data Warnings (strings) says what makes the result doubtful, each with
+ * what to try (AnalysisWarnings.h): handles or cavities left, the time
+ * limit reached, a margin of one grey level, much of the skeleton left out,
+ * a stem cut by the image's border, a plant lying sideways, no roots.
  */
 #ifndef vtkRootAnalysis_h
 #define vtkRootAnalysis_h

@@ -1,6 +1,7 @@
 # toporoot::Core — every algorithm, in plain C++17 (no VTK, no ITK), so it can be
 # tested alone and linked into the VTK modules, the CLI and the benchmarks.
 add_library(TopoRootCore STATIC
+  AnalysisWarnings.cpp
   BettiNumbers.cpp
   BridgeCandidates.cpp
   ConnectedComponents.cpp
@@ -41,6 +42,7 @@ add_library(TopoRootCore STATIC
   SkeletonTips.cpp
   StemDetection.cpp
   SyntheticRootSystem.cpp
+  ThresholdPlateau.cpp
   TopologicalSimplification.cpp
   TopoRootPly.cpp
   TopologyGraph.cpp

@@ -1,6 +1,9 @@
 #include "StemDetection.h"
 
 #include <algorithm>
+#include <functional>
+#include <queue>
+#include <utility>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -19,6 +22,40 @@ void validateStemParameters(const StemParameters& p)
 
 namespace
 {
+// Predecessors of the cheapest paths from `source` over the points `allowed`,
+// an edge costing its length over the square of its mean radius.
+std::vector<int32_t> thickestWay(
+  const RootSkeleton& s, const PointGraph& g, const std::vector<uint8_t>& allowed, int32_t source)
+{
+  const int32_t n = s.pointCount();
+  std::vector<double> cost(n, std::numeric_limits<double>::infinity());
+  std::vector<int32_t> previous(n, -1);
+  using Entry = std::pair<double, int32_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+  cost[source] = 0;
+  open.push({ 0, source });
+  while (!open.empty())
+  {
+    const auto [c, a] = open.top();
+    open.pop();
+    if (c > cost[a])
+      continue;
+    g.forEachNeighbour(a, [&](int32_t b, double l) {
+      if (!allowed[b])
+        return;
+      const double r = 0.5 * (s.radius[a] + s.radius[b]);
+      const double next = c + l / std::max(r * r, 1e-24);
+      if (next < cost[b])
+      {
+        cost[b] = next;
+        previous[b] = a;
+        open.push({ next, b });
+      }
+    });
+  }
+  return previous;
+}
+
 // The farthest reached point (ties: smallest id).
 int32_t farthest(const std::vector<double>& d)
 {
@@ -83,7 +120,7 @@ RadiusChangePoint radiusChangePoint(const RootSkeleton& s, const std::vector<int
   cp.outerHigh = outer[std::min(outer.size() - 1, outer.size() * 9 / 10)];
   // A back end shorter than two stem radii is the stem's own taper, and stays.
   const double back = W[m] - W[bj + 1];
-  cp.drop = back >= 2 * middle && middle >= 1.5 * thin;
+  cp.drop = back >= 2 * middle && middle >= 2.5 * thin;
   if (cp.drop)
     cp.end = bj;
   return cp;
@@ -129,14 +166,48 @@ StemResult detectStems(const RootSkeleton& s, const PointGraph& g, const std::ve
     const int32_t a = farthest(fromSeed);
     std::vector<int32_t> previous;
     const std::vector<double> fromA = g.distancesFrom({ a }, thick, &previous);
+    const int32_t b = farthest(fromA);
+    // Between the two ends, the thesis' path is the shortest; ours keeps to
+    // the thickest way (each edge costs its length over the squared radius),
+    // so that it follows the stem's axis through the loops a hollow crown
+    // leaves inside it instead of cutting across them.
+    if (p.profileEnd)
+      previous = thickestWay(s, g, thick, a);
     std::vector<int32_t> path;
-    for (int32_t q = farthest(fromA); q >= 0; q = previous[q])
+    for (int32_t q = b; q >= 0; q = previous[q])
       path.push_back(q);
     return path;
   };
 
+  // A longest geodesic through a thick part with cycles inside it (a hollow
+  // crown's skeleton) can end in a spur running back alongside it: ends
+  // whose points lie inside the balls of the path's points farther on (more
+  // than two radii along) are no stem, and go.
+  auto unfold = [&](std::vector<int32_t> path) {
+    for (int pass = 0; pass < 2; ++pass)
+    {
+      size_t drop = 0;
+      for (; drop + 2 < path.size(); ++drop)
+      {
+        const Point3& x = s.points[path[drop]];
+        double along = 0;
+        bool inside = false;
+        for (size_t j = drop + 1; j < path.size() && !inside; ++j)
+        {
+          along += distance(s.points[path[j - 1]], s.points[path[j]]);
+          inside = along > 2 * s.radius[path[j]] && distance(x, s.points[path[j]]) < s.radius[path[j]];
+        }
+        if (!inside)
+          break;
+      }
+      path.erase(path.begin(), path.begin() + static_cast<std::ptrdiff_t>(drop));
+      std::reverse(path.begin(), path.end());
+    }
+    return path;
+  };
   // Top first: the end farther from the centroid of the skeleton.
   auto topFirst = [&](std::vector<int32_t> path) {
+    path = unfold(std::move(path));
     if (!path.empty() && distance(s.points[path.back()], centroid) > distance(s.points[path.front()], centroid))
       std::reverse(path.begin(), path.end());
     return path;
@@ -159,7 +230,6 @@ StemResult detectStems(const RootSkeleton& s, const PointGraph& g, const std::ve
     int raised = 0;
     std::vector<uint8_t> thick = thickAt(t);
     std::vector<int32_t> path = topFirst(longestPath(seed, thick, nullptr));
-    const std::vector<int32_t> first = path;
     for (; raised < 8 && p.profileEnd; ++raised)
     {
       const RadiusChangePoint cp = radiusChangePoint(s, path);
@@ -195,32 +265,30 @@ StemResult detectStems(const RootSkeleton& s, const PointGraph& g, const std::ve
     if (cp.drop && p.profileEnd)
       path.resize(cp.end + 1);
     // A raised threshold loses a free end thinner than the stem's thick part
-    // (the shoot above a crown): the first path, where it runs on beyond the
-    // final path's top, gives it back.
-    if (raised > 0)
+    // (the shoot above a crown): the stem goes on from its top through the
+    // first threshold's thick part, outside its own tube (where the roots
+    // leave it), as far as that reaches.
+    if (raised > 0 && !path.empty())
     {
-      // Where the first path passes the final top (within the top's radius),
-      // its part before that point, joined to the top through the first
-      // threshold's thick part.
-      size_t k = 0;
-      for (size_t i = 1; i < first.size(); ++i)
-        if (distance(s.points[first[i]], s.points[path.front()]) < distance(s.points[first[k]], s.points[path.front()]))
-          k = i;
-      if (k > 0 && distance(s.points[first[k]], s.points[path.front()]) <= s.radius[path.front()] &&
-        distance(s.points[first.front()], centroid) > distance(s.points[path.front()], centroid))
+      std::vector<uint8_t> beyond = thickAt(p.lowerFraction * r.maxRadius);
+      for (int32_t q = 0; q < n; ++q)
+        if (beyond[q])
+          for (int32_t c : path)
+            if (distance(s.points[q], s.points[c]) <= p.regionFactor * s.radius[c])
+            {
+              beyond[q] = 0;
+              break;
+            }
+      beyond[path.front()] = 1;
+      std::vector<int32_t> previous;
+      const std::vector<double> d = g.distancesFrom({ path.front() }, beyond, &previous);
+      const int32_t end = farthest(d);
+      if (end >= 0 && d[end] >= s.radius[path.front()])
       {
-        std::vector<int32_t> previous;
-        const std::vector<double> d = g.distancesFrom({ first[k] }, thickAt(p.lowerFraction * r.maxRadius), &previous);
-        if (std::isfinite(d[path.front()]))
-        {
-          std::vector<int32_t> joined(first.begin(), first.begin() + static_cast<std::ptrdiff_t>(k));
-          std::vector<int32_t> bridge;
-          for (int32_t q = path.front(); q >= 0; q = previous[q])
-            bridge.push_back(q);
-          joined.insert(joined.end(), bridge.rbegin(), bridge.rend() - 1);
-          joined.insert(joined.end(), path.begin(), path.end());
-          path = std::move(joined);
-        }
+        std::vector<int32_t> extension;
+        for (int32_t q = end; q >= 0 && q != path.front(); q = previous[q])
+          extension.push_back(q);
+        path.insert(path.begin(), extension.begin(), extension.end());
       }
     }
     if (!(polylineLength(s, path) >= 2 * r.maxRadius))

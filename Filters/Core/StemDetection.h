@@ -56,11 +56,12 @@ struct StemResult
 /// to the roots. t starts at lowerFraction x R_max; where the path's log
 /// radius is better told as a thick middle with a thin end towards the roots
 /// (a change point; the thin end at least two stem radii long, the middle at
-/// least 1.5 times thicker) the path has run on into roots, and t rises just
+/// least 2.5 times thicker) the path has run on into roots, and t rises just
 /// above them (1.05 x the 90th percentile of their radii) until it does not.
 /// The path found last ends where its profile drops; where a raised t cut
-/// off a thinner free end (the shoot above a crown), the first path's part
-/// beyond the top is kept. Throws std::invalid_argument when
+/// off a thinner free end (the shoot above a crown), the stem goes on from
+/// its top through the first t's thick part outside its own tube (the
+/// region where roots leave it), as far as that reaches. Throws std::invalid_argument when
 /// no thick part stands out (over 90 % of the skeleton's length at least t
 /// thick) or it is not elongated (a stem path shorter than 2 R_max), naming
 /// taproot mode as the way out.
@@ -78,7 +79,7 @@ StemResult stemsFromPaths(const RootSkeleton& s, const PointGraph& g, const std:
 /// split of the path's log radius into a thick middle and thin ends, of
 /// which only the back is judged (a free end may narrow: the shoot above a
 /// crown). `drop` when the back end is at least twice the middle's median
-/// radius long and the middle at least 1.5 times thicker than it; then the
+/// radius long and the middle at least 2.5 times thicker than it; then the
 /// stem is [begin = 0, end].
 struct RadiusChangePoint
 {
