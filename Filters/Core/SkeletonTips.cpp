@@ -57,7 +57,9 @@ int64_t extendTips(SkeletonGraph& g, const MaskedValues& shape, const GridDims& 
     for (double& c : dir)
       c /= norm;
 
-    const double tube = std::max(1.5 * r, r + h), ahead = std::max(40 * h, 2 * r);
+    // A thin tip may have lost 20 voxels; a thick end's face is a radius away.
+    const bool thick = r > 2.5 * h;
+    const double tube = std::max(1.5 * r, r + h), ahead = thick ? r + 3 * h : 40 * h;
     const double deepest2 = (1.2 * r + h) * (1.2 * r + h);
     int64_t start[3];
     for (int a = 0; a < 3; ++a)
@@ -98,7 +100,7 @@ int64_t extendTips(SkeletonGraph& g, const MaskedValues& shape, const GridDims& 
     // the farthest point tells them apart: a hemisphere is sqrt(3 r h) wide
     // there, a cut as wide as the root.
     double flat = 0;
-    if (r > 2.5 * h)
+    if (thick)
     {
       double width = 0;
       for (const auto& [t, across] : reached)
@@ -107,6 +109,8 @@ int64_t extendTips(SkeletonGraph& g, const MaskedValues& shape, const GridDims& 
       const double hemisphere = std::sqrt(3 * r * h);
       flat = std::clamp((width - hemisphere) / (r - hemisphere), 0.0, 1.0);
     }
+    if (thick && flat < 0.5)
+      continue; // a rounded end: its centreline ends where it is
     const double extension = farthest - (1 - flat) * r;
     if (!(extension >= h))
       continue;

@@ -22,14 +22,15 @@ namespace skeleton
 /// 2.5 voxels; r the largest radius there) to where the shape ends: the
 /// farthest shape voxel reached from the end voxel through shape voxels no
 /// deeper than 1.2 r + h (the root's own tube, not a thicker root it points
-/// into) within a cylinder of radius max(1.5 r, r + h) around that line, at most
-/// max(40 voxels, 2 r) ahead, less r (a tube's centreline ends a radius
-/// inside its rounded tip). A thick root's end may be a cut (the stem of an
+/// into) within a cylinder of radius max(1.5 r, r + h) around that line, at
+/// most 40 voxels ahead, less r (a tube's centreline ends a radius inside
+/// its rounded tip). A thick root's end may be a cut (the stem of an
 /// excavated crown): there the symmetric thinning stops a radius short of
-/// the face, as a medial axis does, and the end goes to the face; the
-/// shape's width 1.5 voxels below its farthest point tells a cut (as wide
-/// as the root) from a rounded end (sqrt(3 r h)), in proportion. Ends
-/// reaching out less than a voxel stay. The end's
+/// the face, as a medial axis does, and the end goes to the face, at most
+/// r + 3 voxels ahead. The shape's width 1.5 voxels below its farthest
+/// point tells a cut (as wide as the root) from a rounded end (sqrt(3 r h)):
+/// a thick end at least half way to a cut's width goes out in proportion, a
+/// rounder one stays. Ends reaching out less than a voxel stay. The end's
 /// old position becomes a sample of the branch, with samples every voxel
 /// out to the new one (radius r). `shape` holds the shape's voxels (the
 /// distance map built on it). Returns the number of ends moved.
