@@ -183,6 +183,8 @@ bool vtkRootPhantomSource::MakeArchitecture()
       a->skeleton = std::move(system.skeleton);
       a->truth = std::move(system.hierarchy);
     }
+    // Levels as the method means them: a root from the stem region is nodal.
+    toporoot::levelsFromStemRegion(a->skeleton, a->truth);
     a->truth = withoutShortRoots(a->skeleton, a->truth, this->VoxelSize);
     a->grid = toporoot::gridAround(
       a->skeleton, this->VoxelSize, this->Margin, static_cast<int64_t>(this->MaximumVoxels));

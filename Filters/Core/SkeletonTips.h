@@ -12,12 +12,14 @@ namespace toporoot
 namespace skeleton
 {
 
-/// Distance-ordered thinning erodes a root two voxels thick from its tip:
-/// all its voxels have the same distance to the background, and once the
-/// tip voxel goes its neighbour along the axis is the next tip (measured on
-/// a maize phantom: nodal root tips 0.3-0.8 cm short at 0.04 cm voxels, 8
-/// to 20 voxels, which also made short laterals look like spurs to the
-/// pruning). Each end node is moved out along its branch's direction (its
+/// Thinning can leave a root's end short of where the shape ends: one-by-one
+/// deletion ate a root two voxels thick along its axis (all its voxels one
+/// voxel from the background; measured on a maize phantom: nodal root tips
+/// 0.3-0.8 cm short at 0.04 cm voxels, 8 to 20 voxels, which also made
+/// short laterals look like spurs to the pruning), and the directional
+/// passes that replaced it still leave a tip a few voxels short and stop a
+/// radius short of a flat cut, as a medial axis does. So, before the
+/// pruning, each end node is moved out along its branch's direction (its
 /// chord over the last 3 voxels, or over a radius r for a root thicker than
 /// 2.5 voxels; r the largest radius there) to where the shape ends: the
 /// farthest shape voxel reached from the end voxel through shape voxels no

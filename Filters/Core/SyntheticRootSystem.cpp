@@ -153,6 +153,68 @@ void requireRange(double low, double high, const char* what)
 }
 } // namespace
 
+void levelsFromStemRegion(const RootSkeleton& s, HierarchyResult& h, double regionFactor)
+{
+  std::vector<size_t> stems;
+  for (size_t k = 0; k < h.roots.size(); ++k)
+    if (h.roots[k].level == 0)
+      stems.push_back(k);
+  if (stems.empty())
+    return;
+  std::vector<int> index; // id -> position
+  for (size_t k = 0; k < h.roots.size(); ++k)
+  {
+    if (h.roots[k].id >= static_cast<int>(index.size()))
+      index.resize(static_cast<size_t>(h.roots[k].id) + 1, -1);
+    index[static_cast<size_t>(h.roots[k].id)] = static_cast<int>(k);
+  }
+  auto inRegion = [&](const Point3& x) {
+    for (size_t k : stems)
+      for (int32_t q : h.roots[k].points)
+        if (distance(x, s.points[q]) <= regionFactor * s.radius[q])
+          return static_cast<int>(k);
+    return -1;
+  };
+  std::vector<int> level(h.roots.size(), -1);
+  for (size_t k : stems)
+    level[k] = 0;
+  // Parents first: resolve each root's level through its ancestors.
+  std::vector<int> stack;
+  for (size_t k = 0; k < h.roots.size(); ++k)
+  {
+    for (int at = static_cast<int>(k); at >= 0 && level[static_cast<size_t>(at)] < 0;)
+    {
+      stack.push_back(at);
+      const int parent = h.roots[static_cast<size_t>(at)].parent;
+      at = parent >= 0 && parent < static_cast<int>(index.size()) ? index[static_cast<size_t>(parent)] : -1;
+    }
+    while (!stack.empty())
+    {
+      HierarchyRoot& root = h.roots[static_cast<size_t>(stack.back())];
+      const int stem = root.points.empty() ? -1 : inRegion(s.points[root.points.front()]);
+      const int parent =
+        root.parent >= 0 && root.parent < static_cast<int>(index.size()) ? index[static_cast<size_t>(root.parent)] : -1;
+      if (stem >= 0)
+      {
+        level[static_cast<size_t>(stack.back())] = 1;
+        root.parent = h.roots[static_cast<size_t>(stem)].id;
+      }
+      else
+        level[static_cast<size_t>(stack.back())] = parent >= 0 ? level[static_cast<size_t>(parent)] + 1 : 1;
+      stack.pop_back();
+    }
+  }
+  h.levels = 0;
+  for (size_t k = 0; k < h.roots.size(); ++k)
+  {
+    HierarchyRoot& root = h.roots[k];
+    root.level = level[k];
+    h.levels = std::max(h.levels, root.level);
+    for (size_t i = root.parent < 0 ? 0 : 1; i < root.points.size(); ++i)
+      h.level[static_cast<size_t>(root.points[i])] = root.level;
+  }
+}
+
 SyntheticRootSystem makeSyntheticRootSystem(const SyntheticRootParameters& p)
 {
   if (p.whorls < 0 || p.nodalRoots < 0)

@@ -313,3 +313,57 @@ TEST(Parallel, ResultsDoNotDependOnTheThreadCount)
   EXPECT_EQ(std::get<2>(one), std::get<2>(two));
   EXPECT_EQ(workerCount() >= 1, true);
 }
+
+// An RSML file nests seminal roots under the primary root; by the method's
+// meaning a root whose base is in the stem region is nodal whatever the file
+// says, and a lateral of it is level 2.
+TEST(SyntheticRoots, LevelsFollowTheStemRegion)
+{
+  RootSkeleton s;
+  auto point = [&](double x, double y, double z, double r) {
+    s.points.push_back({ x, y, z });
+    s.radius.push_back(r);
+    return s.pointCount() - 1;
+  };
+  HierarchyResult h;
+  auto root = [&](int id, int parent, int level, std::vector<int32_t> pts) {
+    HierarchyRoot r;
+    r.id = id;
+    r.parent = parent;
+    r.level = level;
+    r.points = std::move(pts);
+    h.roots.push_back(r);
+  };
+  // Stem along z from 10 down to 0, radius 1.
+  std::vector<int32_t> stem;
+  for (int z = 10; z >= 0; --z)
+    stem.push_back(point(0, 0, z, 1));
+  root(0, -1, 0, stem);
+  // Primary root from the stem's end, straight down.
+  std::vector<int32_t> primary{ stem.back() };
+  for (int z = 1; z <= 10; ++z)
+    primary.push_back(point(0, 0, -z, 0.3));
+  root(1, 0, 1, primary);
+  // A seminal root the file nests under the primary root: its base is 1.2
+  // from the axis at z = -1 (within 1.6 stem radii of the stem's end).
+  std::vector<int32_t> seminal;
+  for (int t = 0; t <= 8; ++t)
+    seminal.push_back(point(1.2 + t, 0, -1 - 0.5 * t, 0.2));
+  root(2, 1, 2, seminal);
+  // A lateral of the seminal root, far from the stem, and one of the
+  // primary root, 6 below the stem.
+  root(3, 2, 3, { seminal[6], point(7.2, 2, -4, 0.1), point(7.2, 4, -4, 0.1) });
+  root(4, 1, 2, { primary[6], point(2, 0, -6, 0.1), point(4, 0, -6, 0.1) });
+  h.level.assign(s.points.size(), -1);
+  h.rootId.assign(s.points.size(), -1);
+  levelsFromStemRegion(s, h);
+  EXPECT_EQ(h.roots[0].level, 0);
+  EXPECT_EQ(h.roots[1].level, 1);
+  EXPECT_EQ(h.roots[2].level, 1); // nodal, now a child of the stem
+  EXPECT_EQ(h.roots[2].parent, 0);
+  EXPECT_EQ(h.roots[3].level, 2);
+  EXPECT_EQ(h.roots[4].level, 2);
+  EXPECT_EQ(h.roots[4].parent, 1);
+  EXPECT_EQ(h.level[seminal.back()], 1);
+  EXPECT_EQ(h.levels, 2);
+}
