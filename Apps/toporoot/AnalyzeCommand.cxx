@@ -59,8 +59,9 @@ int runAnalyze(const Arguments& args)
   cl.addOption("out", "DIR", "folder for the results (created if missing; its parent must exist)");
   addAnalysisOptions(cl);
   cl.addOption("sweep", "from:to:step|auto",
-    "first analyse at every S of the range (auto: S-3 to S+3 for 8- and 16-bit scans), find where nodal roots and "
-    "length hold within 10 %, and use S there unless --S is given (sweep.csv, sweep.svg)");
+    "first analyse at every S of the range (auto: 7 values around S, a grey level apart, or (S-N)/4 for a "
+    "floating-point image), find where nodal roots and length hold within 10 %, and use S there unless --S is "
+    "given (sweep.csv, sweep.svg)");
   cl.addFlag("sweep-margins", "with --sweep, also vary N and K around their values at the chosen S");
   cl.addSummaryOptions();
   if (cl.parseOrHelp(args))
@@ -109,17 +110,23 @@ int runAnalyze(const Arguments& args)
     SweepRange range;
     if (cl.text("sweep") == "auto")
     {
+      // Around S (given, or Otsu's): three grey levels either side, or for a
+      // floating-point image three quarters of S - N either side (N as the
+      // analysis at S puts it), in seven steps.
       vtkDataArray* scalars = image->GetPointData()->GetScalars();
-      if (!scalars || scalars->GetDataType() == VTK_FLOAT || scalars->GetDataType() == VTK_DOUBLE)
-        throw UsageError("--sweep auto is for 8- and 16-bit scans; give --sweep from:to:step for this "
-                         "floating-point image.");
-      double s0 = analysis->GetShapeThreshold();
-      if (!cl.has("S"))
+      const bool floating =
+        !scalars || scalars->GetDataType() == VTK_FLOAT || scalars->GetDataType() == VTK_DOUBLE;
+      double s0 = analysis->GetShapeThreshold(), unit = 1;
+      if (!cl.has("S") || floating)
       {
-        runPipeline(analysis, progress); // the automatic S
+        runPipeline(analysis, progress);
         s0 = fieldValue(analysis->GetSegmentation(), "ShapeThreshold");
+        if (floating)
+          unit = (s0 - fieldValue(analysis->GetSegmentation(), "NeighbourhoodThreshold")) / 4;
       }
-      range = { s0 - 3, s0 + 3, 1 };
+      if (!(unit > 0))
+        throw UsageError("--sweep auto cannot find a range (N = S here): give --sweep from:to:step.");
+      range = { s0 - 3 * unit, s0 + 3 * unit, unit };
     }
     else
       range = parseSweepRange(cl.text("sweep"));

@@ -110,89 +110,6 @@ void dropStubs(const RootSkeleton& s, HierarchyResult& r)
   for (const HierarchyRoot& root : r.roots)
     r.levels = std::max(r.levels, root.level);
 }
-// The stem region (1.6 stem radii) is wide enough to hold every nodal
-// root's junction, so a lateral leaving a nodal root inside it starts in it
-// too and would count as nodal. A root from the stem region less than 0.6
-// times as thick as the median root from it, whose base lies on a thicker
-// one (within that root's radius and two point spacings of its axis), is a
-// lateral of that root: it goes under it, one level down with all below it.
-void adoptThinNodalRoots(const RootSkeleton& s, HierarchyResult& r)
-{
-  const double spacing = medianEdgeLength(s);
-  auto ownRadius = [&](const HierarchyRoot& root) {
-    std::vector<double> radii;
-    for (size_t i = 1; i < root.points.size(); ++i)
-      radii.push_back(s.radius[root.points[i]]);
-    return medianOf(std::move(radii));
-  };
-  std::vector<size_t> nodal;
-  std::vector<double> radius(r.roots.size(), 0);
-  for (size_t k = 0; k < r.roots.size(); ++k)
-    if (r.roots[k].level == 1 && r.roots[k].parent >= 0)
-    {
-      nodal.push_back(k);
-      radius[k] = ownRadius(r.roots[k]);
-    }
-  if (nodal.size() < 3)
-    return;
-  std::vector<double> radii;
-  for (size_t k : nodal)
-    radii.push_back(radius[k]);
-  const double typical = medianOf(radii);
-  std::vector<int32_t> adopter(r.roots.size(), -1);
-  for (size_t k : nodal)
-  {
-    if (!(radius[k] < 0.6 * typical))
-      continue;
-    const Point3& base = s.points[r.roots[k].points.front()];
-    double best = std::numeric_limits<double>::infinity();
-    for (size_t m : nodal)
-    {
-      if (m == k || !(radius[m] >= typical * 0.6) || adopter[m] >= 0)
-        continue;
-      for (int32_t q : r.roots[m].points)
-      {
-        const double d = distance(base, s.points[q]);
-        if (d <= s.radius[q] + 2 * spacing && d < best)
-          best = d, adopter[k] = static_cast<int32_t>(m);
-      }
-    }
-  }
-  // Levels below an adopted root go one down; parents come before children.
-  std::vector<int32_t> byId(r.roots.size(), -1);
-  for (size_t k = 0; k < r.roots.size(); ++k)
-    byId[static_cast<size_t>(r.roots[k].id)] = static_cast<int32_t>(k);
-  bool any = false;
-  for (size_t k = 0; k < r.roots.size(); ++k)
-    if (adopter[k] >= 0)
-    {
-      r.roots[k].parent = r.roots[static_cast<size_t>(adopter[k])].id;
-      any = true;
-    }
-  if (!any)
-    return;
-  for (int pass = 0; pass < 64; ++pass)
-  {
-    bool changed = false;
-    for (HierarchyRoot& root : r.roots)
-    {
-      if (root.parent < 0 || root.level == 0)
-        continue;
-      const int level = r.roots[static_cast<size_t>(byId[static_cast<size_t>(root.parent)])].level + 1;
-      if (root.level != level)
-        root.level = level, changed = true;
-    }
-    if (!changed)
-      break;
-  }
-  r.levels = 0;
-  for (const HierarchyRoot& root : r.roots)
-  {
-    r.levels = std::max(r.levels, root.level);
-    for (size_t i = 1; i < root.points.size(); ++i)
-      r.level[root.points[i]] = root.level;
-  }
-}
 } // namespace
 
 // The direction of a stem path, from its free end towards the root mass:
@@ -386,8 +303,6 @@ HierarchyResult computeHierarchy(const RootSkeleton& s, const HierarchyParameter
     r.rootId[top] = r.roots.empty() ? -1 : 0;
   }
   dropStubs(s, r);
-  if (!p.taproot)
-    adoptThinNodalRoots(s, r);
 
   // Growth direction: given, or along the stem (the primary root) from its
   // free end (its top) towards the roots.

@@ -14,9 +14,11 @@ double median(std::vector<double> v)
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-// Largest |x - median| / median over [first, last] of `value`.
+// Largest |x - median| / median over [first, last] of `value`; a count
+// (`whole`) may be one off whatever its size (one root in eight is no change
+// of the method).
 template <typename Value>
-double spread(const std::vector<SweepPoint>& sweep, size_t first, size_t last, Value value)
+double spread(const std::vector<SweepPoint>& sweep, size_t first, size_t last, Value value, bool whole)
 {
   std::vector<double> v;
   for (size_t i = first; i <= last; ++i)
@@ -24,7 +26,10 @@ double spread(const std::vector<SweepPoint>& sweep, size_t first, size_t last, V
   const double m = median(v);
   double worst = 0;
   for (double x : v)
-    worst = std::max(worst, m > 0 ? std::abs(x - m) / m : (x == m ? 0.0 : 1.0));
+  {
+    const double off = std::abs(x - m) - (whole ? 1.0 : 0.0);
+    worst = std::max(worst, off <= 0 ? 0.0 : m > 0 ? off / m : 1.0);
+  }
   return worst;
 }
 } // namespace
@@ -36,8 +41,8 @@ Plateau findPlateau(const std::vector<SweepPoint>& sweep, double tolerance, size
   for (size_t a = 0; a < sweep.size(); ++a)
     for (size_t b = a; b < sweep.size() && !sweep[b].failed && !sweep[a].failed; ++b)
     {
-      const double nodal = spread(sweep, a, b, [](const SweepPoint& p) { return p.nodalRoots; });
-      const double length = spread(sweep, a, b, [](const SweepPoint& p) { return p.totalLength; });
+      const double nodal = spread(sweep, a, b, [](const SweepPoint& p) { return p.nodalRoots; }, true);
+      const double length = spread(sweep, a, b, [](const SweepPoint& p) { return p.totalLength; }, false);
       if (nodal > tolerance || length > tolerance)
         break;
       const size_t n = b - a + 1;

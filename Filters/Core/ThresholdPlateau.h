@@ -27,7 +27,8 @@ struct Plateau
 
 /// The longest run of consecutive analyses (thresholds in increasing
 /// order; failed ones break runs) whose nodal root counts and total lengths
-/// all lie within `tolerance` (relative) of their medians over the run, of
+/// all lie within `tolerance` (relative) of their medians over the run (a
+/// count may also be one root off), of
 /// at least `shortest` analyses; ties go to the run with the smaller spread.
 /// The chosen threshold is the run's middle one (the lower of two).
 Plateau findPlateau(const std::vector<SweepPoint>& sweep, double tolerance = 0.1, size_t shortest = 3);

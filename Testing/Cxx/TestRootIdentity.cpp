@@ -1,9 +1,12 @@
 // Root identity on skeletons built in code: which child continues a root at
 // a junction, and crossing roots passing over each other, where the answer
-// follows from the construction.
+// follows from the construction; and what tells a user which result to
+// believe (the plateau of a threshold sweep, the warnings).
+#include "AnalysisWarnings.h"
 #include "CycleBreaking.h"
 #include "PointGraph.h"
 #include "RootHierarchy.h"
+#include "ThresholdPlateau.h"
 
 #include <gtest/gtest.h>
 
@@ -280,4 +283,76 @@ TEST(RootCrossings, FusedStretchBelongsToBothRoots)
       h.rootId[aOut.back()] == h.rootId[a[20]] && h.rootId[cOut.back()] == h.rootId[c[20]];
     EXPECT_EQ(whole, passOver);
   }
+}
+
+// The plateau of a threshold sweep: the longest run where nodal roots and
+// length hold within 10 % of their medians (a count may be one off).
+TEST(ThresholdPlateau, LongestStableRunAndItsMiddle)
+{
+  auto sweep = [](const std::vector<std::pair<double, double>>& values) {
+    std::vector<SweepPoint> s;
+    for (size_t i = 0; i < values.size(); ++i)
+    {
+      SweepPoint p;
+      p.threshold = static_cast<double>(i);
+      p.nodalRoots = values[i].first;
+      p.totalLength = values[i].second;
+      s.push_back(p);
+    }
+    return s;
+  };
+  // 21 / 32 / then a run of 43-47 with lengths within 10 %, then a jump.
+  const Plateau a = findPlateau(sweep({ { 21, 800 }, { 32, 900 }, { 43, 1000 }, { 45, 1040 }, { 47, 980 },
+    { 44, 1010 }, { 71, 1300 }, { 64, 1250 } }));
+  ASSERT_TRUE(a.found);
+  EXPECT_EQ(a.first, 2u);
+  EXPECT_EQ(a.last, 5u);
+  EXPECT_EQ(a.chosen, 3u);
+  EXPECT_LE(a.nodalSpread, 0.1);
+  // Eight nodal roots, then nine: one off is no change.
+  const Plateau b = findPlateau(sweep({ { 9, 195 }, { 8, 207 }, { 8, 216 }, { 8, 52 }, { 8, 19 } }));
+  ASSERT_TRUE(b.found);
+  EXPECT_EQ(b.first, 0u);
+  EXPECT_EQ(b.last, 2u);
+  // Nothing holds for three thresholds in a row.
+  EXPECT_FALSE(findPlateau(sweep({ { 10, 100 }, { 20, 200 }, { 40, 400 }, { 80, 800 } })).found);
+  // A failed analysis breaks a run.
+  std::vector<SweepPoint> c = sweep({ { 40, 100 }, { 40, 100 }, { 40, 100 }, { 40, 100 }, { 40, 100 } });
+  c[2].failed = true;
+  EXPECT_FALSE(findPlateau(c).found);
+}
+
+// Each doubt about an analysis is one sentence that says what to try, and
+// a clean analysis has none.
+TEST(AnalysisWarnings, EachDoubtIsASentence)
+{
+  AnalysisFigures clean;
+  clean.shapeThreshold = 15;
+  clean.neighbourhoodThreshold = 11;
+  clean.kernelThreshold = 19;
+  clean.integerScan = true;
+  clean.lengthKept = 100;
+  clean.roots = 40;
+  EXPECT_TRUE(analysisWarnings(clean).empty());
+  auto with = [&](auto change, const char* fragment) {
+    AnalysisFigures f = clean;
+    change(f);
+    const std::vector<std::string> w = analysisWarnings(f);
+    ASSERT_EQ(w.size(), 1u) << fragment;
+    EXPECT_NE(w[0].find(fragment), std::string::npos) << w[0];
+    EXPECT_EQ(w[0].back(), '.');
+  };
+  with([](AnalysisFigures& f) { f.bettiAfter = { 1, 77, 0 }; }, "77 handles");
+  with([](AnalysisFigures& f) { f.timeLimitReached = true; }, "time limit");
+  with([](AnalysisFigures& f) { f.kernelThreshold = 16; }, "one grey level above S");
+  with([](AnalysisFigures& f) { f.neighbourhoodThreshold = 14; }, "one grey level below S");
+  with([](AnalysisFigures& f) { f.lengthDropped = 20; f.componentsDropped = 12; }, "12 pieces");
+  with([](AnalysisFigures& f) { f.stemTopAtBorder = true; }, "border");
+  with([](AnalysisFigures& f) { f.growth = { 1, 0, 0 }; }, "sideways");
+  with([](AnalysisFigures& f) { f.roots = 0; }, "no roots");
+  // A floating-point image has no grey levels: margins are not judged so.
+  AnalysisFigures floats = clean;
+  floats.integerScan = false;
+  floats.kernelThreshold = 15.5;
+  EXPECT_TRUE(analysisWarnings(floats).empty());
 }

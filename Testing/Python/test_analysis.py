@@ -127,6 +127,31 @@ class AnalysisTest(unittest.TestCase):
         rsml.Update()
         self.assertEqual(rsml.GetOutput().GetNumberOfCells(), len(roots))
 
+    def test_sweep_finds_a_plateau_and_says_what_it_decided(self):
+        out = os.path.join(self.tmp, "sweep")
+        code, _, err = run("analyze", os.path.join(self.phantom, "image.vti"), "--out", out, "--unit", "cm",
+                           "--format", "csv", "--N", "-0.05", "--K", "0.05", "--sweep=-0.03:0.03:0.01")
+        self.assertEqual(code, 0, err)
+        sweep = rows(os.path.join(out, "sweep.csv"))
+        self.assertEqual([float(r["S"]) for r in sweep], [-0.03, -0.02, -0.01, 0, 0.01, 0.02, 0.03])
+        self.assertIn("<svg", open(os.path.join(out, "sweep.svg")).read())
+        summary = json.load(open(os.path.join(out, "summary.json")))
+        self.assertEqual(summary["sweep"]["plateau_found"], 1)
+        chosen = summary["sweep"]["chosen_S"]
+        self.assertTrue(summary["sweep"]["plateau_from"] <= chosen <= summary["sweep"]["plateau_to"])
+        # The analysis ran at the S chosen, and says so.
+        self.assertEqual(summary["shape_threshold"], chosen)
+        self.assertIn("plateau", summary["decisions"]["shape_threshold"])
+        in_plateau = [r for r in sweep if r["in_plateau"] == "1"]
+        counts = [int(r["nodal_roots"]) for r in in_plateau]
+        self.assertLessEqual(max(counts) - min(counts), max(1, 0.2 * min(counts)))
+        self.assertIsInstance(summary["warnings"], list)
+        for key in ("mode", "stem", "growth_direction", "continuation"):
+            self.assertIn(key, summary["decisions"])
+        # A range that is no range is one sentence.
+        code, _, err = run("analyze", os.path.join(self.phantom, "image.vti"), "--out", out + "2", "--sweep", "5:1:1")
+        self.assertOneSentenceError(code, err, "--sweep must be", 2)
+
     def test_analysis_rsml_is_valid(self):
         if not data_dir() or not os.path.exists(os.path.join(data_dir(), "rsml", "rsml.xsd")):
             self.skipTest("the RSML schema (shared data rsml/rsml.xsd) is not on this machine")

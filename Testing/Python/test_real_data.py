@@ -21,6 +21,28 @@ class RealDataTest(unittest.TestCase):
         self.assertLess(lo, 15)
         self.assertGreater(hi, 15)
 
+    def test_automatic_thresholds_of_the_crown_are_warned(self):
+        """The histogram's rules put K one grey level above S on the crown,
+        which leaves 139 components and 77 handles: the analysis says so, on
+        stderr and in summary.json, and records what it decided."""
+        import json
+        import subprocess
+        import tempfile
+        from toporoot_testing import cli
+        out = tempfile.mkdtemp(prefix="toporoot-crown-")
+        p = subprocess.run([cli(), "analyze", require_data("ct-maize-root-crown"), "--out", out, "--no-progress",
+                            "--format", "csv"], capture_output=True, text=True, timeout=600)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        summary = json.load(open(os.path.join(out, "summary.json")))
+        self.assertEqual(summary["kernel_threshold"] - summary["shape_threshold"], 1)
+        warnings = summary["warnings"]
+        self.assertTrue(any("one grey level above S" in w for w in warnings), warnings)
+        self.assertTrue(any("handles" in w for w in warnings), warnings)
+        for w in warnings:
+            self.assertIn("toporoot analyze: warning: " + w, p.stderr)
+        self.assertIn("Otsu", summary["decisions"]["shape_threshold"])
+        self.assertIn("stem", summary["decisions"])
+
     def test_components_lower_bound(self):
         """The README's bound b0 >= 16 for the crown at N = 11, K = 19
         (Benchmarks/lower_bound.py, scipy) and the kernel test behind it."""
