@@ -49,9 +49,10 @@ PLANT_VOXELS = [0.04, 0.05, 0.03]
 # The issue's targets ("done when"): at least, or (errors) at most.
 TARGETS = {"recall": (">=", 0.85), "precision": (">=", 0.85), "nodal_recall": (">=", 0.80),
            "nodal_precision": (">=", 0.80), "level_agreement": (">=", 0.80), "nodal_count_error": ("<=", 0.10),
+           "visible_nodal_count_error": ("<=", 0.10), "stem_length_error": ("<=", 0.10),
            "total_length_error": ("<=", 0.10)}
 SHOWN = ["recall", "precision", "f1", "nodal_recall", "nodal_precision", "level_agreement", "nodal_count_error",
-         "root_count_error", "total_length_error"]
+         "visible_nodal_count_error", "root_count_error", "total_length_error", "stem_length_error"]
 
 
 def seeds_of(text):
@@ -107,6 +108,33 @@ def analyse_case(toporoot, family, seed, noise_voxels, out, k_over_h, extra, ana
     return row
 
 
+def rematch(out):
+    """The figures again, from the truth and analysis folders kept in `out`."""
+    rows = []
+    with open(os.path.join(out, "identity_runs.csv"), newline="") as f:
+        for old in csv.DictReader(f):
+            case = os.path.join(out, f"{old['family']}-seed{old['seed']}-e{float(old['noise_voxels']):g}")
+            row = {k: old[k] for k in ("family", "seed", "voxel", "noise", "noise_voxels", "error")}
+            row["seed"] = int(row["seed"])
+            if old["error"] or not os.path.exists(os.path.join(case, "analysis", "roots.csv")):
+                result = root_matching.failed_result()
+            else:
+                result = root_matching.match_folders(os.path.join(case, "truth"), os.path.join(case, "analysis"),
+                                                     float(old["voxel"]))
+            for key in SHOWN + ["true_roots", "found_roots", "nodal_true", "nodal_found"]:
+                if key in result:
+                    row[key] = result[key]
+            rows.append(row)
+    with open(os.path.join(out, "identity_runs.csv"), "w", newline="") as f:
+        keys = []
+        for r in rows:
+            keys.extend(k for k in r if k not in keys)
+        w = csv.DictWriter(f, fieldnames=keys)
+        w.writeheader()
+        w.writerows(rows)
+    return rows
+
+
 def table(rows, families):
     header = ["family", "phantoms"] + SHOWN
     lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
@@ -134,6 +162,8 @@ def main():
     parser.add_argument("--K", type=float, default=0.0, help="kernel threshold in voxels (default 0)")
     parser.add_argument("--extra", default="", help="more options for 'toporoot analyze'")
     parser.add_argument("--keep", action="store_true", help="keep the truth and analyses")
+    parser.add_argument("--rematch", action="store_true",
+                        help="no analyses: match again the truth and analyses kept (--keep) in --out")
     parser.add_argument("--analyzer", help="another toporoot to run 'analyze' with (an earlier build, say); "
                         "the phantoms still come from --toporoot")
     args = parser.parse_args()
@@ -142,6 +172,14 @@ def main():
         if f not in FAMILIES:
             sys.exit(f"unknown family {f}; known: {', '.join(FAMILIES)}")
     os.makedirs(args.out, exist_ok=True)
+    if args.rematch:
+        rows = rematch(args.out)
+        families = [f for f in families if any(r["family"] == f for r in rows)]
+        text = table(rows, families)
+        with open(os.path.join(args.out, "identity.md"), "w") as f:
+            f.write(f"seeds {args.seeds}, noise {args.noise} voxels (matched again from the kept analyses)\n\n{text}\n")
+        print(text)
+        return 0
     rows = []
     for family in families:
         for seed in seeds_of(args.seeds):

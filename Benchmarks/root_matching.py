@@ -26,7 +26,9 @@ phantom; the definitions are those of ../shared/notes/accuracy-matching.md:
   neutral matches); nodal recall / precision the same for pairs nodal on both
   sides; level agreement = share of matched pairs (neutral ones excluded) with
   the same level; count errors |found - true| / true for nodal roots and all
-  roots; total length error over all roots.
+  roots; total length error over all roots; and the count errors over the
+  roots that count (visible_*: neutral true roots and the found roots
+  matched to them left out).
 - A failed analysis counts as recall 0 and error 1 (`failed_result`).
 """
 import argparse
@@ -142,8 +144,16 @@ def match_roots(truth, found, voxel, unit_mm=10.0, tolerance=None):
     all_nodal_found = sum(1 for r in f_roots if r["level"] == 1)
     result["nodal_count_error"] = _ratio(abs(all_nodal_found - all_nodal_true), all_nodal_true)
     result["root_count_error"] = _ratio(abs(len(f_roots) - len(t_roots)), len(t_roots))
+    # The same over the roots that count (true roots a method can see; found
+    # roots less those matched to roots it cannot).
+    result["visible_nodal_count_error"] = _ratio(abs(nodal_found - nodal_true), nodal_true)
+    result["visible_root_count_error"] = _ratio(abs(len(f_roots) - neutral_found - len(counted_true)),
+                                                len(counted_true))
     true_length = sum(r["length"] for r in t_roots)
     result["total_length_error"] = _ratio(abs(sum(r["length"] for r in f_roots) - true_length), true_length)
+    true_stem = sum(r["length"] for r in truth if r["level"] == 0)
+    result["stem_length_error"] = _ratio(abs(sum(r["length"] for r in found if r["level"] == 0) - true_stem),
+                                         true_stem) if true_stem > 0 else math.nan
     # Per-root errors of matched pairs.
     length_errors = [abs(f_roots[j]["length"] - t_roots[i]["length"]) / t_roots[i]["length"]
                      for i, j, d in counted_pairs if t_roots[i]["length"] > 0]
@@ -175,8 +185,10 @@ def match_roots(truth, found, voxel, unit_mm=10.0, tolerance=None):
 def failed_result():
     """A phantom whose analysis failed: recall 0 and error 1, never skipped."""
     return {"recall": 0.0, "precision": 0.0, "f1": 0.0, "nodal_recall": 0.0, "nodal_precision": 0.0,
-            "nodal_f1": 0.0, "level_agreement": 0.0, "nodal_count_error": 1.0, "root_count_error": 1.0,
-            "total_length_error": 1.0, "failed": True, "levels": {}}
+            "nodal_f1": 0.0, "level_agreement": 0.0, "nodal_count_error": 1.0, "visible_nodal_count_error": 1.0,
+            "root_count_error": 1.0, "visible_root_count_error": 1.0, "total_length_error": 1.0,
+            "stem_length_error": 1.0, "failed": True,
+            "levels": {}}
 
 
 def match_folders(truth_dir, found_dir, voxel, unit_mm=10.0, tolerance=None):
@@ -185,8 +197,9 @@ def match_folders(truth_dir, found_dir, voxel, unit_mm=10.0, tolerance=None):
 
 # The figures averaged over phantoms, in the order the tables show them.
 SUMMARY = ["recall", "precision", "f1", "nodal_recall", "nodal_precision", "level_agreement", "nodal_count_error",
-           "root_count_error", "total_length_error", "matched_length_error", "matched_emergence_angle_error",
-           "matched_tip_angle_error"]
+           "visible_nodal_count_error", "root_count_error", "total_length_error", "stem_length_error",
+           "matched_length_error",
+           "matched_emergence_angle_error", "matched_tip_angle_error"]
 
 
 def mean_of(results, key):

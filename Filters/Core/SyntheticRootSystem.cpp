@@ -3,6 +3,7 @@
 #include "RootDrafts.h"
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -191,9 +192,23 @@ void levelsFromStemRegion(const RootSkeleton& s, HierarchyResult& h, double regi
     while (!stack.empty())
     {
       HierarchyRoot& root = h.roots[static_cast<size_t>(stack.back())];
-      const int stem = root.points.empty() ? -1 : inRegion(s.points[root.points.front()]);
       const int parent =
         root.parent >= 0 && root.parent < static_cast<int>(index.size()) ? index[static_cast<size_t>(root.parent)] : -1;
+      // The base: where the root branches on its parent's axis (the point of
+      // the parent nearest its first point), as a skeleton's junction is.
+      int stem = -1;
+      if (!root.points.empty())
+      {
+        Point3 base = s.points[root.points.front()];
+        if (parent >= 0)
+        {
+          double best = std::numeric_limits<double>::infinity();
+          for (int32_t q : h.roots[static_cast<size_t>(parent)].points)
+            if (distance(s.points[q], s.points[root.points.front()]) < best)
+              best = distance(s.points[q], s.points[root.points.front()]), base = s.points[q];
+        }
+        stem = inRegion(base);
+      }
       if (stem >= 0)
       {
         level[static_cast<size_t>(stack.back())] = 1;

@@ -56,10 +56,12 @@ SyntheticRootSystem makeSyntheticRootSystem(const SyntheticRootParameters& p);
 
 /// Levels as the method means them, for a ground truth from any source (an
 /// RSML file nests seminal roots under the primary root, say): a root whose
-/// base (first point) lies in the stem region, within `regionFactor` stem
-/// radii of the stem's axis (the thesis' 1.6: 0.6 radii from its surface),
-/// is nodal (level 1, its parent the stem); every other root is one level
-/// below its parent. Without a stem (level 0) nothing changes.
+/// base (where it branches on its parent's axis: the parent's point nearest
+/// its first point, as a skeleton's junction is) lies in the stem region,
+/// within `regionFactor` stem radii of the stem's axis (the thesis' 1.6: 0.6
+/// radii from its surface), is nodal (level 1, its parent the stem); every
+/// other root is one level below its parent. Without a stem (level 0)
+/// nothing changes.
 void levelsFromStemRegion(const RootSkeleton& s, HierarchyResult& h, double regionFactor = 1.6);
 
 } // namespace toporoot
