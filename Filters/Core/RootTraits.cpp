@@ -1,5 +1,7 @@
 #include "RootTraits.h"
 
+#include "SkeletonStretch.h"
+
 #include "ConvexHull.h"
 
 #include <algorithm>
@@ -55,6 +57,48 @@ double meanRadius(const RootSkeleton& s, const std::vector<int32_t>& ids, size_t
   if (total > 0)
     return weighted / total;
   return s.radius[ids[std::min(first, ids.size() - 1)]];
+}
+
+// The length of the polyline through `ids` seen at the scale `sigma`: each
+// interior point averaged with its neighbours along the polyline (Gaussian
+// weights of deviation sigma in arc length, over a window symmetric about it
+// and within the ends, which stay). A thick root's skeleton wanders inside
+// it by a voxel or two (a straight stem of 7 voxels' radius measured 6-8 %
+// long): at the scale of its radius that is not length.
+double lengthAtScale(const RootSkeleton& s, const std::vector<int32_t>& ids, double sigma)
+{
+  const size_t n = ids.size();
+  if (n < 3 || !(sigma > 0))
+    return polylineLength(s, ids);
+  std::vector<double> at(n, 0);
+  for (size_t i = 1; i < n; ++i)
+    at[i] = at[i - 1] + distance(s.points[ids[i - 1]], s.points[ids[i]]);
+  std::vector<Point3> smooth(n);
+  smooth.front() = s.points[ids.front()];
+  smooth.back() = s.points[ids.back()];
+  for (size_t i = 1; i + 1 < n; ++i)
+  {
+    const double half = std::min({ 2 * sigma, at[i], at[n - 1] - at[i] });
+    Point3 sum{ 0, 0, 0 };
+    double weights = 0;
+    for (size_t j = i; j-- > 0 && at[i] - at[j] <= half;)
+    {
+      const double w = std::exp(-0.5 * std::pow((at[i] - at[j]) / sigma, 2));
+      sum = add(sum, scaled(s.points[ids[j]], w));
+      weights += w;
+    }
+    for (size_t j = i; j < n && at[j] - at[i] <= half; ++j)
+    {
+      const double w = std::exp(-0.5 * std::pow((at[j] - at[i]) / sigma, 2));
+      sum = add(sum, scaled(s.points[ids[j]], w));
+      weights += w;
+    }
+    smooth[i] = scaled(sum, 1.0 / weights);
+  }
+  double length = 0;
+  for (size_t i = 1; i < n; ++i)
+    length += distance(smooth[i - 1], smooth[i]);
+  return length;
 }
 
 // Arc length along the root from its base to where it first leaves the
@@ -199,6 +243,7 @@ TraitsResult computeRootTraits(const RootSkeleton& s, const HierarchyResult& h, 
   TraitsResult t;
   t.global.growth = h.growth;
   std::map<int32_t, size_t> indexOf; // ids need not be positions (roots read from RSML)
+  const double spacing = medianEdgeLength(s);
   for (size_t k = 0; k < h.roots.size(); ++k)
     indexOf[h.roots[k].id] = k;
   for (const HierarchyRoot& root : h.roots)
@@ -209,7 +254,11 @@ TraitsResult computeRootTraits(const RootSkeleton& s, const HierarchyResult& h, 
     r.level = root.level;
     const auto& ids = root.points;
     r.tip = s.points[ids.back()];
-    const double polyline = polylineLength(s, ids);
+    // A root's base point lies on its parent; stems (and a primary root) own theirs.
+    r.radius = meanRadius(s, ids, root.parent >= 0 ? 1 : 0);
+    // Measured at the scale of the root's radius where that is two point
+    // spacings or more (thinner roots are as the skeleton's smoothing left them).
+    const double polyline = r.radius >= 2 * spacing ? lengthAtScale(s, ids, r.radius) : polylineLength(s, ids);
     // The root proper starts where it leaves its parent's surface: ahead of
     // a base on the parent's axis (a junction), behind one outside it.
     const auto parent = indexOf.find(root.parent);
@@ -220,9 +269,7 @@ TraitsResult computeRootTraits(const RootSkeleton& s, const HierarchyResult& h, 
     r.length = std::max(0.0, polyline + gap);
     const double along = polyline - start; // of the polyline, from the root's base on
     const double chord = distance(r.base, r.tip);
-    r.tortuosity = chord > 0 ? along / chord : 1.0;
-    // A root's base point lies on its parent; stems (and a primary root) own theirs.
-    r.radius = meanRadius(s, ids, root.parent >= 0 ? 1 : 0);
+    r.tortuosity = chord > 0 ? std::max(1.0, along / chord) : 1.0;
     r.emergenceAngle = angleTo(h.growth, r.base, pointAlong(s, ids, start + p.emergenceFraction * along));
     r.midpointAngle = angleTo(h.growth, r.base, pointAlong(s, ids, start + p.midpointFraction * along));
     r.tipAngle = angleTo(h.growth, r.base, r.tip);

@@ -103,26 +103,48 @@ RadiusChangePoint radiusChangePoint(const RootSkeleton& s, const std::vector<int
       if (e < best)
         best = e, bi = i, bj = j;
     }
-  if (bi == 0 && bj == m - 1)
-    return cp;
-  // Only the end towards the roots (the back) is judged: the free end may
-  // narrow (the shoot above a crown is thinner than the crown) and stays.
-  if (bj == m - 1)
-    return cp;
-  std::vector<double> inner, outer;
-  for (size_t k = bi; k < m; ++k)
-    (k <= bj ? inner : outer).push_back(s.radius[path[k]]);
+  // Both ends tell whether the path ran on into roots (then the threshold
+  // rises); only the end towards the roots (the back) is cut: the free end
+  // may narrow (the shoot above a crown is thinner than the crown).
+  std::vector<double> inner;
+  for (size_t k = bi; k <= bj; ++k)
+    inner.push_back(s.radius[path[k]]);
   std::sort(inner.begin(), inner.end());
-  std::sort(outer.begin(), outer.end());
   const double middle = inner[inner.size() / 2];
-  const double thin = outer[outer.size() / 2];
   cp.innerLow = inner[inner.size() / 4];
-  cp.outerHigh = outer[std::min(outer.size() - 1, outer.size() * 9 / 10)];
-  // A back end shorter than two stem radii is the stem's own taper, and stays.
-  const double back = W[m] - W[bj + 1];
-  cp.drop = back >= 2 * middle && middle >= 2.5 * thin;
-  if (cp.drop)
-    cp.end = bj;
+  auto judge = [&](size_t from, size_t to, double length) { // [from, to)
+    if (from >= to)
+      return false;
+    std::vector<double> outer;
+    for (size_t k = from; k < to; ++k)
+      outer.push_back(s.radius[path[k]]);
+    std::sort(outer.begin(), outer.end());
+    // A piece shorter than two stem radii is the stem's own taper, not roots.
+    if (!(length >= 2 * middle && middle >= 2.5 * outer[outer.size() / 2]))
+      return false;
+    cp.outerHigh = std::max(cp.outerHigh, outer[std::min(outer.size() - 1, outer.size() * 9 / 10)]);
+    return true;
+  };
+  const bool front = judge(0, bi, W[bi]);
+  cp.drop = judge(bj + 1, m, W[m] - W[bj + 1]);
+  cp.runsOn = front || cp.drop;
+  // The stem's centreline ends where its radius starts to drop: at a rounded
+  // lower end (the seed's), a radius before the cap's apex; where the path
+  // ran on into roots, before the transition the split falls in. Taken back
+  // from the split (or the end) while below 0.8 of the middle's radius,
+  // over at most 1.5 of it.
+  cp.end = cp.drop ? bj : m - 1;
+  double along = 0;
+  while (cp.end > bi && s.radius[path[cp.end]] < 0.8 * middle)
+  {
+    along += distance(s.points[path[cp.end]], s.points[path[cp.end - 1]]);
+    if (!cp.drop && along > 1.5 * middle)
+    {
+      cp.end = m - 1; // a long narrowing is the stem's own, not its cap
+      break;
+    }
+    --cp.end;
+  }
   return cp;
 }
 
@@ -159,23 +181,50 @@ StemResult detectStems(const RootSkeleton& s, const PointGraph& g, const std::ve
   };
   // The longest geodesic through the thick part of `seed`, and the part.
   auto longestPath = [&](int32_t seed, const std::vector<uint8_t>& thick, std::vector<uint8_t>* reached) {
-    const std::vector<double> fromSeed = g.distancesFrom({ seed }, thick);
+    std::vector<int32_t> fromSeedPrevious;
+    const std::vector<double> fromSeed = g.distancesFrom({ seed }, thick, &fromSeedPrevious);
     if (reached)
       for (int32_t q = 0; q < n; ++q)
         (*reached)[q] = (*reached)[q] || std::isfinite(fromSeed[q]);
     const int32_t a = farthest(fromSeed);
-    std::vector<int32_t> previous;
-    const std::vector<double> fromA = g.distancesFrom({ a }, thick, &previous);
-    const int32_t b = farthest(fromA);
-    // Between the two ends, the thesis' path is the shortest; ours keeps to
-    // the thickest way (each edge costs its length over the squared radius),
-    // so that it follows the stem's axis through the loops a hollow crown
-    // leaves inside it instead of cutting across them.
-    if (p.profileEnd)
-      previous = thickestWay(s, g, thick, a);
     std::vector<int32_t> path;
-    for (int32_t q = b; q >= 0; q = previous[q])
+    if (!p.profileEnd)
+    {
+      // The thesis: the longest geodesic of the thick part (a double sweep).
+      std::vector<int32_t> previous;
+      const std::vector<double> fromA = g.distancesFrom({ a }, thick, &previous);
+      for (int32_t q = farthest(fromA); q >= 0; q = previous[q])
+        path.push_back(q);
+      return path;
+    }
+    // Ours goes through the thickest point, where the stem is: the longest
+    // geodesic of the thick part may run between two nodal roots past the
+    // stem's base without following the stem at all (seen on a maize
+    // phantom whose nodal roots were as thick as a fifth of the stem). From
+    // the farthest point a, through the seed, to the farthest point that
+    // leaves the seed another way; each half along the thickest way (an
+    // edge costs its length over its squared radius), which keeps to the
+    // stem's axis through the loops a hollow crown leaves inside it.
+    std::vector<int32_t> firstStep(n, -1); // the seed's neighbour each point is reached through
+    std::vector<int32_t> order;
+    for (int32_t q = 0; q < n; ++q)
+      if (std::isfinite(fromSeed[q]))
+        order.push_back(q);
+    std::sort(order.begin(), order.end(), [&](int32_t x, int32_t y) { return fromSeed[x] < fromSeed[y]; });
+    for (int32_t q : order)
+      if (q != seed)
+        firstStep[q] = fromSeedPrevious[q] == seed ? q : firstStep[fromSeedPrevious[q]];
+    int32_t b = seed;
+    for (int32_t q : order)
+      if (q != seed && firstStep[q] != firstStep[a] && fromSeed[q] >= fromSeed[b])
+        b = q;
+    const std::vector<int32_t> way = thickestWay(s, g, thick, seed);
+    for (int32_t q = a; q >= 0; q = way[q])
       path.push_back(q);
+    std::vector<int32_t> other;
+    for (int32_t q = b; q >= 0 && q != seed; q = way[q])
+      other.push_back(q);
+    path.insert(path.end(), other.rbegin(), other.rend());
     return path;
   };
 
@@ -234,7 +283,7 @@ StemResult detectStems(const RootSkeleton& s, const PointGraph& g, const std::ve
     {
       const RadiusChangePoint cp = radiusChangePoint(s, path);
       const double next = 1.05 * cp.outerHigh;
-      if (!cp.drop || !(next > t) || next >= cp.innerLow || !(s.radius[seed] >= next))
+      if (!cp.runsOn || !(next > t) || next >= cp.innerLow || !(s.radius[seed] >= next))
         break;
       t = next;
       thick = thickAt(t);
@@ -262,7 +311,7 @@ StemResult detectStems(const RootSkeleton& s, const PointGraph& g, const std::ve
       r.raised = raised;
     }
     const RadiusChangePoint cp = radiusChangePoint(s, path);
-    if (cp.drop && p.profileEnd)
+    if (p.profileEnd)
       path.resize(cp.end + 1);
     // A raised threshold loses a free end thinner than the stem's thick part
     // (the shoot above a crown): the stem goes on from its top through the

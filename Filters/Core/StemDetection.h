@@ -53,11 +53,13 @@ struct StemResult
 /// multipleTillers) the stem path is the longest geodesic: the shortest path
 /// between the ends of a double sweep, a non-branching sequence of skeleton
 /// edges, oriented from its free end (farther from the skeleton's centroid)
-/// to the roots. t starts at lowerFraction x R_max; where the path's log
-/// radius is better told as a thick middle with a thin end towards the roots
-/// (a change point; the thin end at least two stem radii long, the middle at
-/// least 2.5 times thicker) the path has run on into roots, and t rises just
-/// above them (1.05 x the 90th percentile of their radii) until it does not.
+/// to the roots, through the thickest point (where the stem is: the longest
+/// geodesic of the thick part may run between two nodal roots past the
+/// stem's base). t starts at lowerFraction x R_max; where the path's log
+/// radius is better told as a thick middle with thin ends (a change point;
+/// a thin end at least two stem radii long, the middle at least 2.5 times
+/// thicker) the path has run on into roots, and t rises just above them
+/// (1.05 x the 90th percentile of their radii) until it does not.
 /// The path found last ends where its profile drops; where a raised t cut
 /// off a thinner free end (the shoot above a crown), the stem goes on from
 /// its top through the first t's thick part outside its own tube (the
@@ -76,17 +78,22 @@ StemResult stemsFromPaths(const RootSkeleton& s, const PointGraph& g, const std:
 
 /// Where a path's radius profile drops towards its back (for the stem,
 /// oriented top first: where it has run on into thinner roots): the best
-/// split of the path's log radius into a thick middle and thin ends, of
-/// which only the back is judged (a free end may narrow: the shoot above a
-/// crown). `drop` when the back end is at least twice the middle's median
-/// radius long and the middle at least 2.5 times thicker than it; then the
-/// stem is [begin = 0, end].
+/// split of the path's log radius into a thick middle and thin ends. An end
+/// has run on into roots when it is at least twice the middle's median
+/// radius long and the middle at least 2.5 times thicker than it (`runsOn`:
+/// either end; `drop`: the back, the only one cut, since a free end may
+/// narrow: the shoot above a crown). The stem
+/// is [begin = 0, end]: `end` is the split (with a drop) or the path's end,
+/// taken back to where the radius is still 0.8 of the middle's (a rounded
+/// lower end's cap is not stem; without a drop, over at most 1.5 radii: a
+/// longer narrowing is the stem's own).
 struct RadiusChangePoint
 {
   size_t begin = 0, end = 0;
-  bool drop = false;
+  bool drop = false;    // the back ran on into roots: the stem ends at `end`
+  bool runsOn = false;  // either end did (the threshold should rise above it)
   double innerLow = 0;  // 25th percentile of the middle's radii
-  double outerHigh = 0; // 90th percentile of the ends' radii
+  double outerHigh = 0; // 90th percentile of the radii of the ends that ran on
 };
 RadiusChangePoint radiusChangePoint(const RootSkeleton& s, const std::vector<int32_t>& path);
 
