@@ -73,8 +73,12 @@ void prune(SkeletonGraph& g, const SkeletonParameters& p, double voxelSize, int6
           branchRadius = std::max(branchRadius, static_cast<double>(sample.radius));
       }
       const double protrusion = reach - centre.radius;
-      const double aspectLimit = branchRadius < 0.5 * thickest ? p.minimumAspectRatio * branchRadius : 0.0;
-      const double limit = std::max({ floor, p.pruneRatio * centre.radius, aspectLimit });
+      // A branch at least half as thick as the thickest point is the stem's
+      // own end (below its lowest whorl, above its top one), which the ratio
+      // to its junction's radius would take for a spur: only the floor holds.
+      const bool stemThick = branchRadius >= 0.5 * thickest;
+      const double aspectLimit = stemThick ? 0.0 : p.minimumAspectRatio * branchRadius;
+      const double limit = std::max({ floor, stemThick ? 0.0 : p.pruneRatio * centre.radius, aspectLimit });
       if (protrusion < limit)
         candidates.push_back({ protrusion / std::max(limit, 1e-12), static_cast<int>(id), junction });
     }

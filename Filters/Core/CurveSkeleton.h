@@ -35,7 +35,9 @@ struct SkeletonParameters
   /// Default 0.75: the smallest ratio that left no spurious branch on tubes
   /// of radius 5 with random +-1 voxel bumps (20 tubes each of bump sizes 2
   /// and 3 voxels: 0.5 left 3 spurs, 0.75 none); it prunes side branches
-  /// shorter than about 1.75 R - r_branch.
+  /// shorter than about 1.75 R - r_branch. Not for branches at least half as
+  /// thick as the thickest point: the stem's own end below its lowest whorl
+  /// (a phantom stem lost its last 0.7 cm to it).
   double pruneRatio = 0.75;
   double minimumLength = 0.0; // world units
   /// End branches protruding less than this many voxels (mean spacing) are

@@ -1,5 +1,7 @@
 #include "StemDetection.h"
 
+#include "SkeletonStretch.h"
+
 #include <algorithm>
 #include <functional>
 #include <queue>
@@ -311,8 +313,54 @@ StemResult detectStems(const RootSkeleton& s, const PointGraph& g, const std::ve
       r.raised = raised;
     }
     const RadiusChangePoint cp = radiusChangePoint(s, path);
-    if (p.profileEnd)
+    if (p.profileEnd && !path.empty())
+    {
       path.resize(cp.end + 1);
+      // The path may have left the stem for a nodal root at its lowest
+      // whorl, short of the stem's lower end: the stem goes on from near its
+      // end through points as thick as the cut kept (0.8 of its median
+      // radius), as far as they reach.
+      std::vector<double> radii;
+      for (int32_t q : path)
+        radii.push_back(s.radius[q]);
+      const double keep = 0.8 * medianOf(radii);
+      std::vector<uint8_t> stemThick(n, 0);
+      for (int32_t q = 0; q < n; ++q)
+        stemThick[q] = usable(q) && s.radius[q] >= keep;
+      for (int32_t q : path)
+        stemThick[q] = 0;
+      // From the path's last two stem radii (the stub may leave a junction
+      // just before the end).
+      std::vector<int32_t> sources;
+      std::vector<size_t> at(n, 0);
+      double along = 0;
+      for (size_t i = path.size(); i-- > 0 && along <= 2.5 * keep;)
+      {
+        sources.push_back(path[i]);
+        stemThick[path[i]] = 1;
+        at[path[i]] = i;
+        if (i > 0)
+          along += distance(s.points[path[i]], s.points[path[i - 1]]);
+      }
+      std::vector<int32_t> previous;
+      const std::vector<double> d = g.distancesFrom(sources, stemThick, &previous);
+      const int32_t end = farthest(d);
+      if (end >= 0 && d[end] > 0)
+      {
+        std::vector<int32_t> more;
+        int32_t q = end;
+        for (; previous[q] >= 0; q = previous[q])
+          more.push_back(q);
+        // q: the source the stem would go on from; only if it goes farther
+        // than the path already does beyond q.
+        const std::vector<int32_t> beyond(path.begin() + static_cast<std::ptrdiff_t>(at[q]), path.end());
+        if (d[end] > polylineLength(s, beyond))
+        {
+          path.resize(at[q] + 1);
+          path.insert(path.end(), more.rbegin(), more.rend());
+        }
+      }
+    }
     // A raised threshold loses a free end thinner than the stem's thick part
     // (the shoot above a crown): the stem goes on from its top through the
     // first threshold's thick part, outside its own tube (where the roots
