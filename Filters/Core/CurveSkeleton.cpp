@@ -3,6 +3,7 @@
 #include "DistanceTransform.h"
 #include "SkeletonGraph.h"
 #include "SkeletonTips.h"
+#include "VoxelBits.h"
 #include "SimplePoint.h"
 #include "UnionFind.h"
 
@@ -142,27 +143,15 @@ void thin(std::vector<uint8_t>& mask, const Key& distance2, const GridDims& d, C
   const ProgressRange& progress)
 {
   const int64_t n = d.voxelCount();
-  std::vector<uint64_t> queuedBits(static_cast<size_t>((n + 63) / 64), 0);
-  auto queued = [&](int64_t i) { return (queuedBits[static_cast<size_t>(i >> 6)] >> (i & 63)) & 1u; };
-  auto setQueued = [&](int64_t i, bool on) {
-    const uint64_t bit = uint64_t(1) << (i & 63);
-    uint64_t& word = queuedBits[static_cast<size_t>(i >> 6)];
-    word = on ? (word | bit) : (word & ~bit);
-  };
+  VoxelBits queued(n);
   // Voxels next to one deleted in the current pass wait for the next pass:
   // a pass then deletes no two neighbours, as a parallel step would, and
   // cannot run along a row it opens up.
-  std::vector<uint64_t> frozenBits(static_cast<size_t>((n + 63) / 64), 0);
-  auto frozen = [&](int64_t i) { return (frozenBits[static_cast<size_t>(i >> 6)] >> (i & 63)) & 1u; };
-  auto setFrozen = [&](int64_t i, bool on) {
-    const uint64_t bit = uint64_t(1) << (i & 63);
-    uint64_t& word = frozenBits[static_cast<size_t>(i >> 6)];
-    word = on ? (word | bit) : (word & ~bit);
-  };
+  VoxelBits frozen(n);
   // Pending voxels by key, smallest first.
   std::map<float, std::vector<int64_t>> pending;
   auto enqueue = [&](int64_t i) {
-    setQueued(i, true);
+    queued.set(i, true);
     pending[distance2[i]].push_back(i);
   };
   for (int64_t z = 0; z < d.nz; ++z)
@@ -210,7 +199,7 @@ void thin(std::vector<uint8_t>& mask, const Key& distance2, const GridDims& d, C
         for (int64_t i : open)
         {
           const std::array<int64_t, 3> c = d.coordinates(i);
-          if (!mask[i] || frozen(i) || isEnd(i) ||
+          if (!mask[i] || frozen.test(i) || isEnd(i) ||
             !isSimplePoint(neighbourhoodCode(mask.data(), d, c[0], c[1], c[2]), connectivity))
             continue;
           mask[i] = 0;
@@ -218,14 +207,14 @@ void thin(std::vector<uint8_t>& mask, const Key& distance2, const GridDims& d, C
           d.forEachNeighbour26(c[0], c[1], c[2], [&](int64_t j) {
             if (!mask[j])
               return;
-            if (!frozen(j))
+            if (!frozen.test(j))
             {
-              setFrozen(j, true);
+              frozen.set(j, true);
               touched.push_back(j);
             }
-            if (queued(j))
+            if (queued.test(j))
               return;
-            setQueued(j, true);
+            queued.set(j, true);
             if (distance2[j] <= key)
               batch.push_back(j); // this level's next round
             else
@@ -233,7 +222,7 @@ void thin(std::vector<uint8_t>& mask, const Key& distance2, const GridDims& d, C
           });
         }
         for (int64_t j : touched)
-          setFrozen(j, false);
+          frozen.set(j, false);
       }
       std::vector<int64_t> left;
       for (int64_t i : batch)
@@ -243,7 +232,7 @@ void thin(std::vector<uint8_t>& mask, const Key& distance2, const GridDims& d, C
     }
     // What is left of this level waits for a neighbour to change.
     for (int64_t i : batch)
-      setQueued(i, false);
+      queued.set(i, false);
     levels += 1;
     if (std::fmod(levels, 64.0) == 0)
       progress.update(std::min(0.99, levels / (levels + initial)));

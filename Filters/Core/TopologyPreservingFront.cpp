@@ -1,6 +1,7 @@
 #include "TopologyPreservingFront.h"
 
 #include "SimplePoint.h"
+#include "VoxelBits.h"
 
 #include <queue>
 #include <stdexcept>
@@ -41,15 +42,8 @@ FrontStatistics run(std::vector<uint8_t>& mask, const uint8_t* region, const Key
   // A voxel can change when it is in the region and on the side of the mask
   // that the front moves into.
   auto eligible = [&](int64_t i) { return (!region || region[i] != 0) && (mask[i] != 0) != grow; };
-  // One bit per voxel (an eighth of a byte mask: the front's only full-grid
-  // temporary besides the queue).
-  std::vector<uint64_t> queuedBits(static_cast<size_t>((n + 63) / 64), 0);
-  auto queued = [&](int64_t i) { return (queuedBits[static_cast<size_t>(i >> 6)] >> (i & 63)) & 1u; };
-  auto setQueued = [&](int64_t i, bool on) {
-    const uint64_t bit = uint64_t(1) << (i & 63);
-    uint64_t& word = queuedBits[static_cast<size_t>(i >> 6)];
-    word = on ? (word | bit) : (word & ~bit);
-  };
+  // One bit per voxel (the front's only full-grid temporary besides the queue).
+  VoxelBits queued(n);
   std::priority_queue<Entry, std::vector<Entry>, Order> queue;
 
   // Initial front: eligible voxels touching the other side (or the border,
@@ -65,7 +59,7 @@ FrontStatistics run(std::vector<uint8_t>& mask, const uint8_t* region, const Key
         d.forEachNeighbour26(x, y, z, [&](int64_t j) { touches = touches || ((mask[j] != 0) == grow); });
         if (touches)
         {
-          setQueued(i, true);
+          queued.set(i, true);
           queue.push({ key[i], i });
         }
       }
@@ -76,7 +70,7 @@ FrontStatistics run(std::vector<uint8_t>& mask, const uint8_t* region, const Key
   {
     const Entry e = queue.top();
     queue.pop();
-    setQueued(e.index, false);
+    queued.set(e.index, false);
     if ((++pops & 0xffff) == 0)
       progress.update(std::min(0.99, static_cast<double>(pops) / (4.0 * initial)));
     if (!eligible(e.index))
@@ -92,9 +86,9 @@ FrontStatistics run(std::vector<uint8_t>& mask, const uint8_t* region, const Key
     mask[e.index] = grow ? 1 : 0;
     ++stats.changed;
     d.forEachNeighbour26(x, y, z, [&](int64_t j) {
-      if (!queued(j) && eligible(j))
+      if (!queued.test(j) && eligible(j))
       {
-        setQueued(j, true);
+        queued.set(j, true);
         queue.push({ key[j], j });
       }
     });

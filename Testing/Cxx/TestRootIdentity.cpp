@@ -43,6 +43,17 @@ struct Builder
     this->s.polylines.push_back(ids);
     return ids;
   }
+  /// From existing point `from` in unit steps towards `to`, stopping a step
+  /// short of it (not on the polyline yet: the caller adds the last point).
+  std::vector<int32_t> towards(int32_t from, const Point3& to, double r)
+  {
+    std::vector<int32_t> ids{ from };
+    const Point3 start = this->s.points[from];
+    const int steps = static_cast<int>(distance(start, to));
+    for (int t = 1; t < steps; ++t)
+      ids.push_back(this->point(add(start, scaled(subtract(to, start), double(t) / steps)), r));
+    return ids;
+  }
   std::vector<int32_t> stem(int length, double r)
   {
     const int32_t top = this->point({ 0, 0, 0 }, r);
@@ -54,6 +65,21 @@ Point3 direction(double polarDegrees, double azimuthDegrees)
 {
   const double t = polarDegrees * kPi / 180, a = azimuthDegrees * kPi / 180;
   return { std::sin(t) * std::cos(a), std::sin(t) * std::sin(a), std::cos(t) };
+}
+
+// Whether, after cycle breaking with or without passing crossings over,
+// the two roots reaching the tips of `aOut` and `cOut` are whole nodal
+// roots from their bases (`a`, `c`) to those tips.
+bool bothWhole(const RootSkeleton& s, bool passOver, const std::vector<int32_t>& a, const std::vector<int32_t>& aOut,
+  const std::vector<int32_t>& c, const std::vector<int32_t>& cOut, int64_t& crossings)
+{
+  CycleBreakingParameters cp;
+  cp.passOverCrossings = passOver;
+  const CycleBreakingResult cb = breakCycles(s, cp);
+  crossings = cb.crossingsPassedOver;
+  const HierarchyResult h = computeHierarchy(cb.tree, {});
+  return h.level[aOut.back()] == 1 && h.level[cOut.back()] == 1 && h.rootId[aOut.back()] == h.rootId[a[20]] &&
+    h.rootId[cOut.back()] == h.rootId[c[20]];
 }
 
 HierarchyResult hierarchyOf(const RootSkeleton& s, ContinuationRule rule)
@@ -173,17 +199,8 @@ TEST(RootCrossings, CrossingRootsBothStayWhole)
     // root B leaves at azimuth 90 going along +y, bending towards +x: both
     // pass through the point X, where they cross at about 90 degrees.
     const Point3 x{ 40, 40, 45 };
-    // From a stem point straight to just before `through` (not on the polyline yet).
-    auto rootTo = [&](int32_t base, const Point3& through) {
-      std::vector<int32_t> ids{ base };
-      const Point3 from = b.s.points[base];
-      const int steps = static_cast<int>(distance(from, through));
-      for (int t = 1; t < steps; ++t)
-        ids.push_back(b.point(add(from, scaled(subtract(through, from), double(t) / steps)), 1.5));
-      return ids;
-    };
-    std::vector<int32_t> a = rootTo(stem[20], x);
-    std::vector<int32_t> c = rootTo(stem[40], x);
+    std::vector<int32_t> a = b.towards(stem[20], x, 1.5);
+    std::vector<int32_t> c = b.towards(stem[40], x, 1.5);
     int32_t xa = b.point(x, 1.5), xc = xa;
     if (split)
       xc = b.point(add(x, { 0.7, 0.7, 0 }), 1.5);
@@ -205,14 +222,10 @@ TEST(RootCrossings, CrossingRootsBothStayWhole)
 
     for (bool passOver : { true, false })
     {
-      CycleBreakingParameters cp;
-      cp.passOverCrossings = passOver;
-      const CycleBreakingResult cb = breakCycles(b.s, cp);
-      EXPECT_EQ(cb.crossingsPassedOver, passOver ? 1 : 0);
-      const HierarchyResult h = computeHierarchy(cb.tree, {});
-      const bool whole = h.level[aOut.back()] == 1 && h.level[cOut.back()] == 1 &&
-        h.rootId[aOut.back()] == h.rootId[a[20]] && h.rootId[cOut.back()] == h.rootId[c[20]];
-      EXPECT_EQ(whole, passOver) << (split ? "two junctions" : "one junction");
+      int64_t crossings = 0;
+      EXPECT_EQ(bothWhole(b.s, passOver, a, aOut, c, cOut, crossings), passOver)
+        << (split ? "two junctions" : "one junction");
+      EXPECT_EQ(crossings, passOver ? 1 : 0);
     }
   }
 }
@@ -247,15 +260,7 @@ TEST(RootCrossings, FusedStretchBelongsToBothRoots)
   const Point3 along = unit(Point3{ 1, 0, -0.4 });
   const Point3 y2 = add(y1, scaled(along, 8));
   // Both roots reach y1 from stem points 10 apart, 20 degrees apart.
-  auto straightTo = [&](int32_t from, const Point3& to, double r) {
-    std::vector<int32_t> ids{ from };
-    const Point3 start = b.s.points[from];
-    const int steps = static_cast<int>(distance(start, to));
-    for (int t = 1; t < steps; ++t)
-      ids.push_back(b.point(add(start, scaled(subtract(to, start), double(t) / steps)), r));
-    return ids;
-  };
-  std::vector<int32_t> a = straightTo(stem[25], y1, 1.5), c = straightTo(stem[35], y1, 1.2);
+  std::vector<int32_t> a = b.towards(stem[25], y1, 1.5), c = b.towards(stem[35], y1, 1.2);
   const int32_t j1 = b.point(y1, 1.8), j2 = b.point(y2, 1.8);
   a.push_back(j1);
   c.push_back(j1);
@@ -274,14 +279,9 @@ TEST(RootCrossings, FusedStretchBelongsToBothRoots)
 
   for (bool passOver : { true, false })
   {
-    CycleBreakingParameters cp;
-    cp.passOverCrossings = passOver;
-    const CycleBreakingResult cb = breakCycles(b.s, cp);
-    EXPECT_EQ(cb.crossingsPassedOver, passOver ? 1 : 0);
-    const HierarchyResult h = computeHierarchy(cb.tree, {});
-    const bool whole = h.level[aOut.back()] == 1 && h.level[cOut.back()] == 1 &&
-      h.rootId[aOut.back()] == h.rootId[a[20]] && h.rootId[cOut.back()] == h.rootId[c[20]];
-    EXPECT_EQ(whole, passOver);
+    int64_t crossings = 0;
+    EXPECT_EQ(bothWhole(b.s, passOver, a, aOut, c, cOut, crossings), passOver);
+    EXPECT_EQ(crossings, passOver ? 1 : 0);
   }
 }
 
