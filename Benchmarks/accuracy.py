@@ -142,8 +142,9 @@ def main():
         for e in noise_levels:
             case = os.path.join(args.out, f"seed{seed}-e{e:g}")
             started = time.time()
+            # The thesis compares with the simulated architecture's own levels.
             run([args.toporoot, "phantom", "--out", case, "--seed", str(seed), "--noise", repr(e),
-                 "--format", "csv", "--no-progress"] + CONFIGS[args.config])
+                 "--format", "csv", "--no-progress", "--generated-levels"] + CONFIGS[args.config])
             analysis = os.path.join(case, "analysis")
             run([args.toporoot, "analyze", os.path.join(case, "image.vti"), "--out", analysis, "--unit", "cm",
                  "--format", "csv", "--no-progress", "--min-aspect", repr(args.min_aspect)]

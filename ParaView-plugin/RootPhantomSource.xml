@@ -6,11 +6,27 @@
         whorls of 31-69 nodal roots tapering from 0.3 to 0.1 cm, laterals of 0.04 cm and fine
         laterals of 0.02 cm every 0.3-0.7 cm), or renders an RSML file's architecture, as a
         signed distance image (positive inside, world units) with uniform noise of amplitude
-        e. Output 0 is the image (SignedDistance; analyse it with S = 0); output 1 the ground
+        e. Output 0 is the image (SignedDistance; analyse it with S = -h/4, N = -h, K = 0 for voxels of h); output 1 the ground
         truth hierarchy (for TopoRoot Root Traits or the RSML writer).
       </Documentation>
       <OutputPort name="Image" index="0"/>
       <OutputPort name="Truth" index="1"/>
+      <IntVectorProperty name="Species" command="SetSpecies" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Protocol (thesis)"/>
+          <Entry value="1" text="Maize"/>
+          <Entry value="2" text="Taproot"/>
+        </EnumerationDomain>
+        <Documentation>The thesis' protocol crown, or a plant at its real size whose sizes, counts and angles are drawn per seed (maize: stem of 2.5-4 mm radius, nodal roots 4-6 times thinner, short top-whorl nodal roots, laterals reaching beyond their parent; taproot: laterals ending deeper than the primary root).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="ExcavationDepth" command="SetExcavationDepth" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Maize and Taproot: cut every root this far below the seed (cm), as an excavated crown; 0 keeps the whole plant.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="TruthLevelsAsGenerated" command="SetTruthLevelsAsGenerated" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Truth levels as generated (the thesis' protocol) instead of by the stem region (a root whose base lies within 1.6 stem radii of the stem's axis is nodal).</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="Seed" command="SetSeed" number_of_elements="1" default_values="1">
         <Documentation>Random seed of the architecture and of the noise.</Documentation>
       </IntVectorProperty>

@@ -33,6 +33,7 @@ int runPhantom(const Arguments& args)
   cl.addOption("species", "protocol|maize|taproot",
     "the thesis' crowns, or a plant at its real size (README: 'Synthetic roots')", "protocol");
   cl.addOption("excavation", "d", "maize, taproot: cut every root d cm below the seed (0: whole plant)", "0");
+  cl.addFlag("generated-levels", "truth levels as generated (the thesis' protocol), not by the stem region");
   cl.addOption("seed", "n", "random seed of the architecture and of the noise", "1");
   cl.addOption("whorls", "n", "whorls of nodal roots (0: 5 or 6, drawn)", "0");
   cl.addOption("nodal", "n", "nodal roots (0: 31 to 69, drawn)", "0");
@@ -87,6 +88,7 @@ int runPhantom(const Arguments& args)
   if (excavation > 0 && species == "protocol")
     throw UsageError("--excavation applies to --species maize or taproot (the protocol's crowns are cut by --nodal-length).");
   phantom->SetExcavationDepth(excavation);
+  phantom->SetTruthLevelsAsGenerated(cl.has("generated-levels"));
   phantom->SetSeed(seed);
   phantom->SetWhorls(whorls);
   phantom->SetNodalRoots(nodal);

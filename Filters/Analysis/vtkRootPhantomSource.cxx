@@ -109,6 +109,7 @@ void vtkRootPhantomSource::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Species: " << (this->Species == Maize ? "Maize" : this->Species == Taproot ? "Taproot" : "Protocol")
      << "\n";
   os << indent << "ExcavationDepth: " << this->ExcavationDepth << "\n";
+  os << indent << "TruthLevelsAsGenerated: " << this->TruthLevelsAsGenerated << "\n";
   os << indent << "RSMLFileName: " << this->RSMLFileName << "\n";
   os << indent << "DefaultRadius: " << this->DefaultRadius << "\n";
   os << indent << "VoxelSize: " << this->VoxelSize << "\n";
@@ -184,7 +185,8 @@ bool vtkRootPhantomSource::MakeArchitecture()
       a->truth = std::move(system.hierarchy);
     }
     // Levels as the method means them: a root from the stem region is nodal.
-    toporoot::levelsFromStemRegion(a->skeleton, a->truth);
+    if (!this->TruthLevelsAsGenerated)
+      toporoot::levelsFromStemRegion(a->skeleton, a->truth);
     a->truth = withoutShortRoots(a->skeleton, a->truth, this->VoxelSize);
     a->grid = toporoot::gridAround(
       a->skeleton, this->VoxelSize, this->Margin, static_cast<int64_t>(this->MaximumVoxels));

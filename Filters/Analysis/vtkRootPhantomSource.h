@@ -70,6 +70,14 @@ public:
   };
   vtkSetClampMacro(Species, int, Protocol, Taproot);
   vtkGetMacro(Species, int);
+  /// Levels of the truth: by the stem region (0, the default: a root whose
+  /// base lies within 1.6 stem radii of the stem's axis is nodal, whatever
+  /// the architecture nests it under; levels as the method means them, and
+  /// as ../shared/notes/accuracy-matching.md judges them) or as generated
+  /// (1: the architecture's own, as the thesis' protocol compares them).
+  vtkSetClampMacro(TruthLevelsAsGenerated, bool, false, true);
+  vtkGetMacro(TruthLevelsAsGenerated, bool);
+  vtkBooleanMacro(TruthLevelsAsGenerated, bool);
   /// Maize and Taproot: an excavated crown, every root cut this far below
   /// the seed (cm); 0, the default, keeps the whole plant.
   vtkSetClampMacro(ExcavationDepth, double, 0.0, VTK_DOUBLE_MAX);
@@ -123,6 +131,7 @@ protected:
   double StemDiameter = 2.0;
   double NodalLengthRange[2] = { 7, 12 };
   int Species = Protocol;
+  bool TruthLevelsAsGenerated = false;
   double ExcavationDepth = 0;
   std::string RSMLFileName;
   double DefaultRadius = 0;

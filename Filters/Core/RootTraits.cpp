@@ -101,6 +101,16 @@ double lengthAtScale(const RootSkeleton& s, const std::vector<int32_t>& ids, dou
   return length;
 }
 
+// The radius of the point of `line` nearest `x`.
+double radiusNear(const RootSkeleton& s, const std::vector<int32_t>& line, const Point3& x)
+{
+  double best = std::numeric_limits<double>::infinity(), r = 0;
+  for (int32_t q : line)
+    if (distance(s.points[q], x) < best)
+      best = distance(s.points[q], x), r = s.radius[q];
+  return r;
+}
+
 // Arc length along the root from its base to where it first leaves the
 // union of its parent's balls (each point with its radius), interpolated
 // between samples; the root's length when it never does.
@@ -270,7 +280,16 @@ TraitsResult computeRootTraits(const RootSkeleton& s, const HierarchyResult& h, 
     const double along = polyline - start; // of the polyline, from the root's base on
     const double chord = distance(r.base, r.tip);
     r.tortuosity = chord > 0 ? std::max(1.0, along / chord) : 1.0;
-    r.emergenceAngle = angleTo(h.growth, r.base, pointAlong(s, ids, start + p.emergenceFraction * along));
+    // The emergence direction is read past the junction's region: the
+    // skeleton of a thin branch leaves its parent square to it, as a medial
+    // axis does, for about a parent radius beyond its surface (on the
+    // protocol's laterals, 10 % of the length gave angles 6 degrees too
+    // flat), so at least two parent radii and four point spacings along.
+    double emergenceAt = p.emergenceFraction * along;
+    if (parent != indexOf.end())
+      emergenceAt = std::min(along, std::max(emergenceAt,
+        2 * radiusNear(s, h.roots[parent->second].points, s.points[ids.front()]) + 4 * spacing));
+    r.emergenceAngle = angleTo(h.growth, r.base, pointAlong(s, ids, start + emergenceAt));
     r.midpointAngle = angleTo(h.growth, r.base, pointAlong(s, ids, start + p.midpointFraction * along));
     r.tipAngle = angleTo(h.growth, r.base, r.tip);
     t.roots.push_back(r);

@@ -27,7 +27,9 @@ struct TraitParameters
 /// otherwise) to its tip. Angles are between the growth direction and the
 /// chord from the base to its point at emergenceFraction / midpointFraction
 /// of the polyline from there / its tip: 0 = growing straight down (along the growth direction),
-/// 90 = horizontal, 180 = straight up.
+/// 90 = horizontal, 180 = straight up. The emergence point is at least two
+/// parent radii and four point spacings from the base (the junction's region,
+/// where a skeleton leaves its parent square to it).
 struct RootTraitRow
 {
   int32_t id = -1, parent = -1, level = 0;

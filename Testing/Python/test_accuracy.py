@@ -37,12 +37,13 @@ BOUNDS = {
 }
 
 # family -> figure -> lowest value (seed 1, no noise). Measured: maize recall
-# 0.931, nodal recall 0.913, level agreement 0.757; taproot 0.968, 1.000,
-# 1.000. The analysis of main before this round (c4d9807, its protocol's
-# K = +h) gave maize 0.93 / 0.30 / 0.50 and taproot 0.94 / 0 / 0.19 (its
-# primary root ran into a lateral): the nodal and level bounds fail there.
+# 0.922, nodal recall and precision 0.913, level agreement 0.795; taproot
+# 0.952, 1.000, 1.000. The analysis of main before this round (c4d9807, its
+# protocol's K = +h) gave maize 0.879 / 0.043 / 0.024 / 0.584 and taproot
+# 0.881 / 0 / - / 0.297 (its stem ran on into nodal roots, its primary root
+# into a lateral): the nodal and level bounds fail there.
 IDENTITY_BOUNDS = {
-    "maize": {"recall": 0.88, "nodal_recall": 0.80, "nodal_precision": 0.80, "level_agreement": 0.68},
+    "maize": {"recall": 0.88, "nodal_recall": 0.80, "nodal_precision": 0.80, "level_agreement": 0.70},
     "taproot": {"recall": 0.90, "nodal_recall": 0.99, "level_agreement": 0.90},
 }
 
