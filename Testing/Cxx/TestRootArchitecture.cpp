@@ -276,7 +276,9 @@ TEST(RootArchitecture, BentRootAnglesAndTortuosity)
   EXPECT_NEAR(r.tortuosity, arc / (2 * rho * std::sin(arc / (2 * rho))), 1e-4);
   // The chord from the base to the point at arc s makes 90 - s / (2 rho) with the vertical.
   auto expected = [&](double s) { return 90 - s / (2 * rho) * 180 / kPi; };
-  EXPECT_NEAR(r.emergenceAngle, expected(0.1 * arc), 0.02);
+  // Emergence is read at 10 % of the root, but no nearer its base than two
+  // parent radii and four point spacings (the junction's region): 2 x 10 + 4 x 1.
+  EXPECT_NEAR(r.emergenceAngle, expected(std::max(0.1 * arc, 2 * 10.0 + 4 * 1.0)), 0.02);
   EXPECT_NEAR(r.midpointAngle, expected(0.5 * arc), 0.02);
   EXPECT_NEAR(r.tipAngle, expected(arc), 1e-6);
 }
