@@ -111,39 +111,85 @@ double radiusNear(const RootSkeleton& s, const std::vector<int32_t>& line, const
   return r;
 }
 
+// The parent as a tube near a place: the union of its segments, each
+// swept by a ball whose radius goes linearly from one point's to the next
+// (a cylinder where the radius holds, capped by a ball at an end), as the
+// signed distance of a point to its surface.
+class ParentTube
+{
+public:
+  ParentTube(const RootSkeleton& s, const std::vector<int32_t>& parent, const Point3& near, double within)
+    : S(s)
+  {
+    for (size_t k = 0; k < parent.size(); ++k)
+    {
+      const int32_t a = parent[k], b = parent[k + 1 < parent.size() ? k + 1 : k];
+      if (distance(s.points[a], near) <= within + s.radius[a] || distance(s.points[b], near) <= within + s.radius[b])
+        this->Segments.emplace_back(a, b);
+    }
+  }
+  double signedDistance(const Point3& x) const
+  {
+    double d = std::numeric_limits<double>::infinity();
+    for (const auto& [a, b] : this->Segments)
+    {
+      const Point3& p = this->S.points[a];
+      const Point3 v{ this->S.points[b][0] - p[0], this->S.points[b][1] - p[1], this->S.points[b][2] - p[2] };
+      const double vv = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+      const double t = vv > 0
+        ? std::clamp(((x[0] - p[0]) * v[0] + (x[1] - p[1]) * v[1] + (x[2] - p[2]) * v[2]) / vv, 0.0, 1.0)
+        : 0.0;
+      const Point3 c{ p[0] + t * v[0], p[1] + t * v[1], p[2] + t * v[2] };
+      d = std::min(d, distance(x, c) - ((1 - t) * this->S.radius[a] + t * this->S.radius[b]));
+    }
+    return d;
+  }
+  // Arc length along `path` from its first point to where it first crosses
+  // the surface, interpolated between samples, looking at most `limit`
+  // along; infinity when it does not cross there.
+  double arcToSurface(const std::vector<int32_t>& path, double limit) const
+  {
+    const double none = std::numeric_limits<double>::infinity();
+    double along = 0, previous = path.empty() ? none : this->signedDistance(this->S.points[path.front()]);
+    if (!std::isfinite(previous))
+      return none;
+    for (size_t k = 1; k < path.size() && along <= limit; ++k)
+    {
+      const double step = distance(this->S.points[path[k - 1]], this->S.points[path[k]]);
+      const double d = this->signedDistance(this->S.points[path[k]]);
+      if ((d >= 0) != (previous >= 0))
+        return along + (step > 0 ? step * previous / (previous - d) : 0);
+      along += step;
+      previous = d;
+    }
+    return none;
+  }
+
+private:
+  const RootSkeleton& S;
+  std::vector<std::pair<int32_t, int32_t>> Segments;
+};
+
+double thickest(const RootSkeleton& s, const std::vector<int32_t>& ids)
+{
+  double r = 0;
+  for (int32_t q : ids)
+    r = std::max(r, s.radius[q]);
+  return r;
+}
+
 // Arc length along the root from its base to where it first leaves the
-// union of its parent's balls (each point with its radius), interpolated
-// between samples; the root's length when it never does.
-double exitFromBalls(const RootSkeleton& s, const std::vector<int32_t>& parent, const std::vector<int32_t>& ids,
+// parent's tube: 0 for a base outside it, the root's length when it never
+// does within four parent radii.
+double exitFromTube(const RootSkeleton& s, const std::vector<int32_t>& parent, const std::vector<int32_t>& ids,
   double length)
 {
-  const Point3& base = s.points[ids.front()];
-  double reach = 0;
-  for (int32_t q : parent)
-    reach = std::max(reach, s.radius[q]);
-  std::vector<int32_t> near; // parent points that can hold the root's first part
-  for (int32_t q : parent)
-    if (distance(s.points[q], base) <= 4 * reach + s.radius[q])
-      near.push_back(q);
-  auto inside = [&](const Point3& x) {
-    double d = std::numeric_limits<double>::infinity();
-    for (int32_t q : near)
-      d = std::min(d, distance(x, s.points[q]) - s.radius[q]);
-    return d;
-  };
-  double along = 0, previous = inside(base);
-  if (previous >= 0)
+  const double reach = 4 * thickest(s, parent);
+  const ParentTube tube(s, parent, s.points[ids.front()], reach);
+  if (tube.signedDistance(s.points[ids.front()]) >= 0)
     return 0;
-  for (size_t k = 1; k < ids.size() && along <= 4 * reach; ++k)
-  {
-    const double step = distance(s.points[ids[k - 1]], s.points[ids[k]]);
-    const double d = inside(s.points[ids[k]]);
-    if (d >= 0)
-      return along + (step > 0 ? step * (-previous) / (d - previous) : 0);
-    along += step;
-    previous = d;
-  }
-  return length;
+  const double exit = tube.arcToSurface(ids, reach);
+  return std::isfinite(exit) ? exit : length;
 }
 
 // How much longer a root is from where it leaves its parent's surface than
@@ -169,8 +215,16 @@ double gapToSurface(const RootSkeleton& s, const std::vector<int32_t>& parent, c
     return 0.0;
   const double radius = s.radius[parent[nearest]];
   const Point3& q = s.points[parent[nearest]];
-  const Point3& a0 = s.points[parent[nearest > 0 ? nearest - 1 : nearest]];
-  const Point3& a1 = s.points[parent[nearest + 1 < parent.size() ? nearest + 1 : nearest]];
+  // The parent's axis at the scale of its radius, from a radius behind to a
+  // radius ahead: a skeleton steps a voxel sideways where roots join it, so
+  // its immediate neighbours can tilt the axis by 25 degrees.
+  size_t behind = nearest, onward = nearest;
+  for (double arc = 0; behind > 0 && arc < radius; --behind)
+    arc += distance(s.points[parent[behind]], s.points[parent[behind - 1]]);
+  for (double arc = 0; onward + 1 < parent.size() && arc < radius; ++onward)
+    arc += distance(s.points[parent[onward]], s.points[parent[onward + 1]]);
+  const Point3& a0 = s.points[parent[behind]];
+  const Point3& a1 = s.points[parent[onward]];
   Point3 axis{ a1[0] - a0[0], a1[1] - a0[1], a1[2] - a0[2] };
   const double axisNorm = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
   const Point3 ahead = pointAlong(s, ids, std::min(length, 2 * radius));
@@ -201,16 +255,42 @@ double gapToSurface(const RootSkeleton& s, const std::vector<int32_t>& parent, c
         return -t;
       // Inside the cylinder, the parent's end may be nearer: a primary root
       // leaving the stem's lower end runs along the stem's axis, and the
-      // cylinder would hold it for centimetres. The parent is its balls
-      // (each point's radius around it): the root leaves it at most where
-      // it leaves them.
+      // cylinder would hold it for centimetres. The parent is its tube,
+      // which ends with the parent: the root leaves it at most where it
+      // leaves that.
       if (C < 0 && t >= 0)
-        return -std::min(t, exitFromBalls(s, parent, ids, length));
+        return -std::min(t, exitFromTube(s, parent, ids, length));
     }
   }
   if (best < radius)
-    return -std::min(radius - best, exitFromBalls(s, parent, ids, length));
+    return -std::min(radius - best, exitFromTube(s, parent, ids, length));
   return best - radius;
+}
+
+// A base outside its parent (a nodal root starting at the stem region's
+// edge) reaches the parent's surface through the stem region: the arc
+// length of the region's skeleton from the base to where it enters the
+// parent's tube, or NaN when no part of the region leads there. Measured
+// on the skeleton rather than along a line: a root leaves the stem flatter
+// than it goes on (the line of its first two stem radii put the surface
+// 0.05 to 0.2 cm too far back on straight phantom roots).
+double leadInToSurface(const RootSkeleton& s, const std::vector<int32_t>& parent,
+  const std::vector<const std::vector<int32_t>*>& leadIns, int32_t base)
+{
+  const double reach = 4 * thickest(s, parent);
+  const ParentTube tube(s, parent, s.points[base], reach);
+  if (!(tube.signedDistance(s.points[base]) > 0))
+    return std::numeric_limits<double>::quiet_NaN();
+  double best = std::numeric_limits<double>::infinity();
+  for (const std::vector<int32_t>* part : leadIns)
+  {
+    std::vector<int32_t> path(*part);
+    if (path.back() == base)
+      std::reverse(path.begin(), path.end());
+    if (path.front() == base)
+      best = std::min(best, tube.arcToSurface(path, reach));
+  }
+  return std::isfinite(best) ? best : std::numeric_limits<double>::quiet_NaN();
 }
 
 LevelTraitRow summarise(const std::string& name, int32_t level, const std::vector<const RootTraitRow*>& rows)
@@ -256,6 +336,13 @@ TraitsResult computeRootTraits(const RootSkeleton& s, const HierarchyResult& h, 
   const double spacing = medianEdgeLength(s);
   for (size_t k = 0; k < h.roots.size(); ++k)
     indexOf[h.roots[k].id] = k;
+  std::map<int32_t, std::vector<const std::vector<int32_t>*>> leadInsOf; // stem region parts by their ends
+  for (const auto& part : h.stemRegion)
+    if (part.size() >= 2)
+    {
+      leadInsOf[part.front()].push_back(&part);
+      leadInsOf[part.back()].push_back(&part);
+    }
   for (const HierarchyRoot& root : h.roots)
   {
     RootTraitRow r;
@@ -272,8 +359,14 @@ TraitsResult computeRootTraits(const RootSkeleton& s, const HierarchyResult& h, 
     // The root proper starts where it leaves its parent's surface: ahead of
     // a base on the parent's axis (a junction), behind one outside it.
     const auto parent = indexOf.find(root.parent);
-    const double gap =
-      parent != indexOf.end() ? gapToSurface(s, h.roots[parent->second].points, ids, polyline) : 0.0;
+    double gap = 0;
+    if (parent != indexOf.end())
+    {
+      const auto leadIns = leadInsOf.find(ids.front());
+      const double leadIn = leadIns == leadInsOf.end() ? std::numeric_limits<double>::quiet_NaN()
+        : leadInToSurface(s, h.roots[parent->second].points, leadIns->second, ids.front());
+      gap = std::isfinite(leadIn) ? leadIn : gapToSurface(s, h.roots[parent->second].points, ids, polyline);
+    }
     const double start = std::clamp(-gap, 0.0, polyline);
     r.base = pointAlong(s, ids, start);
     r.length = std::max(0.0, polyline + gap);

@@ -116,8 +116,13 @@ bool vtkRootSkeletonData::HierarchyToCore(vtkPolyData* input, toporoot::RootSkel
     vtkIdType count;
     const vtkIdType* ids;
     it->GetCurrentCell(count, ids);
-    if (count < 2 || (region && region->GetComponent(cell, 0) != 0))
+    if (count < 2)
       continue;
+    if (region && region->GetComponent(cell, 0) != 0)
+    {
+      h.stemRegion.emplace_back(ids, ids + count);
+      continue;
+    }
     toporoot::HierarchyRoot root;
     root.id = static_cast<int32_t>(rootId->GetComponent(cell, 0));
     root.level = static_cast<int32_t>(level->GetComponent(cell, 0));

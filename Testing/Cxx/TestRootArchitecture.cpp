@@ -270,9 +270,10 @@ TEST(RootArchitecture, BentRootAnglesAndTortuosity)
   EXPECT_NEAR(r.base[0], 16, 1e-9); // the last point within the region
   const double chords = 2 * rho * std::sin(0.5 / rho) * 120; // the sampled arc
   // Plus the way back to the stem's surface (radius 10) from the base, 16
-  // from the axis, along the root's first part: the chord to arc 2 x 10,
-  // at 20 / (2 rho) below the horizontal (the true stub is horizontal: 6).
-  EXPECT_NEAR(r.length, chords + 6 / std::cos(20 / (2 * rho)), 1e-5); // sampled, not exact, arc
+  // from the axis, along the stem region's skeleton: the horizontal stub's
+  // 6 (a line along the root's first part, 20 / (2 rho) below the
+  // horizontal, would give 6 / cos(1/6) = 6.08).
+  EXPECT_NEAR(r.length, chords + 6, 1e-9);
   EXPECT_NEAR(r.tortuosity, arc / (2 * rho * std::sin(arc / (2 * rho))), 1e-4);
   // The chord from the base to the point at arc s makes 90 - s / (2 rho) with the vertical.
   auto expected = [&](double s) { return 90 - s / (2 * rho) * 180 / kPi; };
