@@ -41,6 +41,7 @@ add_library(TopoRootCore STATIC
   SkeletonGraph.cpp
   SkeletonTips.cpp
   StemDetection.cpp
+  StrictNumbers.cpp
   SyntheticRootSystem.cpp
   ThresholdPlateau.cpp
   TopologicalSimplification.cpp

@@ -44,6 +44,14 @@ void validateSkeleton(const RootSkeleton& s)
       if (id < 0 || id >= s.pointCount())
         throw std::invalid_argument("polyline " + std::to_string(k) + " refers to a point that does not exist");
   }
+  // Repeated ids (self loops) and points on top of each other are no
+  // branch: a skeleton made only of them has nothing to analyse.
+  double length = 0;
+  for (const auto& line : s.polylines)
+    length += polylineLength(s, line);
+  if (!(length > 0))
+    throw std::invalid_argument("the skeleton has no extent: its polylines only repeat points (self loops) "
+                                "or join points at the same place");
 }
 
 } // namespace toporoot

@@ -1,7 +1,11 @@
 #include "TopoRootPly.h"
 
+#include "StrictNumbers.h"
+
 #include <algorithm>
+#include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -29,7 +33,7 @@ TopoRootPly readTopoRootPly(const std::string& path)
   std::string element;
   std::vector<std::string> edgeProperties;
   int64_t faces = 0;
-  bool ascii = false, ended = false;
+  bool ascii = false, ended = false, sawVertex = false;
   while (std::getline(in, line))
   {
     if (!line.empty() && line.back() == '\r')
@@ -48,26 +52,28 @@ TopoRootPly readTopoRootPly(const std::string& path)
     else if (word == "element")
     {
       int64_t count = -1;
-      words >> element >> count;
-      if (count < 0)
+      std::string countText, rest;
+      words >> element >> countText;
+      if (!parseInteger(countText, count) || count < 0 || (words >> rest))
         fail("has an element without a count: '" + line + "'");
       if (element == "vertex")
         ply.declaredVertices = count;
-      else if (element == "edge")
+      else if (element == "edge" && sawVertex)
         ply.declaredEdges = count;
       else if (element == "face")
         faces = count;
+      else if (count > 0)
+        fail("holds " + (element == "edge" ? std::string("edges before its vertices") : "a '" + element +
+          "' element") + "; a TopoRoot skeleton PLY has vertices, then edges");
+      sawVertex = sawVertex || element == "vertex";
     }
     else if (word == "property")
     {
       std::string type, name;
       words >> type >> name;
-      if (type == "list")
-      {
-        std::string a, b;
-        words >> a >> b;
-        name = b;
-      }
+      if (type == "list" && element != "face")
+        fail("has a list property in its " + element + " element ('" + line +
+          "'); a TopoRoot skeleton PLY has none");
       if (element == "vertex")
         ply.vertexProperties.push_back(name);
       else if (element == "edge")
@@ -88,23 +94,60 @@ TopoRootPly readTopoRootPly(const std::string& path)
     fail("has no edge element with properties vertex1 and vertex2");
   if (faces > 0)
     fail("holds faces; a TopoRoot skeleton PLY has vertices and edges only");
+  // Counts are checked against what the body can hold before anything is
+  // allocated: each number takes at least two bytes (a digit, a blank).
+  const std::streamoff bodyStart = in.tellg();
+  in.seekg(0, std::ios::end);
+  const std::streamoff bodyBytes = std::max<std::streamoff>(0, std::streamoff(in.tellg()) - bodyStart);
+  in.seekg(bodyStart);
+  if (ply.declaredVertices > std::numeric_limits<int32_t>::max())
+    fail("declares " + std::to_string(ply.declaredVertices) + " vertices, more than TopoRoot indexes (2^31 - 1)");
+  const double leastBytes = 2.0 * (double(ply.declaredVertices) * double(ply.vertexProperties.size()) +
+    double(ply.declaredEdges) * double(edgeProperties.size()));
+  if (leastBytes > double(bodyBytes) + 1)
+    fail("declares " + std::to_string(ply.declaredVertices) + " vertices and " +
+      std::to_string(ply.declaredEdges) + " edges, more than its " + std::to_string(bodyBytes) +
+      " bytes after the header can hold");
+  std::string token;
+  auto next = [&](const char* what, int64_t index, int64_t of) -> const std::string& {
+    if (!(in >> token))
+      fail("ends in " + std::string(what) + " " + std::to_string(index) + " of the " + std::to_string(of) +
+        " its header declares");
+    return token;
+  };
   ply.vertexValues.assign(ply.vertexProperties.size(), std::vector<double>(ply.declaredVertices));
   for (int64_t v = 0; v < ply.declaredVertices; ++v)
     for (size_t k = 0; k < ply.vertexProperties.size(); ++k)
-      if (!(in >> ply.vertexValues[k][v]))
-        fail("ends (or holds a non-number) in vertex " + std::to_string(v) + " of the " +
-          std::to_string(ply.declaredVertices) + " its header declares");
+      if (!parseFiniteDouble(next("vertex", v, ply.declaredVertices), ply.vertexValues[k][v]))
+        fail("has '" + token + "' for " + ply.vertexProperties[k] + " of vertex " + std::to_string(v) +
+          ", which is not a finite number");
+  if (const std::vector<double>* levels = ply.property("level"))
+    for (size_t v = 0; v < levels->size(); ++v)
+    {
+      const double l = (*levels)[v];
+      if (l != std::floor(l) || l < -1 || l > std::numeric_limits<int32_t>::max())
+      {
+        std::ostringstream shown;
+        shown << l;
+        fail("has level " + shown.str() + " at vertex " + std::to_string(v) +
+          "; a level is a whole number of at least -1");
+      }
+    }
+  ply.edges.reserve(static_cast<size_t>(ply.declaredEdges));
   for (int64_t e = 0; e < ply.declaredEdges; ++e)
   {
-    int64_t a, b;
-    if (!(in >> a >> b))
-      fail("ends (or holds a non-number) in edge " + std::to_string(e) + " of the " +
-        std::to_string(ply.declaredEdges) + " its header declares");
+    int64_t ends[2] = { 0, 0 };
+    for (int64_t& end : ends)
+      if (!parseInteger(next("edge", e, ply.declaredEdges), end))
+        fail("has '" + token + "' for a vertex of edge " + std::to_string(e) + ", which is not a vertex index");
     for (size_t extra = 2; extra < edgeProperties.size(); ++extra)
     {
       double ignored;
-      in >> ignored;
+      if (!parseDouble(next("edge", e, ply.declaredEdges), ignored))
+        fail("has '" + token + "' for " + edgeProperties[extra] + " of edge " + std::to_string(e) +
+          ", which is not a number");
     }
+    const int64_t a = ends[0], b = ends[1];
     if (a < 0 || b < 0 || a >= ply.declaredVertices || b >= ply.declaredVertices)
       fail("has edge " + std::to_string(e) + " to a vertex that does not exist");
     ply.edges.push_back({ static_cast<int32_t>(a), static_cast<int32_t>(b) });
@@ -130,9 +173,12 @@ TopoRootAnnotations readTopoRootAnnotations(const std::string& path, int64_t ver
   auto ids = [&](const std::string& line) {
     std::istringstream words(line);
     std::vector<int32_t> out;
-    int64_t id;
-    while (words >> id)
+    std::string word;
+    while (words >> word)
     {
+      int64_t id = -1;
+      if (!parseInteger(word, id))
+        fail("has '" + word + "' in a list of vertex ids");
       if (id < 0 || id >= vertices)
         fail("refers to vertex " + std::to_string(id) + ", which the skeleton does not have");
       out.push_back(static_cast<int32_t>(id));
@@ -164,14 +210,18 @@ TopoRootAnnotations readTopoRootAnnotations(const std::string& path, int64_t ver
     else if (section == "Roots:")
     {
       std::istringstream words(line);
-      int32_t level;
-      if (!(words >> level))
+      std::string word, rest;
+      if (!(words >> word))
         continue;
+      int64_t level = -1;
+      // A level is at most the number of vertices (a chain of one-vertex roots).
+      if (!parseInteger(word, level) || (words >> rest) || level < 0 || level > vertices)
+        fail("has '" + line + "' where a root's level (a whole number from 0 to the number of vertices) belongs");
       std::string members;
       if (!std::getline(in, members))
         fail("ends inside its list of roots");
-      a.roots.push_back({ level, ids(members) });
-      ++a.rootsPerLevel[level];
+      a.roots.push_back({ static_cast<int32_t>(level), ids(members) });
+      ++a.rootsPerLevel[static_cast<int32_t>(level)];
     }
     else if (line.rfind("Whorls", 0) == 0 || line.rfind("Nodal roots", 0) == 0 || line.rfind("Plane", 0) == 0)
       section = line;

@@ -7,6 +7,7 @@ add_executable(TopoRootCoreTests
   TestBettiNumbers.cpp
   TestCurveSkeleton.cpp
   TestFileSeries.cpp
+  TestHostileInput.cpp
   TestLabellingSolver.cpp
   TestNestedSimplification.cpp
   TestRootArchitecture.cpp

@@ -1,0 +1,192 @@
+// Malformed input is refused with one sentence, before anything large is
+// allocated, and degenerate skeletons never reach the algorithms.
+#include "CycleBreaking.h"
+#include "RootSkeleton.h"
+#include "StrictNumbers.h"
+#include "TopoRootPly.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <locale>
+#include <string>
+
+using namespace toporoot;
+
+namespace
+{
+std::string writeFile(const std::string& name, const std::string& text)
+{
+  const auto path = std::filesystem::temp_directory_path() / ("toporoot-hostile-" + name);
+  std::ofstream(path, std::ios::binary) << text;
+  return path.string();
+}
+
+const std::string kHeader = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                            "property float z\nproperty float radius\nelement edge 2\nproperty int vertex1\n"
+                            "property int vertex2\nend_header\n";
+const std::string kVertices = "0 0 0 1\n0 0 1 1\n0 0 2 1\n";
+
+// The error message of reading `text` as a PLY, or "" when it is read.
+std::string plyError(const std::string& name, const std::string& text)
+{
+  try
+  {
+    readTopoRootPly(writeFile(name, text));
+  }
+  catch (const std::runtime_error& e)
+  {
+    return e.what();
+  }
+  return "";
+}
+
+RootSkeleton skeletonOf(const TopoRootPly& ply)
+{
+  RootSkeleton s;
+  for (int64_t v = 0; v < ply.declaredVertices; ++v)
+  {
+    s.points.push_back({ (*ply.property("x"))[v], (*ply.property("y"))[v], (*ply.property("z"))[v] });
+    s.radius.push_back((*ply.property("radius"))[v]);
+  }
+  for (const auto& [a, b] : ply.edges)
+    s.polylines.push_back({ a, b });
+  return s;
+}
+} // namespace
+
+TEST(StrictNumbers, WholeTextOneNumberInAnyLocale)
+{
+  double d = -1;
+  int64_t i = -1;
+  EXPECT_TRUE(parseDouble("1.5", d));
+  EXPECT_EQ(d, 1.5);
+  EXPECT_TRUE(parseDouble(" +2e-3 ", d));
+  EXPECT_EQ(d, 2e-3);
+  EXPECT_TRUE(parseDouble("-0.25", d));
+  EXPECT_EQ(d, -0.25);
+  for (const char* bad : { "", " ", "abc", "1.5x", "1,5", "1 2", "--1", "+-1", "0x10", "1e" })
+    EXPECT_FALSE(parseDouble(bad, d)) << "'" << bad << "'";
+  EXPECT_TRUE(parseDouble("nan", d));
+  EXPECT_TRUE(std::isnan(d));
+  EXPECT_FALSE(parseFiniteDouble("nan", d));
+  EXPECT_FALSE(parseFiniteDouble("inf", d));
+  EXPECT_FALSE(parseFiniteDouble("1e999", d)) << "out of range";
+  EXPECT_TRUE(parseInteger("42", i));
+  EXPECT_EQ(i, 42);
+  EXPECT_TRUE(parseInteger("-7", i));
+  EXPECT_EQ(i, -7);
+  for (const char* bad : { "", "1.5", "1e3", "abc", "12a", "99999999999999999999" })
+    EXPECT_FALSE(parseInteger(bad, i)) << "'" << bad << "'";
+  // A decimal comma locale (if the machine has one) changes nothing.
+  try
+  {
+    std::locale::global(std::locale("de_DE.UTF-8"));
+  }
+  catch (const std::runtime_error&)
+  {
+  }
+  EXPECT_TRUE(parseDouble("3.25", d));
+  EXPECT_EQ(d, 3.25);
+  EXPECT_FALSE(parseDouble("3,25", d));
+  std::locale::global(std::locale::classic());
+}
+
+TEST(HostilePly, WellFormedIsRead)
+{
+  const TopoRootPly ply = readTopoRootPly(writeFile("good.ply", kHeader + kVertices + "0 1\n1 2\n"));
+  EXPECT_EQ(ply.declaredVertices, 3);
+  ASSERT_EQ(ply.edges.size(), 2u);
+  EXPECT_EQ(ply.edges[1], std::make_pair(int32_t(1), int32_t(2)));
+}
+
+TEST(HostilePly, SelfLoopsOnlyAreRefusedNotCrashed)
+{
+  // Read on c4d9807, this skeleton reached cycle breaking and crashed it.
+  const TopoRootPly ply = readTopoRootPly(writeFile("loops.ply", kHeader + kVertices + "1 1\n1 1\n"));
+  const RootSkeleton s = skeletonOf(ply);
+  EXPECT_THROW(validateSkeleton(s), std::invalid_argument);
+  EXPECT_THROW(breakCycles(s, {}), std::invalid_argument);
+  RootSkeleton onTop = s; // distinct ids at one place: no extent either
+  onTop.points[2] = onTop.points[1];
+  onTop.polylines = { { 1, 2 } };
+  EXPECT_THROW(validateSkeleton(onTop), std::invalid_argument);
+  RootSkeleton onePoint; // a skeleton of one point
+  onePoint.points = { { 0, 0, 0 } };
+  onePoint.radius = { 1 };
+  onePoint.polylines = { { 0, 0 } };
+  EXPECT_THROW(breakCycles(onePoint, {}), std::invalid_argument);
+}
+
+TEST(HostilePly, HugeDeclaredCountsAreRefusedBeforeAllocating)
+{
+  std::string header = kHeader;
+  header.replace(header.find("vertex 3"), 8, "vertex 4000000000");
+  const std::string e = plyError("huge.ply", header + "0 0 0 1\n");
+  EXPECT_NE(e.find("more than TopoRoot indexes"), std::string::npos) << e;
+  header = kHeader;
+  header.replace(header.find("vertex 3"), 8, "vertex 400000000");
+  const std::string f = plyError("big.ply", header + "0 0 0 1\n");
+  EXPECT_NE(f.find("bytes after the header can hold"), std::string::npos) << f;
+  header = kHeader;
+  header.replace(header.find("edge 2"), 6, "edge 900000000");
+  const std::string g = plyError("edges.ply", header + kVertices + "0 1\n");
+  EXPECT_NE(g.find("bytes after the header can hold"), std::string::npos) << g;
+}
+
+TEST(HostilePly, MalformedBodiesAndHeadersAreRefused)
+{
+  EXPECT_NE(plyError("abc.ply", kHeader + "0 0 abc 1\n0 0 1 1\n0 0 2 1\n0 1\n1 2\n").find("'abc' for z of vertex 0"),
+    std::string::npos);
+  EXPECT_NE(plyError("nan.ply", kHeader + "0 0 nan 1\n0 0 1 1\n0 0 2 1\n0 1\n1 2\n").find("not a finite number"),
+    std::string::npos);
+  EXPECT_NE(plyError("frac.ply", kHeader + kVertices + "0 1.5\n1 2\n").find("not a vertex index"), std::string::npos);
+  EXPECT_NE(plyError("short.ply", kHeader + kVertices + "0 1        \n").find("ends in edge 1 of the 2"), std::string::npos);
+  EXPECT_NE(plyError("range.ply", kHeader + kVertices + "0 1\n1 3\n").find("does not exist"), std::string::npos);
+  std::string list = kHeader;
+  list.replace(list.find("property float radius"), 21, "property list uchar int radius");
+  EXPECT_NE(plyError("list.ply", list + kVertices + "0 1\n1 2\n").find("list property"), std::string::npos);
+  std::string other = kHeader;
+  other.replace(other.find("end_header"), 10, "element material 2\nproperty float r\nend_header");
+  EXPECT_NE(plyError("material.ply", other + kVertices + "0 1\n1 2\n1\n2\n").find("'material' element"),
+    std::string::npos);
+  std::string count = kHeader;
+  count.replace(count.find("vertex 3"), 8, "vertex 3e0");
+  EXPECT_NE(plyError("count.ply", count + kVertices + "0 1\n1 2\n").find("without a count"), std::string::npos);
+  std::string levels = kHeader;
+  levels.replace(levels.find("property float radius"), 21, "property float radius\nproperty float level");
+  EXPECT_NE(plyError("level.ply", levels + "0 0 0 1 0\n0 0 1 1 1e300\n0 0 2 1 1\n0 1\n1 2\n").find("has level 1e+300"),
+    std::string::npos);
+  // Extra edge properties are numbers too.
+  std::string extra = kHeader;
+  extra.replace(extra.find("property int vertex2"), 20, "property int vertex2\nproperty float w");
+  EXPECT_EQ(plyError("extra.ply", extra + kVertices + "0 1 0.5\n1 2 1\n"), "");
+  EXPECT_NE(plyError("extrabad.ply", extra + kVertices + "0 1 x\n1 2 1\n").find("'x' for w of edge 0"),
+    std::string::npos);
+}
+
+TEST(HostilePly, AnnotationsAreReadStrictly)
+{
+  const std::string head = "TopoRoot Annotation File\nStem path:\n0 1\nRoots:\n";
+  EXPECT_EQ(readTopoRootAnnotations(writeFile("a.txt", head + "1\n1 2\n"), 3).roots.size(), 1u);
+  auto error = [&](const std::string& name, const std::string& text) {
+    try
+    {
+      readTopoRootAnnotations(writeFile(name, text), 3);
+    }
+    catch (const std::runtime_error& e)
+    {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  // A level of 2e9 made the reader's per-level table 2e9 rows long.
+  EXPECT_NE(error("huge.txt", head + "2000000000\n1 2\n").find("root's level"), std::string::npos);
+  EXPECT_NE(error("nanlevel.txt", head + "nan\n1 2\n").find("root's level"), std::string::npos);
+  EXPECT_NE(error("neg.txt", head + "-1\n1 2\n").find("root's level"), std::string::npos);
+  EXPECT_NE(error("id.txt", head + "1\n1 abc 2\n").find("'abc' in a list of vertex ids"), std::string::npos);
+  EXPECT_NE(error("range.txt", head + "1\n1 7\n").find("refers to vertex 7"), std::string::npos);
+}
