@@ -49,6 +49,7 @@ add_library(TopoRootCore STATIC
   TopologyGraph.cpp
   TopologyPreservingFront.cpp
   VoxelCycles.cpp
+  XmlNesting.cpp
 )
 add_library(toporoot::Core ALIAS TopoRootCore)
 configure_file(Version.h.in "${CMAKE_CURRENT_BINARY_DIR}/Version.h" @ONLY)

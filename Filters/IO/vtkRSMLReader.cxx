@@ -20,7 +20,9 @@
 #include "vtkXMLDataElement.h"
 #include "vtkXMLDataParser.h"
 
-#include <cstdlib>
+#include "StrictNumbers.h"
+#include "XmlNesting.h"
+
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -73,6 +75,11 @@ std::string text(vtkXMLDataElement* e)
   return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
 }
 
+// Beyond these, a file is not a root system (and would cost the traits a
+// row per level, the parser a stack frame per nesting level).
+constexpr int64_t kMaxLevel = 1000;
+constexpr int64_t kMaxNesting = 1000;
+
 struct Reading
 {
   vtkPoints* points;
@@ -104,7 +111,16 @@ void readRoot(vtkXMLDataElement* root, int parentId, int depth, Reading& r)
         r.error = "a point of root " + std::to_string(id) + " lacks its x or y";
         return;
       }
-      coordinates.insert(coordinates.end(), { std::atof(x), std::atof(y), z ? std::atof(z) : 0.0 });
+      double c[3] = { 0, 0, 0 };
+      const char* given[3] = { x, y, z };
+      for (int a = 0; a < 3; ++a)
+        if (given[a] && !toporoot::parseFiniteDouble(given[a], c[a]))
+        {
+          r.error = "point " + std::to_string(coordinates.size() / 3) + " of root " + std::to_string(id) + " has " +
+            "xyz"[a] + "=\"" + std::string(given[a]).substr(0, 40) + "\", which is not a finite number";
+          return;
+        }
+      coordinates.insert(coordinates.end(), { c[0], c[1], c[2] });
     }
   const vtkIdType count = static_cast<vtkIdType>(coordinates.size() / 3);
   // Level: the "level" property, else the nesting depth.
@@ -113,8 +129,15 @@ void readRoot(vtkXMLDataElement* root, int parentId, int depth, Reading& r)
     if (vtkXMLDataElement* l = child(properties, "level"))
     {
       const std::string value = text(l).empty() && l->GetAttribute("value") ? l->GetAttribute("value") : text(l);
+      int64_t given = 0;
+      if (!value.empty() && (!toporoot::parseInteger(value, given) || given < 0 || given > kMaxLevel))
+      {
+        r.error = "root " + std::to_string(id) + " has level \"" + value.substr(0, 40) +
+          "\"; a level is a whole number from 0 to " + std::to_string(kMaxLevel);
+        return;
+      }
       if (!value.empty())
-        level = std::atoi(value.c_str());
+        level = static_cast<int>(given);
     }
   // Diameter samples, one per point.
   std::vector<double> diameter;
@@ -129,10 +152,23 @@ void readRoot(vtkXMLDataElement* root, int parentId, int depth, Reading& r)
       {
         vtkXMLDataElement* sample = f->GetNestedElement(k);
         const char* value = sample->GetAttribute("value");
-        const std::string content = text(sample);
-        diameter.push_back(value ? std::atof(value) : std::atof(content.c_str()));
+        const std::string given = value ? std::string(value) : text(sample);
+        double d = 0;
+        if (!toporoot::parseFiniteDouble(given, d) || d < 0)
+        {
+          r.error = "diameter sample " + std::to_string(k) + " of root " + std::to_string(id) + " is \"" +
+            given.substr(0, 40) + "\", not a number of at least 0";
+          return;
+        }
+        diameter.push_back(d);
       }
     }
+  if (!diameter.empty() && diameter.size() != static_cast<size_t>(count))
+  {
+    r.error = "root " + std::to_string(id) + " has " + std::to_string(diameter.size()) + " diameter samples for " +
+      std::to_string(count) + " points (one per point is read)";
+    return;
+  }
   if (count >= 2)
   {
     r.lines->InsertNextCell(count);
@@ -140,8 +176,7 @@ void readRoot(vtkXMLDataElement* root, int parentId, int depth, Reading& r)
     {
       const vtkIdType p = r.points->InsertNextPoint(&coordinates[3 * k]);
       r.lines->InsertCellPoint(p);
-      r.radius->InsertNextValue(
-        static_cast<float>(diameter.size() == static_cast<size_t>(count) ? 0.5 * diameter[k] : 0.0));
+      r.radius->InsertNextValue(static_cast<float>(diameter.empty() ? 0.0 : 0.5 * diameter[k]));
       r.pointLevel->InsertNextValue(level);
       r.pointRoot->InsertNextValue(id);
     }
@@ -167,6 +202,13 @@ int vtkRSMLReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInfor
   if (!std::ifstream(this->FileName))
   {
     vtkErrorMacro("Cannot open '" << this->FileName << "'.");
+    return 0;
+  }
+  const toporoot::XmlNesting nesting = toporoot::scanXmlNesting(this->FileName, kMaxNesting);
+  if (nesting.exceeded)
+  {
+    vtkErrorMacro("'" << this->FileName << "' nests its XML elements more than " << kMaxNesting
+                      << " deep; an RSML root system does not.");
     return 0;
   }
   vtkNew<vtkXMLDataParser> parser;

@@ -4,6 +4,7 @@
 #include "RootSkeleton.h"
 #include "StrictNumbers.h"
 #include "TopoRootPly.h"
+#include "XmlNesting.h"
 
 #include <gtest/gtest.h>
 
@@ -189,4 +190,23 @@ TEST(HostilePly, AnnotationsAreReadStrictly)
   EXPECT_NE(error("neg.txt", head + "-1\n1 2\n").find("root's level"), std::string::npos);
   EXPECT_NE(error("id.txt", head + "1\n1 abc 2\n").find("'abc' in a list of vertex ids"), std::string::npos);
   EXPECT_NE(error("range.txt", head + "1\n1 7\n").find("refers to vertex 7"), std::string::npos);
+}
+
+TEST(XmlNesting, DepthOfTagsNotOfTextCommentsOrAttributes)
+{
+  const std::string path = writeFile("nesting.xml",
+    "<?xml version=\"1.0\"?>\n<!DOCTYPE a>\n<!-- <b><b><b> -->\n<a k=\"x>y\" j='<c>'>\n"
+    "  <b/><b><c><![CDATA[<d><d><d>]]]></c></b>\n  <e><f/></e>\n</a>\n");
+  const XmlNesting n = scanXmlNesting(path, 100);
+  EXPECT_TRUE(n.readable);
+  EXPECT_FALSE(n.exceeded);
+  EXPECT_EQ(n.depth, 3);    // a > b > c, and a > e > f
+  EXPECT_EQ(n.elements, 6); // a, b, b, c, e, f
+  std::string deep;
+  for (int k = 0; k < 5000; ++k)
+    deep += "<r>";
+  const XmlNesting d = scanXmlNesting(writeFile("deep.xml", deep), 1000);
+  EXPECT_TRUE(d.exceeded);
+  EXPECT_EQ(d.depth, 1000);
+  EXPECT_FALSE(scanXmlNesting(writeFile("missing-dir/none.xml", ""), 10).readable);
 }

@@ -1,0 +1,110 @@
+#include "XmlNesting.h"
+
+#include <fstream>
+#include <string>
+
+namespace toporoot
+{
+
+XmlNesting scanXmlNesting(const std::string& path, int64_t limit)
+{
+  XmlNesting n;
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    return n;
+  n.readable = true;
+  int64_t open = 0;
+  std::streambuf* b = in.rdbuf();
+  using Traits = std::char_traits<char>;
+  auto get = [&]() { return b->sbumpc(); };
+  // Skips up to and including `end` (a sequence such as "-->"); false at EOF.
+  auto skipPast = [&](const std::string& end) {
+    size_t matched = 0;
+    for (int c = get(); c != Traits::eof(); c = get())
+    {
+      if (c == end[matched])
+        ++matched;
+      else if (!(matched == 2 && end[0] == end[1] && c == end[0])) // "]]]>" still ends at its last three
+        matched = c == end[0] ? 1 : 0;
+      if (matched == end.size())
+        return true;
+    }
+    return false;
+  };
+  for (int c = get(); c != Traits::eof(); c = get())
+  {
+    if (c != '<')
+      continue;
+    const int next = b->sgetc();
+    if (next == '?')
+    {
+      if (!skipPast("?>"))
+        break;
+      continue;
+    }
+    if (next == '!')
+    {
+      get();
+      std::string head;
+      for (int k = 0; k < 7 && b->sgetc() != Traits::eof(); ++k)
+      {
+        head.push_back(static_cast<char>(b->sgetc()));
+        if (head == "--" || head == "[CDATA[")
+          break;
+        get();
+      }
+      if (head == "--")
+      {
+        get();
+        if (!skipPast("-->"))
+          break;
+      }
+      else if (head == "[CDATA[")
+      {
+        get();
+        if (!skipPast("]]>"))
+          break;
+      }
+      else if (!skipPast(">")) // <!DOCTYPE ...> (internal subsets are not nested elements)
+        break;
+      continue;
+    }
+    const bool closing = next == '/';
+    // To the tag's end, outside quoted attribute values.
+    int quote = 0, previous = 0;
+    int ch = get();
+    for (; ch != Traits::eof(); previous = ch, ch = get())
+    {
+      if (quote)
+        quote = ch == quote ? 0 : quote;
+      else if (ch == '"' || ch == '\'')
+        quote = ch;
+      else if (ch == '>')
+        break;
+    }
+    if (ch == Traits::eof())
+      break;
+    if (closing)
+      open = open > 0 ? open - 1 : 0;
+    else
+    {
+      ++n.elements;
+      if (previous != '/')
+      {
+        ++open;
+        if (open > n.depth)
+          n.depth = open;
+        if (open >= limit)
+        {
+          n.exceeded = true;
+          return n;
+        }
+      }
+      else if (open + 1 > n.depth)
+        n.depth = open + 1;
+    }
+  }
+  return n;
+}
+
+} // namespace toporoot
