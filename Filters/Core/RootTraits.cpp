@@ -353,9 +353,11 @@ TraitsResult computeRootTraits(const RootSkeleton& s, const HierarchyResult& h, 
     r.tip = s.points[ids.back()];
     // A root's base point lies on its parent; stems (and a primary root) own theirs.
     r.radius = meanRadius(s, ids, root.parent >= 0 ? 1 : 0);
-    // Measured at the scale of the root's radius where that is two point
-    // spacings or more (thinner roots are as the skeleton's smoothing left them).
-    const double polyline = r.radius >= 2 * spacing ? lengthAtScale(s, ids, r.radius) : polylineLength(s, ids);
+    // Measured at the scale of the root's radius, and of two point spacings
+    // at least: a voxel skeleton steps from voxel to voxel, and a thin root's
+    // polyline ran 2-3 % longer than its centreline (protocol nodal roots of
+    // 1.6 voxels' radius: tortuosity 1.04 for a true 1.015).
+    const double polyline = lengthAtScale(s, ids, std::max(r.radius, 2 * spacing));
     // The root proper starts where it leaves its parent's surface: ahead of
     // a base on the parent's axis (a junction), behind one outside it.
     const auto parent = indexOf.find(root.parent);

@@ -273,8 +273,11 @@ TEST(RootArchitecture, BentRootAnglesAndTortuosity)
   // from the axis, along the stem region's skeleton: the horizontal stub's
   // 6 (a line along the root's first part, 20 / (2 rho) below the
   // horizontal, would give 6 / cos(1/6) = 6.08).
-  EXPECT_NEAR(r.length, chords + 6, 1e-9);
-  EXPECT_NEAR(r.tortuosity, arc / (2 * rho * std::sin(arc / (2 * rho))), 1e-4);
+  // Lengths are read at the scale of two point spacings (sigma = 2), which
+  // shortens an arc of radius rho by about sigma^2 / (2 rho^2) of itself.
+  const double atScale = arc * 2.0 * 2.0 / (2 * rho * rho);
+  EXPECT_NEAR(r.length, chords + 6 - 0.5 * atScale, 0.5 * atScale);
+  EXPECT_NEAR(r.tortuosity, arc / (2 * rho * std::sin(arc / (2 * rho))), 1.5 * atScale / arc);
   // The chord from the base to the point at arc s makes 90 - s / (2 rho) with the vertical.
   auto expected = [&](double s) { return 90 - s / (2 * rho) * 180 / kPi; };
   // Emergence is read at 10 % of the root, but no nearer its base than two
