@@ -101,6 +101,27 @@ double lengthAtScale(const RootSkeleton& s, const std::vector<int32_t>& ids, dou
   return length;
 }
 
+// The length at `scale` of the polyline from arc length `from` (on the
+// polyline as sampled) to its end.
+double lengthFrom(const RootSkeleton& s, const std::vector<int32_t>& ids, double from, double scale)
+{
+  if (!(from > 0))
+    return lengthAtScale(s, ids, scale);
+  double walked = 0;
+  size_t k = 1;
+  for (; k < ids.size(); ++k)
+  {
+    const double step = distance(s.points[ids[k - 1]], s.points[ids[k]]);
+    if (walked + step >= from)
+      break;
+    walked += step;
+  }
+  if (k >= ids.size())
+    return 0;
+  const std::vector<int32_t> rest(ids.begin() + static_cast<std::ptrdiff_t>(k), ids.end());
+  return distance(pointAlong(s, ids, from), s.points[ids[k]]) + lengthAtScale(s, rest, scale);
+}
+
 // The radius of the point of `line` nearest `x`.
 double radiusNear(const RootSkeleton& s, const std::vector<int32_t>& line, const Point3& x)
 {
@@ -275,7 +296,7 @@ double gapToSurface(const RootSkeleton& s, const std::vector<int32_t>& parent, c
 // than it goes on (the line of its first two stem radii put the surface
 // 0.05 to 0.2 cm too far back on straight phantom roots).
 double leadInToSurface(const RootSkeleton& s, const std::vector<int32_t>& parent,
-  const std::vector<const std::vector<int32_t>*>& leadIns, int32_t base)
+  const std::vector<const std::vector<int32_t>*>& leadIns, int32_t base, Point3& surface)
 {
   const double reach = 4 * thickest(s, parent);
   const ParentTube tube(s, parent, s.points[base], reach);
@@ -287,10 +308,71 @@ double leadInToSurface(const RootSkeleton& s, const std::vector<int32_t>& parent
     std::vector<int32_t> path(*part);
     if (path.back() == base)
       std::reverse(path.begin(), path.end());
-    if (path.front() == base)
-      best = std::min(best, tube.arcToSurface(path, reach));
+    const double arc = path.front() == base ? tube.arcToSurface(path, reach) : best;
+    if (arc < best)
+    {
+      best = arc;
+      surface = pointAlong(s, path, arc);
+    }
   }
   return std::isfinite(best) ? best : std::numeric_limits<double>::quiet_NaN();
+}
+
+// Where a root whose skeleton starts inside its parent (a junction on the
+// parent's axis) leaves the parent's surface. A medial axis leaves its
+// parent square to it for about a parent radius beyond the surface, so the
+// skeleton's own exit is too far out along a root that branches at an acute
+// angle (first-order laterals of the protocol started 0.135 cm beyond their
+// true base, a tenth of their length): the root is followed back from past
+// that region, at two parent radii and four point spacings along it, along
+// its direction there, to the parent's tube. Not found (false) for a root
+// too short to be read past the region, or one that the line back does not
+// take to the surface.
+struct RootStart
+{
+  Point3 base{ 0, 0, 0 };
+  double from = 0;  // arc length along the skeleton where the root's measured path joins it
+  double extra = 0; // the straight way from `base` to there
+};
+
+bool startBeyondJunction(const RootSkeleton& s, const std::vector<int32_t>& parent, const std::vector<int32_t>& ids,
+  double spacing, RootStart& out)
+{
+  const Point3& junction = s.points[ids.front()];
+  const double rp = radiusNear(s, parent, junction);
+  const double readAt = 2 * rp + 4 * spacing, towards = readAt + std::max(2 * rp, 4 * spacing);
+  if (!(spacing > 0) || towards > polylineLength(s, ids))
+    return false;
+  const ParentTube tube(s, parent, junction, 4 * thickest(s, parent) + 2 * towards);
+  if (!(tube.signedDistance(junction) < 0))
+    return false;
+  const Point3 f = pointAlong(s, ids, readAt), g = pointAlong(s, ids, towards);
+  const double l = distance(f, g);
+  if (!(l > 0) || !(tube.signedDistance(f) > 0))
+    return false;
+  const Point3 back{ (f[0] - g[0]) / l, (f[1] - g[1]) / l, (f[2] - g[2]) / l };
+  auto at = [&](double t) { return add(f, scaled(back, t)); };
+  const double step = 0.25 * spacing, limit = readAt + 2 * rp;
+  double outside = 0;
+  for (double t = step; t <= limit; t += step)
+  {
+    if (tube.signedDistance(at(t)) > 0)
+    {
+      outside = t;
+      continue;
+    }
+    double inside = t;
+    for (int k = 0; k < 60; ++k)
+    {
+      const double mid = 0.5 * (outside + inside);
+      (tube.signedDistance(at(mid)) > 0 ? outside : inside) = mid;
+    }
+    out.base = at(0.5 * (outside + inside));
+    out.from = readAt;
+    out.extra = 0.5 * (outside + inside);
+    return true;
+  }
+  return false;
 }
 
 LevelTraitRow summarise(const std::string& name, int32_t level, const std::vector<const RootTraitRow*>& rows)
@@ -357,22 +439,34 @@ TraitsResult computeRootTraits(const RootSkeleton& s, const HierarchyResult& h, 
     // at least: a voxel skeleton steps from voxel to voxel, and a thin root's
     // polyline ran 2-3 % longer than its centreline (protocol nodal roots of
     // 1.6 voxels' radius: tortuosity 1.04 for a true 1.015).
-    const double polyline = lengthAtScale(s, ids, std::max(r.radius, 2 * spacing));
-    // The root proper starts where it leaves its parent's surface: ahead of
-    // a base on the parent's axis (a junction), behind one outside it.
+    const double scale = std::max(r.radius, 2 * spacing);
+    const double polyline = lengthAtScale(s, ids, scale);
+    // The root proper starts where it leaves its parent's surface: through
+    // the stem region from a base at its edge, back from past the junction's
+    // region for a base on the parent's axis, else along the line of its
+    // first part (ahead of a base inside the parent, behind one outside it).
     const auto parent = indexOf.find(root.parent);
-    double gap = 0;
+    RootStart start;
+    start.base = s.points[ids.front()];
     if (parent != indexOf.end())
     {
+      const auto& parentPoints = h.roots[parent->second].points;
       const auto leadIns = leadInsOf.find(ids.front());
       const double leadIn = leadIns == leadInsOf.end() ? std::numeric_limits<double>::quiet_NaN()
-        : leadInToSurface(s, h.roots[parent->second].points, leadIns->second, ids.front());
-      gap = std::isfinite(leadIn) ? leadIn : gapToSurface(s, h.roots[parent->second].points, ids, polyline);
+        : leadInToSurface(s, parentPoints, leadIns->second, ids.front(), start.base);
+      if (std::isfinite(leadIn))
+        start.extra = leadIn;
+      else if (!startBeyondJunction(s, parentPoints, ids, spacing, start))
+      {
+        const double gap = gapToSurface(s, parentPoints, ids, polyline);
+        start.from = std::clamp(-gap, 0.0, polyline);
+        start.extra = std::max(0.0, gap);
+        start.base = pointAlong(s, ids, start.from);
+      }
     }
-    const double start = std::clamp(-gap, 0.0, polyline);
-    r.base = pointAlong(s, ids, start);
-    r.length = std::max(0.0, polyline + gap);
-    const double along = polyline - start; // of the polyline, from the root's base on
+    r.base = start.base;
+    const double along = lengthFrom(s, ids, start.from, scale) + start.extra; // from the root's base on
+    r.length = along;
     const double chord = distance(r.base, r.tip);
     r.tortuosity = chord > 0 ? std::max(1.0, along / chord) : 1.0;
     // The emergence direction is read past the junction's region: the
@@ -384,8 +478,12 @@ TraitsResult computeRootTraits(const RootSkeleton& s, const HierarchyResult& h, 
     if (parent != indexOf.end())
       emergenceAt = std::min(along, std::max(emergenceAt,
         2 * radiusNear(s, h.roots[parent->second].points, s.points[ids.front()]) + 4 * spacing));
-    r.emergenceAngle = angleTo(h.growth, r.base, pointAlong(s, ids, start + emergenceAt));
-    r.midpointAngle = angleTo(h.growth, r.base, pointAlong(s, ids, start + p.midpointFraction * along));
+    // Arc lengths from the base, as positions on the skeleton (the base may lie off it).
+    auto onSkeleton = [&](double fromBase) {
+      return pointAlong(s, ids, std::max(start.from, start.from - start.extra + fromBase));
+    };
+    r.emergenceAngle = angleTo(h.growth, r.base, onSkeleton(emergenceAt));
+    r.midpointAngle = angleTo(h.growth, r.base, onSkeleton(p.midpointFraction * along));
     r.tipAngle = angleTo(h.growth, r.base, r.tip);
     t.roots.push_back(r);
   }

@@ -267,24 +267,61 @@ TEST(RootArchitecture, BentRootAnglesAndTortuosity)
   ASSERT_EQ(h.roots.size(), 2u);
   const TraitsResult t = computeRootTraits(b.s, h);
   const RootTraitRow& r = t.roots[1];
-  EXPECT_NEAR(r.base[0], 16, 1e-9); // the last point within the region
+  // The root leaves the stem's surface (radius 10) on the stub, 10 from the
+  // axis: its base, reached from the region's edge through the region.
+  EXPECT_NEAR(r.base[0], 10, 1e-9);
+  EXPECT_NEAR(r.base[2], 20, 1e-9);
+  // The path from the base: the stub's 6, then the arc.
+  auto pathPoint = [&](double fromBase) {
+    if (fromBase <= 6)
+      return Point3{ 10 + fromBase, 0, 20 };
+    const double phi = (fromBase - 6) / rho;
+    return Point3{ start[0] + rho * std::sin(phi), 0, start[2] + rho * (1 - std::cos(phi)) };
+  };
   const double chords = 2 * rho * std::sin(0.5 / rho) * 120; // the sampled arc
-  // Plus the way back to the stem's surface (radius 10) from the base, 16
-  // from the axis, along the stem region's skeleton: the horizontal stub's
-  // 6 (a line along the root's first part, 20 / (2 rho) below the
-  // horizontal, would give 6 / cos(1/6) = 6.08).
   // Lengths are read at the scale of two point spacings (sigma = 2), which
   // shortens an arc of radius rho by about sigma^2 / (2 rho^2) of itself.
   const double atScale = arc * 2.0 * 2.0 / (2 * rho * rho);
-  EXPECT_NEAR(r.length, chords + 6 - 0.5 * atScale, 0.5 * atScale);
-  EXPECT_NEAR(r.tortuosity, arc / (2 * rho * std::sin(arc / (2 * rho))), 1.5 * atScale / arc);
-  // The chord from the base to the point at arc s makes 90 - s / (2 rho) with the vertical.
-  auto expected = [&](double s) { return 90 - s / (2 * rho) * 180 / kPi; };
+  EXPECT_NEAR(r.length, 6 + chords - 0.5 * atScale, 0.5 * atScale);
+  const double chord = distance(r.base, pathPoint(6 + arc));
+  EXPECT_NEAR(r.tortuosity, (6 + chords - 0.5 * atScale) / chord, 0.5 * atScale / chord);
+  auto expected = [&](double fromBase) { return angleToZ(subtract(pathPoint(fromBase), r.base)); };
   // Emergence is read at 10 % of the root, but no nearer its base than two
   // parent radii and four point spacings (the junction's region): 2 x 10 + 4 x 1.
-  EXPECT_NEAR(r.emergenceAngle, expected(std::max(0.1 * arc, 2 * 10.0 + 4 * 1.0)), 0.02);
-  EXPECT_NEAR(r.midpointAngle, expected(0.5 * arc), 0.02);
-  EXPECT_NEAR(r.tipAngle, expected(arc), 1e-6);
+  EXPECT_NEAR(r.emergenceAngle, expected(std::max(0.1 * r.length, 2 * 10.0 + 4 * 1.0)), 0.02);
+  EXPECT_NEAR(r.midpointAngle, expected(0.5 * r.length), 0.02);
+  EXPECT_NEAR(r.tipAngle, expected(6 + arc), 1e-6);
+}
+
+// A lateral branching at 45 degrees from a parent of radius 2 along x, whose
+// skeleton leaves the parent square to it (as a medial axis does) and joins
+// its true line 4 along it: measured from where the true line leaves the
+// parent's surface (2 / sin 45 along it), not from where the skeleton does.
+TEST(RootArchitecture, AcuteLateralMeasuredFromItsTrueBase)
+{
+  Builder b;
+  std::vector<int32_t> parent{ b.point({ 0, 0, 0 }, 2) };
+  for (int x = 1; x <= 100; ++x)
+    parent.push_back(b.point({ double(x), 0, 0 }, 2));
+  b.s.polylines.push_back(parent);
+  const double c = std::sqrt(0.5);
+  auto onLine = [&](double d) { return Point3{ 50 + d * c, d * c, 0 }; };
+  std::vector<int32_t> lateral{ parent[50], b.point({ 50, 1, 0 }, 0.5), b.point({ 50, 2, 0 }, 0.5) };
+  for (int d = 4; d <= 40; ++d)
+    lateral.push_back(b.point(onLine(d), 0.5));
+  b.s.polylines.push_back(lateral);
+  HierarchyResult h;
+  h.roots = { { 0, -1, 0, parent }, { 1, 0, 1, lateral } };
+  h.stems = 1;
+  h.levels = 1;
+  h.level.assign(b.s.points.size(), 1);
+  h.rootId.assign(b.s.points.size(), 1);
+  h.growth = { 0, 0, -1 };
+  const TraitsResult t = computeRootTraits(b.s, h);
+  const RootTraitRow& r = t.roots[1];
+  EXPECT_NEAR(r.length, 40 - 2 / c, 0.15); // the skeleton's own exit gave 38.95
+  EXPECT_NEAR(distance(r.base, onLine(2 / c)), 0, 0.1);
+  EXPECT_NEAR(r.tortuosity, 1, 0.01);
 }
 
 // Two nodal roots of neighbouring whorls touch: a short link between them
