@@ -49,6 +49,7 @@ add_library(TopoRootCore STATIC
   TopologyGraph.cpp
   TopologyPreservingFront.cpp
   VoxelCycles.cpp
+  VolumeFileChecks.cpp
   XmlNesting.cpp
 )
 add_library(toporoot::Core ALIAS TopoRootCore)

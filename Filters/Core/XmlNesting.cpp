@@ -1,5 +1,7 @@
 #include "XmlNesting.h"
 
+#include <algorithm>
+#include <cctype>
 #include <fstream>
 #include <string>
 
@@ -72,9 +74,14 @@ XmlNesting scanXmlNesting(const std::string& path, int64_t limit)
     const bool closing = next == '/';
     // To the tag's end, outside quoted attribute values.
     int quote = 0, previous = 0;
+    std::string name;
     int ch = get();
     for (; ch != Traits::eof(); previous = ch, ch = get())
     {
+      if (!quote && name.size() < 16 && (std::isalnum(ch) || ch == '_' || ch == ':'))
+        name.push_back(static_cast<char>(ch));
+      else if (name.size() < 16)
+        name.resize(16, ' '); // the name has ended
       if (quote)
         quote = ch == quote ? 0 : quote;
       else if (ch == '"' || ch == '\'')
@@ -89,6 +96,12 @@ XmlNesting scanXmlNesting(const std::string& path, int64_t limit)
     else
     {
       ++n.elements;
+      // VTK XML files end with raw binary data, which is no markup.
+      if (name.rfind("AppendedData", 0) == 0)
+      {
+        n.depth = std::max(n.depth, open + 1);
+        return n;
+      }
       if (previous != '/')
       {
         ++open;

@@ -20,8 +20,9 @@ struct XmlNesting
 
 /// Scans `path` for its element nesting, stopping once `limit` levels are
 /// open. Comments, processing instructions, declarations and CDATA are
-/// skipped; tags inside attribute values are not tags. Malformed XML is
-/// the parser's to refuse: this only bounds what reaches it.
+/// skipped; tags inside attribute values are not tags; the scan ends at a
+/// VTK XML file's <AppendedData> (raw binary follows). Malformed XML is the
+/// parser's to refuse: this only bounds what reaches it.
 XmlNesting scanXmlNesting(const std::string& path, int64_t limit);
 
 } // namespace toporoot

@@ -1,6 +1,8 @@
 #include "vtkImageStackReader.h"
 
 #include "FileSeries.h"
+#include "VolumeFileChecks.h"
+#include "XmlNesting.h"
 #include "vtkTopoRootArrayRange.h"
 
 #include "vtkDataArray.h"
@@ -26,6 +28,7 @@
 #include "itkTIFFImageIOFactory.h"
 
 #include <algorithm>
+#include <climits>
 #include <filesystem>
 #include <mutex>
 #include <sstream>
@@ -106,8 +109,22 @@ bool contains(const std::vector<std::string>& list, const std::string& s)
   return std::find(list.begin(), list.end(), s) != list.end();
 }
 
+// Our own header check of `file` before ITK, VTK or libpng sees it; false
+// with `error` set (one sentence) when it must not be handed on.
+bool passesOwnChecks(const std::string& file, std::string& error)
+{
+  std::string problem = toporoot::checkImageFile(file);
+  if (problem.empty())
+    return true;
+  problem[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(problem[0])));
+  error = problem + ".";
+  return false;
+}
+
 itk::ImageIOBase::Pointer openImageIO(const std::string& file, std::string& error)
 {
+  if (!passesOwnChecks(file, error))
+    return nullptr;
   registerImageIOFactories();
   itk::ImageIOBase::Pointer io =
     itk::ImageIOFactory::CreateImageIO(file.c_str(), itk::IOFileModeEnum::ReadMode);
@@ -163,6 +180,13 @@ itk::ImageIOBase::Pointer readImageInformation(const std::string& file, int dims
       return nullptr;
     }
   }
+  for (unsigned int d = 0; d < n && d < 3; ++d)
+    if (io->GetDimensions(d) > static_cast<itk::SizeValueType>(INT_MAX))
+    {
+      error = "'" + file + "' is " + std::to_string(io->GetDimensions(d)) + " voxels along axis " +
+        std::to_string(d) + ", more than this reader indexes.";
+      return nullptr;
+    }
   for (unsigned int d = 0; d < 3; ++d)
   {
     dims[d] = d < n ? static_cast<int>(io->GetDimensions(d)) : 1;
@@ -244,8 +268,16 @@ bool vtkImageStackReader::ReadVTKFile(std::string& error)
 {
   const std::string& file = this->Files.front();
   vtkSmartPointer<vtkImageData> image;
+  if (toporoot::fileExtension(file) != ".vtk" && !passesOwnChecks(file, error))
+    return false;
   if (toporoot::fileExtension(file) == ".vti")
   {
+    // VTK's XML parser recurses per nesting level.
+    if (toporoot::scanXmlNesting(file, 64).exceeded)
+    {
+      error = "'" + file + "' nests its XML elements more than 64 deep; a VTK image file does not.";
+      return false;
+    }
     vtkNew<vtkXMLImageDataReader> reader;
     if (!reader->CanReadFile(file.c_str()))
     {
@@ -358,6 +390,16 @@ int vtkImageStackReader::RequestInformation(
       h.Dims[2] = static_cast<int>(this->Files.size());
       h.Spacing[2] = this->SliceSpacing;
       h.Origin[2] = 0.0;
+    }
+  }
+  if (!readByVTK)
+  {
+    const std::string memory =
+      toporoot::checkImageFitsMemory(h.Dims[0], h.Dims[1], h.Dims[2], vtkAbstractArray::GetDataTypeSize(h.VTKType));
+    if (!memory.empty())
+    {
+      vtkErrorMacro(<< "'" << this->FileName << "': " << memory << ".");
+      return 0;
     }
   }
   const int extent[6] = { 0, h.Dims[0] - 1, 0, h.Dims[1] - 1, 0, h.Dims[2] - 1 };

@@ -4,6 +4,7 @@
 #include "RootSkeleton.h"
 #include "StrictNumbers.h"
 #include "TopoRootPly.h"
+#include "VolumeFileChecks.h"
 #include "XmlNesting.h"
 
 #include <gtest/gtest.h>
@@ -209,4 +210,46 @@ TEST(XmlNesting, DepthOfTagsNotOfTextCommentsOrAttributes)
   EXPECT_TRUE(d.exceeded);
   EXPECT_EQ(d.depth, 1000);
   EXPECT_FALSE(scanXmlNesting(writeFile("missing-dir/none.xml", ""), 10).readable);
+}
+
+TEST(VolumeFileChecks, LegitimateVariantsPass)
+{
+  // MetaImage: a separate raw file with a header to skip, or read from its end.
+  writeFile("skip.raw", std::string(16, 'h') + std::string(27, '\1'));
+  EXPECT_EQ(checkMetaImageHeader(writeFile("skip.mhd",
+              "NDims = 3\nDimSize = 3 3 3\nElementType = MET_UCHAR\nHeaderSize = 16\n"
+              "ElementDataFile = toporoot-hostile-skip.raw\n")),
+    "");
+  EXPECT_EQ(checkMetaImageHeader(writeFile("end.mhd",
+              "NDims = 3\nDimSize = 3 3 3\nElementType = MET_UCHAR\nHeaderSize = -1\n"
+              "ElementDataFile = toporoot-hostile-skip.raw\n")),
+    "");
+  // LOCAL data with a trailing newline; compressed data is ITK's to size.
+  EXPECT_EQ(checkMetaImageHeader(writeFile("local.mha",
+              "NDims = 2\nDimSize = 2 2\nElementType = MET_SHORT\nElementDataFile = LOCAL\n" + std::string(8, '\2') +
+                "\n")),
+    "");
+  EXPECT_EQ(checkMetaImageHeader(writeFile("zip.mha",
+              "NDims = 3\nDimSize = 9 9 9\nElementType = MET_UCHAR\nCompressedData = True\nElementDataFile = LOCAL\n"
+              "xx")),
+    "");
+  // NRRD: a detached header, and an attached one with comments and key/values.
+  writeFile("data.raw", std::string(8, '\1'));
+  EXPECT_EQ(checkNrrdHeader(writeFile("detached.nhdr",
+              "NRRD0004\n# made by hand\ntype: uint8\ndimension: 3\nsizes: 2 2 2\nencoding: raw\n"
+              "data file: toporoot-hostile-data.raw")),
+    "");
+  EXPECT_EQ(checkNrrdHeader(writeFile("attached.nrrd",
+              "NRRD0005\r\ntype: short\r\ndimension: 2\r\nsizes: 2 2\r\nkey:=value\r\nencoding: raw\r\n\r\n" +
+                std::string(8, '\3'))),
+    "");
+  EXPECT_NE(checkNrrdHeader(writeFile("detached-short.nhdr",
+              "NRRD0004\ntype: uint16\ndimension: 3\nsizes: 2 2 2\nencoding: raw\ndata file: toporoot-hostile-data.raw\n")),
+    "");
+  // Memory: the message names the size and this machine's memory.
+  EXPECT_EQ(checkImageFitsMemory(100, 100, 100, 1), "");
+  const std::string big = checkImageFitsMemory(1e5, 1e5, 1e5, 2);
+  EXPECT_NE(big.find("not enough memory for a 100000x100000x100000 image (1e+15 voxels, about 2e+06 GB"),
+    std::string::npos)
+    << big;
 }

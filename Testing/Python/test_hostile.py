@@ -4,6 +4,8 @@ large allocations, and nothing is written in its place. Each case here was
 crashed on, or silently misread, before (main c4d9807)."""
 import os
 import shutil
+import struct
+import zlib
 import subprocess
 import tempfile
 import time
@@ -48,10 +50,17 @@ class HostileInputTest(unittest.TestCase):
             f.write(text)
         return path
 
-    def refused(self, args, fragment, seconds=30):
-        out = os.path.join(self.tmp, "out.vtp")
+    def write_bytes(self, name, data):
+        path = os.path.join(self.tmp, name)
+        with open(path, "wb") as f:
+            f.write(data)
+        return path
+
+    def refused(self, args, fragment, seconds=30, out=True):
+        out = os.path.join(self.tmp, "out.vtp") if out else os.path.join(self.tmp, "none")
         start = time.monotonic()
-        p = subprocess.run([cli(), *args, "--out", out], capture_output=True, text=True, timeout=seconds)
+        p = subprocess.run([cli(), *args] + (["--out", out] if out.endswith(".vtp") else []),
+                           capture_output=True, text=True, timeout=seconds)
         self.assertLess(time.monotonic() - start, seconds)
         self.assertEqual(p.returncode, 1, p.stderr)
         lines = p.stderr.strip().splitlines()
@@ -106,6 +115,130 @@ class HostileInputTest(unittest.TestCase):
         self.refused(["hierarchy", path], "more than TopoRoot indexes")
         path = self.write("big.ply", PLY_HEADER.format(n=100000000, e=1) + "0 0 0 1\n")
         self.refused(["hierarchy", path], "bytes after the header can hold")
+
+    # Images: each refused by our own header check before ITK, VTK or libpng.
+    def betti_refused(self, path, fragment):
+        return self.refused(["betti", path, "--threshold", "1"], fragment, out=False)
+
+    def metaimage(self, name, header_lines, raw=None):
+        text = "".join(line + "\n" for line in header_lines)
+        if raw is None:
+            return self.write(name, text)
+        return self.write_bytes(name, text.encode() + raw)
+
+    def test_metaimage_well_formed_is_read(self):
+        self.write_bytes("ok.raw", bytes(k % 7 for k in range(8 * 8 * 8)))
+        path = self.metaimage("ok.mhd", ["ObjectType = Image", "NDims = 3", "DimSize = 8 8 8",
+                                         "ElementType = MET_UCHAR", "ElementDataFile = ok.raw"])
+        p = subprocess.run([cli(), "betti", path, "--threshold", "1"], capture_output=True, text=True, timeout=60)
+        self.assertEqual(p.returncode, 0, p.stderr)
+
+    def test_metaimage_short_raw(self):
+        # Read as a padded image before: Betti numbers out of nothing.
+        self.write_bytes("short.raw", bytes(10000))
+        path = self.metaimage("short.mhd", ["ObjectType = Image", "NDims = 3", "DimSize = 100 100 100",
+                                            "ElementType = MET_UCHAR", "ElementDataFile = short.raw"])
+        e = self.betti_refused(path, "holds 10000 bytes of image data")
+        self.assertIn("1000000 bytes", e)
+        self.assertIn("truncated", e)
+        self.write_bytes("long.raw", bytes(2000))
+        path = self.metaimage("long.mhd", ["NDims = 3", "DimSize = 10 10 10", "ElementType = MET_UCHAR",
+                                           "ElementDataFile = long.raw"])
+        self.betti_refused(path, "larger than declared")
+        path = self.metaimage("local.mha", ["NDims = 3", "DimSize = 10 10 10", "ElementType = MET_SHORT",
+                                            "ElementDataFile = LOCAL"], raw=bytes(1000))
+        self.betti_refused(path, "truncated")
+
+    def test_metaimage_huge_and_malformed_headers(self):
+        # Killed by signal 6 before.
+        path = self.metaimage("huge.mha", ["NDims = 3", "DimSize = 100000 100000 100000",
+                                           "ElementType = MET_UCHAR", "ElementDataFile = LOCAL"], raw=bytes(10))
+        e = self.betti_refused(path, "not enough memory for a 100000x100000x100000 image")
+        self.assertIn("1e+15 voxels", e)
+        # A negative NDims hung ITK.
+        path = self.metaimage("neg.mha", ["NDims = -3", "DimSize = 2 2 2", "ElementType = MET_UCHAR",
+                                          "ElementDataFile = LOCAL"], raw=bytes(8))
+        self.betti_refused(path, "a MetaImage has 1 to 16 dimensions")
+        path = self.metaimage("dims.mha", ["NDims = 3", "DimSize = 2 x 2", "ElementType = MET_UCHAR",
+                                           "ElementDataFile = LOCAL"], raw=bytes(8))
+        self.betti_refused(path, "sizes are whole numbers")
+        path = self.metaimage("spacing.mha", ["NDims = 3", "DimSize = 2 2 2", "ElementSpacing = 1 nan 1",
+                                              "ElementType = MET_UCHAR", "ElementDataFile = LOCAL"], raw=bytes(8))
+        self.betti_refused(path, "spacings are finite numbers above 0")
+
+    def nifti(self, name, dims=(4, 4, 4), data=None, srow_x=(1.0, 0.0, 0.0, 0.0), pixdim=1.0):
+        header = bytearray(348)
+        struct.pack_into("<i", header, 0, 348)
+        struct.pack_into("<8h", header, 40, len(dims), *dims, *([1] * (7 - len(dims))))
+        struct.pack_into("<hh", header, 70, 2, 8)  # uint8, 8 bits
+        struct.pack_into("<8f", header, 76, 1.0, pixdim, pixdim, pixdim, 1, 1, 1, 1)
+        struct.pack_into("<f", header, 108, 352.0)
+        struct.pack_into("<f", header, 112, 1.0)
+        struct.pack_into("<hh", header, 252, 0, 1)  # qform 0, sform 1
+        struct.pack_into("<4f", header, 280, *srow_x)
+        struct.pack_into("<4f", header, 296, 0.0, 1.0, 0.0, 0.0)
+        struct.pack_into("<4f", header, 312, 0.0, 0.0, 1.0, 0.0)
+        header[344:348] = b"n+1\0"
+        voxels = dims[0] * dims[1] * dims[2]
+        return self.write_bytes(name, bytes(header) + bytes(4) + (data if data is not None else bytes(k % 7 for k in range(voxels))))
+
+    def test_nifti_checked(self):
+        p = subprocess.run([cli(), "betti", self.nifti("ok.nii"), "--threshold", "1"], capture_output=True,
+                           text=True, timeout=60)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        # A non-finite sform aborted in ITK's matrix code.
+        self.betti_refused(self.nifti("sform.nii", srow_x=(float("nan"), 0.0, 0.0, 0.0)),
+                           "non-finite orientation")
+        self.betti_refused(self.nifti("pixdim.nii", pixdim=float("inf")), "non-finite voxel spacing")
+        # Truncated data was accepted.
+        self.betti_refused(self.nifti("short.nii", data=bytes(10)), "truncated")
+
+    def test_nrrd_checked(self):
+        # 9 bytes segfaulted VTK's NRRD reader, tried after ITK refused the file.
+        self.betti_refused(self.write("nine.nrrd", "NRRD0004\n"), "ends inside its NRRD header")
+        # A header without its final newline hung.
+        self.betti_refused(self.write("open.nrrd", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 2 2\n"
+                                                   "encoding: raw"), "ends inside its NRRD header")
+        self.betti_refused(self.write_bytes("short.nrrd", b"NRRD0004\ntype: uchar\ndimension: 3\nsizes: 4 4 4\n"
+                                                         b"encoding: raw\n\n" + bytes(10)), "truncated")
+        self.betti_refused(self.write("sizes.nrrd", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 4 -4 4\n"
+                                                    "encoding: raw\n\n"), "whole numbers of at least 1")
+        path = self.write_bytes("ok.nrrd", b"NRRD0004\ntype: uchar\ndimension: 3\nsizes: 4 4 4\n"
+                                           b"encoding: raw\n\n" + bytes(k % 7 for k in range(64)))
+        p = subprocess.run([cli(), "betti", path, "--threshold", "1"], capture_output=True, text=True, timeout=60)
+        self.assertEqual(p.returncode, 0, p.stderr)
+
+    def png(self, width=8, height=8):
+        def chunk(kind, data):
+            return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
+        rows = b"".join(b"\0" + bytes(range(width)) for _ in range(height))
+        return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 0, 0, 0, 0)) +
+                chunk(b"IDAT", zlib.compress(rows)) + chunk(b"IEND", b""))
+
+    def test_png_slices_checked(self):
+        good = self.png()
+        stack = os.path.join(self.tmp, "stack")
+        os.makedirs(stack)
+        for k in range(3):
+            with open(os.path.join(stack, "%03d.png" % k), "wb") as f:
+                f.write(good)
+        p = subprocess.run([cli(), "betti", stack, "--threshold", "1"], capture_output=True, text=True, timeout=60)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        # Any libpng error aborted the process: a bad CRC, a slice cut short.
+        damaged = bytearray(good)
+        damaged[good.index(b"IDAT") + 6] ^= 0xFF
+        with open(os.path.join(stack, "001.png"), "wb") as f:
+            f.write(bytes(damaged))
+        self.betti_refused(stack, "has a damaged IDAT chunk")
+        with open(os.path.join(stack, "001.png"), "wb") as f:
+            f.write(good[:len(good) - 20])
+        self.betti_refused(stack, "is cut short")
+
+    def test_vti_nested_deep(self):
+        depth = 20000
+        path = self.write("deep.vti", '<?xml version="1.0"?>\n<VTKFile type="ImageData">' + "<a>" * depth +
+                          "</a>" * depth + "</VTKFile>\n")
+        self.betti_refused(path, "more than 64 deep")
 
 
 if __name__ == "__main__":

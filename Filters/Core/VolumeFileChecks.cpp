@@ -1,0 +1,562 @@
+#include "VolumeFileChecks.h"
+
+#include "FileSeries.h"
+#include "StrictNumbers.h"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#if defined(__unix__) || defined(__APPLE__)
+#include <unistd.h>
+#endif
+
+namespace toporoot
+{
+namespace
+{
+namespace fs = std::filesystem;
+
+double sizeOf(const std::string& path)
+{
+  std::error_code error;
+  const auto size = fs::file_size(path, error);
+  return error ? -1.0 : static_cast<double>(size);
+}
+
+std::string lower(std::string s)
+{
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+std::string trim(const std::string& s)
+{
+  const size_t a = s.find_first_not_of(" \t\r\n"), b = s.find_last_not_of(" \t\r\n");
+  return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
+}
+
+std::vector<std::string> words(const std::string& s)
+{
+  std::istringstream in(s);
+  std::vector<std::string> out;
+  for (std::string w; in >> w;)
+    out.push_back(w);
+  return out;
+}
+
+std::string named(const std::string& path)
+{
+  return "'" + path + "'";
+}
+
+std::string dimensionsText(const std::vector<double>& dims)
+{
+  std::ostringstream s;
+  for (size_t k = 0; k < dims.size(); ++k)
+    s << (k ? "x" : "") << static_cast<long long>(dims[k]);
+  return s.str();
+}
+
+// A data file named in a header, relative to the header's folder.
+std::string beside(const std::string& header, const std::string& name)
+{
+  const fs::path p(name);
+  return p.is_absolute() ? name : (fs::path(header).parent_path() / p).string();
+}
+
+// The sizes as whole numbers >= 1 (false on anything else).
+bool positiveSizes(const std::vector<std::string>& given, std::vector<double>& sizes)
+{
+  sizes.clear();
+  for (const std::string& w : given)
+  {
+    int64_t v = 0;
+    if (!parseInteger(w, v) || v < 1)
+      return false;
+    sizes.push_back(static_cast<double>(v));
+  }
+  return true;
+}
+
+bool allFinite(const std::vector<std::string>& given)
+{
+  for (const std::string& w : given)
+  {
+    double v = 0;
+    if (!parseFiniteDouble(w, v))
+      return false;
+  }
+  return true;
+}
+
+std::string sizeMismatch(const std::string& header, const std::string& data, double available, double expected,
+  const std::vector<double>& dims, const std::string& type)
+{
+  std::ostringstream s;
+  s << named(data) << " holds " << static_cast<long long>(std::max(0.0, available)) << " bytes of image data but "
+    << (data == header ? "its header" : named(header)) << " declares " << dimensionsText(dims) << " voxels of "
+    << type << " (" << static_cast<long long>(expected) << " bytes)"
+    << (available < expected ? ": the file is truncated" : ": the file is larger than declared");
+  return s.str();
+}
+
+double product(const std::vector<double>& v)
+{
+  double p = 1;
+  for (double x : v)
+    p *= x;
+  return p;
+}
+
+std::string memoryOrEmpty(const std::vector<double>& dims, double bytesPerVoxel)
+{
+  std::vector<double> d = dims;
+  while (d.size() < 3)
+    d.push_back(1);
+  // Dimensions past the third must be 1 to be read at all; count them in.
+  for (size_t k = 3; k < d.size(); ++k)
+    d[2] *= d[k];
+  return checkImageFitsMemory(d[0], d[1], d[2], bytesPerVoxel);
+}
+} // namespace
+
+double physicalMemoryBytes()
+{
+#if defined(_SC_PHYS_PAGES) && defined(_SC_PAGESIZE)
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGESIZE);
+  if (pages > 0 && page > 0)
+    return static_cast<double>(pages) * static_cast<double>(page);
+#endif
+  return 0;
+}
+
+std::string checkImageFitsMemory(double nx, double ny, double nz, double bytesPerVoxel)
+{
+  const double voxels = nx * ny * nz, bytes = voxels * bytesPerVoxel, memory = physicalMemoryBytes();
+  // The image and one working copy of it must fit: every step makes one.
+  if (memory <= 0 || 2 * bytes <= memory)
+    return "";
+  std::ostringstream s;
+  s.precision(3);
+  s << "not enough memory for a " << static_cast<long long>(nx) << "x" << static_cast<long long>(ny) << "x"
+    << static_cast<long long>(nz) << " image (" << voxels << " voxels, about " << bytes / 1e9
+    << " GB, twice that to analyse it; this machine has " << memory / 1e9 << " GB)";
+  return s.str();
+}
+
+std::string checkMetaImageHeader(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    return "cannot open " + named(path);
+  int64_t ndims = -1, channels = 1, headerSize = 0;
+  std::vector<double> dims;
+  std::string type, dataFile;
+  bool compressed = false, binary = true, sawDimSize = false;
+  double dataOffset = 0;
+  std::string line;
+  for (int count = 0; std::getline(in, line); ++count)
+  {
+    if (count > 10000)
+      return named(path) + " has no ElementDataFile line in its first 10000 lines: it is not a MetaImage header";
+    const size_t eq = line.find('=');
+    if (eq == std::string::npos)
+    {
+      if (trim(line).empty())
+        continue;
+      return named(path) + " has a header line without '=' ('" + trim(line).substr(0, 60) +
+        "'): it is not a MetaImage header";
+    }
+    const std::string key = lower(trim(line.substr(0, eq)));
+    const std::string value = trim(line.substr(eq + 1));
+    const std::vector<std::string> w = words(value);
+    if (key == "ndims")
+    {
+      if (!parseInteger(value, ndims) || ndims < 1 || ndims > 16)
+        return named(path) + " has NDims = " + value.substr(0, 40) + "; a MetaImage has 1 to 16 dimensions";
+    }
+    else if (key == "dimsize")
+    {
+      sawDimSize = true;
+      if (!positiveSizes(w, dims))
+        return named(path) + " has DimSize = " + value.substr(0, 60) + "; sizes are whole numbers of at least 1";
+    }
+    else if (key == "elementtype")
+      type = value;
+    else if (key == "elementnumberofchannels")
+    {
+      if (!parseInteger(value, channels) || channels < 1 || channels > 1024)
+        return named(path) + " has ElementNumberOfChannels = " + value.substr(0, 40);
+    }
+    else if (key == "compresseddata")
+      compressed = lower(value) == "true";
+    else if (key == "binarydata")
+      binary = lower(value) != "false";
+    else if (key == "headersize")
+    {
+      if (!parseInteger(value, headerSize) || headerSize < -1)
+        return named(path) + " has HeaderSize = " + value.substr(0, 40);
+    }
+    else if (key == "elementspacing" || key == "elementsize")
+    {
+      for (const std::string& x : w)
+      {
+        double v = 0;
+        if (!parseFiniteDouble(x, v) || !(v > 0))
+          return named(path) + " has " + trim(line.substr(0, eq)) + " = " + value.substr(0, 60) +
+            "; spacings are finite numbers above 0";
+      }
+    }
+    else if (key == "offset" || key == "position" || key == "origin" || key == "transformmatrix" ||
+      key == "rotation" || key == "orientation" || key == "centerofrotation")
+    {
+      if (!allFinite(w))
+        return named(path) + " has " + trim(line.substr(0, eq)) + " = " + value.substr(0, 60) +
+          ", which is not a list of finite numbers";
+    }
+    else if (key == "elementdatafile")
+    {
+      dataFile = value;
+      dataOffset = static_cast<double>(in.tellg());
+      break;
+    }
+  }
+  if (dataFile.empty())
+    return named(path) + " has no ElementDataFile line: it is not a complete MetaImage header";
+  if (ndims < 1)
+    return named(path) + " has no NDims line";
+  if (!sawDimSize || static_cast<int64_t>(dims.size()) != ndims)
+    return named(path) + " has " + std::to_string(dims.size()) + " sizes in DimSize for NDims = " +
+      std::to_string(ndims);
+  static const std::array<std::pair<const char*, int>, 12> kSizes = { { { "MET_UCHAR", 1 }, { "MET_CHAR", 1 },
+    { "MET_USHORT", 2 }, { "MET_SHORT", 2 }, { "MET_UINT", 4 }, { "MET_INT", 4 }, { "MET_ULONG", 8 },
+    { "MET_LONG", 8 }, { "MET_ULONG_LONG", 8 }, { "MET_LONG_LONG", 8 }, { "MET_FLOAT", 4 }, { "MET_DOUBLE", 8 } } };
+  int elementBytes = 0;
+  for (const auto& [name, bytes] : kSizes)
+    if (type == name)
+      elementBytes = bytes;
+  if (elementBytes == 0)
+    return ""; // an element type ITK names in its own error
+  const double voxelBytes = double(elementBytes) * double(channels);
+  if (const std::string memory = memoryOrEmpty(dims, voxelBytes); !memory.empty())
+    return named(path) + ": " + memory;
+  const std::string lowered = lower(dataFile);
+  if (compressed || !binary || lowered.rfind("list", 0) == 0 || dataFile.find('%') != std::string::npos)
+    return ""; // compressed, text or a file series: sizes are ITK's to check
+  const bool local = lowered == "local";
+  const std::string data = local ? path : beside(path, dataFile);
+  const double size = sizeOf(data);
+  if (size < 0)
+    return "the data file " + named(data) + " named by " + named(path) + " cannot be read";
+  const double expected = product(dims) * voxelBytes;
+  const double offset = local ? dataOffset : (headerSize > 0 ? double(headerSize) : 0.0);
+  const double available = size - offset;
+  // HeaderSize = -1 reads the data from the file's end: it only has to hold it.
+  const bool fromEnd = !local && headerSize == -1;
+  if (available < expected || (!fromEnd && available > expected + (local ? 2 : 0)))
+    return sizeMismatch(path, data, available, expected, dims, type);
+  return "";
+}
+
+std::string checkNiftiHeader(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    return "cannot open " + named(path);
+  std::array<unsigned char, 348> h{};
+  in.read(reinterpret_cast<char*>(h.data()), h.size());
+  if (in.gcount() < 4)
+    return named(path) + " is too short to be a NIfTI file";
+  if (h[0] == 0x1f && h[1] == 0x8b)
+    return ""; // gzipped: ITK decompresses and checks it
+  int32_t sizeofHeader = 0;
+  std::memcpy(&sizeofHeader, h.data(), 4);
+  const bool swapped = sizeofHeader != 348 && sizeofHeader != 540;
+  auto swap = [&](unsigned char* p, size_t n) {
+    if (swapped)
+      std::reverse(p, p + n);
+  };
+  if (swapped)
+  {
+    swap(reinterpret_cast<unsigned char*>(&sizeofHeader), 4);
+    if (sizeofHeader != 348 && sizeofHeader != 540)
+      return named(path) + " is not a NIfTI file (its header size field is neither 348 nor 540)";
+  }
+  if (sizeofHeader == 540)
+    return ""; // NIfTI-2: ITK's to check
+  if (in.gcount() < 348)
+    return named(path) + " ends inside its NIfTI header (" + std::to_string(in.gcount()) + " of 348 bytes)";
+  auto i16 = [&](size_t at) {
+    unsigned char b[2] = { h[at], h[at + 1] };
+    swap(b, 2);
+    int16_t v;
+    std::memcpy(&v, b, 2);
+    return v;
+  };
+  auto f32 = [&](size_t at) {
+    unsigned char b[4] = { h[at], h[at + 1], h[at + 2], h[at + 3] };
+    swap(b, 4);
+    float v;
+    std::memcpy(&v, b, 4);
+    return static_cast<double>(v);
+  };
+  const int16_t ndim = i16(40);
+  if (ndim < 1 || ndim > 7)
+    return named(path) + " declares " + std::to_string(ndim) + " dimensions; a NIfTI image has 1 to 7";
+  std::vector<double> dims;
+  for (int k = 1; k <= ndim; ++k)
+  {
+    const int16_t d = i16(40 + 2 * k);
+    if (d < 1)
+      return named(path) + " declares size " + std::to_string(d) + " along dimension " + std::to_string(k);
+    dims.push_back(d);
+  }
+  const int16_t bitpix = i16(72);
+  if (bitpix <= 0 || bitpix % 8 != 0 || bitpix > 256)
+    return named(path) + " declares " + std::to_string(bitpix) + " bits per voxel";
+  for (int k = 1; k <= ndim; ++k)
+    if (!std::isfinite(f32(76 + 4 * k)))
+      return named(path) + " has a non-finite voxel spacing (pixdim[" + std::to_string(k) + "])";
+  // scl_slope, scl_inter, the quaternion, its offsets and the sform rows.
+  for (size_t at : { 112u, 116u })
+    if (!std::isfinite(f32(at)))
+      return named(path) + " has a non-finite intensity scaling";
+  for (size_t at = 256; at < 344; at += 4)
+    if (!std::isfinite(f32(at)))
+      return named(path) + " has a non-finite orientation (qform or sform)";
+  const double voxOffset = f32(108);
+  if (!std::isfinite(voxOffset) || voxOffset < 0)
+    return named(path) + " has a data offset (vox_offset) that is not a number of at least 0";
+  if (const std::string memory = memoryOrEmpty(dims, bitpix / 8.0); !memory.empty())
+    return named(path) + ": " + memory;
+  const std::string magic(reinterpret_cast<const char*>(h.data()) + 344, 3);
+  std::string data = path;
+  if (magic == "ni1")
+  {
+    data = fs::path(path).replace_extension(".img").string();
+    if (sizeOf(data) < 0)
+      return "the data file " + named(data) + " of the NIfTI header " + named(path) + " cannot be read";
+  }
+  else if (magic != "n+1")
+    return ""; // Analyze 7.5 and others: ITK's to check
+  const double expected = product(dims) * (bitpix / 8.0);
+  const double available = sizeOf(data) - std::floor(voxOffset);
+  if (available < expected)
+    return sizeMismatch(path, data, available, expected, dims, std::to_string(bitpix) + "-bit values");
+  return "";
+}
+
+std::string checkNrrdHeader(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    return "cannot open " + named(path);
+  std::string line;
+  if (!std::getline(in, line) || line.rfind("NRRD000", 0) != 0 || line.size() < 8 ||
+    !std::isdigit(static_cast<unsigned char>(line[7])))
+    return named(path) + " does not start with a NRRD magic line (NRRD0001 to NRRD0005)";
+  int64_t dimension = -1, byteSkip = 0, lineSkip = 0;
+  std::vector<std::string> sizeWords;
+  std::string type, encoding, dataFile;
+  bool ended = false;
+  for (int count = 0; std::getline(in, line); ++count)
+  {
+    if (count > 10000)
+      return named(path) + " has no end to its NRRD header in 10000 lines";
+    // A last line without its newline is read, but ends no header.
+    const bool last = in.eof();
+    if (!line.empty() && line.back() == '\r')
+      line.pop_back();
+    if (line.empty())
+    {
+      ended = !last;
+      break;
+    }
+    if (line[0] == '#')
+    {
+      if (last)
+        break;
+      continue;
+    }
+    const size_t colon = line.find(':');
+    if (colon == std::string::npos)
+      return named(path) + " has a NRRD header line without a field name ('" + line.substr(0, 60) + "')";
+    if (colon + 1 < line.size() && line[colon + 1] == '=')
+    {
+      if (last)
+        break;
+      continue; // a key/value pair
+    }
+    const std::string key = lower(trim(line.substr(0, colon)));
+    const std::string value = trim(line.substr(colon + 1));
+    if (key == "dimension")
+    {
+      if (!parseInteger(value, dimension) || dimension < 1 || dimension > 16)
+        return named(path) + " has dimension " + value.substr(0, 40) + "; a NRRD has 1 to 16";
+    }
+    else if (key == "sizes")
+      sizeWords = words(value);
+    else if (key == "type")
+      type = lower(value);
+    else if (key == "encoding")
+      encoding = lower(value);
+    else if (key == "data file" || key == "datafile")
+      dataFile = value;
+    else if (key == "byte skip" || key == "byteskip")
+    {
+      if (!parseInteger(value, byteSkip) || byteSkip < -1)
+        return named(path) + " has byte skip " + value.substr(0, 40);
+    }
+    else if (key == "line skip" || key == "lineskip")
+    {
+      if (!parseInteger(value, lineSkip) || lineSkip < 0)
+        return named(path) + " has line skip " + value.substr(0, 40);
+    }
+    if (last)
+      break;
+  }
+  if (!ended && dataFile.empty())
+    return named(path) + " ends inside its NRRD header (no blank line before the data, and no data file)";
+  if (dimension < 1)
+    return named(path) + " has no dimension field";
+  std::vector<double> dims;
+  if (!positiveSizes(sizeWords, dims) || static_cast<int64_t>(dims.size()) != dimension)
+    return named(path) + " has sizes that are not " + std::to_string(dimension) + " whole numbers of at least 1";
+  static const std::vector<std::pair<std::vector<std::string>, int>> kTypes = {
+    { { "signed char", "int8", "int8_t", "uchar", "unsigned char", "uint8", "uint8_t" }, 1 },
+    { { "short", "short int", "signed short", "signed short int", "int16", "int16_t", "ushort", "unsigned short",
+        "unsigned short int", "uint16", "uint16_t" },
+      2 },
+    { { "int", "signed int", "int32", "int32_t", "uint", "unsigned int", "uint32", "uint32_t", "float" }, 4 },
+    { { "longlong", "long long", "long long int", "signed long long", "signed long long int", "int64", "int64_t",
+        "ulonglong", "unsigned long long", "unsigned long long int", "uint64", "uint64_t", "double" },
+      8 },
+  };
+  int elementBytes = 0;
+  for (const auto& [names, bytes] : kTypes)
+    if (std::find(names.begin(), names.end(), type) != names.end())
+      elementBytes = bytes;
+  if (elementBytes == 0)
+    return named(path) + " has type '" + type.substr(0, 40) + "', not a NRRD scalar type this reader takes";
+  static const std::vector<std::string> kEncodings = { "raw", "txt", "text", "ascii", "hex", "gz", "gzip", "bz2",
+    "bzip2" };
+  if (std::find(kEncodings.begin(), kEncodings.end(), encoding) == kEncodings.end())
+    return named(path) + " has encoding '" + encoding.substr(0, 40) + "', not a NRRD encoding";
+  if (const std::string memory = memoryOrEmpty(dims, elementBytes); !memory.empty())
+    return named(path) + ": " + memory;
+  const std::string lowered = lower(dataFile);
+  if (encoding != "raw" || lineSkip > 0 || lowered.rfind("list", 0) == 0 || dataFile.find('%') != std::string::npos ||
+    words(dataFile).size() > 1)
+    return "";
+  const std::string data = dataFile.empty() ? path : beside(path, dataFile);
+  const double size = sizeOf(data);
+  if (size < 0)
+    return "the data file " + named(data) + " named by " + named(path) + " cannot be read";
+  const double offset = dataFile.empty() ? static_cast<double>(in.tellg()) : 0.0;
+  const double expected = product(dims) * elementBytes;
+  const double available = size - offset - (byteSkip > 0 ? double(byteSkip) : 0.0);
+  if (available < expected)
+    return sizeMismatch(path, data, available, expected, dims, type);
+  return "";
+}
+
+std::string checkPngFile(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    return "cannot open " + named(path);
+  static const unsigned char kSignature[8] = { 0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n' };
+  unsigned char signature[8] = {};
+  in.read(reinterpret_cast<char*>(signature), 8);
+  if (in.gcount() < 8 || std::memcmp(signature, kSignature, 8) != 0)
+    return named(path) + " is not a PNG file (its signature is wrong)";
+  static const std::array<uint32_t, 256> kCrc = [] {
+    std::array<uint32_t, 256> t{};
+    for (uint32_t n = 0; n < 256; ++n)
+    {
+      uint32_t c = n;
+      for (int k = 0; k < 8; ++k)
+        c = (c & 1) ? 0xedb88320u ^ (c >> 1) : c >> 1;
+      t[n] = c;
+    }
+    return t;
+  }();
+  const double fileBytes = sizeOf(path);
+  auto be32 = [](const unsigned char* p) {
+    return (uint32_t(p[0]) << 24) | (uint32_t(p[1]) << 16) | (uint32_t(p[2]) << 8) | uint32_t(p[3]);
+  };
+  std::vector<unsigned char> data;
+  bool first = true, sawData = false;
+  double at = 8;
+  for (int chunk = 0;; ++chunk)
+  {
+    unsigned char head[8];
+    in.read(reinterpret_cast<char*>(head), 8);
+    if (in.gcount() < 8)
+      return named(path) + " is cut short: it ends before its IEND chunk";
+    const uint32_t length = be32(head);
+    const std::string kind(reinterpret_cast<const char*>(head) + 4, 4);
+    if (length > 0x7fffffffu || at + 12 + double(length) > fileBytes)
+      return named(path) + " is cut short: chunk " + std::to_string(chunk) + " declares " +
+        std::to_string(length) + " bytes the file does not hold";
+    for (char c : kind)
+      if (!std::isalpha(static_cast<unsigned char>(c)))
+        return named(path) + " has a chunk whose type is not four letters: it is damaged";
+    data.resize(length + 4);
+    std::memcpy(data.data(), head + 4, 4);
+    in.read(reinterpret_cast<char*>(data.data()) + 4, length);
+    unsigned char crcBytes[4];
+    in.read(reinterpret_cast<char*>(crcBytes), 4);
+    if (!in)
+      return named(path) + " is cut short inside its " + kind + " chunk";
+    uint32_t crc = 0xffffffffu;
+    for (unsigned char b : data)
+      crc = kCrc[(crc ^ b) & 0xff] ^ (crc >> 8);
+    if ((crc ^ 0xffffffffu) != be32(crcBytes))
+      return named(path) + " has a damaged " + kind + " chunk (its CRC does not match)";
+    at += 12 + double(length);
+    if (first)
+    {
+      if (kind != "IHDR" || length != 13)
+        return named(path) + " does not start with an IHDR chunk";
+      const uint32_t width = be32(data.data() + 4), height = be32(data.data() + 8);
+      const int depth = data[12], colour = data[13];
+      if (width == 0 || height == 0 || width > 1000000 || height > 1000000)
+        return named(path) + " declares a " + std::to_string(width) + "x" + std::to_string(height) +
+          " image; PNG slices of 1 to 1000000 pixels a side are read";
+      const bool depthOk = (colour == 0 && (depth == 1 || depth == 2 || depth == 4 || depth == 8 || depth == 16)) ||
+        (colour == 3 && (depth == 1 || depth == 2 || depth == 4 || depth == 8)) ||
+        ((colour == 2 || colour == 4 || colour == 6) && (depth == 8 || depth == 16));
+      if (!depthOk || data[14] != 0 || data[15] != 0 || data[16] > 1)
+        return named(path) + " has an IHDR chunk with an invalid bit depth, colour type, compression, filter "
+                              "or interlace method";
+      first = false;
+    }
+    sawData = sawData || kind == "IDAT";
+    if (kind == "IEND")
+      return sawData ? "" : named(path) + " has no image data (IDAT chunk)";
+  }
+}
+
+std::string checkImageFile(const std::string& path)
+{
+  std::string ext = lower(fileExtension(path));
+  if (ext == ".mha" || ext == ".mhd")
+    return checkMetaImageHeader(path);
+  if (ext == ".nii" || ext == ".hdr")
+    return checkNiftiHeader(path);
+  if (ext == ".nrrd" || ext == ".nhdr")
+    return checkNrrdHeader(path);
+  if (ext == ".png")
+    return checkPngFile(path);
+  return "";
+}
+
+} // namespace toporoot

@@ -1,0 +1,44 @@
+// Our own strict reading of image headers, before a file reaches the ITK,
+// VTK or libpng readers we call: those trust declared sizes (a MetaImage
+// whose raw file is short is read as a padded image; a header of 1e15
+// voxels aborts), abort inside libpng on a bad chunk, or crash or hang on
+// malformed NRRD and NIfTI headers. Each check returns "" when the file may
+// be handed on, else one sentence naming the file and the problem.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace toporoot
+{
+
+/// Physical memory of this machine in bytes (0 when the system does not say).
+double physicalMemoryBytes();
+
+/// "" when an image of nx x ny x nz voxels of `bytesPerVoxel` fits in this
+/// machine's memory, else "not enough memory for a ... image (... voxels,
+/// about ... GB; this machine has ... GB)".
+std::string checkImageFitsMemory(double nx, double ny, double nz, double bytesPerVoxel);
+
+/// MetaImage (.mha, .mhd): NDims, DimSize, ElementType, spacing and the
+/// data's size (a separate raw file, or after the header) against what the
+/// header declares, for uncompressed binary data.
+std::string checkMetaImageHeader(const std::string& path);
+
+/// NIfTI-1 (.nii, .hdr/.img pairs; gzipped files are left to ITK): sizes,
+/// data type, finite spacing and orientation, data size.
+std::string checkNiftiHeader(const std::string& path);
+
+/// NRRD (.nrrd, .nhdr): the magic, a complete header (ended by a blank line
+/// when the data is attached), dimension, sizes, type, encoding, and the raw
+/// data's size.
+std::string checkNrrdHeader(const std::string& path);
+
+/// PNG: the signature, every chunk whole with its CRC, an IHDR of a sane
+/// size first and an IEND last.
+std::string checkPngFile(const std::string& path);
+
+/// The check for `path` by its extension ("" for formats not checked here).
+std::string checkImageFile(const std::string& path);
+
+} // namespace toporoot
