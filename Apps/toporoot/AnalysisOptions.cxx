@@ -114,9 +114,7 @@ void configureAnalysis(const CommandLine& cl, vtkRootAnalysis* a)
   if (bridges < 0 || bridges > 10)
     throw UsageError("--bridge-rounds must be between 0 and 10.");
   a->SetBridgeRounds(bridges);
-  const double timeLimit = cl.number("time-limit");
-  if (!(timeLimit >= 0))
-    throw UsageError("--time-limit must not be negative.");
+  const double timeLimit = cl.seconds("time-limit");
   a->SetTimeLimit(timeLimit);
   const double prune = cl.number("prune-ratio"), minLength = cl.number("min-length"),
                noise = cl.number("noise-voxels"), aspect = cl.number("min-aspect");

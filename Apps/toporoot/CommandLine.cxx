@@ -1,5 +1,8 @@
 #include "CommandLine.h"
 
+#include "StrictNumbers.h"
+
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -202,21 +205,26 @@ std::string CommandLine::text(const std::string& name) const
 double CommandLine::number(const std::string& name) const
 {
   const std::string t = this->text(name);
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(t.c_str(), &end);
-  if (t.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
+  double v = 0;
+  if (!toporoot::parseFiniteDouble(t, v))
     throw UsageError("--" + name + " must be a number, not '" + t + "'.");
+  return v;
+}
+
+double CommandLine::seconds(const std::string& name) const
+{
+  const std::string t = this->text(name);
+  double v = 0;
+  if (!toporoot::parseDouble(t, v) || !(v >= 0))
+    throw UsageError("--" + name + " must be a number of seconds, at least 0 (inf: no limit), not '" + t + "'.");
   return v;
 }
 
 int CommandLine::integer(const std::string& name) const
 {
   const std::string t = this->text(name);
-  char* end = nullptr;
-  errno = 0;
-  const long v = std::strtol(t.c_str(), &end, 10);
-  if (t.empty() || *end != '\0' || errno == ERANGE || v < -2147483647L || v > 2147483647L)
+  int64_t v = 0;
+  if (!toporoot::parseInteger(t, v) || v < -2147483647LL || v > 2147483647LL)
     throw UsageError("--" + name + " must be a whole number, not '" + t + "'.");
   return static_cast<int>(v);
 }

@@ -59,6 +59,8 @@ public:
   bool takesValue(const std::string& name) const;
   std::string text(const std::string& name) const;
   double number(const std::string& name) const;
+  /// A duration: a number of at least 0, or inf.
+  double seconds(const std::string& name) const;
   int integer(const std::string& name) const;
   /// One of `allowed` (for enumerated options).
   std::string choice(const std::string& name, const std::vector<std::string>& allowed) const;

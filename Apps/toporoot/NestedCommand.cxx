@@ -103,9 +103,7 @@ int runNested(const Arguments& args)
   const int beamWidth = cl.integer("beam-width");
   if (beamWidth < 1)
     throw UsageError("--beam-width must be at least 1.");
-  const double timeLimit = cl.number("time-limit");
-  if (!(timeLimit >= 0))
-    throw UsageError("--time-limit must not be negative.");
+  const double timeLimit = cl.seconds("time-limit");
   const int bridges = cl.integer("bridge-rounds");
   if (bridges < 0 || bridges > 10)
     throw UsageError("--bridge-rounds must be between 0 and 10.");

@@ -111,9 +111,7 @@ int runSimplify(const Arguments& args)
       : cost == "gradient"                  ? vtkTopologicalSimplification::GRADIENT_COST
                                             : vtkTopologicalSimplification::INTENSITY_COST);
   simplify->SetConnectivity(connectivity);
-  const double timeLimit = cl.number("time-limit");
-  if (!(timeLimit >= 0))
-    throw UsageError("--time-limit must not be negative.");
+  const double timeLimit = cl.seconds("time-limit");
   simplify->SetTimeLimit(timeLimit);
   const int window = cl.integer("window"), exact = cl.integer("exact-limit");
   if (window < 1 || window > 20)

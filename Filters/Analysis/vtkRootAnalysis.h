@@ -92,7 +92,7 @@ public:
   /// solve in seconds (default 60); 26 (default) or 6 connectivity.
   vtkSetClampMacro(BridgeRounds, int, 0, 10);
   vtkGetMacro(BridgeRounds, int);
-  vtkSetClampMacro(TimeLimit, double, 0.0, VTK_DOUBLE_MAX);
+  vtkSetMacro(TimeLimit, double);
   vtkGetMacro(TimeLimit, double);
   vtkSetMacro(Connectivity, int);
   vtkGetMacro(Connectivity, int);

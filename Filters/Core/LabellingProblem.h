@@ -17,6 +17,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,21 @@ bool isFreeClass(VoxelClass c, SolverMode mode);
 
 /// When a search must stop: at the deadline (it then returns the best it
 /// has), or when `progress` asks to abort (it then throws Aborted).
+/// The moment `seconds` from now on the steady clock: never for +infinity
+/// or a time past the clock's range (1e10 s once wrapped into the past);
+/// std::invalid_argument for NaN and negative times.
+inline std::chrono::steady_clock::time_point deadlineAfter(double seconds)
+{
+  using Clock = std::chrono::steady_clock;
+  if (!(seconds >= 0))
+    throw std::invalid_argument("the time limit must be a number of seconds, at least 0 (inf: no limit)");
+  const Clock::time_point now = Clock::now();
+  const double room = std::chrono::duration<double>(Clock::time_point::max() - now).count();
+  if (!(seconds < 0.5 * room))
+    return Clock::time_point::max();
+  return now + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+}
+
 struct SearchBudget
 {
   using Clock = std::chrono::steady_clock;

@@ -68,8 +68,7 @@ SearchBudget searchBudget(const LabellingOptions& options, const ProgressRange& 
   if (options.exactLimit < 0 || options.exactLimit > 30)
     throw std::invalid_argument("the exact limit must be between 0 and 30 free nodes");
   SearchBudget budget;
-  budget.deadline = SearchBudget::Clock::now() +
-    std::chrono::microseconds(static_cast<int64_t>(std::max(0.0, options.timeLimitSeconds) * 1e6));
+  budget.deadline = deadlineAfter(options.timeLimitSeconds);
   budget.progress = progress;
   return budget;
 }

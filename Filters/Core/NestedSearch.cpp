@@ -96,8 +96,7 @@ public:
         this->Forward[i][x].push_back(y);
         this->Backward[i + 1][y].push_back(x);
       }
-    this->Deadline = Clock::now() +
-      std::chrono::microseconds(static_cast<int64_t>(std::max(0.0, options.timeLimitSeconds) * 1e6));
+    this->Deadline = deadlineAfter(options.timeLimitSeconds);
   }
 
   NestedSearchResult run()

@@ -326,7 +326,8 @@ int vtkNestedTopologicalSimplification::RequestData(
                                                       : toporoot::ConflictChoice::LargestDifference;
   if (!(this->TimeLimit >= 0))
   {
-    vtkErrorMacro(<< "TimeLimit must not be negative.");
+    vtkErrorMacro(<< "TimeLimit must be a number of seconds, at least 0 (inf: no limit), not " << this->TimeLimit
+                  << ".");
     return 0;
   }
 

@@ -153,6 +153,12 @@ int vtkTopologicalSimplification::RequestData(
   const toporoot::ScalarField intensity = input.Field(converted);
   const toporoot::GridDims dims = input.GetDims();
 
+  if (!(this->TimeLimit >= 0))
+  {
+    vtkErrorMacro(<< "TimeLimit must be a number of seconds, at least 0 (inf: no limit), not " << this->TimeLimit
+                  << ".");
+    return 0;
+  }
   toporoot::SimplificationParameters p;
   p.shapeThreshold = this->ShapeThreshold;
   p.connectivity = input.GetConnectivity();

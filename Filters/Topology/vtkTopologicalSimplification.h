@@ -120,7 +120,7 @@ public:
   ///@{
   /// Pieces of the labelling problem with at most this many cuts and fills
   /// are solved exactly (default 20, at most 30); larger ones by local search.
-  /// TimeLimit (seconds, default 60) bounds the whole solve: past it, pieces
+  /// TimeLimit (seconds, default 60; inf: none) bounds the whole solve: past it, pieces
   /// of more than 12 free nodes get the local search too (TimeLimitReached).
   vtkSetClampMacro(ExactLimit, int, 0, 30);
   vtkGetMacro(ExactLimit, int);

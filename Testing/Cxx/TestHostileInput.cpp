@@ -1,6 +1,7 @@
 // Malformed input is refused with one sentence, before anything large is
 // allocated, and degenerate skeletons never reach the algorithms.
 #include "CycleBreaking.h"
+#include "LabellingProblem.h"
 #include "RootSkeleton.h"
 #include "StrictNumbers.h"
 #include "TopoRootPly.h"
@@ -9,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -252,4 +254,18 @@ TEST(VolumeFileChecks, LegitimateVariantsPass)
   EXPECT_NE(big.find("not enough memory for a 100000x100000x100000 image (1e+15 voxels, about 2e+06 GB"),
     std::string::npos)
     << big;
+}
+
+TEST(HostileTimeLimits, InfinityIsNoLimitNaNAndNegativeAreRefused)
+{
+  using Clock = std::chrono::steady_clock;
+  EXPECT_EQ(deadlineAfter(std::numeric_limits<double>::infinity()), Clock::time_point::max());
+  // 1e10 s wrapped into the past when cast to microseconds in int64.
+  EXPECT_GT(deadlineAfter(1e10), Clock::now() + std::chrono::hours(24 * 365));
+  EXPECT_GT(deadlineAfter(1e300), Clock::now() + std::chrono::hours(24 * 365));
+  const auto soon = deadlineAfter(0.5);
+  EXPECT_GT(soon, Clock::now());
+  EXPECT_LT(soon, Clock::now() + std::chrono::seconds(1));
+  EXPECT_THROW(deadlineAfter(std::numeric_limits<double>::quiet_NaN()), std::invalid_argument);
+  EXPECT_THROW(deadlineAfter(-1), std::invalid_argument);
 }

@@ -240,6 +240,41 @@ class HostileInputTest(unittest.TestCase):
                           "</a>" * depth + "</VTKFile>\n")
         self.betti_refused(path, "more than 64 deep")
 
+    def test_time_limits(self):
+        # The VTK filters did not validate TimeLimit: infinity was undefined
+        # behaviour, 1e10 s a deadline in the past.
+        import numpy
+        import toporoot
+        volume = numpy.zeros((10, 10, 10), numpy.uint8)
+        volume[2:8, 2:8, 2:8] = 200
+        volume[5, 5, 5] = 0  # a cavity to fill
+        image = toporoot.image_from_array(volume)
+        for limit, ok in ((float("inf"), True), (1e10, True), (float("nan"), False), (-1.0, False)):
+            f = toporoot.vtkTopologicalSimplification()
+            f.SetInputData(image)
+            f.SetShapeThreshold(100)
+            f.SetTimeLimit(limit)
+            f.GlobalWarningDisplayOff()
+            self.assertEqual(bool(f.GetExecutive().Update()), ok, limit)
+            if ok:
+                reached = f.GetOutput().GetFieldData().GetArray("TimeLimitReached")
+                self.assertEqual(int(reached.GetValue(0)), 0, limit)
+        cube = os.path.join(self.tmp, "cube.vti")
+        from vtkmodules.vtkIOXML import vtkXMLImageDataWriter
+        w = vtkXMLImageDataWriter()
+        w.SetInputData(image)
+        w.SetFileName(cube)
+        w.Write()
+        out = os.path.join(self.tmp, "s.vti")
+        p = subprocess.run([cli(), "simplify", cube, "--out", out, "--S", "100", "--time-limit", "inf",
+                            "--no-progress"], capture_output=True, text=True, timeout=60)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        for bad in ("nan", "-1", "abc"):
+            p = subprocess.run([cli(), "simplify", cube, "--out", out + bad + ".vti", "--S", "100",
+                                "--time-limit", bad], capture_output=True, text=True, timeout=60)
+            self.assertEqual(p.returncode, 2, p.stderr)
+            self.assertIn("--time-limit must be a number of seconds, at least 0 (inf: no limit)", p.stderr)
+
 
 if __name__ == "__main__":
     run_tests()
