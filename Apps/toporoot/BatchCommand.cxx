@@ -24,6 +24,8 @@
 #include <sstream>
 
 #include <fcntl.h>
+#include <sys/file.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -48,8 +50,14 @@ std::string failureReason(const std::string& log, int status)
   std::ifstream in(log);
   std::string line, reason;
   while (std::getline(in, line))
-    if (line.find("error:") != std::string::npos)
-      reason = line.substr(line.find("error:") + 7);
+  {
+    const size_t at = line.find("error:");
+    if (at == std::string::npos)
+      continue;
+    const size_t text = line.find_first_not_of(' ', at + 6);
+    if (text != std::string::npos)
+      reason = line.substr(text);
+  }
   if (!reason.empty())
     return reason;
   if (WIFSIGNALED(status))
@@ -90,7 +98,8 @@ int runBatch(const Arguments& args)
     {
       merging = true;
       rest.push_back(args[i]);
-      while (i + 1 < args.size() && args[i + 1].compare(0, 2, "--") != 0)
+      // The folders run to the next option (-j N included).
+      while (i + 1 < args.size() && args[i + 1].compare(0, 1, "-") != 0)
         mergeFolders.push_back(args[++i]);
     }
     else
@@ -161,17 +170,51 @@ int runBatch(const Arguments& args)
     if (value)
       forwarded.push_back(rest[++i]);
   }
+  // One batch at a time writes a folder: a second one (or a resumed one
+  // while the first still runs) is refused. The lock goes with the process.
+  const std::string lockPath = (fs::path(out) / ".batch.lock").string();
+  const int lock = ::open(lockPath.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (lock < 0)
+    throw RunError("cannot create the lock file '" + lockPath + "'.");
+  if (flock(lock, LOCK_EX | LOCK_NB) != 0)
+    throw RunError("another batch is writing '" + out + "'; wait for it to end (or stop it) first.");
+  // Each sample's folder records the options it was analysed with: a sample
+  // done with other options is analysed again, and said so.
+  std::string optionsText;
+  for (const std::string& a : forwarded)
+    optionsText += a + "\n";
+  auto optionsOf = [](const fs::path& folder) {
+    std::ifstream in(folder / "options.txt");
+    std::stringstream text;
+    text << in.rdbuf();
+    return in ? text.str() : std::string("(not recorded)\n");
+  };
+  auto oneLine = [](std::string text) {
+    std::replace(text.begin(), text.end(), '\n', ' ');
+    while (!text.empty() && text.back() == ' ')
+      text.pop_back();
+    return text.empty() ? std::string("the defaults") : text;
+  };
   const std::string self = selfExecutable();
   std::map<std::string, Outcome> outcome;
   size_t finished = 0; // rows of the combined table
   auto folderOf = [&](const Sample& s) { return fs::path(out) / "samples" / s.name; };
   std::vector<const Sample*> queue;
+  std::vector<std::string> redone;
   for (const Sample& s : samples)
   {
-    if (fs::exists(folderOf(s) / "summary.json"))
+    if (!fs::exists(folderOf(s) / "summary.json"))
+      queue.push_back(&s);
+    else if (optionsOf(folderOf(s)) == optionsText)
       outcome[s.name] = { "skipped", 0, "already analysed" };
     else
+    {
+      redone.push_back(s.name + ": analysed again (its results were made with " + oneLine(optionsOf(folderOf(s))) +
+        ", not " + oneLine(optionsText) + ")");
+      std::error_code ignored;
+      fs::remove(folderOf(s) / "summary.json", ignored); // not done until the new run ends
       queue.push_back(&s);
+    }
   }
   const bool terminal = cl.progress() && isatty(fileno(stderr));
   std::map<pid_t, std::pair<const Sample*, std::chrono::steady_clock::time_point>> running;
@@ -221,6 +264,8 @@ int runBatch(const Arguments& args)
   refreshTables();
   for (const auto& [name, o] : outcome)
     report(name + ": skipped (already analysed)");
+  for (const std::string& line : redone)
+    report(line);
   drawBar();
   while (next < queue.size() || !running.empty())
   {
@@ -229,15 +274,22 @@ int runBatch(const Arguments& args)
       const Sample* s = queue[next++];
       const fs::path folder = folderOf(*s);
       fs::create_directories(folder);
+      writeTextFile((folder / "options.txt").string(), optionsText);
       const std::string log = (folder / "log.txt").string();
       std::vector<std::string> argvText = { self, "analyze", s->path, "--out", folder.string(), "--no-progress",
         "--format", "csv" };
       argvText.insert(argvText.end(), forwarded.begin(), forwarded.end());
+      const pid_t parent = getpid();
       const pid_t pid = fork();
       if (pid < 0)
         throw RunError("cannot start a process for sample '" + s->name + "'.");
       if (pid == 0)
       {
+        // A sample's process ends with the batch, however the batch ends
+        // (kill -9 included): none writes on after it or beside a resumed one.
+        prctl(PR_SET_PDEATHSIG, SIGTERM);
+        if (getppid() != parent)
+          _exit(128 + SIGTERM);
         const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
         if (fd >= 0)
         {

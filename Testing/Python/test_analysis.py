@@ -351,6 +351,68 @@ class AnalysisTest(unittest.TestCase):
         code, _, err = run("batch", self.samples, "--out", merged, "--shard", "3/2")
         self.assertOneSentenceError(code, err, "--shard", expected_code=2)
 
+    def test_batch_killed_alone_leaves_no_sample_running(self):
+        # kill -9 of the batch process alone (not its group) at several
+        # moments: its samples' processes end with it, and the same command
+        # again gives the uninterrupted tables.
+        whole = os.path.join(self.tmp, "batch-whole-2")
+        code, _, err = self.batch(whole)
+        self.assertEqual(code, 0, err)
+        with open(os.path.join(whole, "traits.csv")) as f:
+            expected = f.read()
+        for k, delay in enumerate((0.3, 1.0, 2.5)):
+            out = os.path.join(self.tmp, "batch-kill9-%d" % k)
+            p = subprocess.Popen([cli(), "batch", self.samples, "--out", out, "-j", "2", *THRESHOLDS],
+                                 stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            time.sleep(delay)
+            if k == 0:
+                self.assertIsNone(p.poll(), "the batch ended before it could be killed")
+            p.kill()
+            p.wait()
+            time.sleep(1.0)
+            survivors = []
+            for pid in os.listdir("/proc"):
+                try:
+                    with open("/proc/%s/cmdline" % pid, "rb") as f:
+                        if out.encode() in f.read():
+                            survivors.append(pid)
+                except (OSError, ValueError):
+                    pass
+            self.assertEqual(survivors, [], "samples still running after the batch was killed at %g s" % delay)
+            code, _, err = self.batch(out)
+            self.assertEqual(code, 0, err)
+            with open(os.path.join(out, "traits.csv")) as f:
+                self.assertEqual(f.read(), expected, "killed at %g s" % delay)
+
+    def test_batch_records_options_and_locks_its_folder(self):
+        import fcntl
+        out = os.path.join(self.tmp, "batch-options")
+        code, _, err = self.batch(out)
+        self.assertEqual(code, 0, err)
+        with open(os.path.join(out, "traits.csv")) as f:
+            before = f.read()
+        # The same command: every sample skipped.
+        code, _, err = self.batch(out)
+        self.assertEqual(code, 0, err)
+        self.assertIn("4 skipped", err)
+        # Other options: each sample analysed again, and said so (it kept
+        # the old results and said "skipped" before).
+        code, _, err = self.batch(out, "--min-aspect", "8")
+        self.assertEqual(code, 0, err)
+        self.assertEqual(err.count("analysed again"), 4, err)
+        self.assertIn("0 skipped", err)
+        with open(os.path.join(out, "samples", "plant1", "options.txt")) as f:
+            self.assertIn("--min-aspect\n8\n", f.read())
+        # A second batch on a folder being written is refused.
+        with open(os.path.join(out, ".batch.lock"), "a") as lock:
+            fcntl.flock(lock, fcntl.LOCK_EX)
+            code, _, err = self.batch(out)
+            self.assertOneSentenceError(code, err, "another batch is writing")
+        # --merge takes its folders up to the next option, -j included.
+        code, _, err = run("batch", "--merge", out, "-j", "2", "--out", os.path.join(self.tmp, "merged-j"))
+        self.assertEqual(code, 0, err)
+        self.assertEqual(before.count("\n"), 5)
+
 
 if __name__ == "__main__":
     run_tests()
