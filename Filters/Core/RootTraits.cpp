@@ -340,8 +340,11 @@ bool startBeyondJunction(const RootSkeleton& s, const std::vector<int32_t>& pare
 {
   const Point3& junction = s.points[ids.front()];
   const double rp = radiusNear(s, parent, junction);
-  const double readAt = 2 * rp + 4 * spacing, towards = readAt + std::max(2 * rp, 4 * spacing);
-  if (!(spacing > 0) || towards > polylineLength(s, ids))
+  // Read past the region, towards a point as far again (or the tip, for a
+  // short root that reaches at least two spacings past the region).
+  const double readAt = 2 * rp + 4 * spacing, length = polylineLength(s, ids);
+  const double towards = std::min(length, readAt + std::max(2 * rp, 4 * spacing));
+  if (!(spacing > 0) || towards < readAt + 2 * spacing)
     return false;
   const ParentTube tube(s, parent, junction, 4 * thickest(s, parent) + 2 * towards);
   if (!(tube.signedDistance(junction) < 0))
