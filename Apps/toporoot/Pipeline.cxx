@@ -1,5 +1,7 @@
 #include "Pipeline.h"
 
+#include "CsvTable.h"
+
 #include "CommandLine.h"
 
 #include "vtkTopoRootProgress.h"
@@ -295,20 +297,19 @@ void writeTableCsv(vtkTable* table, const std::string& path)
   {
     std::ofstream out(temporary);
     const vtkIdType columns = table->GetNumberOfColumns();
+    std::vector<std::string> cells;
     for (vtkIdType c = 0; c < columns; ++c)
-      out << (c ? "," : "") << table->GetColumnName(c);
-    out << "\n";
+      cells.push_back(table->GetColumnName(c) ? table->GetColumnName(c) : "");
+    out << CsvTable::line(cells);
     for (vtkIdType r = 0; r < table->GetNumberOfRows(); ++r)
     {
+      cells.clear();
       for (vtkIdType c = 0; c < columns; ++c)
       {
         const vtkVariant v = table->GetValue(r, c);
-        std::string cell = v.IsString() ? v.ToString() : numberText(v.ToDouble());
-        if (cell.find_first_of(",\"") != std::string::npos)
-          cell = "\"" + cell + "\"";
-        out << (c ? "," : "") << cell;
+        cells.push_back(v.IsString() ? v.ToString() : numberText(v.ToDouble()));
       }
-      out << "\n";
+      out << CsvTable::line(cells);
     }
     out.close();
     if (!out)

@@ -1,5 +1,7 @@
 #include "ResultTable.h"
 
+#include "CsvTable.h"
+
 #include <algorithm>
 #include <cstdlib>
 #include <iomanip>
@@ -44,19 +46,6 @@ bool looksNumeric(const std::string& s)
   return *end == '\0';
 }
 
-std::string csvCell(const std::string& s)
-{
-  if (s.find_first_of(",\"\n") == std::string::npos)
-    return s;
-  std::string out = "\"";
-  for (char c : s)
-  {
-    if (c == '"')
-      out += '"';
-    out += c;
-  }
-  return out + "\"";
-}
 } // namespace
 
 ResultTable::ResultTable(std::vector<std::string> columns)
@@ -75,15 +64,9 @@ void ResultTable::print(std::ostream& out, const std::string& format) const
   const size_t n = this->Columns.size();
   if (format == "csv")
   {
-    for (size_t c = 0; c < n; ++c)
-      out << (c ? "," : "") << csvCell(this->Columns[c]);
-    out << "\n";
+    out << CsvTable::line(this->Columns);
     for (const auto& row : this->Rows)
-    {
-      for (size_t c = 0; c < n; ++c)
-        out << (c ? "," : "") << csvCell(row[c]);
-      out << "\n";
-    }
+      out << CsvTable::line(row);
     return;
   }
   if (format == "json")

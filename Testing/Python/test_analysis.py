@@ -413,6 +413,30 @@ class AnalysisTest(unittest.TestCase):
         self.assertEqual(code, 0, err)
         self.assertEqual(before.count("\n"), 5)
 
+    def test_tables_parse_back_whatever_the_sample_names(self):
+        # RFC 4180 in every table: a quote was wrapped but not doubled, header
+        # names never quoted, and a newline in a name split a row.
+        names = ['pl"a,nt', "pl\u00e4nt\nzwei", "plant 'drei'; x"]
+        samples = os.path.join(self.tmp, "odd-names")
+        os.makedirs(samples, exist_ok=True)
+        for name in names:
+            shutil.copy(os.path.join(self.samples, "plant1.vti"), os.path.join(samples, name + ".vti"))
+        out = os.path.join(self.tmp, "batch-odd")
+        code, _, err = run("batch", samples, "--out", out, "-j", "2", *THRESHOLDS)
+        self.assertEqual(code, 0, err)
+        for table in ("traits.csv", "status.csv"):
+            with open(os.path.join(out, table), newline="", encoding="utf-8") as f:
+                parsed = list(csv.DictReader(f))
+            self.assertEqual(sorted(r["sample"] for r in parsed), sorted(names), table)
+        with open(os.path.join(out, "traits.csv"), newline="", encoding="utf-8") as f:
+            self.assertEqual({r["level_1_count"] for r in csv.DictReader(f)}, {"6"})
+        # The merge reads them back as written.
+        merged = os.path.join(self.tmp, "batch-odd-merged")
+        code, _, err = run("batch", "--merge", out, "--out", merged)
+        self.assertEqual(code, 0, err)
+        with open(os.path.join(out, "traits.csv"), "rb") as a, open(os.path.join(merged, "traits.csv"), "rb") as b:
+            self.assertEqual(a.read(), b.read())
+
 
 if __name__ == "__main__":
     run_tests()
