@@ -4,7 +4,9 @@
  *
  * The core's parallel loops (distance transform, phantom rasteriser, Betti
  * numbers' background labelling) run on std::thread, as many as
- * toporoot::setWorkerCount allows. Filters call Apply() before they compute,
+ * toporoot::setWorkerCount allows for the calling thread (a per-thread
+ * setting: filters running at once in two threads keep their own). Filters
+ * call Apply() before they compute,
  * so that the settings a VTK or ParaView user already knows hold here too:
  * - VTK_SMP_MAX_THREADS (read by vtkSMPTools and ParaView; a positive whole
  *   number, else ignored) caps the threads, at most the hardware's;

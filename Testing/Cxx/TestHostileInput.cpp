@@ -2,6 +2,7 @@
 // allocated, and degenerate skeletons never reach the algorithms.
 #include "CycleBreaking.h"
 #include "LabellingProblem.h"
+#include "Parallel.h"
 #include "RootSkeleton.h"
 #include "StrictNumbers.h"
 #include "TopoRootPly.h"
@@ -10,13 +11,17 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <locale>
+#include <stdexcept>
 #include <string>
+#include <thread>
+#include <vector>
 
 using namespace toporoot;
 
@@ -268,4 +273,41 @@ TEST(HostileTimeLimits, InfinityIsNoLimitNaNAndNegativeAreRefused)
   EXPECT_LT(soon, Clock::now() + std::chrono::seconds(1));
   EXPECT_THROW(deadlineAfter(std::numeric_limits<double>::quiet_NaN()), std::invalid_argument);
   EXPECT_THROW(deadlineAfter(-1), std::invalid_argument);
+}
+
+TEST(Parallel, ExceptionsReachTheCallerAndCountsArePerThread)
+{
+  setWorkerCount(4);
+  std::vector<int> seen(1000, 0);
+  try
+  {
+    parallelFor(1000, [&](int64_t b, int64_t e) {
+      for (int64_t i = b; i < e; ++i)
+        seen[static_cast<size_t>(i)] = 1;
+      if (b <= 700 && 700 < e)
+        throw std::runtime_error("chunk with 700");
+    });
+    ADD_FAILURE() << "no exception reached the caller";
+  }
+  catch (const std::runtime_error& e)
+  {
+    EXPECT_STREQ(e.what(), "chunk with 700"); // was std::terminate
+  }
+  EXPECT_EQ(std::count(seen.begin(), seen.end(), 1), 1000) << "every chunk ran to its end";
+  // Two threads with two counts: each keeps its own, and its workers take it.
+  std::vector<int> inside(2, 0), after(2, 0);
+  std::vector<std::thread> threads;
+  for (int k = 0; k < 2; ++k)
+    threads.emplace_back([&, k] {
+      setWorkerCount(k + 2);
+      for (int round = 0; round < 200; ++round)
+        parallelFor(8, [&](int64_t, int64_t) { inside[k] = workerCount(); });
+      after[k] = workerCount();
+    });
+  for (auto& t : threads)
+    t.join();
+  EXPECT_EQ(after, std::vector<int>({ 2, 3 }));
+  EXPECT_EQ(inside, std::vector<int>({ 2, 3 }));
+  EXPECT_EQ(workerCount(), 4) << "this thread's count is its own";
+  setWorkerCount(0);
 }
