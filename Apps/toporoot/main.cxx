@@ -6,7 +6,11 @@
 
 #include "Version.h"
 
+#include "ProcessMemory.h"
+#include "VolumeFileChecks.h"
+
 #include <cstring>
+#include <iomanip>
 #include <iostream>
 
 namespace
@@ -69,6 +73,13 @@ int main(int argc, char** argv)
       std::cerr << "toporoot " << c.name << ": error: " << e.what() << "\n"
                 << "Run 'toporoot " << c.name << " --help' for usage.\n";
       return 2;
+    }
+    catch (const std::bad_alloc&)
+    {
+      std::cerr << "toporoot " << c.name << ": error: not enough memory (the process had reached "
+                << std::setprecision(3) << toporoot::peakMemoryMB() / 1024 << " GB of this machine's "
+                << toporoot::physicalMemoryBytes() / (1 << 30) << " GB).\n";
+      return 1;
     }
     catch (const std::exception& e)
     {

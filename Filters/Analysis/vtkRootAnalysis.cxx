@@ -339,7 +339,7 @@ int vtkRootAnalysis::RequestData(
     }
     catch (const std::exception& e)
     {
-      vtkErrorMacro(<< vtkTopoRootProgress::Sentence(e));
+      vtkErrorMacro(<< vtkTopoRootProgress::Sentence(e, this));
       return 0;
     }
     logStep("shape threshold", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());

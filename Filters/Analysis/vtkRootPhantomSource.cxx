@@ -193,7 +193,7 @@ bool vtkRootPhantomSource::MakeArchitecture()
   }
   catch (const std::exception& e)
   {
-    vtkErrorMacro(<< vtkTopoRootProgress::Sentence(e));
+    vtkErrorMacro(<< vtkTopoRootProgress::Sentence(e, this));
     return false;
   }
   this->Current = std::move(a);
@@ -246,7 +246,7 @@ int vtkRootPhantomSource::RequestData(
   }
   catch (const std::exception& e)
   {
-    vtkErrorMacro(<< vtkTopoRootProgress::Sentence(e));
+    vtkErrorMacro(<< vtkTopoRootProgress::Sentence(e, this));
     return 0;
   }
   const toporoot::RasterGrid& g = a.grid;

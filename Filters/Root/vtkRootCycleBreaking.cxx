@@ -62,7 +62,7 @@ int vtkRootCycleBreaking::RequestData(
   }
   catch (const std::exception& e)
   {
-    vtkErrorMacro(<< vtkTopoRootProgress::Sentence(e));
+    vtkErrorMacro(<< vtkTopoRootProgress::Sentence(e, this));
     return 0;
   }
   this->UpdateProgress(0.8);

@@ -108,7 +108,7 @@ int vtkRootHierarchy::RequestData(
   }
   catch (const std::exception& e)
   {
-    vtkErrorMacro(<< vtkTopoRootProgress::Sentence(e));
+    vtkErrorMacro(<< vtkTopoRootProgress::Sentence(e, this));
     return 0;
   }
   this->UpdateProgress(0.8);

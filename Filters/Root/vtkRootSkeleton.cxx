@@ -106,7 +106,7 @@ int vtkRootSkeleton::RequestData(
   }
   catch (const std::exception& e)
   {
-    vtkErrorMacro(<< vtkTopoRootProgress::Sentence(e));
+    vtkErrorMacro(<< vtkTopoRootProgress::Sentence(e, this));
     return 0;
   }
 

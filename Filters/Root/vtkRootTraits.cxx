@@ -90,7 +90,7 @@ int vtkRootTraits::RequestData(
   }
   catch (const std::exception& e)
   {
-    vtkErrorMacro(<< vtkTopoRootProgress::Sentence(e));
+    vtkErrorMacro(<< vtkTopoRootProgress::Sentence(e, this));
     return 0;
   }
   this->UpdateProgress(0.6);

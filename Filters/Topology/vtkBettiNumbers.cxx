@@ -79,7 +79,7 @@ int vtkBettiNumbers::RequestData(
   }
   catch (const std::exception& e)
   {
-    vtkErrorMacro(<< vtkTopoRootProgress::Sentence(e));
+    vtkErrorMacro(<< vtkTopoRootProgress::Sentence(e, this));
     return 0;
   }
   const int64_t shapeVoxels = std::count(mask.begin(), mask.end(), uint8_t(1));

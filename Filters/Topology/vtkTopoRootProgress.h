@@ -27,7 +27,8 @@ public:
 
   /// A core exception's message as the sentence a filter reports: capital
   /// first letter, final period ("the mask is empty" -> "The mask is empty.").
-  static std::string Sentence(const std::exception& e);
+  /// Out of memory names the step (`step`'s class) and the size of its input.
+  static std::string Sentence(const std::exception& e, vtkAlgorithm* step = nullptr);
 
   /// The text of a VTK error or warning message, without the header VTK puts
   /// before it ("ERROR: In file.cxx, line 12\nvtkClass (0x1234): ") and the

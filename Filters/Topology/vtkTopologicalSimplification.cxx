@@ -212,7 +212,7 @@ int vtkTopologicalSimplification::RequestData(
   }
   catch (const std::exception& e)
   {
-    vtkErrorMacro(<< vtkTopoRootProgress::Sentence(e));
+    vtkErrorMacro(<< vtkTopoRootProgress::Sentence(e, this));
     return 0;
   }
   std::vector<float>().swap(converted); // before the outputs are made

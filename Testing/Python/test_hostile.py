@@ -275,6 +275,19 @@ class HostileInputTest(unittest.TestCase):
             self.assertEqual(p.returncode, 2, p.stderr)
             self.assertIn("--time-limit must be a number of seconds, at least 0 (inf: no limit)", p.stderr)
 
+    def test_out_of_memory_is_one_sentence(self):
+        # "Std::bad_alloc." before, from every filter.
+        import resource
+
+        def limit():
+            resource.setrlimit(resource.RLIMIT_AS, (1500 * 2 ** 20, 1500 * 2 ** 20))
+        p = subprocess.run([cli(), "phantom", "--out", os.path.join(self.tmp, "big"), "--voxel-size", "0.02",
+                            "--no-progress"], capture_output=True, text=True, timeout=120, preexec_fn=limit)
+        self.assertEqual(p.returncode, 1, p.stderr)
+        self.assertEqual(len(p.stderr.strip().splitlines()), 1, p.stderr)
+        self.assertIn("Not enough memory for vtkRootPhantomSource", p.stderr)
+        self.assertNotIn("std::", p.stderr)
+
 
 if __name__ == "__main__":
     run_tests()
