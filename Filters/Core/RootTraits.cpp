@@ -8,6 +8,8 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <stdexcept>
+#include <string>
 
 namespace toporoot
 {
@@ -415,6 +417,13 @@ LevelTraitRow summarise(const std::string& name, int32_t level, const std::vecto
 
 TraitsResult computeRootTraits(const RootSkeleton& s, const HierarchyResult& h, const TraitParameters& p)
 {
+  // A row per level is summarised: a level of 2e9 (a hand-edited file) asked
+  // for 48 GB. No root system has a thousand levels.
+  for (const HierarchyRoot& root : h.roots)
+    if (root.level < -1 || root.level > kMaxRootLevel || h.levels > kMaxRootLevel)
+      throw std::invalid_argument("root " + std::to_string(root.id) + " has level " +
+        std::to_string(std::max(root.level, h.levels)) + "; levels run from 0 (stem) to " +
+        std::to_string(kMaxRootLevel));
   TraitsResult t;
   t.global.growth = h.growth;
   std::map<int32_t, size_t> indexOf; // ids need not be positions (roots read from RSML)

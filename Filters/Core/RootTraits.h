@@ -79,6 +79,9 @@ struct TraitsResult
   GlobalTraits global;
 };
 
+/// The highest root level the traits take (std::invalid_argument beyond).
+constexpr int32_t kMaxRootLevel = 1000;
+
 TraitsResult computeRootTraits(const RootSkeleton& s, const HierarchyResult& h, const TraitParameters& p = {});
 
 /// Volume (voxel count x voxel volume) and surface area of a binary

@@ -20,6 +20,7 @@
 #include "vtkXMLDataElement.h"
 #include "vtkXMLDataParser.h"
 
+#include "RootTraits.h"
 #include "StrictNumbers.h"
 #include "XmlNesting.h"
 
@@ -77,7 +78,7 @@ std::string text(vtkXMLDataElement* e)
 
 // Beyond these, a file is not a root system (and would cost the traits a
 // row per level, the parser a stack frame per nesting level).
-constexpr int64_t kMaxLevel = 1000;
+constexpr int64_t kMaxLevel = toporoot::kMaxRootLevel;
 constexpr int64_t kMaxNesting = 1000;
 
 struct Reading

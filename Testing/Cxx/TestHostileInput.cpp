@@ -4,6 +4,7 @@
 #include "LabellingProblem.h"
 #include "Parallel.h"
 #include "RootSkeleton.h"
+#include "RootTraits.h"
 #include "StrictNumbers.h"
 #include "TopoRootPly.h"
 #include "VolumeFileChecks.h"
@@ -310,4 +311,30 @@ TEST(Parallel, ExceptionsReachTheCallerAndCountsArePerThread)
   EXPECT_EQ(inside, std::vector<int>({ 2, 3 }));
   EXPECT_EQ(workerCount(), 4) << "this thread's count is its own";
   setWorkerCount(0);
+}
+
+TEST(HostileHierarchy, HugeLevelIsRefusedBeforeAllocating)
+{
+  RootSkeleton s;
+  s.points = { { 0, 0, 0 }, { 0, 0, 1 }, { 1, 0, 1 } };
+  s.radius = { 1, 1, 0.5 };
+  s.polylines = { { 0, 1 }, { 1, 2 } };
+  HierarchyResult h;
+  h.roots = { { 0, -1, 0, { 0, 1 } }, { 1, 0, 2000000000, { 1, 2 } } };
+  h.stems = 1;
+  h.levels = 2000000000;
+  h.level = { 0, 0, 2000000000 };
+  h.rootId = { 0, 0, 1 };
+  try
+  {
+    computeRootTraits(s, h);
+    ADD_FAILURE() << "a level of 2e9 was taken";
+  }
+  catch (const std::invalid_argument& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("levels run from 0 (stem) to 1000"), std::string::npos) << e.what();
+  }
+  h.roots[1].level = h.levels = 2;
+  h.level[2] = 2;
+  EXPECT_EQ(computeRootTraits(s, h).levels.size(), 5u); // stem, level 1, level 2, laterals, all roots
 }
