@@ -34,6 +34,7 @@
 #include <iostream>
 #include <algorithm>
 #include <fcntl.h>
+#include <sys/resource.h>
 #include <unistd.h>
 #include <vector>
 
@@ -227,9 +228,23 @@ void writeData(vtkDataObject* data, const std::string& path)
   if (!ok || !error.empty())
   {
     std::remove(temporary.c_str());
-    throw RunError("cannot write '" + path + "'" + (error.empty() ? "." : ": " + error));
+    throw RunError("cannot write '" + path + "': " + whyWritingFailed(path, error));
   }
   commitTemporary(temporary, path);
+}
+
+std::string whyWritingFailed(const std::string& path, const std::string& error)
+{
+  std::error_code ec;
+  const auto folder = std::filesystem::absolute(path, ec).parent_path();
+  const auto space = std::filesystem::space(folder, ec);
+  if (!ec && space.available < (64u << 20))
+    return "the disk is full (" + std::to_string(space.available >> 20) + " MB left in '" + folder.string() + "').";
+  rlimit limit{};
+  if (getrlimit(RLIMIT_FSIZE, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY)
+    return "the file would pass the size limit of this process (ulimit -f: " +
+      std::to_string(static_cast<unsigned long long>(limit.rlim_cur)) + " bytes).";
+  return error.empty() || error.find("the computation failed") == 0 ? "the writer failed." : error;
 }
 
 void prepareOutputFolder(const std::string& input, const std::string& dir)
@@ -271,7 +286,7 @@ void writeTextFile(const std::string& path, const std::string& text)
     if (!out)
     {
       std::remove(temporary.c_str());
-      throw RunError("cannot write '" + path + "'.");
+      throw RunError("cannot write '" + path + "': " + whyWritingFailed(path, ""));
     }
   }
   commitTemporary(temporary, path);
@@ -315,7 +330,7 @@ void writeTableCsv(vtkTable* table, const std::string& path)
     if (!out)
     {
       std::remove(temporary.c_str());
-      throw RunError("cannot write '" + path + "'.");
+      throw RunError("cannot write '" + path + "': " + whyWritingFailed(path, ""));
     }
   }
   commitTemporary(temporary, path);
@@ -337,7 +352,7 @@ void writeRsml(vtkPolyData* hierarchy, const std::string& path, const std::strin
   rsml->SetUnit(unit.c_str());
   rsml->Write();
   if (!rsml->GetSucceeded())
-    throw RunError("cannot write '" + path + "'.");
+    throw RunError("cannot write '" + path + "': " + whyWritingFailed(path, ""));
 }
 
 double fieldValue(vtkDataObject* data, const char* name, int c)

@@ -50,6 +50,9 @@ void prepareOutputFolder(const std::string& input, const std::string& dir);
 
 /// Writes `text` to `path` atomically (temporary, then rename).
 void writeTextFile(const std::string& path, const std::string& text);
+/// Why writing `path` failed, as the end of a sentence: a full disk, a file
+/// size limit, else the writer's own `error`.
+std::string whyWritingFailed(const std::string& path, const std::string& error);
 
 /// "path.tmp-<pid>", and its rename to `path` (RunError on failure).
 std::string temporaryPathFor(const std::string& path);

@@ -9,6 +9,7 @@
 #include "ProcessMemory.h"
 #include "VolumeFileChecks.h"
 
+#include <csignal>
 #include <cstring>
 #include <iomanip>
 #include <iostream>
@@ -47,6 +48,9 @@ void printUsage(std::ostream& out)
 
 int main(int argc, char** argv)
 {
+  // A full disk or a file size limit (ulimit -f) fails the write, which is
+  // reported and leaves no partial file, instead of killing the process.
+  std::signal(SIGXFSZ, SIG_IGN);
   toporootcli::restartWithHugePages(argv);
   toporootcli::installMessageCapture();
   if (argc < 2 || !std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "--help"))

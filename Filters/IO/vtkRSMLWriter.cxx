@@ -9,6 +9,7 @@
 
 #include <cstdio>
 #include <ctime>
+#include <algorithm>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -125,7 +126,9 @@ void vtkRSMLWriter::WriteData()
       << "    </property-definitions>\n  </metadata>\n  <scene>\n    <plant id=\"1\" label=\"root system\">\n";
   std::function<void(size_t, int)> writeRoot = [&](size_t k, int depth) {
     const toporoot::HierarchyRoot& r = h.roots[k];
-    const std::string pad(static_cast<size_t>(6 + 2 * depth), ' ');
+    // Indentation stops growing at 16 levels: deep nesting must not make
+    // the file grow with the square of its depth.
+    const std::string pad(static_cast<size_t>(6 + 2 * std::min(depth, 16)), ' ');
     xml << pad << "<root id=\"" << r.id << "\" label=\"" << levelLabel(r.level) << "\">\n"
         << pad << "  <properties><level>" << r.level << "</level></properties>\n"
         << pad << "  <geometry>\n" << pad << "    <polyline>\n";

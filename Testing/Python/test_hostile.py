@@ -288,6 +288,27 @@ class HostileInputTest(unittest.TestCase):
         self.assertIn("Not enough memory for vtkRootPhantomSource", p.stderr)
         self.assertNotIn("std::", p.stderr)
 
+    def test_full_disk_leaves_no_partial_result(self):
+        # A file size limit (as a full disk) killed the process with SIGXFSZ
+        # and left a partial temporary file.
+        import resource
+        phantom = os.path.join(self.tmp, "p")
+        p = subprocess.run([cli(), "phantom", "--out", phantom, "--whorls", "1", "--nodal", "4", "--max-level", "1",
+                            "--no-progress"], capture_output=True, text=True, timeout=120)
+        self.assertEqual(p.returncode, 0, p.stderr)
+
+        def limit():
+            resource.setrlimit(resource.RLIMIT_FSIZE, (100000, 100000))
+        out = os.path.join(self.tmp, "a")
+        p = subprocess.run([cli(), "analyze", os.path.join(phantom, "image.vti"), "--out", out, "--no-progress"],
+                           capture_output=True, text=True, timeout=300, preexec_fn=limit)
+        self.assertEqual(p.returncode, 1, p.stderr)
+        self.assertEqual(len(p.stderr.strip().splitlines()), 1, p.stderr)
+        self.assertIn("size limit", p.stderr)
+        left = os.listdir(out) if os.path.isdir(out) else []
+        self.assertFalse([f for f in left if ".tmp-" in f], left)
+        self.assertNotIn("summary.json", left)
+
 
 if __name__ == "__main__":
     run_tests()
