@@ -15,6 +15,8 @@ option(TOPOROOT_USE_PARAVIEW
   "Build against ParaView and its VTK (plugin included); OFF uses a plain VTK" ON)
 option(TOPOROOT_SANITIZER_TESTS
   "Add a test that builds and runs the core tests with ASan and UBSan" ON)
+option(TOPOROOT_FUZZ
+  "Build the libFuzzer targets and their tests (core only, with clang; used for the fuzz build)" OFF)
 
 include(GNUInstallDirs)
 include(CTest)
@@ -34,7 +36,9 @@ set(TOPOROOT_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data"
 add_subdirectory(Filters/Core)
 
 if(TOPOROOT_CORE_ONLY)
-  if(BUILD_TESTING)
+  if(BUILD_TESTING AND TOPOROOT_FUZZ)
+    add_subdirectory(Testing/Fuzz)
+  elseif(BUILD_TESTING)
     add_subdirectory(Testing/Cxx)
   endif()
   return()

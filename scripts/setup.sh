@@ -10,7 +10,8 @@ cd "$(dirname "$0")/.."
 # python3-gudhi and python3-scipy for the topology oracle tests; ccache and
 # ninja to keep rebuilds (and CI) fast; matplotlib for the accuracy plot;
 # scikit-image, the peer of the skeleton benchmark (and slice reading in the
-# Betti peer).
+# Betti peer); clang with its sanitizer and libFuzzer runtime for the fuzz
+# targets (Testing/Fuzz).
 packages=(
   cmake g++ make ninja-build ccache
   paraview paraview-dev python3-paraview
@@ -23,6 +24,7 @@ packages=(
   libpng-dev libtiff-dev libx11-dev libxt-dev libxml2-dev zlib1g-dev libexpat1-dev
   mpi-default-dev python3-mpi4py libboost-dev
   xvfb xauth python3-gudhi python3-scipy python3-numpy libxml2-utils python3-matplotlib python3-skimage
+  clang libclang-rt-14-dev
 )
 
 missing=()

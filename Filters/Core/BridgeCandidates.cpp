@@ -88,7 +88,10 @@ int64_t carveBridges(const TopologyGraph& g, const std::vector<uint8_t>& labels,
     int64_t target = -1;
     while (!queue.empty() && target < 0)
     {
-      const auto [du, u] = queue.top();
+      // Plain names, not a structured binding: the lambda below captures
+      // them, which C++17 (and clang) do not allow for bindings.
+      const double du = queue.top().first;
+      const int64_t u = queue.top().second;
       queue.pop();
       if (du > dist[u])
         continue;

@@ -7,6 +7,7 @@ add_library(TopoRootCore STATIC
   ConnectedComponents.cpp
   ConstrainedLabelling.cpp
   ConvexHull.cpp
+  CsvText.cpp
   CycleBreaking.cpp
   CurveSkeleton.cpp
   DistanceTransform.cpp

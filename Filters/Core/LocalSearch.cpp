@@ -209,7 +209,9 @@ bool groupMoves(PieceState& state, const Piece& p, const SearchBudget& budget, b
       int target = -1;
       while (!queue.empty() && target < 0)
       {
-        const auto [d, v] = queue.top();
+        // Plain names: the lambda below captures them (not allowed for bindings).
+        const auto d = queue.top().first;
+        const auto v = queue.top().second;
         queue.pop();
         if (d > dist[v])
           continue;

@@ -92,7 +92,8 @@ std::vector<double> PointGraph::distancesFrom(const std::vector<int32_t>& source
     }
   while (!queue.empty())
   {
-    const auto [dp, p] = queue.top();
+    const auto dp = queue.top().first; // plain names: the lambda below captures them
+    const auto p = queue.top().second;
     queue.pop();
     if (dp > d[p])
       continue;

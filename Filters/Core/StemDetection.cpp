@@ -38,7 +38,8 @@ std::vector<int32_t> thickestWay(
   open.push({ 0, source });
   while (!open.empty())
   {
-    const auto [c, a] = open.top();
+    const auto c = open.top().first; // plain names: the lambda below captures them
+    const auto a = open.top().second;
     open.pop();
     if (c > cost[a])
       continue;

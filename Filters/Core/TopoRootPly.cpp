@@ -1,5 +1,6 @@
 #include "TopoRootPly.h"
 
+#include "Excerpt.h"
 #include "StrictNumbers.h"
 
 #include <algorithm>
@@ -55,7 +56,7 @@ TopoRootPly readTopoRootPly(const std::string& path)
       std::string countText, rest;
       words >> element >> countText;
       if (!parseInteger(countText, count) || count < 0 || (words >> rest))
-        fail("has an element without a count: '" + line + "'");
+        fail("has an element without a count: '" + excerpt(line, 60) + "'");
       if (element == "vertex")
         ply.declaredVertices = count;
       else if (element == "edge" && sawVertex)
@@ -63,7 +64,7 @@ TopoRootPly readTopoRootPly(const std::string& path)
       else if (element == "face")
         faces = count;
       else if (count > 0)
-        fail("holds " + (element == "edge" ? std::string("edges before its vertices") : "a '" + element +
+        fail("holds " + (element == "edge" ? std::string("edges before its vertices") : "a '" + excerpt(element) +
           "' element") + "; a TopoRoot skeleton PLY has vertices, then edges");
       sawVertex = sawVertex || element == "vertex";
     }
@@ -72,7 +73,7 @@ TopoRootPly readTopoRootPly(const std::string& path)
       std::string type, name;
       words >> type >> name;
       if (type == "list" && element != "face")
-        fail("has a list property in its " + element + " element ('" + line +
+        fail("has a list property in its " + excerpt(element) + " element ('" + excerpt(line, 60) +
           "'); a TopoRoot skeleton PLY has none");
       if (element == "vertex")
         ply.vertexProperties.push_back(name);
@@ -119,7 +120,7 @@ TopoRootPly readTopoRootPly(const std::string& path)
   for (int64_t v = 0; v < ply.declaredVertices; ++v)
     for (size_t k = 0; k < ply.vertexProperties.size(); ++k)
       if (!parseFiniteDouble(next("vertex", v, ply.declaredVertices), ply.vertexValues[k][v]))
-        fail("has '" + token + "' for " + ply.vertexProperties[k] + " of vertex " + std::to_string(v) +
+        fail("has '" + excerpt(token) + "' for " + excerpt(ply.vertexProperties[k]) + " of vertex " + std::to_string(v) +
           ", which is not a finite number");
   if (const std::vector<double>* levels = ply.property("level"))
     for (size_t v = 0; v < levels->size(); ++v)
@@ -139,12 +140,12 @@ TopoRootPly readTopoRootPly(const std::string& path)
     int64_t ends[2] = { 0, 0 };
     for (int64_t& end : ends)
       if (!parseInteger(next("edge", e, ply.declaredEdges), end))
-        fail("has '" + token + "' for a vertex of edge " + std::to_string(e) + ", which is not a vertex index");
+        fail("has '" + excerpt(token) + "' for a vertex of edge " + std::to_string(e) + ", which is not a vertex index");
     for (size_t extra = 2; extra < edgeProperties.size(); ++extra)
     {
       double ignored;
       if (!parseDouble(next("edge", e, ply.declaredEdges), ignored))
-        fail("has '" + token + "' for " + edgeProperties[extra] + " of edge " + std::to_string(e) +
+        fail("has '" + excerpt(token) + "' for " + excerpt(edgeProperties[extra]) + " of edge " + std::to_string(e) +
           ", which is not a number");
     }
     const int64_t a = ends[0], b = ends[1];
@@ -178,7 +179,7 @@ TopoRootAnnotations readTopoRootAnnotations(const std::string& path, int64_t ver
     {
       int64_t id = -1;
       if (!parseInteger(word, id))
-        fail("has '" + word + "' in a list of vertex ids");
+        fail("has '" + excerpt(word) + "' in a list of vertex ids");
       if (id < 0 || id >= vertices)
         fail("refers to vertex " + std::to_string(id) + ", which the skeleton does not have");
       out.push_back(static_cast<int32_t>(id));
@@ -216,7 +217,7 @@ TopoRootAnnotations readTopoRootAnnotations(const std::string& path, int64_t ver
       int64_t level = -1;
       // A level is at most the number of vertices (a chain of one-vertex roots).
       if (!parseInteger(word, level) || (words >> rest) || level < 0 || level > vertices)
-        fail("has '" + line + "' where a root's level (a whole number from 0 to the number of vertices) belongs");
+        fail("has '" + excerpt(line) + "' where a root's level (a whole number from 0 to the number of vertices) belongs");
       std::string members;
       if (!std::getline(in, members))
         fail("ends inside its list of roots");

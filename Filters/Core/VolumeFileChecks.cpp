@@ -1,6 +1,7 @@
 #include "VolumeFileChecks.h"
 
 #include "FileSeries.h"
+#include "Excerpt.h"
 #include "StrictNumbers.h"
 
 #include <algorithm>
@@ -51,9 +52,15 @@ std::vector<std::string> words(const std::string& s)
   return out;
 }
 
+// A path in quotes; control characters (a data file name read from a
+// header may hold any byte) shown as '?'.
 std::string named(const std::string& path)
 {
-  return "'" + path + "'";
+  std::string shown = path;
+  for (char& c : shown)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+      c = '?';
+  return "'" + shown + "'";
 }
 
 std::string dimensionsText(const std::vector<double>& dims)
@@ -171,7 +178,7 @@ std::string checkMetaImageHeader(const std::string& path)
     {
       if (trim(line).empty())
         continue;
-      return named(path) + " has a header line without '=' ('" + trim(line).substr(0, 60) +
+      return named(path) + " has a header line without '=' ('" + excerpt(trim(line), 60) +
         "'): it is not a MetaImage header";
     }
     const std::string key = lower(trim(line.substr(0, eq)));
@@ -180,20 +187,20 @@ std::string checkMetaImageHeader(const std::string& path)
     if (key == "ndims")
     {
       if (!parseInteger(value, ndims) || ndims < 1 || ndims > 16)
-        return named(path) + " has NDims = " + value.substr(0, 40) + "; a MetaImage has 1 to 16 dimensions";
+        return named(path) + " has NDims = " + excerpt(value, 40) + "; a MetaImage has 1 to 16 dimensions";
     }
     else if (key == "dimsize")
     {
       sawDimSize = true;
       if (!positiveSizes(w, dims))
-        return named(path) + " has DimSize = " + value.substr(0, 60) + "; sizes are whole numbers of at least 1";
+        return named(path) + " has DimSize = " + excerpt(value, 60) + "; sizes are whole numbers of at least 1";
     }
     else if (key == "elementtype")
       type = value;
     else if (key == "elementnumberofchannels")
     {
       if (!parseInteger(value, channels) || channels < 1 || channels > 1024)
-        return named(path) + " has ElementNumberOfChannels = " + value.substr(0, 40);
+        return named(path) + " has ElementNumberOfChannels = " + excerpt(value, 40);
     }
     else if (key == "compresseddata")
       compressed = lower(value) == "true";
@@ -202,7 +209,7 @@ std::string checkMetaImageHeader(const std::string& path)
     else if (key == "headersize")
     {
       if (!parseInteger(value, headerSize) || headerSize < -1)
-        return named(path) + " has HeaderSize = " + value.substr(0, 40);
+        return named(path) + " has HeaderSize = " + excerpt(value, 40);
     }
     else if (key == "elementspacing" || key == "elementsize")
     {
@@ -210,7 +217,7 @@ std::string checkMetaImageHeader(const std::string& path)
       {
         double v = 0;
         if (!parseFiniteDouble(x, v) || !(v > 0))
-          return named(path) + " has " + trim(line.substr(0, eq)) + " = " + value.substr(0, 60) +
+          return named(path) + " has " + excerpt(trim(line.substr(0, eq))) + " = " + excerpt(value, 60) +
             "; spacings are finite numbers above 0";
       }
     }
@@ -218,7 +225,7 @@ std::string checkMetaImageHeader(const std::string& path)
       key == "rotation" || key == "orientation" || key == "centerofrotation")
     {
       if (!allFinite(w))
-        return named(path) + " has " + trim(line.substr(0, eq)) + " = " + value.substr(0, 60) +
+        return named(path) + " has " + excerpt(trim(line.substr(0, eq))) + " = " + excerpt(value, 60) +
           ", which is not a list of finite numbers";
     }
     else if (key == "elementdatafile")
@@ -387,7 +394,7 @@ std::string checkNrrdHeader(const std::string& path)
     }
     const size_t colon = line.find(':');
     if (colon == std::string::npos)
-      return named(path) + " has a NRRD header line without a field name ('" + line.substr(0, 60) + "')";
+      return named(path) + " has a NRRD header line without a field name ('" + excerpt(line, 60) + "')";
     if (colon + 1 < line.size() && line[colon + 1] == '=')
     {
       if (last)
@@ -399,7 +406,7 @@ std::string checkNrrdHeader(const std::string& path)
     if (key == "dimension")
     {
       if (!parseInteger(value, dimension) || dimension < 1 || dimension > 16)
-        return named(path) + " has dimension " + value.substr(0, 40) + "; a NRRD has 1 to 16";
+        return named(path) + " has dimension " + excerpt(value, 40) + "; a NRRD has 1 to 16";
     }
     else if (key == "sizes")
       sizeWords = words(value);
@@ -412,12 +419,12 @@ std::string checkNrrdHeader(const std::string& path)
     else if (key == "byte skip" || key == "byteskip")
     {
       if (!parseInteger(value, byteSkip) || byteSkip < -1)
-        return named(path) + " has byte skip " + value.substr(0, 40);
+        return named(path) + " has byte skip " + excerpt(value, 40);
     }
     else if (key == "line skip" || key == "lineskip")
     {
       if (!parseInteger(value, lineSkip) || lineSkip < 0)
-        return named(path) + " has line skip " + value.substr(0, 40);
+        return named(path) + " has line skip " + excerpt(value, 40);
     }
     if (last)
       break;
@@ -444,11 +451,11 @@ std::string checkNrrdHeader(const std::string& path)
     if (std::find(names.begin(), names.end(), type) != names.end())
       elementBytes = bytes;
   if (elementBytes == 0)
-    return named(path) + " has type '" + type.substr(0, 40) + "', not a NRRD scalar type this reader takes";
+    return named(path) + " has type '" + excerpt(type, 40) + "', not a NRRD scalar type this reader takes";
   static const std::vector<std::string> kEncodings = { "raw", "txt", "text", "ascii", "hex", "gz", "gzip", "bz2",
     "bzip2" };
   if (std::find(kEncodings.begin(), kEncodings.end(), encoding) == kEncodings.end())
-    return named(path) + " has encoding '" + encoding.substr(0, 40) + "', not a NRRD encoding";
+    return named(path) + " has encoding '" + excerpt(encoding, 40) + "', not a NRRD encoding";
   if (const std::string memory = memoryOrEmpty(dims, elementBytes); !memory.empty())
     return named(path) + ": " + memory;
   const std::string lowered = lower(dataFile);

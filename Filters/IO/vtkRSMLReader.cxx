@@ -20,6 +20,7 @@
 #include "vtkXMLDataElement.h"
 #include "vtkXMLDataParser.h"
 
+#include "Excerpt.h"
 #include "RootTraits.h"
 #include "StrictNumbers.h"
 #include "XmlNesting.h"
@@ -118,7 +119,7 @@ void readRoot(vtkXMLDataElement* root, int parentId, int depth, Reading& r)
         if (given[a] && !toporoot::parseFiniteDouble(given[a], c[a]))
         {
           r.error = "point " + std::to_string(coordinates.size() / 3) + " of root " + std::to_string(id) + " has " +
-            "xyz"[a] + "=\"" + std::string(given[a]).substr(0, 40) + "\", which is not a finite number";
+            "xyz"[a] + "=\"" + toporoot::excerpt(given[a]) + "\", which is not a finite number";
           return;
         }
       coordinates.insert(coordinates.end(), { c[0], c[1], c[2] });
@@ -133,7 +134,7 @@ void readRoot(vtkXMLDataElement* root, int parentId, int depth, Reading& r)
       int64_t given = 0;
       if (!value.empty() && (!toporoot::parseInteger(value, given) || given < 0 || given > kMaxLevel))
       {
-        r.error = "root " + std::to_string(id) + " has level \"" + value.substr(0, 40) +
+        r.error = "root " + std::to_string(id) + " has level \"" + toporoot::excerpt(value) +
           "\"; a level is a whole number from 0 to " + std::to_string(kMaxLevel);
         return;
       }
@@ -158,7 +159,7 @@ void readRoot(vtkXMLDataElement* root, int parentId, int depth, Reading& r)
         if (!toporoot::parseFiniteDouble(given, d) || d < 0)
         {
           r.error = "diameter sample " + std::to_string(k) + " of root " + std::to_string(id) + " is \"" +
-            given.substr(0, 40) + "\", not a number of at least 0";
+            toporoot::excerpt(given) + "\", not a number of at least 0";
           return;
         }
         diameter.push_back(d);
@@ -235,7 +236,7 @@ int vtkRSMLReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInfor
   if (!top)
   {
     vtkErrorMacro("'" << this->FileName << "' is not XML, so not RSML"
-                      << (parserMessage.empty() ? "" : " (the XML parser says: ") << parserMessage.substr(0, 200)
+                      << (parserMessage.empty() ? "" : " (the XML parser says: ") << toporoot::excerpt(parserMessage, 200)
                       << (parserMessage.empty() ? "" : ")") << ".");
     return 0;
   }
