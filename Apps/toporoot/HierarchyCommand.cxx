@@ -18,6 +18,8 @@
 #include "vtkVariant.h"
 #include "vtkXMLPolyDataReader.h"
 
+#include "VolumeFileChecks.h"
+
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -80,6 +82,10 @@ int runHierarchy(const Arguments& args)
   vtkSmartPointer<vtkAlgorithm> source;
   if (ext == ".vtp")
   {
+    // Our own check first: VTK's XML reader crashes on some malformed files.
+    std::string problem = toporoot::checkVtkXmlFile(input);
+    if (!problem.empty())
+      throw RunError(problem + ".");
     auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
     reader->SetFileName(input.c_str());
     source = reader;

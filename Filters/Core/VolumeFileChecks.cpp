@@ -552,6 +552,190 @@ std::string checkPngFile(const std::string& path)
   }
 }
 
+namespace
+{
+// The start tags of a VTK XML file up to <AppendedData>, each as its name
+// and attributes; false with `problem` set on an unreadable or too deep file.
+struct XmlTag
+{
+  std::string name;
+  std::vector<std::pair<std::string, std::string>> attributes;
+  const std::string* attribute(const std::string& key) const
+  {
+    for (const auto& [k, v] : this->attributes)
+      if (k == key)
+        return &v;
+    return nullptr;
+  }
+};
+
+bool vtkXmlTags(const std::string& path, std::vector<XmlTag>& tags, std::string& problem)
+{
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+  {
+    problem = "cannot open " + named(path);
+    return false;
+  }
+  std::string text;
+  // The XML part of a VTK file is small; 64 MB of it is not a VTK file.
+  constexpr size_t kMaxXml = 64u << 20;
+  int depth = 0;
+  for (int c = in.get(); c != EOF; c = in.get())
+  {
+    if (c != '<')
+      continue;
+    text.clear();
+    int quote = 0;
+    for (c = in.get(); c != EOF && (quote || c != '>'); c = in.get())
+    {
+      if (text.size() >= kMaxXml)
+      {
+        problem = named(path) + " has a tag longer than 64 MB: it is not a VTK XML file";
+        return false;
+      }
+      quote = quote ? (c == quote ? 0 : quote) : (c == '"' || c == '\'' ? c : 0);
+      text.push_back(static_cast<char>(c));
+    }
+    if (c == EOF)
+      break; // the parser names a tag that does not end
+    if (text.empty() || text[0] == '?' || text[0] == '!')
+      continue; // declarations, comments (a '>' inside a comment ends it early: harmless here)
+    if (text[0] == '/')
+    {
+      depth = std::max(0, depth - 1);
+      continue;
+    }
+    XmlTag tag;
+    size_t i = 0;
+    while (i < text.size() && !std::isspace(static_cast<unsigned char>(text[i])) && text[i] != '/')
+      tag.name.push_back(text[i++]);
+    while (i < text.size())
+    {
+      while (i < text.size() && (std::isspace(static_cast<unsigned char>(text[i])) || text[i] == '/'))
+        ++i;
+      std::string key;
+      while (i < text.size() && text[i] != '=' && !std::isspace(static_cast<unsigned char>(text[i])))
+        key.push_back(text[i++]);
+      while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i])))
+        ++i;
+      if (i >= text.size() || text[i] != '=')
+        break;
+      ++i;
+      while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i])))
+        ++i;
+      if (i >= text.size() || (text[i] != '"' && text[i] != '\''))
+        break;
+      const char q = text[i++];
+      const size_t end = text.find(q, i);
+      if (end == std::string::npos)
+        break;
+      tag.attributes.emplace_back(key, text.substr(i, end - i));
+      i = end + 1;
+    }
+    const bool selfClosing = text.back() == '/';
+    if (tag.name == "AppendedData")
+      return true;
+    tags.push_back(std::move(tag));
+    if (!selfClosing && ++depth > 64)
+    {
+      problem = named(path) + " nests its XML elements more than 64 deep; a VTK file does not";
+      return false;
+    }
+  }
+  return true;
+}
+} // namespace
+
+std::string checkVtkXmlFile(const std::string& path)
+{
+  std::vector<XmlTag> tags;
+  std::string problem;
+  if (!vtkXmlTags(path, tags, problem))
+    return problem;
+  const double fileBytes = std::max(1.0, sizeOf(path));
+  // zlib reaches about 1030:1 on constant data, LZ4 about 250:1.
+  const double mostBytes = fileBytes * 1100 + 4096;
+  static const std::vector<std::pair<std::string, int>> kTypes = { { "Int8", 1 }, { "UInt8", 1 }, { "Int16", 2 },
+    { "UInt16", 2 }, { "Int32", 4 }, { "UInt32", 4 }, { "Int64", 8 }, { "UInt64", 8 }, { "Float32", 4 },
+    { "Float64", 8 }, { "String", 1 }, { "Bit", 1 } };
+  auto whole = [](const std::string* text, int64_t& value) { return text && parseInteger(*text, value); };
+  for (const XmlTag& tag : tags)
+  {
+    if (tag.name == "DataArray" || tag.name == "Array")
+    {
+      const std::string* type = tag.attribute("type");
+      const std::string* name = tag.attribute("Name");
+      const std::string shown = name ? " '" + excerpt(*name) + "'" : "";
+      int bytes = 0;
+      for (const auto& [t, b] : kTypes)
+        if (type && *type == t)
+          bytes = b;
+      if (bytes == 0)
+        return named(path) + " has a data array" + shown + " of type '" + (type ? excerpt(*type) : "") +
+          "', which VTK files do not have";
+      int64_t components = 1, tuples = 0;
+      if (tag.attribute("NumberOfComponents") &&
+        (!whole(tag.attribute("NumberOfComponents"), components) || components < 1 || components > 4096))
+        return named(path) + " has a data array" + shown + " with " +
+          excerpt(*tag.attribute("NumberOfComponents")) + " components (1 to 4096 are read)";
+      if (tag.attribute("NumberOfTuples") && (!whole(tag.attribute("NumberOfTuples"), tuples) || tuples < 0))
+        return named(path) + " has a data array" + shown + " with " + excerpt(*tag.attribute("NumberOfTuples")) +
+          " tuples";
+      const double declared = double(tuples) * double(components) * bytes;
+      if (declared > mostBytes)
+        return named(path) + " has a data array" + shown + " of " + std::to_string(tuples) + " tuples of " +
+          std::to_string(components) + " components, more than its " + std::to_string(static_cast<long long>(fileBytes)) +
+          " bytes can hold, even compressed";
+    }
+    else if (tag.name == "ImageData" || (tag.name == "Piece" && tag.attribute("Extent")))
+    {
+      for (const char* key : { "WholeExtent", "Extent" })
+        if (const std::string* extent = tag.attribute(key))
+        {
+          const std::vector<std::string> w = words(*extent);
+          std::vector<double> e;
+          for (const std::string& x : w)
+          {
+            int64_t v = 0;
+            if (!parseInteger(x, v) || v < -(int64_t(1) << 31) || v > (int64_t(1) << 31))
+              break;
+            e.push_back(double(v));
+          }
+          if (e.size() != 6 || e[1] < e[0] || e[3] < e[2] || e[5] < e[4])
+            return named(path) + " has " + key + "=\"" + excerpt(*extent) + "\", not six whole numbers in order";
+          const std::string memory = checkImageFitsMemory(e[1] - e[0] + 1, e[3] - e[2] + 1, e[5] - e[4] + 1, 1);
+          if (!memory.empty())
+            return named(path) + ": " + memory;
+        }
+      for (const char* key : { "Spacing", "Origin" })
+        if (const std::string* given = tag.attribute(key))
+        {
+          const std::vector<std::string> w = words(*given);
+          bool ok = w.size() == 3 && allFinite(w);
+          if (ok && std::string(key) == "Spacing")
+            for (const std::string& x : w)
+            {
+              double v = 0;
+              ok = ok && parseFiniteDouble(x, v) && v > 0;
+            }
+          if (!ok)
+            return named(path) + " has " + key + "=\"" + excerpt(*given) + "\", not three finite numbers" +
+              (std::string(key) == "Spacing" ? " above 0" : "");
+        }
+    }
+    else if (tag.name == "Piece")
+      for (const char* key : { "NumberOfPoints", "NumberOfVerts", "NumberOfLines", "NumberOfStrips", "NumberOfPolys" })
+        if (const std::string* given = tag.attribute(key))
+        {
+          int64_t n = 0;
+          if (!parseInteger(*given, n) || n < 0 || double(n) > mostBytes)
+            return named(path) + " has " + key + "=\"" + excerpt(*given) + "\", more than the file can hold";
+        }
+  }
+  return "";
+}
+
 std::string checkImageFile(const std::string& path)
 {
   std::string ext = lower(fileExtension(path));
@@ -563,6 +747,8 @@ std::string checkImageFile(const std::string& path)
     return checkNrrdHeader(path);
   if (ext == ".png")
     return checkPngFile(path);
+  if (ext == ".vti" || ext == ".vtp")
+    return checkVtkXmlFile(path);
   return "";
 }
 

@@ -38,6 +38,13 @@ std::string checkNrrdHeader(const std::string& path);
 /// size first and an IEND last.
 std::string checkPngFile(const std::string& path);
 
+/// VTK XML (.vti, .vtp): the element nesting (at most 64), every DataArray's
+/// type, component and tuple counts against the file's size (compressed
+/// data included) and memory, and an image's
+/// extent, spacing and origin (finite numbers). Only the XML part is read:
+/// the scan ends at <AppendedData>.
+std::string checkVtkXmlFile(const std::string& path);
+
 /// The check for `path` by its extension ("" for formats not checked here).
 std::string checkImageFile(const std::string& path);
 

@@ -2,7 +2,6 @@
 
 #include "FileSeries.h"
 #include "VolumeFileChecks.h"
-#include "XmlNesting.h"
 #include "vtkTopoRootArrayRange.h"
 
 #include "vtkDataArray.h"
@@ -272,12 +271,6 @@ bool vtkImageStackReader::ReadVTKFile(std::string& error)
     return false;
   if (toporoot::fileExtension(file) == ".vti")
   {
-    // VTK's XML parser recurses per nesting level.
-    if (toporoot::scanXmlNesting(file, 64).exceeded)
-    {
-      error = "'" + file + "' nests its XML elements more than 64 deep; a VTK image file does not.";
-      return false;
-    }
     vtkNew<vtkXMLImageDataReader> reader;
     if (!reader->CanReadFile(file.c_str()))
     {

@@ -309,6 +309,34 @@ class HostileInputTest(unittest.TestCase):
         self.assertFalse([f for f in left if ".tmp-" in f], left)
         self.assertNotIn("summary.json", left)
 
+    def vtk_image(self, name, array='<DataArray type="UInt8" Name="I" format="ascii">0 1 2 3 4 5 6 7</DataArray>',
+                  spacing="1 1 1", extent="0 1 0 1 0 1"):
+        return self.write(name, '<?xml version="1.0"?>\n<VTKFile type="ImageData" version="1.0" '
+                          'byte_order="LittleEndian"><ImageData WholeExtent="%s" Origin="0 0 0" Spacing="%s">'
+                          '<Piece Extent="%s"><PointData Scalars="I">%s</PointData></Piece></ImageData>'
+                          '</VTKFile>\n' % (extent, spacing, extent, array))
+
+    def test_vtk_xml_checked(self):
+        p = subprocess.run([cli(), "betti", self.vtk_image("ok.vti"), "--threshold", "1"], capture_output=True,
+                           text=True, timeout=60)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        # Each of these segfaulted or aborted VTK's XML reader, or was accepted.
+        self.betti_refused(self.vtk_image("type.vti", '<DataArray type="Quux" Name="I" format="ascii">0</DataArray>'),
+                           "of type 'Quux'")
+        self.betti_refused(self.vtk_image("tuples.vti", '<DataArray type="Float64" Name="I" format="binary" '
+                                                       'NumberOfTuples="900000000000">AAAA</DataArray>'),
+                           "more than its")
+        self.betti_refused(self.vtk_image("components.vti", '<DataArray type="UInt8" Name="I" format="ascii" '
+                                                           'NumberOfComponents="99999999">0</DataArray>'),
+                           "components")
+        self.betti_refused(self.vtk_image("spacing.vti", spacing="1 abc 1"), "not three finite numbers above 0")
+        self.betti_refused(self.vtk_image("extent.vti", extent="0 100000 0 100000 0 100000"), "not enough memory")
+        # The same check guards the skeleton input of 'hierarchy'.
+        path = self.write("bad.vtp", '<?xml version="1.0"?>\n<VTKFile type="PolyData"><PolyData>'
+                                     '<Piece NumberOfPoints="99999999999999" NumberOfLines="1"></Piece>'
+                                     '</PolyData></VTKFile>\n')
+        self.refused(["hierarchy", path], "NumberOfPoints")
+
 
 if __name__ == "__main__":
     run_tests()
