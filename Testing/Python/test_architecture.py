@@ -345,7 +345,9 @@ class OriginalTopoRootTest(unittest.TestCase):
             errors = ErrorCatcher(reader)
             reader.Modified()
             reader.Update()
-            self.assertTrue(any("ends" in e for e in errors.messages), errors.messages)
+            # Too short for what its header declares: refused before reading the body.
+            self.assertTrue(any("more than its 12 bytes after the header can hold" in e for e in errors.messages),
+                            errors.messages)
         finally:
             shutil.rmtree(tmp)
 
