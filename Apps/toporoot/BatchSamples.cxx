@@ -1,5 +1,7 @@
 #include "BatchSamples.h"
 
+#include "StrictNumbers.h"
+
 #include "CommandLine.h"
 
 #include <algorithm>
@@ -93,23 +95,12 @@ std::vector<Sample> findSamples(const std::string& input)
 std::pair<int, int> parseShard(const std::string& text)
 {
   const size_t slash = text.find('/');
-  int i = 0, n = 0;
-  try
-  {
-    if (slash != std::string::npos)
-    {
-      size_t used = 0;
-      i = std::stoi(text.substr(0, slash), &used);
-      n = used == slash ? std::stoi(text.substr(slash + 1)) : 0;
-    }
-  }
-  catch (const std::exception&)
-  {
-    n = 0;
-  }
-  if (n < 1 || i < 1 || i > n)
+  int64_t i = 0, n = 0;
+  const bool read = slash != std::string::npos && toporoot::parseInteger(text.substr(0, slash), i) &&
+    toporoot::parseInteger(text.substr(slash + 1), n);
+  if (!read || n < 1 || n > 1000000 || i < 1 || i > n)
     throw UsageError("--shard must be i/n with 1 <= i <= n (e.g. 3/8), not '" + text + "'.");
-  return { i, n };
+  return { static_cast<int>(i), static_cast<int>(n) };
 }
 
 } // namespace toporootcli

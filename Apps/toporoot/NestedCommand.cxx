@@ -3,6 +3,7 @@
 #include "Commands.h"
 #include "Pipeline.h"
 #include "ResultTable.h"
+#include "StrictNumbers.h"
 
 #include "vtkImageData.h"
 #include "vtkImageStackReader.h"
@@ -34,17 +35,8 @@ std::vector<double> levelsFrom(const std::string& text)
   std::vector<double> levels;
   for (const std::string& part : splitCommas(text))
   {
-    size_t used = 0;
     double value = 0;
-    try
-    {
-      value = std::stod(part, &used);
-    }
-    catch (const std::exception&)
-    {
-      used = 0;
-    }
-    if (part.empty() || used != part.size() || !std::isfinite(value))
+    if (!toporoot::parseFiniteDouble(part, value))
       throw UsageError("--levels must be numbers separated by commas, not '" + text + "'.");
     levels.push_back(value);
   }

@@ -3,6 +3,7 @@
 #include "Commands.h"
 #include "Pipeline.h"
 #include "ResultTable.h"
+#include "StrictNumbers.h"
 
 #include "vtkImageData.h"
 #include "vtkNew.h"
@@ -66,9 +67,7 @@ int runPhantom(const Arguments& args)
     for (int k = 0; k < 2 && numbers; ++k)
     {
       const std::string part = k == 0 ? t.substr(0, comma) : t.substr(comma + 1);
-      char* end = nullptr;
-      lengths[k] = std::strtod(part.c_str(), &end);
-      numbers = !part.empty() && *end == '\0';
+      numbers = toporoot::parseFiniteDouble(part, lengths[k]);
     }
     if (!numbers || !(lengths[0] > 0 && lengths[0] <= lengths[1]))
       throw UsageError("--nodal-length must be min,max with 0 < min <= max.");
