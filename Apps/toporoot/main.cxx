@@ -13,6 +13,7 @@
 #include <cstring>
 #include <iomanip>
 #include <iostream>
+#include <string>
 
 namespace
 {
@@ -46,6 +47,22 @@ void printUsage(std::ostream& out)
 }
 } // namespace
 
+namespace
+{
+// An error as one line: a reader's message may span several ("Decompression
+// produced incorrect size.\nExpected 6324 and got 6316").
+std::string oneLine(const char* text)
+{
+  std::string s = text ? text : "";
+  for (char& c : s)
+    if (c == '\n' || c == '\r')
+      c = ' ';
+  while (!s.empty() && s.back() == ' ')
+    s.pop_back();
+  return s;
+}
+} // namespace
+
 int main(int argc, char** argv)
 {
   // A full disk or a file size limit (ulimit -f) fails the write, which is
@@ -74,7 +91,7 @@ int main(int argc, char** argv)
     }
     catch (const toporootcli::UsageError& e)
     {
-      std::cerr << "toporoot " << c.name << ": error: " << e.what() << "\n"
+      std::cerr << "toporoot " << c.name << ": error: " << oneLine(e.what()) << "\n"
                 << "Run 'toporoot " << c.name << " --help' for usage.\n";
       return 2;
     }
@@ -87,7 +104,7 @@ int main(int argc, char** argv)
     }
     catch (const std::exception& e)
     {
-      std::cerr << "toporoot " << c.name << ": error: " << e.what() << "\n";
+      std::cerr << "toporoot " << c.name << ": error: " << oneLine(e.what()) << "\n";
       return 1;
     }
   }

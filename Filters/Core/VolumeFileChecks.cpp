@@ -250,7 +250,8 @@ std::string checkMetaImageHeader(const std::string& path)
     if (type == name)
       elementBytes = bytes;
   if (elementBytes == 0)
-    return ""; // an element type ITK names in its own error
+    return named(path) + (type.empty() ? std::string(" has no ElementType")
+                                       : " has ElementType " + excerpt(type) + ", not a MetaImage scalar type");
   const double voxelBytes = double(elementBytes) * double(channels);
   if (const std::string memory = memoryOrEmpty(dims, voxelBytes); !memory.empty())
     return named(path) + ": " + memory;
@@ -425,6 +426,18 @@ std::string checkNrrdHeader(const std::string& path)
     {
       if (!parseInteger(value, lineSkip) || lineSkip < 0)
         return named(path) + " has line skip " + excerpt(value, 40);
+    }
+    else
+    {
+      // The NRRD format's fields; VTK's reader misreads a file around any
+      // other (a damaged "spacings" gave an image of 8 components).
+      static const std::vector<std::string> kFields = { "endian", "content", "min", "max", "oldmin", "old min",
+        "oldmax", "old max", "spacings", "thicknesses", "axis mins", "axismins", "axis maxs", "axismaxs",
+        "centers", "centerings", "labels", "units", "kinds", "space", "space dimension", "space directions",
+        "space origin", "space units", "measurement frame", "sample units", "sampleunits", "number", "block size",
+        "blocksize" };
+      if (std::find(kFields.begin(), kFields.end(), key) == kFields.end())
+        return named(path) + " has an unknown NRRD field '" + excerpt(key) + "'";
     }
     if (last)
       break;

@@ -46,6 +46,9 @@ void registerImageIOFactories()
 {
   static std::once_flag once;
   std::call_once(once, [] {
+    // ITK's warnings (an Analyze file "is deprecated", ...) are not ours to
+    // print: our own checks and errors say what matters, in one sentence.
+    itk::Object::GlobalWarningDisplayOff();
     itk::PNGImageIOFactory::RegisterOneFactory();
     itk::TIFFImageIOFactory::RegisterOneFactory();
     itk::MetaImageIOFactory::RegisterOneFactory();
@@ -84,7 +87,12 @@ std::string describe(const itk::ExceptionObject& e)
 {
   std::string d = e.GetDescription();
   const size_t nl = d.find('\n');
-  return nl == std::string::npos ? d : d.substr(0, nl);
+  d = nl == std::string::npos ? d : d.substr(0, nl);
+  // "ITK ERROR: MetaImageIO(0x55807c8a3280): File cannot be read" -> "File cannot be read"
+  const size_t object = d.find("): ");
+  if (d.rfind("ITK ERROR: ", 0) == 0 && object != std::string::npos)
+    d = d.substr(object + 3);
+  return d;
 }
 
 // 2D image files store the top row first; VTK (and ParaView's own PNG/TIFF
