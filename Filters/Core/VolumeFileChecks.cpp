@@ -749,6 +749,111 @@ std::string checkVtkXmlFile(const std::string& path)
   return "";
 }
 
+std::string checkLegacyVtkFile(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    return "cannot open " + named(path);
+  std::string line;
+  std::getline(in, line);
+  if (line.rfind("# vtk DataFile Version", 0) != 0)
+    return named(path) + " does not start with '# vtk DataFile Version': it is not a legacy VTK file";
+  std::getline(in, line); // the title
+  std::string mode;
+  std::getline(in, mode);
+  mode = lower(trim(mode));
+  if (mode != "ascii" && mode != "binary")
+    return named(path) + " says '" + excerpt(mode) + "' where ASCII or BINARY belongs";
+  const bool binary = mode == "binary";
+  static const std::vector<std::pair<std::string, int>> kTypes = { { "bit", 1 }, { "unsigned_char", 1 },
+    { "char", 1 }, { "unsigned_short", 2 }, { "short", 2 }, { "unsigned_int", 4 }, { "int", 4 },
+    { "unsigned_long", 8 }, { "long", 8 }, { "float", 4 }, { "double", 8 }, { "vtktypeint64", 8 },
+    { "vtktypeuint64", 8 }, { "vtkidtype", 8 } };
+  auto bytesOf = [&](const std::string& type) {
+    for (const auto& [t, b] : kTypes)
+      if (lower(type) == t)
+        return b;
+    return 0;
+  };
+  const double fileBytes = std::max(0.0, sizeOf(path));
+  std::vector<double> dims;
+  double points = -1;
+  for (int count = 0; count < 100 && std::getline(in, line); ++count)
+  {
+    const std::vector<std::string> w = words(line);
+    if (w.empty())
+      continue;
+    const std::string key = lower(w[0]);
+    const std::vector<std::string> rest(w.begin() + 1, w.end());
+    if (key == "dataset")
+    {
+      if (rest.empty() || lower(rest[0]) != "structured_points")
+        return named(path) + " holds a " + (rest.empty() ? std::string("dataset") : excerpt(rest[0])) +
+          ", not an image (STRUCTURED_POINTS)";
+    }
+    else if (key == "dimensions")
+    {
+      if (!positiveSizes(rest, dims) || dims.size() != 3)
+        return named(path) + " has DIMENSIONS " + excerpt(trim(line.substr(10)), 60) +
+          ", not three whole numbers of at least 1";
+      if (const std::string memory = memoryOrEmpty(dims, 1); !memory.empty())
+        return named(path) + ": " + memory;
+    }
+    else if (key == "spacing" || key == "aspect_ratio" || key == "origin")
+    {
+      bool ok = rest.size() == 3 && allFinite(rest);
+      for (size_t k = 0; ok && key != "origin" && k < 3; ++k)
+      {
+        double v = 0;
+        ok = parseFiniteDouble(rest[k], v) && v > 0;
+      }
+      if (!ok)
+        return named(path) + " has " + excerpt(w[0]) + " " + excerpt(trim(line.substr(w[0].size())), 60) +
+          ", not three finite numbers" + (key == "origin" ? "" : " above 0");
+    }
+    else if (key == "point_data")
+    {
+      int64_t n = 0;
+      if (rest.size() != 1 || !parseInteger(rest[0], n) || n < 0)
+        return named(path) + " has POINT_DATA " + excerpt(trim(line.substr(10))) + ", not a count";
+      points = double(n);
+      if (!dims.empty() && points != product(dims))
+        return named(path) + " has POINT_DATA " + std::to_string(n) + " for DIMENSIONS " + dimensionsText(dims);
+    }
+    else if (key == "scalars")
+    {
+      int64_t components = 1;
+      if (rest.size() < 2 || bytesOf(rest[1]) == 0 ||
+        (rest.size() > 2 && (!parseInteger(rest[2], components) || components < 1 || components > 4)))
+        return named(path) + " has SCALARS " + excerpt(trim(line.substr(7)), 60) +
+          ", not a name, a VTK type and 1 to 4 components";
+      if (points < 0)
+        return named(path) + " has SCALARS before POINT_DATA";
+      // The data follows, after a LOOKUP_TABLE line.
+      std::streamoff dataStart = in.tellg();
+      if (std::getline(in, line) && lower(trim(line)).rfind("lookup_table", 0) == 0)
+        dataStart = in.tellg();
+      const double available = in ? fileBytes - double(dataStart) : 0.0;
+      const double needed = points * double(components) * (binary ? bytesOf(rest[1]) : 2.0) - (binary ? 0 : 1);
+      if (needed > available)
+        return named(path) + " declares " + std::to_string(static_cast<long long>(points * components)) +
+          " values of " + excerpt(rest[1]) + ", more than the " + std::to_string(static_cast<long long>(available)) +
+          " bytes after its header hold";
+      return "";
+    }
+    else if (key == "field")
+    {
+      int64_t arrays = 0;
+      if (rest.size() != 2 || !parseInteger(rest[1], arrays) || arrays < 0 || arrays > 1000)
+        return named(path) + " has FIELD " + excerpt(trim(line.substr(5)), 60) + ", not a name and 0 to 1000 arrays";
+      return ""; // arrays of a FIELD are VTK's to read; an image's scalars come first in ours
+    }
+  }
+  if (dims.empty())
+    return named(path) + " has no DIMENSIONS line";
+  return "";
+}
+
 std::string checkImageFile(const std::string& path)
 {
   std::string ext = lower(fileExtension(path));
@@ -762,6 +867,8 @@ std::string checkImageFile(const std::string& path)
     return checkPngFile(path);
   if (ext == ".vti" || ext == ".vtp")
     return checkVtkXmlFile(path);
+  if (ext == ".vtk")
+    return checkLegacyVtkFile(path);
   return "";
 }
 

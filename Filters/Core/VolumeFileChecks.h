@@ -45,6 +45,13 @@ std::string checkPngFile(const std::string& path);
 /// the scan ends at <AppendedData>.
 std::string checkVtkXmlFile(const std::string& path);
 
+/// Legacy VTK (.vtk) structured points: the header lines, DIMENSIONS,
+/// SPACING and ORIGIN (finite), POINT_DATA against the dimensions, the
+/// SCALARS type and components, and the data's size against the file's
+/// (binary values, or at least two bytes per ASCII value). A FIELD block is
+/// left to VTK, past its count of arrays (0 to 1000).
+std::string checkLegacyVtkFile(const std::string& path);
+
 /// The check for `path` by its extension ("" for formats not checked here).
 std::string checkImageFile(const std::string& path);
 

@@ -275,7 +275,7 @@ bool vtkImageStackReader::ReadVTKFile(std::string& error)
 {
   const std::string& file = this->Files.front();
   vtkSmartPointer<vtkImageData> image;
-  if (toporoot::fileExtension(file) != ".vtk" && !passesOwnChecks(file, error))
+  if (!passesOwnChecks(file, error))
     return false;
   if (toporoot::fileExtension(file) == ".vti")
   {

@@ -337,6 +337,42 @@ class HostileInputTest(unittest.TestCase):
                                      '</PolyData></VTKFile>\n')
         self.refused(["hierarchy", path], "NumberOfPoints")
 
+    def legacy(self, name, dims="2 2 2", spacing="1 1 1", points="8", scalars="SCALARS I unsigned_char 1",
+               data=bytes(range(8)), mode="BINARY"):
+        head = ("# vtk DataFile Version 3.0\nimage\n%s\nDATASET STRUCTURED_POINTS\nDIMENSIONS %s\n"
+                "SPACING %s\nORIGIN 0 0 0\nPOINT_DATA %s\n%s\nLOOKUP_TABLE default\n"
+                % (mode, dims, spacing, points, scalars))
+        return self.write_bytes(name, head.encode() + data)
+
+    def test_legacy_vtk_checked(self):
+        p = subprocess.run([cli(), "betti", self.legacy("ok.vtk"), "--threshold", "1"], capture_output=True,
+                           text=True, timeout=60)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        # Files VTK writes pass, binary and ASCII.
+        import numpy
+        import toporoot
+        from vtkmodules.vtkIOLegacy import vtkStructuredPointsWriter
+        volume = numpy.zeros((6, 5, 4), numpy.uint16)
+        volume[1:5, 1:4, 1:3] = 300
+        for binary in (True, False):
+            w = vtkStructuredPointsWriter()
+            w.SetInputData(toporoot.image_from_array(volume))
+            path = os.path.join(self.tmp, "written-%d.vtk" % binary)
+            w.SetFileName(path)
+            if binary:
+                w.SetFileTypeToBinary()
+            w.Write()
+            p = subprocess.run([cli(), "betti", path, "--threshold", "100", "--format", "csv"],
+                               capture_output=True, text=True, timeout=60)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertIn(",1,0,0,", p.stdout.replace(" ", ""))
+        self.betti_refused(self.legacy("short.vtk", data=bytes(3)), "more than the 3 bytes after its header hold")
+        self.betti_refused(self.legacy("points.vtk", points="9"), "POINT_DATA 9 for DIMENSIONS 2x2x2")
+        self.betti_refused(self.legacy("huge.vtk", dims="100000 100000 100000", points="1000000000000000"),
+                           "not enough memory")
+        self.betti_refused(self.legacy("spacing.vtk", spacing="1 nan 1"), "not three finite numbers above 0")
+        self.betti_refused(self.legacy("type.vtk", scalars="SCALARS I quux 1"), "not a name, a VTK type")
+
 
 if __name__ == "__main__":
     run_tests()
