@@ -760,7 +760,10 @@ std::string checkLegacyVtkFile(const std::string& path)
     return named(path) + " does not start with '# vtk DataFile Version': it is not a legacy VTK file";
   std::getline(in, line); // the title
   std::string mode;
-  std::getline(in, mode);
+  // VTK's reader takes blank lines before the file type (files of VTK 1.0 have one).
+  for (int blank = 0; blank < 100 && std::getline(in, mode) && trim(mode).empty(); ++blank)
+  {
+  }
   mode = lower(trim(mode));
   if (mode != "ascii" && mode != "binary")
     return named(path) + " says '" + excerpt(mode) + "' where ASCII or BINARY belongs";

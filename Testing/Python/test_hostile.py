@@ -366,6 +366,13 @@ class HostileInputTest(unittest.TestCase):
                                capture_output=True, text=True, timeout=60)
             self.assertEqual(p.returncode, 0, p.stderr)
             self.assertIn(",1,0,0,", p.stdout.replace(" ", ""))
+        # VTK 1.0 files have blank lines before the file type (the bundled ironProt.vtk).
+        old_style = self.write_bytes("v1.vtk", b"# vtk DataFile Version 1.0\nIron\n\nBINARY\n\nDATASET STRUCTURED_POINTS\n"
+                                               b"DIMENSIONS 2 2 2\nASPECT_RATIO 1 1 1\nORIGIN 0 0 0\n\n"
+                                               b"POINT_DATA 8\nSCALARS s unsigned_char\nLOOKUP_TABLE default\n" +
+                                     bytes(range(8)))
+        p = subprocess.run([cli(), "betti", old_style, "--threshold", "1"], capture_output=True, text=True, timeout=60)
+        self.assertEqual(p.returncode, 0, p.stderr)
         self.betti_refused(self.legacy("short.vtk", data=bytes(3)), "more than the 3 bytes after its header hold")
         self.betti_refused(self.legacy("points.vtk", points="9"), "POINT_DATA 9 for DIMENSIONS 2x2x2")
         self.betti_refused(self.legacy("huge.vtk", dims="100000 100000 100000", points="1000000000000000"),
