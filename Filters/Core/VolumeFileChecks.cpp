@@ -3,6 +3,7 @@
 #include "FileSeries.h"
 #include "Excerpt.h"
 #include "StrictNumbers.h"
+#include "XmlNesting.h"
 
 #include <algorithm>
 #include <array>
@@ -567,8 +568,7 @@ std::string checkPngFile(const std::string& path)
 
 namespace
 {
-// The start tags of a VTK XML file up to <AppendedData>, each as its name
-// and attributes; false with `problem` set on an unreadable or too deep file.
+// A start tag of a VTK XML file, its attributes read from their text.
 struct XmlTag
 {
   std::string name;
@@ -582,81 +582,54 @@ struct XmlTag
   }
 };
 
+// The attributes key="value" (or 'value') of a start tag's text; reading
+// stops at the first that is not one.
+std::vector<std::pair<std::string, std::string>> attributesOf(const std::string& text)
+{
+  std::vector<std::pair<std::string, std::string>> out;
+  auto blank = [&](size_t i) { return std::isspace(static_cast<unsigned char>(text[i])) != 0; };
+  size_t i = 0;
+  while (i < text.size())
+  {
+    while (i < text.size() && (blank(i) || text[i] == '/'))
+      ++i;
+    std::string key;
+    while (i < text.size() && text[i] != '=' && !blank(i))
+      key.push_back(text[i++]);
+    while (i < text.size() && blank(i))
+      ++i;
+    if (i >= text.size() || text[i] != '=')
+      break;
+    ++i;
+    while (i < text.size() && blank(i))
+      ++i;
+    if (i >= text.size() || (text[i] != '"' && text[i] != '\''))
+      break;
+    const char q = text[i++];
+    const size_t end = text.find(q, i);
+    if (end == std::string::npos)
+      break;
+    out.emplace_back(key, text.substr(i, end - i));
+    i = end + 1;
+  }
+  return out;
+}
+
+// The start tags of a VTK XML file up to <AppendedData> (scanXmlNesting);
+// false with `problem` set on an unreadable, too deep or oversized file.
 bool vtkXmlTags(const std::string& path, std::vector<XmlTag>& tags, std::string& problem)
 {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-  {
+  const XmlNesting n = scanXmlNesting(path, 65, [&](const XmlStartTag& t) {
+    tags.push_back({ t.name, attributesOf(t.attributes) });
+    return true;
+  });
+  if (!n.readable)
     problem = "cannot open " + named(path);
-    return false;
-  }
-  std::string text;
-  // The XML part of a VTK file is small; 64 MB of it is not a VTK file.
-  constexpr size_t kMaxXml = 64u << 20;
-  int depth = 0;
-  for (int c = in.get(); c != EOF; c = in.get())
-  {
-    if (c != '<')
-      continue;
-    text.clear();
-    int quote = 0;
-    for (c = in.get(); c != EOF && (quote || c != '>'); c = in.get())
-    {
-      if (text.size() >= kMaxXml)
-      {
-        problem = named(path) + " has a tag longer than 64 MB: it is not a VTK XML file";
-        return false;
-      }
-      quote = quote ? (c == quote ? 0 : quote) : (c == '"' || c == '\'' ? c : 0);
-      text.push_back(static_cast<char>(c));
-    }
-    if (c == EOF)
-      break; // the parser names a tag that does not end
-    if (text.empty() || text[0] == '?' || text[0] == '!')
-      continue; // declarations, comments (a '>' inside a comment ends it early: harmless here)
-    if (text[0] == '/')
-    {
-      depth = std::max(0, depth - 1);
-      continue;
-    }
-    XmlTag tag;
-    size_t i = 0;
-    while (i < text.size() && !std::isspace(static_cast<unsigned char>(text[i])) && text[i] != '/')
-      tag.name.push_back(text[i++]);
-    while (i < text.size())
-    {
-      while (i < text.size() && (std::isspace(static_cast<unsigned char>(text[i])) || text[i] == '/'))
-        ++i;
-      std::string key;
-      while (i < text.size() && text[i] != '=' && !std::isspace(static_cast<unsigned char>(text[i])))
-        key.push_back(text[i++]);
-      while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i])))
-        ++i;
-      if (i >= text.size() || text[i] != '=')
-        break;
-      ++i;
-      while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i])))
-        ++i;
-      if (i >= text.size() || (text[i] != '"' && text[i] != '\''))
-        break;
-      const char q = text[i++];
-      const size_t end = text.find(q, i);
-      if (end == std::string::npos)
-        break;
-      tag.attributes.emplace_back(key, text.substr(i, end - i));
-      i = end + 1;
-    }
-    const bool selfClosing = text.back() == '/';
-    if (tag.name == "AppendedData")
-      return true;
-    tags.push_back(std::move(tag));
-    if (!selfClosing && ++depth > 64)
-    {
-      problem = named(path) + " nests its XML elements more than 64 deep; a VTK file does not";
-      return false;
-    }
-  }
-  return true;
+  else if (n.oversizedTag)
+    problem = named(path) + " has a tag longer than 64 MB: it is not a VTK XML file";
+  else if (n.exceeded)
+    problem = named(path) + " nests its XML elements more than 64 deep; a VTK file does not";
+  return problem.empty();
 }
 } // namespace
 

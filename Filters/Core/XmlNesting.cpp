@@ -8,8 +8,11 @@
 namespace toporoot
 {
 
-XmlNesting scanXmlNesting(const std::string& path, int64_t limit)
+XmlNesting scanXmlNesting(const std::string& path, int64_t limit,
+  const std::function<bool(const XmlStartTag&)>& onStartTag)
 {
+  // The XML part of a VTK file is small; a 64 MB tag is no XML we read.
+  constexpr size_t kMaxTag = 64u << 20, kMaxName = 256;
   XmlNesting n;
   std::ifstream in(path, std::ios::binary);
   if (!in)
@@ -72,49 +75,70 @@ XmlNesting scanXmlNesting(const std::string& path, int64_t limit)
       continue;
     }
     const bool closing = next == '/';
-    // To the tag's end, outside quoted attribute values.
+    // To the tag's end, outside quoted attribute values. A start tag's
+    // text is kept only for a caller that reads it.
     int quote = 0, previous = 0;
-    std::string name;
+    XmlStartTag tag;
+    bool inName = !closing;
     int ch = get();
     for (; ch != Traits::eof(); previous = ch, ch = get())
     {
-      if (!quote && name.size() < 16 && (std::isalnum(ch) || ch == '_' || ch == ':'))
-        name.push_back(static_cast<char>(ch));
-      else if (name.size() < 16)
-        name.resize(16, ' '); // the name has ended
       if (quote)
         quote = ch == quote ? 0 : quote;
       else if (ch == '"' || ch == '\'')
         quote = ch;
       else if (ch == '>')
         break;
+      if (inName && (std::isspace(ch) || ch == '/'))
+        inName = false;
+      if (closing)
+        continue;
+      if (inName)
+      {
+        if (tag.name.size() < kMaxName) // no element we look for has a longer name
+          tag.name.push_back(static_cast<char>(ch));
+      }
+      else if (onStartTag)
+      {
+        if (tag.attributes.size() >= kMaxTag)
+        {
+          n.oversizedTag = true;
+          return n;
+        }
+        tag.attributes.push_back(static_cast<char>(ch));
+      }
     }
     if (ch == Traits::eof())
       break;
     if (closing)
-      open = open > 0 ? open - 1 : 0;
-    else
     {
-      ++n.elements;
-      // VTK XML files end with raw binary data, which is no markup.
-      if (name.rfind("AppendedData", 0) == 0)
-      {
-        n.depth = std::max(n.depth, open + 1);
-        return n;
-      }
-      if (previous != '/')
-      {
-        ++open;
-        if (open > n.depth)
-          n.depth = open;
-        if (open >= limit)
-        {
-          n.exceeded = true;
-          return n;
-        }
-      }
-      else if (open + 1 > n.depth)
-        n.depth = open + 1;
+      open = open > 0 ? open - 1 : 0;
+      continue;
+    }
+    ++n.elements;
+    tag.selfClosing = previous == '/';
+    // VTK XML files end with raw binary data, which is no markup.
+    if (tag.name == "AppendedData")
+    {
+      n.depth = std::max(n.depth, open + 1);
+      return n;
+    }
+    if (onStartTag && !onStartTag(tag))
+    {
+      n.stopped = true;
+      return n;
+    }
+    if (tag.selfClosing)
+    {
+      n.depth = std::max(n.depth, open + 1);
+      continue;
+    }
+    ++open;
+    n.depth = std::max(n.depth, open);
+    if (open >= limit)
+    {
+      n.exceeded = true;
+      return n;
     }
   }
   return n;
