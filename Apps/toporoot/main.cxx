@@ -45,10 +45,7 @@ void printUsage(std::ostream& out)
     out << "  " << c.name << std::string(14 - std::strlen(c.name), ' ') << c.summary << "\n";
   out << "\n'toporoot <command> --help' describes a command; 'toporoot --version' prints the version.\n";
 }
-} // namespace
 
-namespace
-{
 // An error as one line: a reader's message may span several ("Decompression
 // produced incorrect size.\nExpected 6324 and got 6316").
 std::string oneLine(const char* text)
