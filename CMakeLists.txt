@@ -17,6 +17,8 @@ option(TOPOROOT_SANITIZER_TESTS
   "Add a test that builds and runs the core tests with ASan and UBSan" ON)
 option(TOPOROOT_FUZZ
   "Build the libFuzzer targets and their tests (core only, with clang; used for the fuzz build)" OFF)
+option(TOPOROOT_FUZZ_CLI
+  "With TOPOROOT_FUZZ: also build the VTK modules and the command line, and fuzz the CLI's readers" ON)
 
 include(GNUInstallDirs)
 include(CTest)
@@ -35,8 +37,26 @@ set(TOPOROOT_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data"
 
 add_subdirectory(Filters/Core)
 
+macro(toporoot_find_vtk_and_itk)
+  if(TOPOROOT_USE_PARAVIEW)
+    find_package(ParaView REQUIRED)
+    set(TOPOROOT_VTK_PYTHON_DIR "${ParaView_PREFIX_PATH}/${PARAVIEW_PYTHONPATH}")
+  else()
+    find_package(VTK REQUIRED)
+  endif()
+  find_package(ITK REQUIRED COMPONENTS
+    ITKCommon ITKIOImageBase ITKIOPNG ITKIOTIFF ITKIOMeta ITKIONRRD ITKIONIFTI)
+endmacro()
+
 if(TOPOROOT_CORE_ONLY)
   if(BUILD_TESTING AND TOPOROOT_FUZZ)
+    # The fuzz build of the CLI's readers: the VTK modules (not wrapped) and
+    # the commands, all built with the fuzzer's instrumentation.
+    if(TOPOROOT_FUZZ_CLI)
+      toporoot_find_vtk_and_itk()
+      include(TopoRootModules)
+      add_subdirectory(Apps/toporoot)
+    endif()
     add_subdirectory(Testing/Fuzz)
   elseif(BUILD_TESTING)
     add_subdirectory(Testing/Cxx)
@@ -44,15 +64,7 @@ if(TOPOROOT_CORE_ONLY)
   return()
 endif()
 
-if(TOPOROOT_USE_PARAVIEW)
-  find_package(ParaView REQUIRED)
-  set(TOPOROOT_VTK_PYTHON_DIR "${ParaView_PREFIX_PATH}/${PARAVIEW_PYTHONPATH}")
-else()
-  find_package(VTK REQUIRED)
-endif()
-find_package(ITK REQUIRED COMPONENTS
-  ITKCommon ITKIOImageBase ITKIOPNG ITKIOTIFF ITKIOMeta ITKIONRRD ITKIONIFTI)
-
+toporoot_find_vtk_and_itk()
 include(TopoRootModules)
 
 add_subdirectory(Apps/toporoot)

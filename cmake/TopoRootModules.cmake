@@ -26,6 +26,11 @@ vtk_module_build(
   SOVERSION             "1"
   USE_EXTERNAL          ON)
 
+# The fuzz build needs the modules only.
+if(TOPOROOT_FUZZ)
+  return()
+endif()
+
 # Python: the wrapped modules go to <build>/lib/python3/dist-packages/toporoot,
 # next to a hand-written __init__.py that re-exports every class.
 set(TOPOROOT_PYTHON_DESTINATION "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages")

@@ -80,13 +80,21 @@ int runMerge(const CommandLine& cl, const std::vector<std::string>& folders)
   if (!cl.has("out"))
     throw UsageError("--out DIR is required.");
   const std::string out = cl.text("out");
-  prepareOutputFolder("", out);
   CsvTable traits, status;
-  std::set<std::string> seen;
+  std::set<std::string> seenTraits, seenStatus;
   for (const std::string& folder : folders)
   {
-    const CsvTable t = CsvTable::read((fs::path(folder) / "traits.csv").string());
-    const CsvTable s = CsvTable::read((fs::path(folder) / "status.csv").string());
+    const std::string traitsFile = (fs::path(folder) / "traits.csv").string();
+    const std::string statusFile = (fs::path(folder) / "status.csv").string();
+    const CsvTable t = CsvTable::read(traitsFile);
+    const CsvTable s = CsvTable::read(statusFile);
+    // What the merge reads: a sample name first in both, a status column.
+    if (s.header.empty() || s.header[0] != "sample" ||
+      std::find(s.header.begin(), s.header.end(), "status") == s.header.end())
+      throw RunError("'" + statusFile + "' is not the status table of a batch (its columns must start with sample "
+        "and include status).");
+    if (!t.header.empty() && t.header[0] != "sample")
+      throw RunError("'" + traitsFile + "' is not the traits table of a batch (its first column must be sample).");
     if (!t.rows.empty())
     {
       if (traits.header.empty())
@@ -96,15 +104,22 @@ int runMerge(const CommandLine& cl, const std::vector<std::string>& folders)
     }
     if (status.header.empty())
       status.header = s.header;
+    else if (status.header != s.header)
+      throw RunError("the status.csv of '" + folder + "' has other columns than the first folder's.");
     for (const auto& row : t.rows)
     {
-      if (!seen.insert(row[0]).second)
+      if (!seenTraits.insert(row[0]).second)
         throw RunError("sample '" + row[0] + "' is in more than one folder; shards must not overlap.");
       traits.rows.push_back(row);
     }
     for (const auto& row : s.rows)
+    {
+      if (!seenStatus.insert(row[0]).second)
+        throw RunError("sample '" + row[0] + "' is in more than one folder; shards must not overlap.");
       status.rows.push_back(row);
+    }
   }
+  prepareOutputFolder("", out); // once every table has been read
   auto byName = [](const std::vector<std::string>& a, const std::vector<std::string>& b) { return a[0] < b[0]; };
   std::sort(traits.rows.begin(), traits.rows.end(), byName);
   std::sort(status.rows.begin(), status.rows.end(), byName);

@@ -1,12 +1,15 @@
-add_executable(toporoot
+# Every command in a static library, so that the fuzz targets (Testing/Fuzz)
+# run the command line in-process; the program is main.cxx around it.
+add_library(toporoot_cli STATIC
   AnalysisOptions.cxx
   AnalyzeCommand.cxx
   BatchCommand.cxx
   BatchSamples.cxx
   BatchTables.cxx
   BettiCommand.cxx
-  CsvTable.cxx
+  CommandDispatch.cxx
   CommandLine.cxx
+  CsvTable.cxx
   DemoCommand.cxx
   HierarchyCommand.cxx
   HugePages.cxx
@@ -17,9 +20,9 @@ add_executable(toporoot
   ResultTable.cxx
   SimplifyCommand.cxx
   SkeletonCommand.cxx
-  ThresholdSweep.cxx
-  main.cxx)
-target_link_libraries(toporoot PRIVATE
+  ThresholdSweep.cxx)
+target_include_directories(toporoot_cli PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(toporoot_cli PUBLIC
   toporoot::Core
   TopoRoot::FiltersRoot
   TopoRoot::FiltersAnalysis
@@ -29,4 +32,6 @@ target_link_libraries(toporoot PRIVATE
   VTK::CommonDataModel
   VTK::CommonExecutionModel
   VTK::IOXML)
+add_executable(toporoot main.cxx)
+target_link_libraries(toporoot PRIVATE toporoot_cli)
 install(TARGETS toporoot RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -20,6 +20,11 @@ int runPhantom(const Arguments& args);
 int runSimplify(const Arguments& args);
 int runSkeleton(const Arguments& args);
 
+/// The whole command line after the program name ("hierarchy", "tree.ply",
+/// ...): runs the command and turns every error into one sentence on stderr.
+/// Returns the exit status (0 done, 1 failed, 2 usage).
+int runCommandLine(const Arguments& words);
+
 /// The files `analyze` writes into its folder, summary.json last.
 extern const char* const kAnalysisFiles[8];
 

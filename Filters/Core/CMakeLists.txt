@@ -65,8 +65,8 @@ set_target_properties(TopoRootCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 find_package(Threads REQUIRED)
 target_link_libraries(TopoRootCore PUBLIC Threads::Threads)
 
-if(NOT TOPOROOT_CORE_ONLY)
-  # Same export set as the VTK modules, which link it.
+if(NOT TOPOROOT_CORE_ONLY OR TOPOROOT_FUZZ)
+  # Same export set as the VTK modules, which link it (the fuzz build has them too).
   install(TARGETS TopoRootCore EXPORT TopoRoot
     ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
   # The public interface: algorithms and what their declarations need. Test

@@ -364,6 +364,12 @@ std::string checkNiftiHeader(const std::string& path)
 
 std::string checkNrrdHeader(const std::string& path)
 {
+  NrrdDeclaration declared;
+  return checkNrrdHeader(path, declared);
+}
+
+std::string checkNrrdHeader(const std::string& path, NrrdDeclaration& declared)
+{
   std::ifstream in(path, std::ios::binary);
   if (!in)
     return "cannot open " + named(path);
@@ -374,7 +380,7 @@ std::string checkNrrdHeader(const std::string& path)
   int64_t dimension = -1, byteSkip = 0, lineSkip = 0;
   std::vector<std::string> sizeWords;
   std::string type, encoding, dataFile;
-  bool ended = false;
+  bool ended = false, endian = false;
   for (int count = 0; std::getline(in, line); ++count)
   {
     if (count > 10000)
@@ -418,6 +424,8 @@ std::string checkNrrdHeader(const std::string& path)
       encoding = lower(value);
     else if (key == "data file" || key == "datafile")
       dataFile = value;
+    else if (key == "endian")
+      endian = true;
     else if (key == "byte skip" || key == "byteskip")
     {
       if (!parseInteger(value, byteSkip) || byteSkip < -1)
@@ -432,7 +440,7 @@ std::string checkNrrdHeader(const std::string& path)
     {
       // The NRRD format's fields; VTK's reader misreads a file around any
       // other (a damaged "spacings" gave an image of 8 components).
-      static const std::vector<std::string> kFields = { "endian", "content", "min", "max", "oldmin", "old min",
+      static const std::vector<std::string> kFields = { "content", "min", "max", "oldmin", "old min",
         "oldmax", "old max", "spacings", "thicknesses", "axis mins", "axismins", "axis maxs", "axismaxs",
         "centers", "centerings", "labels", "units", "kinds", "space", "space dimension", "space directions",
         "space origin", "space units", "measurement frame", "sample units", "sampleunits", "number", "block size",
@@ -472,6 +480,12 @@ std::string checkNrrdHeader(const std::string& path)
     return named(path) + " has encoding '" + excerpt(encoding, 40) + "', not a NRRD encoding";
   if (const std::string memory = memoryOrEmpty(dims, elementBytes); !memory.empty())
     return named(path) + ": " + memory;
+  declared.sizes.clear();
+  for (double d : dims)
+    declared.sizes.push_back(static_cast<int64_t>(d));
+  declared.elementBytes = elementBytes;
+  declared.encoding = encoding;
+  declared.endian = endian;
   const std::string lowered = lower(dataFile);
   if (encoding != "raw" || lineSkip > 0 || lowered.rfind("list", 0) == 0 || dataFile.find('%') != std::string::npos ||
     words(dataFile).size() > 1)

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace toporoot
 {
@@ -33,6 +34,19 @@ std::string checkNiftiHeader(const std::string& path);
 /// when the data is attached), dimension, sizes, type, encoding, and the raw
 /// data's size.
 std::string checkNrrdHeader(const std::string& path);
+
+/// What a NRRD header declares, as checkNrrdHeader reads it.
+struct NrrdDeclaration
+{
+  std::vector<int64_t> sizes;
+  int elementBytes = 0;
+  std::string encoding;
+  bool endian = false; // an "endian" field is given
+};
+
+/// checkNrrdHeader, which also gives what the header declares (when it
+/// returns "").
+std::string checkNrrdHeader(const std::string& path, NrrdDeclaration& declared);
 
 /// PNG: the signature, every chunk whole with its CRC, an IHDR of a sane
 /// size first and an IEND last.

@@ -82,17 +82,38 @@ int vtkTypeOf(itk::IOComponentEnum component)
   }
 }
 
-// First line of an ITK exception description: the rest is a stack of locations.
+// An ITK exception as one clause: its first line without the object's
+// address ("ITK ERROR: MetaImageIO(0x55807c8a3280): File cannot be read" ->
+// "File cannot be read"). NRRD's first line only says "Error reading f:"; the
+// cause is the last line of teem's stack ("[nrrd] _nrrdHeaderCheck: type
+// (short) and encoding (raw) require endian info").
 std::string describe(const itk::ExceptionObject& e)
 {
-  std::string d = e.GetDescription();
-  const size_t nl = d.find('\n');
-  d = nl == std::string::npos ? d : d.substr(0, nl);
-  // "ITK ERROR: MetaImageIO(0x55807c8a3280): File cannot be read" -> "File cannot be read"
-  const size_t object = d.find("): ");
-  if (d.rfind("ITK ERROR: ", 0) == 0 && object != std::string::npos)
-    d = d.substr(object + 3);
-  return d;
+  std::vector<std::string> lines;
+  std::istringstream in(e.GetDescription());
+  for (std::string line; std::getline(in, line);)
+    if (line.find_first_not_of(" \t\r") != std::string::npos)
+      lines.push_back(line);
+  if (lines.empty())
+    return "the reader gave no reason";
+  std::string d = lines.front();
+  for (const char* prefix : { "ITK ERROR: ", "itk::ERROR: " })
+  {
+    const size_t object = d.find("): ");
+    if (d.rfind(prefix, 0) == 0 && object != std::string::npos)
+      d = d.substr(object + 3);
+  }
+  if (d.rfind("ReadImageInformation: ", 0) == 0)
+    d = d.substr(22);
+  const std::string& last = lines.back();
+  if (!d.empty() && d.back() == ':' && lines.size() > 1 && last.rfind("[", 0) == 0)
+  {
+    const size_t function = last.find(": ");
+    d = function == std::string::npos ? last : last.substr(function + 2);
+  }
+  while (!d.empty() && (d.back() == '\r' || d.back() == ' '))
+    d.pop_back();
+  return d.empty() || d.back() == '.' ? d : d + ".";
 }
 
 // 2D image files store the top row first; VTK (and ParaView's own PNG/TIFF
@@ -313,6 +334,24 @@ bool vtkImageStackReader::ReadVTKFile(std::string& error)
   }
   else
   {
+    // VTK's NRRD reader is the fallback for headers ITK refuses (e.g. "space"
+    // together with "spacings", as in VTK's own headsq data). It crashes on
+    // some files and misreads others (a 2x2x2 volume as 2 components), so it
+    // only gets a 3D scalar volume that our check passed, and what it reads
+    // must be what the header declares.
+    toporoot::NrrdDeclaration declared;
+    const std::string problem = toporoot::checkNrrdHeader(file, declared);
+    if (!problem.empty())
+    {
+      error = problem + ".";
+      return false;
+    }
+    const bool text = declared.encoding == "txt" || declared.encoding == "text" || declared.encoding == "ascii";
+    if (declared.sizes.size() != 3 || (declared.elementBytes > 1 && !text && !declared.endian))
+    {
+      error = "its NRRD header is off the specification";
+      return false;
+    }
     vtkNew<vtkNrrdReader> reader;
     if (!reader->CanReadFile(file.c_str()))
     {
@@ -322,6 +361,16 @@ bool vtkImageStackReader::ReadVTKFile(std::string& error)
     reader->SetFileName(file.c_str());
     reader->Update();
     image = reader->GetOutput();
+    vtkDataArray* scalars = image ? image->GetPointData()->GetScalars() : nullptr;
+    int dims[3] = { 0, 0, 0 };
+    if (image)
+      image->GetDimensions(dims);
+    if (!scalars || scalars->GetNumberOfComponents() != 1 || scalars->GetDataTypeSize() != declared.elementBytes ||
+      dims[0] != declared.sizes[0] || dims[1] != declared.sizes[1] || dims[2] != declared.sizes[2])
+    {
+      error = "its NRRD header is off the specification, and VTK's reader reads another image than it declares";
+      return false;
+    }
   }
   if (!image || image->GetNumberOfPoints() == 0)
   {

@@ -10,15 +10,22 @@
 #include <string>
 #include <unistd.h>
 
-inline std::string fuzzFile(const std::string& name, const uint8_t* data, size_t size)
+inline const std::string& fuzzFolder()
 {
   static const std::string folder = [] {
     const std::string f = "/tmp/toporoot-fuzz-" + std::to_string(getpid());
     std::filesystem::create_directories(f);
     return f;
   }();
-  const std::string path = folder + "/" + name;
+  return folder;
+}
+
+/// Writes `size` bytes to <fuzzFolder>/<name> (a relative path; its folders are made).
+inline std::string fuzzFile(const std::string& name, const uint8_t* data, size_t size)
+{
+  const std::filesystem::path path = std::filesystem::path(fuzzFolder()) / name;
+  std::filesystem::create_directories(path.parent_path());
   std::ofstream(path, std::ios::binary | std::ios::trunc)
     .write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
-  return path;
+  return path.string();
 }

@@ -70,6 +70,36 @@ class HostileInputTest(unittest.TestCase):
         self.assertFalse(os.path.exists(out), "a result was written for a refused input")
         return lines[0]
 
+    def test_merge_reads_only_batch_tables(self):
+        # Found by fuzz_cli_merge: a second folder's status.csv with other
+        # columns segfaulted the merge (its rows were read by the first
+        # header); a sample in two folders' status was taken twice.
+        traits = "sample,total_length\nplant1,1.5\n"
+        cases = [("sample,seconds\nplant1,2\n", None, "is not the status table of a batch"),
+                 ("", None, "is not the status table of a batch"),
+                 ("sample,status\nplant1,done\n", "sample,status,reason\nplant2,failed,x\n",
+                  "other columns than the first folder's"),
+                 ("sample,status\nplant1,done\n", "sample,status\nplant1,failed\n", "more than one folder")]
+        for k, (status_a, status_b, fragment) in enumerate(cases):
+            folders = []
+            for name, status in (("a", status_a), ("b", status_b)):
+                if status is None:
+                    continue
+                folder = os.path.join(self.tmp, "merge%d%s" % (k, name))
+                os.makedirs(folder)
+                with open(os.path.join(folder, "traits.csv"), "w") as f:
+                    f.write(traits if name == "a" else traits.replace("plant1", "plant2"))
+                with open(os.path.join(folder, "status.csv"), "w") as f:
+                    f.write(status)
+                folders.append(folder)
+            out = os.path.join(self.tmp, "merged%d" % k)
+            p = subprocess.run([cli(), "batch", "--merge", *folders, "--out", out], capture_output=True, text=True,
+                               timeout=60)
+            self.assertEqual(p.returncode, 1, p.stderr)
+            self.assertEqual(len(p.stderr.strip().splitlines()), 1, p.stderr)
+            self.assertIn(fragment, p.stderr)
+            self.assertFalse(os.path.exists(out), "the merge made its folder before refusing")
+
     def test_rsml_read_when_well_formed(self):
         path = self.write("good.rsml", rsml(root(STRAIGHT, level=1, diameters=[0.2, 0.2, 0.1],
                                                  inner=root([(0, 0, 1), (1, 0, 1)], level=2))))
@@ -207,6 +237,30 @@ class HostileInputTest(unittest.TestCase):
                                            b"encoding: raw\n\n" + bytes(k % 7 for k in range(64)))
         p = subprocess.run([cli(), "betti", path, "--threshold", "1"], capture_output=True, text=True, timeout=60)
         self.assertEqual(p.returncode, 0, p.stderr)
+
+    def test_nrrd_fallback_only_reads_what_the_header_declares(self):
+        # Found by fuzz_cli_images: a detached 2D header of shorts without
+        # "endian", which ITK refuses, segfaulted VTK's NRRD reader (the
+        # fallback); ITK's own reason is the answer now.
+        self.write_bytes("data.raw", bytes(40))
+        self.betti_refused(self.write("flat.nhdr", "NRRD0004\ntype: short\ndimension: 2\nsizes: 2 2\n"
+                                                   "encoding: raw\ndata file: data.raw\n"), "require endian info")
+        # "space" with "spacings" (ITK refuses it) made VTK's reader take a
+        # 2x2x2 volume for 2 components of a 2x2 image (it reads a short
+        # first axis as components).
+        self.write_bytes("cube.raw", bytes(range(8)))
+        self.betti_refused(self.write("space.nhdr", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 2 2\n"
+                                                    "spacings: 1 1 1\nspace: 3D-left-handed\nencoding: raw\n"
+                                                    "data file: cube.raw\n"), "nrrdSpacingStatusScalarWithSpace")
+        # The same deviation on a volume VTK reads as declared (VTK's headsq
+        # data has it) is still read.
+        self.write_bytes("volume.raw", bytes(k % 5 for k in range(16 * 5 * 4)))
+        path = self.write("volume.nhdr", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 16 5 4\nspacings: 1 1 2\n"
+                                         "space: 3D-left-handed\nencoding: raw\ndata file: volume.raw\n")
+        p = subprocess.run([cli(), "betti", path, "--threshold", "1", "--format", "csv"], capture_output=True,
+                           text=True, timeout=60)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertIn("16x5x4", p.stdout)
 
     def png(self, width=8, height=8):
         def chunk(kind, data):
