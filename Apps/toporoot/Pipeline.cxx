@@ -26,6 +26,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkOutputWindow.h"
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -190,17 +191,24 @@ void checkOutputPath(
   // Before any computing: a file can be created there (and an existing
   // output replaced), or the run stops now rather than after minutes.
   const fs::path folder = parent.empty() ? fs::path(".") : parent;
-  const fs::path probe = folder / (".toporoot-write-test-" + std::to_string(getpid()));
+  const std::string what = std::string("--") + option + " '" + output + "'";
+  requireWritableFolder(folder.string(), what);
+  if (fs::exists(output, ec) && ::access(output.c_str(), W_OK) != 0)
+    throw RunError("cannot write " + what + ": the file is not writable.");
+}
+
+void requireWritableFolder(const std::string& folder, const std::string& what)
+{
+  // A probe file, not access(): root passes access() on a read-only mount.
+  const std::filesystem::path probe =
+    std::filesystem::path(folder) / (".toporoot-write-test-" + std::to_string(getpid()));
   const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0600);
-  if (fd < 0 || (fs::exists(output, ec) && ::access(output.c_str(), W_OK) != 0))
+  if (fd < 0)
   {
-    if (fd >= 0)
-    {
-      ::close(fd);
-      ::unlink(probe.c_str());
-    }
-    throw RunError(std::string("cannot write --") + option + " '" + output + "': " +
-      (fd < 0 ? "its folder is not writable" : "the file is not writable") + ".");
+    const std::string why = errno == EROFS ? "'" + folder + "' is on a read-only file system"
+      : errno == ENOSPC                    ? "the disk is full"
+                                           : "'" + folder + "' is not writable";
+    throw RunError("cannot write " + what + ": " + why + ".");
   }
   ::close(fd);
   ::unlink(probe.c_str());
@@ -274,6 +282,7 @@ void prepareOutputFolder(const std::string& input, const std::string& dir)
     if (!fs::create_directory(dir, ec) || ec)
       throw RunError("cannot create the folder '" + dir + "': " + ec.message() + ".");
   }
+  requireWritableFolder(dir, "into --out '" + dir + "'");
 }
 
 void writeTextFile(const std::string& path, const std::string& text)

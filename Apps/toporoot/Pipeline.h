@@ -44,9 +44,13 @@ void writeTraitTables(vtkTable* levels, vtkTable* roots, vtkTable* system, const
 void writeRsml(vtkPolyData* hierarchy, const std::string& path, const std::string& unit);
 
 /// Makes `dir` (its parent must exist) unless it is there, and refuses the
-/// input itself or a folder inside a slice-directory input (`input` may be
-/// empty). Writability is checked file by file with checkOutputPath.
+/// input itself, a folder inside a slice-directory input (`input` may be
+/// empty) and a folder where no file can be created (read-only, full).
 void prepareOutputFolder(const std::string& input, const std::string& dir);
+
+/// RunError ("cannot write <what>: its folder is on a read-only file
+/// system.") unless a file can be created in `folder`: before any work.
+void requireWritableFolder(const std::string& folder, const std::string& what);
 
 /// Writes `text` to `path` atomically (temporary, then rename).
 void writeTextFile(const std::string& path, const std::string& text);

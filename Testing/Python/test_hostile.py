@@ -363,6 +363,40 @@ class HostileInputTest(unittest.TestCase):
         self.assertFalse([f for f in left if ".tmp-" in f], left)
         self.assertNotIn("summary.json", left)
 
+    def read_only_folder(self):
+        """A folder on a read-only tmpfs (root may mount one), or one without
+        write permission (others); None where neither holds."""
+        folder = os.path.join(self.tmp, "read-only")
+        os.makedirs(folder)
+        if os.geteuid() != 0:
+            os.chmod(folder, 0o555)
+            return folder
+        p = subprocess.run(["mount", "-t", "tmpfs", "-o", "ro,size=1m", "tmpfs", folder], capture_output=True)
+        return folder if p.returncode == 0 else None
+
+    def test_read_only_output_folder_is_refused_before_any_work(self):
+        folder = self.read_only_folder()
+        if folder is None:
+            self.skipTest("cannot make a read-only folder here (root without the right to mount)")
+        try:
+            os.makedirs(os.path.join(self.tmp, "samples"))
+            self.write_bytes(os.path.join("samples", "ok.raw"), bytes(k % 7 for k in range(8 * 8 * 8)))
+            image = self.metaimage(os.path.join("samples", "ok.mhd"),
+                                   ["ObjectType = Image", "NDims = 3", "DimSize = 8 8 8",
+                                    "ElementType = MET_UCHAR", "ElementDataFile = ok.raw"])
+            why = "read-only file system" if os.geteuid() == 0 else "not writable"
+            for args in (["analyze", image, "--out", folder],
+                         ["analyze", image, "--out", os.path.join(folder, "new")],
+                         ["simplify", image, "--out", os.path.join(folder, "s.vti")],
+                         ["batch", os.path.dirname(image), "--out", folder]):
+                p = subprocess.run([cli(), *args, "--no-progress"], capture_output=True, text=True, timeout=60)
+                self.assertEqual(p.returncode, 1, (args, p.stderr))
+                self.assertEqual(len(p.stderr.strip().splitlines()), 1, p.stderr)
+                self.assertTrue(why in p.stderr or "cannot create the folder" in p.stderr, p.stderr)
+        finally:
+            if os.geteuid() == 0:
+                subprocess.run(["umount", folder])
+
     def vtk_image(self, name, array='<DataArray type="UInt8" Name="I" format="ascii">0 1 2 3 4 5 6 7</DataArray>',
                   spacing="1 1 1", extent="0 1 0 1 0 1"):
         return self.write(name, '<?xml version="1.0"?>\n<VTKFile type="ImageData" version="1.0" '
