@@ -43,9 +43,17 @@ namespace toporootcli
 {
 namespace
 {
+// A reader's message may quote the file ("Unrecognized keyword: dimen\x06"):
+// its control bytes are shown as '?', never sent to the terminal.
 std::string plainMessage(const char* text)
 {
-  return vtkTopoRootProgress::MessageText(text ? text : "");
+  std::string message = vtkTopoRootProgress::MessageText(text ? text : "");
+  for (char& c : message)
+    if (c == '\t')
+      c = ' ';
+    else if ((static_cast<unsigned char>(c) < 0x20 && c != '\n') || c == 0x7f)
+      c = '?';
+  return message;
 }
 
 class CapturingOutputWindow : public vtkOutputWindow
@@ -70,7 +78,21 @@ public:
   }
   void DisplayWarningText(const char* text) override
   {
-    std::cerr << "toporoot: warning: " << plainMessage(text) << "\n";
+    const std::string line = "toporoot: warning: " + plainMessage(text) + "\n";
+    if (this->Holding)
+      this->Held += line;
+    else
+      std::cerr << line;
+  }
+  /// Warnings during a pipeline run are held: printed if it succeeds, dropped
+  /// if it fails (its error is then the one sentence the user sees).
+  void HoldWarnings() { this->Holding = true; }
+  void ReleaseWarnings(bool print)
+  {
+    if (print)
+      std::cerr << this->Held;
+    this->Held.clear();
+    this->Holding = false;
   }
   void DisplayGenericWarningText(const char* text) override { this->DisplayWarningText(text); }
   void DisplayText(const char* text) override { std::cerr << text; }
@@ -89,6 +111,8 @@ public:
 private:
   std::string FirstError;
   std::string Fallback;
+  std::string Held;
+  bool Holding = false;
 };
 vtkStandardNewMacro(CapturingOutputWindow);
 
@@ -149,6 +173,7 @@ void runPipeline(vtkAlgorithm* algorithm, bool showProgress)
 {
   installMessageCapture();
   captureWindow->TakeError();
+  captureWindow->HoldWarnings();
   ProgressState state;
   state.Terminal = showProgress && isatty(fileno(stderr));
   std::vector<vtkAlgorithm*> stages;
@@ -161,7 +186,16 @@ void runPipeline(vtkAlgorithm* algorithm, bool showProgress)
     for (vtkAlgorithm* a : stages)
       tags.push_back(a->AddObserver(vtkCommand::ProgressEvent, progress));
 
-  const bool updated = algorithm->GetExecutive()->Update() != 0;
+  bool updated = false;
+  try
+  {
+    updated = algorithm->GetExecutive()->Update() != 0;
+  }
+  catch (...)
+  {
+    captureWindow->ReleaseWarnings(false);
+    throw;
+  }
   if (state.Terminal)
   {
     std::fprintf(stderr, "\r%*s\r", 24 + 40, "");
@@ -170,6 +204,7 @@ void runPipeline(vtkAlgorithm* algorithm, bool showProgress)
       stages[i]->RemoveObserver(tags[i]);
   }
   const std::string error = captureWindow->TakeError();
+  captureWindow->ReleaseWarnings(updated && error.empty());
   if (!updated || !error.empty())
     throw RunError(error.empty() ? std::string("the computation failed.") : error);
 }

@@ -1,7 +1,7 @@
 // Fuzz targets of the command line: runs `toporoot <words>` in this process,
 // as main() does, with its stdout and stderr captured, and traps on what a
 // user must never see: an exit status other than 0, 1 or 2, a failure
-// without an error sentence, a C++ library's own text (std::bad_alloc,
+// without an error sentence or with more than that one line, a C++ library's own text (std::bad_alloc,
 // basic_string::substr; unless the input holds it, as messages quote the
 // input) or raw control bytes of the input.
 #pragma once
@@ -9,6 +9,7 @@
 #include "Commands.h"
 #include "Pipeline.h"
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -42,6 +43,8 @@ inline FuzzCommandResult fuzzCommandLine(const toporootcli::Arguments& words, co
     __builtin_trap();
   if (r.status != 0 && r.err.find(": error: ") == std::string::npos)
     __builtin_trap(); // failed without saying why
+  if (r.status == 1 && std::count(r.err.begin(), r.err.end(), '\n') != 1)
+    __builtin_trap(); // a failure is one sentence, without warnings around it
   const std::string given(reinterpret_cast<const char*>(input), size);
   for (const std::string* text : { &r.out, &r.err })
     for (const char* library : { "std::", "basic_string", "terminate" })

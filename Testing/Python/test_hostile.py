@@ -432,6 +432,18 @@ class HostileInputTest(unittest.TestCase):
                 % (mode, dims, spacing, points, scalars))
         return self.write_bytes(name, head.encode() + data)
 
+    def test_reader_messages_are_one_clean_line(self):
+        # Found by fuzz_cli_images: VTK's message quoted a control byte of the
+        # file to the terminal ("Unrecognized keyword: dimen\x06"), after a
+        # warning line, so a failure took two lines.
+        path = self.write_bytes("keyword.vtk", b"# vtk DataFile Version 3.0\nimage\nBINARY\n"
+                                               b"DATASET STRUCTURED_POINTS\nDIMEN\x06\x00\x00\x00S 2 2 2\n")
+        p = subprocess.run([cli(), "betti", path, "--threshold", "1"], capture_output=True, timeout=60)
+        self.assertEqual(p.returncode, 1, p.stderr)
+        self.assertEqual(p.stderr.count(b"\n"), 1, p.stderr)
+        self.assertFalse([c for c in p.stderr.rstrip(b"\n") if c < 0x20], p.stderr)
+        self.assertIn(b"error: ", p.stderr)
+
     def test_legacy_vtk_checked(self):
         p = subprocess.run([cli(), "betti", self.legacy("ok.vtk"), "--threshold", "1"], capture_output=True,
                            text=True, timeout=60)
