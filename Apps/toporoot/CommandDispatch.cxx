@@ -46,13 +46,16 @@ void printUsage(std::ostream& out)
 }
 
 // An error as one line: a reader's message may span several ("Decompression
-// produced incorrect size.\nExpected 6324 and got 6316").
+// produced incorrect size.\nExpected 6324 and got 6316"), and a name read from
+// a file may hold control bytes, shown as '?'.
 std::string oneLine(const char* text)
 {
   std::string s = text ? text : "";
   for (char& c : s)
-    if (c == '\n' || c == '\r')
+    if (c == '\n' || c == '\r' || c == '\t')
       c = ' ';
+    else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+      c = '?';
   while (!s.empty() && s.back() == ' ')
     s.pop_back();
   return s;
