@@ -1,5 +1,6 @@
-# toporoot::Core — every algorithm, in plain C++17 (no VTK, no ITK), so it can be
-# tested alone and linked into the VTK modules, the CLI and the benchmarks.
+# toporoot::Core — every algorithm, in plain C++17 (no VTK, no ITK; zlib for
+# the image checks), so it can be tested alone and linked into the VTK
+# modules, the CLI and the benchmarks.
 add_library(TopoRootCore STATIC
   AnalysisWarnings.cpp
   BettiNumbers.cpp
@@ -18,6 +19,7 @@ add_library(TopoRootCore STATIC
   ExactSolver.cpp
   Histogram.cpp
   HollowStemFill.cpp
+  InflatedSize.cpp
   LabellingProblem.cpp
   LabellingSolver.cpp
   LocalSearch.cpp
@@ -64,6 +66,10 @@ target_compile_features(TopoRootCore PUBLIC cxx_std_17)
 set_target_properties(TopoRootCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 find_package(Threads REQUIRED)
 target_link_libraries(TopoRootCore PUBLIC Threads::Threads)
+# zlib (already in every process through ITK, VTK and libpng): the image
+# checks inflate compressed data to compare it with its header.
+find_package(ZLIB REQUIRED)
+target_link_libraries(TopoRootCore PRIVATE ZLIB::ZLIB)
 
 if(NOT TOPOROOT_CORE_ONLY OR TOPOROOT_FUZZ)
   # Same export set as the VTK modules, which link it (the fuzz build has them too).

@@ -1,7 +1,8 @@
 #include "VolumeFileChecks.h"
 
-#include "FileSeries.h"
 #include "Excerpt.h"
+#include "FileSeries.h"
+#include "InflatedSize.h"
 #include "StrictNumbers.h"
 #include "XmlNesting.h"
 
@@ -115,6 +116,41 @@ std::string sizeMismatch(const std::string& header, const std::string& data, dou
   return s.str();
 }
 
+// zlib's deflate expands by at most 1032:1 (258-byte matches coded in about
+// 2 bits), so a compressed stream of n bytes holds at most 1032 n bytes.
+constexpr double kDeflateExpansion = 1032;
+
+std::string beyondDeflate(const std::string& header, const std::string& data, double stored, double expected,
+  const std::vector<double>& dims, const std::string& type)
+{
+  std::ostringstream s;
+  s << (data == header ? named(header) + " holds " : named(data) + " (named by " + named(header) + ") holds ")
+    << static_cast<long long>(std::max(0.0, stored)) << " compressed bytes, which zlib cannot expand to the "
+    << dimensionsText(dims) << " voxels of " << type << " (" << static_cast<long long>(expected)
+    << " bytes) declared: the file is truncated or its header is wrong";
+  return s.str();
+}
+
+// What an inflated stream holds against what its header declares: "" when
+// they agree (or the stream may hold more, `atLeast`).
+std::string inflatedMismatch(const std::string& header, const std::string& data, double offset, double stored,
+  double expected, bool atLeast, const std::vector<double>& dims, const std::string& type)
+{
+  const InflatedSize z = inflatedSize(data, offset, stored, expected);
+  if (z.bytes >= expected && (atLeast || (z.bytes == expected && z.complete)))
+    return "";
+  std::ostringstream s;
+  s << named(data) << " inflates to " << (z.bytes > expected ? "more than " : "")
+    << static_cast<long long>(std::min(z.bytes, expected)) << " bytes of image data but "
+    << (data == header ? "its header" : named(header)) << " declares " << dimensionsText(dims) << " voxels of "
+    << type << " (" << static_cast<long long>(expected) << " bytes)";
+  if (z.bytes > expected)
+    s << ": the file is larger than declared";
+  else
+    s << ": the file is truncated" << (z.problem.empty() ? "" : " (zlib: " + excerpt(z.problem, 60) + ")");
+  return s.str();
+}
+
 double product(const std::vector<double>& v)
 {
   double p = 1;
@@ -164,7 +200,7 @@ std::string checkMetaImageHeader(const std::string& path)
   std::ifstream in(path, std::ios::binary);
   if (!in)
     return "cannot open " + named(path);
-  int64_t ndims = -1, channels = 1, headerSize = 0;
+  int64_t ndims = -1, channels = 1, headerSize = 0, compressedSize = -1;
   std::vector<double> dims;
   std::string type, dataFile;
   bool compressed = false, binary = true, sawDimSize = false;
@@ -205,6 +241,11 @@ std::string checkMetaImageHeader(const std::string& path)
     }
     else if (key == "compresseddata")
       compressed = lower(value) == "true";
+    else if (key == "compresseddatasize")
+    {
+      if (!parseInteger(value, compressedSize) || compressedSize < 0)
+        return named(path) + " has CompressedDataSize = " + excerpt(value, 40);
+    }
     else if (key == "binarydata")
       binary = lower(value) != "false";
     else if (key == "headersize")
@@ -257,8 +298,8 @@ std::string checkMetaImageHeader(const std::string& path)
   if (const std::string memory = memoryOrEmpty(dims, voxelBytes); !memory.empty())
     return named(path) + ": " + memory;
   const std::string lowered = lower(dataFile);
-  if (compressed || !binary || lowered.rfind("list", 0) == 0 || dataFile.find('%') != std::string::npos)
-    return ""; // compressed, text or a file series: sizes are ITK's to check
+  if (!binary || lowered.rfind("list", 0) == 0 || dataFile.find('%') != std::string::npos)
+    return ""; // text or a file series: sizes are ITK's to check
   const bool local = lowered == "local";
   const std::string data = local ? path : beside(path, dataFile);
   const double size = sizeOf(data);
@@ -267,6 +308,15 @@ std::string checkMetaImageHeader(const std::string& path)
   const double expected = product(dims) * voxelBytes;
   const double offset = local ? dataOffset : (headerSize > 0 ? double(headerSize) : 0.0);
   const double available = size - offset;
+  // Compressed: ITK allocates the declared image before it inflates, and
+  // leaves what the stream does not fill as zeros.
+  if (compressed)
+  {
+    if (expected > kDeflateExpansion * std::max(0.0, available) + 1024)
+      return beyondDeflate(path, data, available, expected, dims, type);
+    const double stored = compressedSize >= 0 ? std::min(double(compressedSize), available) : available;
+    return inflatedMismatch(path, data, offset, stored, expected, false, dims, type);
+  }
   // HeaderSize = -1 reads the data from the file's end: it only has to hold it.
   const bool fromEnd = !local && headerSize == -1;
   if (available < expected || (!fromEnd && available > expected + (local ? 2 : 0)))
@@ -281,10 +331,21 @@ std::string checkNiftiHeader(const std::string& path)
     return "cannot open " + named(path);
   std::array<unsigned char, 348> h{};
   in.read(reinterpret_cast<char*>(h.data()), h.size());
-  if (in.gcount() < 4)
+  std::streamsize got = in.gcount();
+  if (got < 4)
     return named(path) + " is too short to be a NIfTI file";
-  if (h[0] == 0x1f && h[1] == 0x8b)
-    return ""; // gzipped: ITK decompresses and checks it
+  // .nii.gz: the header is the first inflated bytes.
+  const bool gzip = h[0] == 0x1f && h[1] == 0x8b;
+  if (gzip)
+  {
+    const InflatedSize z = inflatedSize(path, 0, -1, 1e300, h.size());
+    if (z.head.size() < 4)
+      return named(path) + " is a gzip file without a NIfTI header inside" +
+        (z.problem.empty() ? std::string() : " (zlib: " + excerpt(z.problem, 60) + ")");
+    h.fill(0);
+    std::copy(z.head.begin(), z.head.end(), h.begin());
+    got = static_cast<std::streamsize>(z.head.size());
+  }
   int32_t sizeofHeader = 0;
   std::memcpy(&sizeofHeader, h.data(), 4);
   const bool swapped = sizeofHeader != 348 && sizeofHeader != 540;
@@ -300,8 +361,8 @@ std::string checkNiftiHeader(const std::string& path)
   }
   if (sizeofHeader == 540)
     return ""; // NIfTI-2: ITK's to check
-  if (in.gcount() < 348)
-    return named(path) + " ends inside its NIfTI header (" + std::to_string(in.gcount()) + " of 348 bytes)";
+  if (got < 348)
+    return named(path) + " ends inside its NIfTI header (" + std::to_string(got) + " of 348 bytes)";
   auto i16 = [&](size_t at) {
     unsigned char b[2] = { h[at], h[at + 1] };
     swap(b, 2);
@@ -347,6 +408,16 @@ std::string checkNiftiHeader(const std::string& path)
     return named(path) + ": " + memory;
   const std::string magic(reinterpret_cast<const char*>(h.data()) + 344, 3);
   std::string data = path;
+  const double expected = product(dims) * (bitpix / 8.0);
+  if (gzip)
+  {
+    if (magic != "n+1")
+      return ""; // a gzipped header of a pair, or Analyze 7.5: ITK's to check
+    const double needed = std::floor(voxOffset) + expected;
+    if (needed > kDeflateExpansion * sizeOf(path) + 1024)
+      return beyondDeflate(path, path, sizeOf(path), needed, dims, std::to_string(bitpix) + "-bit values");
+    return inflatedMismatch(path, path, 0, -1, needed, true, dims, std::to_string(bitpix) + "-bit values");
+  }
   if (magic == "ni1")
   {
     data = fs::path(path).replace_extension(".img").string();
@@ -355,7 +426,6 @@ std::string checkNiftiHeader(const std::string& path)
   }
   else if (magic != "n+1")
     return ""; // Analyze 7.5 and others: ITK's to check
-  const double expected = product(dims) * (bitpix / 8.0);
   const double available = sizeOf(data) - std::floor(voxOffset);
   if (available < expected)
     return sizeMismatch(path, data, available, expected, dims, std::to_string(bitpix) + "-bit values");
@@ -487,15 +557,24 @@ std::string checkNrrdHeader(const std::string& path, NrrdDeclaration& declared)
   declared.encoding = encoding;
   declared.endian = endian;
   const std::string lowered = lower(dataFile);
-  if (encoding != "raw" || lineSkip > 0 || lowered.rfind("list", 0) == 0 || dataFile.find('%') != std::string::npos ||
-    words(dataFile).size() > 1)
-    return "";
+  const bool gzip = encoding == "gz" || encoding == "gzip";
+  if ((encoding != "raw" && !gzip) || lineSkip > 0 || lowered.rfind("list", 0) == 0 ||
+    dataFile.find('%') != std::string::npos || words(dataFile).size() > 1)
+    return ""; // text, bzip2, skipped lines or several data files: ITK's to check
   const std::string data = dataFile.empty() ? path : beside(path, dataFile);
   const double size = sizeOf(data);
   if (size < 0)
     return "the data file " + named(data) + " named by " + named(path) + " cannot be read";
   const double offset = dataFile.empty() ? static_cast<double>(in.tellg()) : 0.0;
   const double expected = product(dims) * elementBytes;
+  if (gzip)
+  {
+    // A byte skip of gzipped data skips inflated bytes.
+    const double needed = expected + (byteSkip > 0 ? double(byteSkip) : 0.0);
+    if (needed > kDeflateExpansion * (size - offset) + 1024)
+      return beyondDeflate(path, data, size - offset, needed, dims, type);
+    return inflatedMismatch(path, data, offset, -1, needed, true, dims, type);
+  }
   const double available = size - offset - (byteSkip > 0 ? double(byteSkip) : 0.0);
   if (available < expected)
     return sizeMismatch(path, data, available, expected, dims, type);
@@ -849,7 +928,7 @@ std::string checkImageFile(const std::string& path)
   std::string ext = lower(fileExtension(path));
   if (ext == ".mha" || ext == ".mhd")
     return checkMetaImageHeader(path);
-  if (ext == ".nii" || ext == ".hdr")
+  if (ext == ".nii" || ext == ".nii.gz" || ext == ".hdr")
     return checkNiftiHeader(path);
   if (ext == ".nrrd" || ext == ".nhdr")
     return checkNrrdHeader(path);

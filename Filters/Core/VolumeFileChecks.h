@@ -23,16 +23,16 @@ std::string checkImageFitsMemory(double nx, double ny, double nz, double bytesPe
 
 /// MetaImage (.mha, .mhd): NDims, DimSize, ElementType, spacing and the
 /// data's size (a separate raw file, or after the header) against what the
-/// header declares, for uncompressed binary data.
+/// header declares, for binary data (compressed data is inflated to count).
 std::string checkMetaImageHeader(const std::string& path);
 
-/// NIfTI-1 (.nii, .hdr/.img pairs; gzipped files are left to ITK): sizes,
-/// data type, finite spacing and orientation, data size.
+/// NIfTI-1 (.nii, .nii.gz, .hdr/.img pairs): sizes, data type, finite
+/// spacing and orientation, data size (a .nii.gz is inflated to count it).
 std::string checkNiftiHeader(const std::string& path);
 
 /// NRRD (.nrrd, .nhdr): the magic, a complete header (ended by a blank line
-/// when the data is attached), dimension, sizes, type, encoding, and the raw
-/// data's size.
+/// when the data is attached), dimension, sizes, type, encoding, and the size
+/// of raw or gzip data (inflated to count).
 std::string checkNrrdHeader(const std::string& path);
 
 /// What a NRRD header declares, as checkNrrdHeader reads it.

@@ -14,7 +14,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   if (size == 0)
     return 0;
   static const char* kExtensions[] = { ".mha", ".mhd", ".nii", ".nrrd", ".nhdr", ".png", ".hdr", ".vti",
-    ".vtp", ".vtk", ".tif", "stack" };
+    ".vtp", ".vtk", ".nii.gz", ".tif", "stack" };
   constexpr unsigned kFormats = sizeof(kExtensions) / sizeof(kExtensions[0]);
   const std::string ext = kExtensions[(data[0] & 0x7f) % kFormats];
   const bool nested = (data[0] & 0x80) != 0;

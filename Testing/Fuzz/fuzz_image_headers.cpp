@@ -12,7 +12,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 {
   if (size == 0)
     return 0;
-  static const char* kExtensions[] = { ".mha", ".mhd", ".nii", ".nrrd", ".nhdr", ".png", ".hdr", ".vti", ".vtp", ".vtk" };
+  static const char* kExtensions[] = { ".mha", ".mhd", ".nii", ".nrrd", ".nhdr", ".png", ".hdr", ".vti", ".vtp", ".vtk",
+    ".nii.gz" };
   const std::string ext = kExtensions[data[0] % (sizeof(kExtensions) / sizeof(kExtensions[0]))];
   // A detached header may name "data.raw" beside it: the next bytes are one.
   fuzzFile("data.raw", data + 1, (size - 1) / 2);

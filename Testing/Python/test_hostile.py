@@ -212,6 +212,59 @@ class HostileInputTest(unittest.TestCase):
         voxels = dims[0] * dims[1] * dims[2]
         return self.write_bytes(name, bytes(header) + bytes(4) + (data if data is not None else bytes(k % 7 for k in range(voxels))))
 
+    def accepted(self, path, dims):
+        p = subprocess.run([cli(), "betti", path, "--threshold", "1", "--format", "csv"], capture_output=True,
+                           text=True, timeout=60)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertIn(dims, p.stdout)
+
+    def test_compressed_data_is_inflated_and_counted(self):
+        # ITK allocates the declared image before it inflates and leaves what
+        # the stream does not fill as zeros: a stream of half the voxels, or
+        # cut in the middle, was read as an image; 17 bytes declaring 1500^3
+        # voxels allocated 3.4 GB.
+        import gzip
+        voxels = bytes((k * 37) % 251 for k in range(16 * 16 * 16))
+        stream = zlib.compress(voxels)
+
+        def mha(name, data, dims="16 16 16"):
+            return self.write_bytes(name, b"ObjectType = Image\nNDims = 3\nDimSize = " + dims.encode() +
+                                    b"\nElementType = MET_UCHAR\nCompressedData = True\nCompressedDataSize = %d\n"
+                                    b"ElementDataFile = LOCAL\n" % len(data) + data)
+        self.accepted(mha("ok.mha", stream), "16x16x16")
+        self.betti_refused(mha("half.mha", zlib.compress(voxels[:2048])), "inflates to 2048 bytes")
+        self.betti_refused(mha("cut.mha", stream[:len(stream) // 2]), "the file is truncated")
+        self.betti_refused(mha("huge.mha", zlib.compress(bytes(1000)), "1500 1500 1500"),
+                           "zlib cannot expand to the 1500x1500x1500 voxels")
+        self.betti_refused(mha("more.mha", zlib.compress(voxels + voxels)), "larger than declared")
+        # What VTK's MetaImage writer compresses is read.
+        import numpy
+        import toporoot
+        from vtkmodules.vtkIOImage import vtkMetaImageWriter
+        writer = vtkMetaImageWriter()
+        writer.SetInputData(toporoot.image_from_array(numpy.arange(6 * 5 * 4, dtype=numpy.uint16).reshape(6, 5, 4)))
+        writer.SetFileName(os.path.join(self.tmp, "vtk.mha"))
+        writer.SetCompression(True)
+        writer.Write()
+        self.accepted(os.path.join(self.tmp, "vtk.mha"), "6x5x4")
+        # NRRD with gzip encoding, attached and detached.
+        header = "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 16 16 16\nencoding: gzip\n"
+        self.accepted(self.write_bytes("ok.nrrd", header.encode() + b"\n" + gzip.compress(voxels)), "16x16x16")
+        self.betti_refused(self.write_bytes("half.nrrd", header.encode() + b"\n" + gzip.compress(voxels[:100])),
+                           "inflates to 100 bytes")
+        self.write_bytes("cut.raw.gz", gzip.compress(voxels)[:300])
+        self.betti_refused(self.write("cut.nhdr", header + "data file: cut.raw.gz\n"), "the file is truncated")
+        # .nii.gz: the header is read from inside the stream, and the data counted.
+        with open(self.nifti("plain.nii"), "rb") as f:
+            nifti = f.read()
+        self.accepted(self.write_bytes("ok.nii.gz", gzip.compress(nifti)), "4x4x4")
+        self.betti_refused(self.write_bytes("short.nii.gz", gzip.compress(nifti[:-20])), "the file is truncated")
+        # gzip members one after the other (cat a.gz b.gz) are one file.
+        self.accepted(self.write_bytes("members.nii.gz", gzip.compress(nifti[:400]) + gzip.compress(nifti[400:])),
+                      "4x4x4")
+        with open(self.nifti("nan.nii", srow_x=(float("nan"), 0.0, 0.0, 0.0)), "rb") as f:
+            self.betti_refused(self.write_bytes("sform.nii.gz", gzip.compress(f.read())), "non-finite orientation")
+
     def test_nifti_checked(self):
         p = subprocess.run([cli(), "betti", self.nifti("ok.nii"), "--threshold", "1"], capture_output=True,
                            text=True, timeout=60)
