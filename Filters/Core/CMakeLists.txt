@@ -47,6 +47,7 @@ add_library(TopoRootCore STATIC
   StrictNumbers.cpp
   SyntheticRootSystem.cpp
   ThresholdPlateau.cpp
+  TiffFileCheck.cpp
   TopologicalSimplification.cpp
   TopoRootPly.cpp
   TopologyGraph.cpp

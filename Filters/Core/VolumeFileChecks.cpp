@@ -4,6 +4,7 @@
 #include "FileSeries.h"
 #include "InflatedSize.h"
 #include "StrictNumbers.h"
+#include "TiffFileCheck.h"
 #include "XmlNesting.h"
 
 #include <algorithm>
@@ -934,6 +935,8 @@ std::string checkImageFile(const std::string& path)
     return checkNrrdHeader(path);
   if (ext == ".png")
     return checkPngFile(path);
+  if (ext == ".tif" || ext == ".tiff")
+    return checkTiffFile(path);
   if (ext == ".vti" || ext == ".vtp")
     return checkVtkXmlFile(path);
   if (ext == ".vtk")

@@ -1,4 +1,4 @@
-// Our own header checks of MetaImage, NIfTI, NRRD, PNG, VTK XML and legacy VTK files
+// Our own header checks of MetaImage, NIfTI, NRRD, PNG, TIFF, VTK XML and legacy VTK files
 // (the first byte picks the format), which stand before the ITK, VTK and libpng
 // readers: they must return a sentence or "", never crash, hang or allocate
 // by a declared size.
@@ -13,7 +13,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   if (size == 0)
     return 0;
   static const char* kExtensions[] = { ".mha", ".mhd", ".nii", ".nrrd", ".nhdr", ".png", ".hdr", ".vti", ".vtp", ".vtk",
-    ".nii.gz" };
+    ".nii.gz", ".tif" };
   const std::string ext = kExtensions[data[0] % (sizeof(kExtensions) / sizeof(kExtensions[0]))];
   // A detached header may name "data.raw" beside it: the next bytes are one.
   fuzzFile("data.raw", data + 1, (size - 1) / 2);

@@ -265,6 +265,55 @@ class HostileInputTest(unittest.TestCase):
         with open(self.nifti("nan.nii", srow_x=(float("nan"), 0.0, 0.0, 0.0)), "rb") as f:
             self.betti_refused(self.write_bytes("sform.nii.gz", gzip.compress(f.read())), "non-finite orientation")
 
+    def tiff(self, name, pages):
+        """A little-endian TIFF, one strip per page; each page is (tags, pixel bytes), tags {tag: value} of
+        SHORT values, with StripOffsets and StripByteCounts added unless given."""
+        out = bytearray(b"II*\0\0\0\0\0")
+        directories = []
+        for tags, pixels in pages:
+            strip = len(out)
+            out += pixels
+            entries = dict(tags)
+            entries.setdefault(273, strip)
+            entries.setdefault(279, len(pixels))
+            directories.append(entries)
+        if len(out) % 2:
+            out += b"\0"
+        at = len(out)
+        struct.pack_into("<I", out, 4, at)
+        for k, entries in enumerate(directories):
+            size = 2 + 12 * len(entries) + 4
+            out += struct.pack("<H", len(entries))
+            for tag in sorted(entries):
+                out += struct.pack("<HHII", tag, 4 if tag in (273, 279) else 3, 1, entries[tag])
+            out += struct.pack("<I", at + size if k + 1 < len(directories) else 0)
+            at += size
+        return self.write_bytes(name, bytes(out))
+
+    def test_tiff_pages_checked(self):
+        # Found by fuzz_cli_images: ITK sizes every page of a multi-page TIFF
+        # by the first, and a second page without BitsPerSample (1 bit by
+        # default) overflowed its scanline buffer.
+        page = {256: 4, 257: 4, 258: 8, 259: 1, 262: 1, 277: 1}
+        pixels = bytes(k % 3 for k in range(16))
+        self.accepted(self.tiff("ok.tif", [(page, pixels), (page, pixels)]), "4x4x2")
+        no_bits = {t: v for t, v in page.items() if t != 258}
+        self.betti_refused(self.tiff("bits.tif", [(page, pixels), (no_bits, pixels)]),
+                           "(page 2) has 1 bits per sample")
+        self.betti_refused(self.tiff("size.tif", [(page, pixels), ({**page, 256: 2}, pixels[:8])]),
+                           "unlike the first page")
+        self.betti_refused(self.tiff("outside.tif", [({**page, 273: 100000}, pixels)]), "outside the file")
+        self.betti_refused(self.tiff("cut.tif", [(page, pixels), (page, pixels[:5])]), "the file is truncated")
+        self.betti_refused(self.tiff("rgb.tif", [({**page, 277: 3, 262: 2}, pixels * 3)]),
+                           "3 samples per pixel")
+        with open(self.tiff("loop.tif", [(page, pixels)]), "r+b") as f:
+            data = bytearray(f.read())
+            first = struct.unpack_from("<I", data, 4)[0]
+            struct.pack_into("<I", data, len(data) - 4, first)  # the last page points back to the first
+            f.seek(0)
+            f.write(data)
+        self.betti_refused(os.path.join(self.tmp, "loop.tif"), "form a loop")
+
     def test_nifti_checked(self):
         p = subprocess.run([cli(), "betti", self.nifti("ok.nii"), "--threshold", "1"], capture_output=True,
                            text=True, timeout=60)
