@@ -2,6 +2,8 @@
 
 #include "CommandLine.h"
 
+#include "StrictNumbers.h"
+
 #include "vtkRootAnalysis.h"
 
 #include <sstream>
@@ -24,7 +26,59 @@ void addAnalysisOptions(CommandLine& cl)
   cl.addOption("noise-voxels", "v", "skeleton: prune end branches shorter than v voxels", "3");
   cl.addOption("min-aspect", "a", "skeleton: prune end branches shorter than a x their own radius", "5");
   addHierarchyOptions(cl);
-  cl.addOption("unit", "name", "unit of the image's spacing, for RSML", "pixel");
+  cl.addOption("voxel-size", "h|x,y,z", "voxel size in world units, replacing the file's (slices carry none)");
+  cl.addOption("unit", "name",
+    "unit of the voxel size, for RSML and summary.json (default: the file's, mm for MetaImage, NRRD and "
+    "NIfTI; pixel for slices without --voxel-size)");
+}
+
+std::array<double, 3> voxelSize(const CommandLine& cl)
+{
+  std::array<double, 3> size = { 0, 0, 0 };
+  if (!cl.has("voxel-size"))
+    return size;
+  std::vector<double> values;
+  std::string word;
+  std::istringstream in(cl.text("voxel-size"));
+  bool ok = true;
+  while (std::getline(in, word, ','))
+  {
+    double v = 0;
+    ok = ok && toporoot::parseFiniteDouble(word, v) && v > 0;
+    values.push_back(v);
+  }
+  if (!ok || (values.size() != 1 && values.size() != 3))
+    throw UsageError("--voxel-size must be one size h or three x,y,z, each a number above 0 (not '" +
+      cl.text("voxel-size") + "').");
+  for (int a = 0; a < 3; ++a)
+    size[a] = values[values.size() == 1 ? 0 : a];
+  if (!cl.has("unit"))
+    throw UsageError("--voxel-size needs --unit, the unit it is in (for example mm or cm).");
+  return size;
+}
+
+std::string spatialUnit(
+  const CommandLine& cl, const std::string& fileUnit, const double spacing[3], std::vector<std::string>& warnings)
+{
+  const bool unitSpacing = spacing[0] == 1 && spacing[1] == 1 && spacing[2] == 1;
+  if (cl.has("unit"))
+  {
+    const std::string unit = cl.text("unit");
+    // Slices say nothing of their size: a unit alone would call voxels centimetres.
+    if (fileUnit.empty() && unitSpacing && !cl.has("voxel-size") && unit != "pixel")
+      throw UsageError("--unit " + unit + " names the unit of the voxel size, but this image has none (1 x 1 x 1): "
+        "give --voxel-size too.");
+    return unit;
+  }
+  if (!fileUnit.empty())
+    return fileUnit;
+  if (unitSpacing)
+    return "pixel";
+  std::ostringstream size;
+  size << spacing[0] << " x " << spacing[1] << " x " << spacing[2];
+  warnings.push_back("the image does not say the unit of its voxel size (" + size.str() +
+    "): the results are in that unit, and roots.rsml calls it 'unknown' (give --unit).");
+  return "unknown";
 }
 
 void addHierarchyOptions(CommandLine& cl)
@@ -79,6 +133,7 @@ HierarchyOptions hierarchyOptions(const CommandLine& cl)
 
 void configureAnalysis(const CommandLine& cl, vtkRootAnalysis* a)
 {
+  voxelSize(cl); // checked with the others, before any work
   const bool hasS = cl.has("S");
   const double s = hasS ? cl.number("S") : 0;
   if (hasS)

@@ -1,6 +1,10 @@
 // The options of the whole analysis, shared by `analyze` and `batch`.
 #pragma once
 
+#include <array>
+#include <string>
+#include <vector>
+
 class vtkRootAnalysis;
 
 namespace toporootcli
@@ -23,8 +27,19 @@ struct HierarchyOptions
 HierarchyOptions hierarchyOptions(const CommandLine& cl);
 
 /// --S, --N, --K, --downsample, --no-fill-hollow, the simplification's,
-/// skeleton's and hierarchy's options, --unit.
+/// skeleton's and hierarchy's options, --voxel-size, --unit.
 void addAnalysisOptions(CommandLine& cl);
+
+/// --voxel-size (h or x,y,z, world units), checked, for
+/// vtkImageStackReader::SetVoxelSize; 0 0 0 when not given. It needs --unit.
+std::array<double, 3> voxelSize(const CommandLine& cl);
+
+/// The unit of the analysed image's coordinates: --unit, else the file's
+/// (`fileUnit`, vtkImageStackReader::GetSpatialUnit), else "pixel" for a
+/// spacing of 1, else "unknown" with a warning. UsageError for a unit given
+/// to an image without a voxel size (slices) and without --voxel-size.
+std::string spatialUnit(
+  const CommandLine& cl, const std::string& fileUnit, const double spacing[3], std::vector<std::string>& warnings);
 
 /// Checks the parsed options (UsageError with one sentence) and sets them on `analysis`.
 void configureAnalysis(const CommandLine& cl, vtkRootAnalysis* analysis);

@@ -98,6 +98,7 @@ int runAnalyze(const Arguments& args)
   std::vector<JsonObject> stepList;
   vtkNew<vtkImageStackReader> reader;
   reader->SetFileName(input.c_str());
+  reader->SetVoxelSize(voxelSize(cl).data());
   runPipeline(reader, progress);
   stepList.push_back(stepJson("read", secondsSince(start), toporoot::peakMemoryMB()));
   vtkImageData* image = reader->GetOutput();
@@ -105,6 +106,9 @@ int runAnalyze(const Arguments& args)
   analysis->SetInputConnection(reader->GetOutputPort());
   SweepReport sweepReport;
   std::vector<std::string> sweepWarnings;
+  double readSpacing[3];
+  image->GetSpacing(readSpacing);
+  const std::string unit = spatialUnit(cl, reader->GetSpatialUnit(), readSpacing, sweepWarnings);
   if (sweep)
   {
     SweepRange range;
@@ -159,7 +163,7 @@ int runAnalyze(const Arguments& args)
   writeData(analysis->GetSkeleton(), path("skeleton.vtp"));
   writeData(hierarchy, path("hierarchy.vtp"));
   writeTraitTables(analysis->GetLevelTraits(), analysis->GetRootTraits(), analysis->GetSystemTraits(), dir);
-  writeRsml(hierarchy, path("roots.rsml"), cl.text("unit"));
+  writeRsml(hierarchy, path("roots.rsml"), unit);
   if (sweep)
     writeSweep(sweepReport, dir);
   stepList.push_back(stepJson("write", secondsSince(writing), toporoot::peakMemoryMB()));
@@ -173,6 +177,7 @@ int runAnalyze(const Arguments& args)
   in.text("path", input)
     .numbers("dimensions", { double(dims[0]), double(dims[1]), double(dims[2]) })
     .numbers("spacing", { spacing[0], spacing[1], spacing[2] })
+    .text("unit", unit)
     .text("type", scalars ? scalars->GetDataTypeAsString() : "none");
   JsonObject parameters = JsonObject::fromFieldData(hierarchy->GetFieldData());
   std::vector<std::string> warnings = sweepWarnings;

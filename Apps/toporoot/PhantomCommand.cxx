@@ -5,11 +5,13 @@
 #include "ResultTable.h"
 #include "StrictNumbers.h"
 
+#include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
 #include "vtkRootPhantomSource.h"
 #include "vtkRootTraits.h"
+#include "vtkStringArray.h"
 #include "vtkTable.h"
 
 #include <cmath>
@@ -125,6 +127,11 @@ int runPhantom(const Arguments& args)
   traits->SetInputConnection(phantom->GetOutputPort(1));
   runPipeline(phantom, cl.progress());
   runPipeline(traits, false);
+  // The unit travels with the image: `analyze` reads it back for its RSML.
+  vtkNew<vtkStringArray> unit;
+  unit->SetName("SpatialUnit");
+  unit->InsertNextValue(cl.text("unit"));
+  phantom->GetOutput()->GetFieldData()->AddArray(unit);
   writeData(phantom->GetOutput(), image);
   vtkPolyData* truth = phantom->GetTruth();
   writeData(truth, truthPath("hierarchy.vtp"));

@@ -1,5 +1,6 @@
 #include "vtkImageStackReader.h"
 
+#include "Excerpt.h"
 #include "FileSeries.h"
 #include "VolumeFileChecks.h"
 #include "vtkTopoRootArrayRange.h"
@@ -7,13 +8,16 @@
 #include "vtkDataArray.h"
 #include "vtkDataArraySelection.h"
 #include "vtkDataObject.h"
+#include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkNew.h"
 #include "vtkNrrdReader.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
 #include "vtkStructuredPoints.h"
 #include "vtkStructuredPointsReader.h"
 #include "vtkXMLImageDataReader.h"
@@ -28,6 +32,7 @@
 
 #include <algorithm>
 #include <climits>
+#include <cmath>
 #include <filesystem>
 #include <mutex>
 #include <sstream>
@@ -235,6 +240,9 @@ void vtkImageStackReader::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << this->FileName << "\n";
   os << indent << "SliceSpacing: " << this->SliceSpacing << "\n";
+  os << indent << "VoxelSize: " << this->VoxelSize[0] << " " << this->VoxelSize[1] << " " << this->VoxelSize[2]
+     << "\n";
+  os << indent << "SpatialUnit: " << this->SpatialUnit << "\n";
   os << indent << "PointArrayName: " << this->PointArrayName << "\n";
   os << indent << "NumberOfFiles: " << this->Files.size() << "\n";
 }
@@ -442,6 +450,26 @@ int vtkImageStackReader::RequestInformation(
       h.Origin[2] = 0.0;
     }
   }
+  this->SpatialUnit.clear();
+  if (readByVTK)
+  {
+    auto* unit = vtkStringArray::SafeDownCast(this->VTKImage->GetFieldData()->GetAbstractArray("SpatialUnit"));
+    if (unit && unit->GetNumberOfValues() == 1)
+      this->SpatialUnit = toporoot::excerpt(unit->GetValue(0), 32);
+  }
+  else if (!this->IsStack && !contains(kSliceExtensions, ext))
+    this->SpatialUnit = "mm"; // ITK's unit (NIfTI's own units are converted to it)
+  const double* v = this->VoxelSize;
+  if (v[0] != 0 || v[1] != 0 || v[2] != 0)
+  {
+    if (!(v[0] > 0 && v[1] > 0 && v[2] > 0) || !std::isfinite(v[0] + v[1] + v[2]))
+    {
+      vtkErrorMacro(<< "VoxelSize is " << v[0] << " " << v[1] << " " << v[2]
+                    << "; each of the three must be a finite number above 0 (or all 0 for the file's spacing).");
+      return 0;
+    }
+    std::copy(v, v + 3, h.Spacing);
+  }
   if (!readByVTK)
   {
     const std::string memory =
@@ -535,6 +563,8 @@ int vtkImageStackReader::RequestData(
   if (this->VTKImage)
   {
     output->ShallowCopy(this->VTKImage);
+    output->SetSpacing(this->Info.Spacing);
+    this->AddSpatialUnit(output);
     return 1;
   }
   if (this->Files.empty())
@@ -549,5 +579,16 @@ int vtkImageStackReader::RequestData(
     vtkErrorMacro(<< error);
     return 0;
   }
+  this->AddSpatialUnit(output);
   return 1;
+}
+
+void vtkImageStackReader::AddSpatialUnit(vtkImageData* output) const
+{
+  if (this->SpatialUnit.empty())
+    return;
+  vtkNew<vtkStringArray> unit;
+  unit->SetName("SpatialUnit");
+  unit->InsertNextValue(this->SpatialUnit);
+  output->GetFieldData()->AddArray(unit);
 }

@@ -16,6 +16,13 @@
  * point-data array "Intensity". Spacing and origin come from the file; for a
  * slice stack the spacing along z is SliceSpacing (default 1), and rows are
  * flipped so that y grows upwards, as with ParaView's own PNG and TIFF readers.
+ * VoxelSize, when set, replaces the spacing of any input.
+ *
+ * SpatialUnit names the unit of the spacing where the file carries it:
+ * "mm" for MetaImage, NRRD and NIfTI (ITK reads them in millimetres and
+ * converts NIfTI's own units), a .vti's "SpatialUnit" field (TopoRoot's
+ * phantoms write one); "" for slices, TIFF and other VTK files, which say
+ * nothing. A non-empty unit is also put in the output's field data.
  *
  * A missing directory, an empty stack, slices of mixed sizes or pixel types,
  * colour images and unreadable files are reported with vtkErrorMacro.
@@ -50,6 +57,17 @@ public:
   ///@}
 
   ///@{
+  /// Voxel size (x, y, z, world units) replacing the file's spacing; 0 0 0
+  /// (default) keeps the file's.
+  vtkSetVector3Macro(VoxelSize, double);
+  vtkGetVector3Macro(VoxelSize, double);
+  ///@}
+
+  /// The unit of the spacing where the file states it (see above), else ""
+  /// (after an update).
+  const char* GetSpatialUnit() const { return this->SpatialUnit.c_str(); }
+
+  ///@{
   /// When set and a VTK XML image (.vti) holds a point array of this name,
   /// only that array is read (as the active scalars); the file's other
   /// arrays are skipped, e.g. a segmentation's Edit array when only its
@@ -76,7 +94,9 @@ protected:
 
   std::string FileName;
   double SliceSpacing = 1.0;
+  double VoxelSize[3] = { 0, 0, 0 };
   std::string PointArrayName;
+  std::string SpatialUnit;
 
 private:
   vtkImageStackReader(const vtkImageStackReader&) = delete;
@@ -93,6 +113,7 @@ private:
   bool ResolveFiles(std::string& error);
   bool ReadStack(vtkImageData* output, std::string& error);
   bool ReadVTKFile(std::string& error);
+  void AddSpatialUnit(vtkImageData* output) const;
 
   std::vector<std::string> Files;
   bool IsStack = false;  // one slice per file

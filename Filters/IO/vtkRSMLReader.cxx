@@ -277,6 +277,29 @@ int vtkRSMLReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInfor
     vtkErrorMacro("'" << this->FileName << "': " << r.error << ".");
     return 0;
   }
+  // RSML geometry and diameters are in pixels, <resolution> pixels per
+  // <unit> (SmartRoot: inch and 300 for 300 dpi): the output is in the unit.
+  vtkXMLDataElement* metadata = child(top, "metadata");
+  double pixelsPerUnit = 1;
+  if (vtkXMLDataElement* resolution = metadata ? child(metadata, "resolution") : nullptr)
+    if (!text(resolution).empty() &&
+      (!toporoot::parseFiniteDouble(text(resolution), pixelsPerUnit) || !(pixelsPerUnit > 0)))
+    {
+      vtkErrorMacro("'" << this->FileName << "' has resolution \"" << toporoot::excerpt(text(resolution))
+                        << "\"; RSML's resolution is pixels per unit, a number above 0.");
+      return 0;
+    }
+  if (pixelsPerUnit != 1)
+  {
+    for (vtkIdType p = 0; p < points->GetNumberOfPoints(); ++p)
+    {
+      double x[3];
+      points->GetPoint(p, x);
+      points->SetPoint(p, x[0] / pixelsPerUnit, x[1] / pixelsPerUnit, x[2] / pixelsPerUnit);
+    }
+    for (vtkIdType p = 0; p < radius->GetNumberOfTuples(); ++p)
+      radius->SetValue(p, static_cast<float>(radius->GetValue(p) / pixelsPerUnit));
+  }
   if (lines->GetNumberOfCells() == 0)
   {
     vtkErrorMacro("'" << this->FileName << "' holds no root with a polyline of two points or more.");
@@ -293,7 +316,6 @@ int vtkRSMLReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInfor
   output->GetCellData()->AddArray(region);
   output->GetCellData()->SetActiveScalars("Level");
   vtkFieldData* fd = output->GetFieldData();
-  vtkXMLDataElement* metadata = child(top, "metadata");
   for (const char* name : { "unit", "resolution", "software" })
   {
     vtkNew<vtkStringArray> a;

@@ -9,8 +9,11 @@
  * the plant's own), StemRegion (0), and point data Radius (half the
  * "diameter" function, 0 without one), Level and RootId. Level is the
  * root's "level" property when present (as vtkRSMLWriter writes it), else
- * its nesting depth (1 for a plant's roots). Field data: Unit, Resolution,
- * Software (from the metadata when present), Plants, Roots. Output is the
+ * its nesting depth (1 for a plant's roots). Coordinates and radii are in
+ * the file's <unit>: RSML stores pixels, and <resolution> is pixels per unit
+ * (SmartRoot writes inch and 300 for a 300 dpi scan), so each is divided by
+ * the resolution (1 when absent). Field data: Unit, Resolution, Software
+ * (from the metadata when present), Plants, Roots. Output is the
  * same hierarchy polydata as vtkRootHierarchy's, so vtkRootTraits applies.
  * A file that is not XML, or has no <rsml> root with roots, is an error.
  */

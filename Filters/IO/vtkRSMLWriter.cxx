@@ -7,9 +7,10 @@
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
-#include <algorithm>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -103,6 +104,13 @@ void vtkRSMLWriter::WriteData()
       top.push_back(k);
   }
 
+  if (!(this->Resolution > 0) || !std::isfinite(this->Resolution))
+  {
+    vtkErrorMacro("Resolution is " << this->Resolution << "; it is pixels per unit, a finite number above 0.");
+    return;
+  }
+  // RSML geometry is in pixels: world coordinates times pixels per unit.
+  const double scale = this->Resolution;
   std::ostringstream xml;
   // Fixed notation: xs:decimal has no exponents.
   xml.setf(std::ios::fixed);
@@ -135,12 +143,13 @@ void vtkRSMLWriter::WriteData()
     for (int32_t q : r.points)
     {
       const auto& p = skeleton.points[q];
-      xml << pad << "      <point x=\"" << p[0] << "\" y=\"" << p[1] << "\" z=\"" << p[2] << "\"/>\n";
+      xml << pad << "      <point x=\"" << scale * p[0] << "\" y=\"" << scale * p[1] << "\" z=\"" << scale * p[2]
+          << "\"/>\n";
     }
     xml << pad << "    </polyline>\n" << pad << "  </geometry>\n"
         << pad << "  <functions>\n" << pad << "    <function name=\"diameter\" domain=\"polyline\">\n";
     for (int32_t q : r.points)
-      xml << pad << "      <sample value=\"" << 2 * skeleton.radius[q] << "\"/>\n";
+      xml << pad << "      <sample value=\"" << scale * 2 * skeleton.radius[q] << "\"/>\n";
     xml << pad << "    </function>\n" << pad << "  </functions>\n";
     for (size_t c : children[r.id])
       writeRoot(c, depth + 1);

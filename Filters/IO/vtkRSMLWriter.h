@@ -4,13 +4,19 @@
  *
  * The input is a hierarchy (vtkRootHierarchy, vtkRSMLReader). One <plant>;
  * every root becomes a <root> nested in its parent's (stems, or the primary
- * root in taproot mode, in the plant), with its polyline from base to tip in
- * world units (Unit, default "pixel", and Resolution in the metadata), a
+ * root in taproot mode, in the plant), with its polyline from base to tip, a
  * "diameter" function (twice the Radius at every point) and a "level"
  * property (0 stem, 1 nodal, ...; declared in the metadata). The stem
  * region off the stem path is not a root and is left out. The file is
  * written to a temporary name and renamed, so a failed write leaves no
  * half-written file.
+ *
+ * Units, as RSML has them: geometry and diameters are in pixels, <unit> names
+ * the physical unit and <resolution> is pixels per unit (SmartRoot writes
+ * inch and 300 for a 300 dpi scan). The input is in world units (Unit), so
+ * each coordinate is written times Resolution; at the default 1 a pixel is
+ * one Unit, which every reader scales right whichever way it reads the
+ * resolution.
  */
 #ifndef vtkRSMLWriter_h
 #define vtkRSMLWriter_h
@@ -31,13 +37,13 @@ public:
   vtkGetCharFromStdStringMacro(FileName);
 
   ///@{
-  /// The unit of the coordinates (RSML metadata). Default "pixel".
+  /// The physical unit of the input's coordinates (RSML <unit>). Default "pixel".
   vtkSetStdStringFromCharMacro(Unit);
   vtkGetCharFromStdStringMacro(Unit);
   ///@}
 
   ///@{
-  /// RSML resolution (units per pixel of the image). Default 1.
+  /// RSML <resolution>: pixels per Unit; coordinates are written times it. Default 1.
   vtkSetMacro(Resolution, double);
   vtkGetMacro(Resolution, double);
   ///@}
