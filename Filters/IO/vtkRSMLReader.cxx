@@ -261,6 +261,7 @@ int vtkRSMLReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInfor
   region->SetName("StemRegion");
   Reading r{ points, lines, radius, pointLevel, pointRoot, level, rootId, parent, region };
   int plants = 0;
+  std::vector<double> growth; // a plant's "growth-direction" property (vtkRSMLWriter writes it)
   if (vtkXMLDataElement* scene = child(top, "scene"))
     for (int i = 0; i < scene->GetNumberOfNestedElements() && r.error.empty(); ++i)
     {
@@ -268,6 +269,26 @@ int vtkRSMLReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInfor
       if (localName(plant) != "plant")
         continue;
       ++plants;
+      vtkXMLDataElement* properties = child(plant, "properties");
+      if (vtkXMLDataElement* g = properties ? child(properties, "growth-direction") : nullptr)
+      {
+        double v[3];
+        bool ok = true;
+        for (int a = 0; a < 3; ++a)
+        {
+          const char name[2] = { "xyz"[a], 0 };
+          const char* value = g->GetAttribute(name);
+          ok = ok && value && toporoot::parseFiniteDouble(value, v[a]);
+        }
+        if (!ok || (v[0] == 0 && v[1] == 0 && v[2] == 0))
+        {
+          vtkErrorMacro("'" << this->FileName << "' has a growth-direction that is not three finite numbers x, y, z "
+                            "(not all 0).");
+          return 0;
+        }
+        if (plants == 1)
+          growth.assign(v, v + 3);
+      }
       for (int k = 0; k < plant->GetNumberOfNestedElements() && r.error.empty(); ++k)
         if (localName(plant->GetNestedElement(k)) == "root")
           readRoot(plant->GetNestedElement(k), -1, 1, r);
@@ -316,6 +337,14 @@ int vtkRSMLReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInfor
   output->GetCellData()->AddArray(region);
   output->GetCellData()->SetActiveScalars("Level");
   vtkFieldData* fd = output->GetFieldData();
+  if (!growth.empty() && plants == 1)
+  {
+    vtkNew<vtkDoubleArray> g;
+    g->SetName("GrowthDirection");
+    g->SetNumberOfComponents(3);
+    g->InsertNextTuple(growth.data());
+    fd->AddArray(g);
+  }
   for (const char* name : { "unit", "resolution", "software" })
   {
     vtkNew<vtkStringArray> a;

@@ -13,7 +13,9 @@
  * the file's <unit>: RSML stores pixels, and <resolution> is pixels per unit
  * (SmartRoot writes inch and 300 for a 300 dpi scan), so each is divided by
  * the resolution (1 when absent). Field data: Unit, Resolution, Software
- * (from the metadata when present), Plants, Roots. Output is the
+ * (from the metadata when present), Plants, Roots, and GrowthDirection from
+ * the plant's "growth-direction" property (vtkRSMLWriter writes it), so that
+ * the traits of a file read back are those it was written with. Output is the
  * same hierarchy polydata as vtkRootHierarchy's, so vtkRootTraits applies.
  * A file that is not XML, or has no <rsml> root with roots, is an error.
  */

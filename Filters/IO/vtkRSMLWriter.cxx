@@ -131,7 +131,12 @@ void vtkRSMLWriter::WriteData()
       << "      <property-definition><label>level</label><type>integer</type></property-definition>\n"
       << "      <property-definition><label>diameter</label><type>float</type><unit>" << escape(this->Unit)
       << "</unit></property-definition>\n"
-      << "    </property-definitions>\n  </metadata>\n  <scene>\n    <plant id=\"1\" label=\"root system\">\n";
+      << "      <property-definition><label>growth-direction</label><type>vector</type></property-definition>\n"
+      << "    </property-definitions>\n  </metadata>\n  <scene>\n    <plant id=\"1\" label=\"root system\">\n"
+      // The direction the angles are measured against, so that reading the
+      // file back gives the same traits.
+      << "      <properties><growth-direction x=\"" << h.growth[0] << "\" y=\"" << h.growth[1] << "\" z=\""
+      << h.growth[2] << "\"/></properties>\n";
   std::function<void(size_t, int)> writeRoot = [&](size_t k, int depth) {
     const toporoot::HierarchyRoot& r = h.roots[k];
     // Indentation stops growing at 16 levels: deep nesting must not make

@@ -6,7 +6,9 @@
  * every root becomes a <root> nested in its parent's (stems, or the primary
  * root in taproot mode, in the plant), with its polyline from base to tip, a
  * "diameter" function (twice the Radius at every point) and a "level"
- * property (0 stem, 1 nodal, ...; declared in the metadata). The stem
+ * property (0 stem, 1 nodal, ...; declared in the metadata), and the plant
+ * has a "growth-direction" property (the hierarchy's GrowthDirection, which
+ * the angles are measured against). The stem
  * region off the stem path is not a root and is left out. The file is
  * written to a temporary name and renamed, so a failed write leaves no
  * half-written file.

@@ -132,6 +132,35 @@ class UnitsTest(unittest.TestCase):
         # The truth's RSML is in cm too.
         self.assertEqual(rsml_roots(os.path.join(phantom, "truth", "roots.rsml"))[0], "cm")
 
+    def test_rsml_keeps_the_growth_direction(self):
+        # Read back, our RSML gave other angles (a stem's emergence 20.8 -> 44.2
+        # degrees): the direction they are measured against was not saved.
+        phantom = os.path.join(self.tmp, "p")
+        code, _, err = run("phantom", "--out", phantom, "--nodal", "4", "--whorls", "1", "--max-level", "2",
+                           "--nodal-length", "3,4", "--voxel-size", "0.1", "--no-progress")
+        self.assertEqual(code, 0, err)
+        out = os.path.join(self.tmp, "a")
+        code, _, err = run("analyze", os.path.join(phantom, "image.vti"), "--out", out, "--S", "-0.025", "--N", "-0.1",
+                           "--K", "0", "--min-aspect", "4", "--growth", "0.3,0.1,-1", "--no-progress")
+        self.assertEqual(code, 0, err)
+        tree = ElementTree.parse(os.path.join(out, "roots.rsml"))
+        g = next(e for e in tree.iter() if e.tag == "growth-direction")
+        direction = [float(g.get(a)) for a in "xyz"]
+        norm = math.sqrt(0.3 ** 2 + 0.1 ** 2 + 1)
+        for got, want in zip(direction, (0.3 / norm, 0.1 / norm, -1 / norm)):
+            self.assertAlmostEqual(got, want, places=5)
+        back = os.path.join(self.tmp, "back")
+        os.makedirs(back)
+        code, _, err = run("hierarchy", os.path.join(out, "roots.rsml"), "--out", os.path.join(back, "t.vtp"),
+                           "--roots", os.path.join(back, "roots.csv"), "--no-progress")
+        self.assertEqual(code, 0, err)
+        stems = []
+        for folder in (out, back):
+            with open(os.path.join(folder, "roots.csv"), newline="") as f:
+                stems.append(next(r for r in csv.DictReader(f) if r["level"] == "0"))
+        for column in ("length", "emergence_angle", "tip_angle"):
+            self.assertAlmostEqual(float(stems[0][column]), float(stems[1][column]), places=4, msg=column)
+
     def test_voxel_size_and_unit_of_slices(self):
         crown = require_data("ct-maize-root-crown")
         # A unit for slices that carry no voxel size would call voxels centimetres.
