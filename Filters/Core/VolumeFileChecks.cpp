@@ -465,6 +465,10 @@ std::string checkNrrdHeader(const std::string& path, NrrdDeclaration& declared)
       ended = !last;
       break;
     }
+    // A NRRD header is text: VTK's reader hung on a NUL inside "spacings".
+    for (char c : line)
+      if ((static_cast<unsigned char>(c) < 0x20 && c != '\t') || c == 0x7f)
+        return named(path) + " has a control character in its NRRD header ('" + excerpt(line, 60) + "')";
     if (line[0] == '#')
     {
       if (last)
@@ -497,6 +501,17 @@ std::string checkNrrdHeader(const std::string& path, NrrdDeclaration& declared)
       dataFile = value;
     else if (key == "endian")
       endian = true;
+    else if (key == "spacings" || key == "thicknesses" || key == "axis mins" || key == "axismins" ||
+      key == "axis maxs" || key == "axismaxs")
+    {
+      // One number per axis; "nan" marks a non-spatial axis.
+      for (const std::string& w : words(value))
+      {
+        double v = 0;
+        if (lower(w) != "nan" && !parseFiniteDouble(w, v))
+          return named(path) + " has " + key + " '" + excerpt(value, 60) + "', which is not a list of numbers";
+      }
+    }
     else if (key == "byte skip" || key == "byteskip")
     {
       if (!parseInteger(value, byteSkip) || byteSkip < -1)
@@ -512,8 +527,7 @@ std::string checkNrrdHeader(const std::string& path, NrrdDeclaration& declared)
       // The NRRD format's fields; VTK's reader misreads a file around any
       // other (a damaged "spacings" gave an image of 8 components).
       static const std::vector<std::string> kFields = { "content", "min", "max", "oldmin", "old min",
-        "oldmax", "old max", "spacings", "thicknesses", "axis mins", "axismins", "axis maxs", "axismaxs",
-        "centers", "centerings", "labels", "units", "kinds", "space", "space dimension", "space directions",
+        "oldmax", "old max", "centers", "centerings", "labels", "units", "kinds", "space", "space dimension", "space directions",
         "space origin", "space units", "measurement frame", "sample units", "sampleunits", "number", "block size",
         "blocksize" };
       if (std::find(kFields.begin(), kFields.end(), key) == kFields.end())

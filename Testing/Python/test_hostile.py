@@ -333,6 +333,13 @@ class HostileInputTest(unittest.TestCase):
                                                    "encoding: raw"), "ends inside its NRRD header")
         self.betti_refused(self.write_bytes("short.nrrd", b"NRRD0004\ntype: uchar\ndimension: 3\nsizes: 4 4 4\n"
                                                          b"encoding: raw\n\n" + bytes(10)), "truncated")
+        # Found by fuzz_cli_images: a NUL in "spacings" hung VTK's NRRD reader (ITK refuses it).
+        self.betti_refused(self.write_bytes("nul.nrrd", b"NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 2 2\n"
+                                                       b"spacings: 1 1 \0\nencoding: raw\n\n" + bytes(8)),
+                           "control character")
+        self.betti_refused(self.write_bytes("word.nrrd", b"NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 2 2\n"
+                                                        b"spacings: 1 1 x\nencoding: raw\n\n" + bytes(8)),
+                           "not a list of numbers")
         self.betti_refused(self.write("sizes.nrrd", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 4 -4 4\n"
                                                     "encoding: raw\n\n"), "whole numbers of at least 1")
         path = self.write_bytes("ok.nrrd", b"NRRD0004\ntype: uchar\ndimension: 3\nsizes: 4 4 4\n"
