@@ -5,6 +5,8 @@
 #include "SkeletonStretch.h"
 #include "SkeletonBranches.h"
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -134,24 +136,18 @@ Point3 axisOf(const RootSkeleton& s, const std::vector<int32_t>& path)
   for (const Point3& x : thick)
     for (int k = 0; k < 3; ++k)
       mean[k] += x[k] / static_cast<double>(thick.size());
-  double c[3][3] = {};
+  Eigen::Matrix3d c = Eigen::Matrix3d::Zero();
   for (const Point3& x : thick)
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j)
-        c[i][j] += (x[i] - mean[i]) * (x[j] - mean[j]);
-  // Power iteration from the chord: the covariance's leading eigenvector.
-  Point3 v = unit(chord);
-  for (int iteration = 0; iteration < 100; ++iteration)
   {
-    Point3 w{ 0, 0, 0 };
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j)
-        w[i] += c[i][j] * v[j];
-    const double norm = std::sqrt(dot(w, w));
-    if (!(norm > 0))
-      return unit(chord);
-    v = { w[0] / norm, w[1] / norm, w[2] / norm };
+    const Eigen::Vector3d d(x[0] - mean[0], x[1] - mean[1], x[2] - mean[2]);
+    c += d * d.transpose();
   }
+  // The covariance's leading eigenvector (eigenvalues come in increasing order).
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(c);
+  if (solver.info() != Eigen::Success || !(solver.eigenvalues()[2] > 0))
+    return unit(chord);
+  const Eigen::Vector3d axis = solver.eigenvectors().col(2);
+  const Point3 v{ axis[0], axis[1], axis[2] };
   return dot(v, chord) < 0 ? Point3{ -v[0], -v[1], -v[2] } : v;
 }
 
