@@ -392,6 +392,18 @@ std::string checkNiftiHeader(const std::string& path)
   const int16_t bitpix = i16(72);
   if (bitpix <= 0 || bitpix % 8 != 0 || bitpix > 256)
     return named(path) + " declares " + std::to_string(bitpix) + " bits per voxel";
+  // The data type codes of NIfTI-1 with their sizes; the NIfTI library
+  // prints its own error to the terminal on any other.
+  static const std::array<std::pair<int16_t, int16_t>, 16> kDataTypes = { { { 2, 8 }, { 4, 16 }, { 8, 32 },
+    { 16, 32 }, { 32, 64 }, { 64, 64 }, { 128, 24 }, { 256, 8 }, { 512, 16 }, { 768, 32 }, { 1024, 64 },
+    { 1280, 64 }, { 1536, 128 }, { 1792, 128 }, { 2048, 256 }, { 2304, 32 } } };
+  const int16_t datatype = i16(70);
+  bool knownType = false;
+  for (const auto& [code, bits] : kDataTypes)
+    knownType = knownType || (code == datatype && bits == bitpix);
+  if (!knownType)
+    return named(path) + " declares data type " + std::to_string(datatype) + " with " + std::to_string(bitpix) +
+      " bits per voxel, which is no NIfTI-1 type";
   for (int k = 1; k <= ndim; ++k)
     if (!std::isfinite(f32(76 + 4 * k)))
       return named(path) + " has a non-finite voxel spacing (pixdim[" + std::to_string(k) + "])";

@@ -3,19 +3,25 @@
 // user must never see: an exit status other than 0, 1 or 2, a failure
 // without an error sentence or with more than that one line, a C++ library's own text (std::bad_alloc,
 // basic_string::substr; unless the input holds it, as messages quote the
-// input) or raw control bytes of the input.
+// input), raw control bytes of the input, or anything a C library prints
+// to the terminal itself.
 #pragma once
 
 #include "Commands.h"
 #include "Pipeline.h"
 
+#include "FuzzFile.h"
+
 #include <algorithm>
+#include <cstdio>
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <fcntl.h>
+#include <unistd.h>
 
 struct FuzzCommandResult
 {
@@ -33,12 +39,25 @@ inline FuzzCommandResult fuzzCommandLine(const toporootcli::Arguments& words, co
   std::ostringstream out, err;
   std::streambuf* oldOut = std::cout.rdbuf(out.rdbuf());
   std::streambuf* oldErr = std::cerr.rdbuf(err.rdbuf());
+  // What C libraries print straight to the terminal (fprintf to stderr: the
+  // NIfTI library, MetaIO) goes to a file, which must stay empty.
+  static const std::string printed = fuzzFolder() + "/printed.txt";
+  std::fflush(stderr);
+  const int savedStderr = ::dup(2);
+  const int sink = ::open(printed.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+  ::dup2(sink, 2);
   FuzzCommandResult r;
   r.status = toporootcli::runCommandLine(words);
+  std::fflush(stderr);
+  ::dup2(savedStderr, 2);
+  ::close(savedStderr);
+  ::close(sink);
   std::cout.rdbuf(oldOut);
   std::cerr.rdbuf(oldErr);
   r.out = out.str();
   r.err = err.str();
+  if (std::filesystem::file_size(printed) != 0)
+    __builtin_trap(); // a library wrote to the terminal beside our one sentence
   if (r.status < 0 || r.status > 2)
     __builtin_trap();
   if (r.status != 0 && r.err.find(": error: ") == std::string::npos)

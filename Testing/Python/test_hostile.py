@@ -314,6 +314,15 @@ class HostileInputTest(unittest.TestCase):
             f.write(data)
         self.betti_refused(os.path.join(self.tmp, "loop.tif"), "form a loop")
 
+    def test_content_must_match_the_name(self):
+        # Found by fuzz_cli_images: ITK picks its reader by content and our
+        # checks go by the name, so a PNG named .vtp reached libpng unchecked
+        # (and aborted the process on a bad chunk).
+        with open(self.write_bytes("p.png", self.png()), "rb") as f:
+            png = f.read()
+        self.betti_refused(self.write_bytes("p.vtp", png[:40]), "holds a PNG image but is not named .png")
+        self.betti_refused(self.write_bytes("p.dat", png), "holds a PNG image but is not named .png")
+
     def test_nifti_checked(self):
         p = subprocess.run([cli(), "betti", self.nifti("ok.nii"), "--threshold", "1"], capture_output=True,
                            text=True, timeout=60)
@@ -324,6 +333,11 @@ class HostileInputTest(unittest.TestCase):
         self.betti_refused(self.nifti("pixdim.nii", pixdim=float("inf")), "non-finite voxel spacing")
         # Truncated data was accepted.
         self.betti_refused(self.nifti("short.nii", data=bytes(10)), "truncated")
+        # An unknown data type made the NIfTI library print its own error to the terminal.
+        with open(self.nifti("type.nii"), "rb") as f:
+            data = bytearray(f.read())
+        struct.pack_into("<h", data, 70, 3)
+        self.betti_refused(self.write_bytes("type3.nii", bytes(data)), "which is no NIfTI-1 type")
 
     def test_nrrd_checked(self):
         # 9 bytes segfaulted VTK's NRRD reader, tried after ITK refused the file.
