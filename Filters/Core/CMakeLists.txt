@@ -1,5 +1,5 @@
 # toporoot::Core — every algorithm, in plain C++17 (no VTK, no ITK; Eigen for
-# linear algebra, zlib for the image checks), so it can be tested alone and linked into the VTK
+# linear algebra, Qhull for hulls, zlib for the image checks), so it can be tested alone and linked into the VTK
 # modules, the CLI and the benchmarks.
 add_library(TopoRootCore STATIC
   AnalysisWarnings.cpp
@@ -71,6 +71,9 @@ target_link_libraries(TopoRootCore PUBLIC Threads::Threads)
 # checks inflate compressed data to compare it with its header.
 find_package(ZLIB REQUIRED)
 target_link_libraries(TopoRootCore PRIVATE ZLIB::ZLIB)
+# Qhull (reentrant C library): the convex hull's volume.
+find_package(Qhull REQUIRED)
+target_link_libraries(TopoRootCore PRIVATE Qhull::qhull_r)
 # Eigen (header only, in .cpp files only): Core's linear algebra.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 target_link_libraries(TopoRootCore PRIVATE $<BUILD_INTERFACE:Eigen3::Eigen>)

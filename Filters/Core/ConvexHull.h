@@ -9,8 +9,8 @@
 namespace toporoot
 {
 
-/// Volume of the convex hull of `points` (incremental hull; 0 when they are
-/// coplanar or fewer than four).
+/// Volume of the convex hull of `points` (Qhull; 0 when they are coplanar or
+/// fewer than four).
 double convexHullVolume(const std::vector<Point3>& points);
 
 /// The largest distance between two of the 2D points (exact, via their hull).
