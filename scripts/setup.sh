@@ -11,7 +11,7 @@ cd "$(dirname "$0")/.."
 # ninja to keep rebuilds (and CI) fast; matplotlib for the accuracy plot;
 # scikit-image, the peer of the skeleton benchmark (and slice reading in the
 # Betti peer); clang with its sanitizer and libFuzzer runtime for the fuzz
-# targets (Testing/Fuzz); Qhull for convex hulls.
+# targets (Testing/Fuzz); Qhull for convex hulls; nlohmann-json for JSON.
 packages=(
   cmake g++ make ninja-build ccache
   paraview paraview-dev python3-paraview
@@ -25,7 +25,7 @@ packages=(
   mpi-default-dev python3-mpi4py libboost-dev
   xvfb xauth python3-gudhi python3-scipy python3-numpy libxml2-utils python3-matplotlib python3-skimage
   clang libclang-rt-14-dev
-  libqhull-dev
+  libqhull-dev nlohmann-json3-dev
 )
 
 missing=()

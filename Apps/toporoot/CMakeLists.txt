@@ -22,6 +22,8 @@ add_library(toporoot_cli STATIC
   SkeletonCommand.cxx
   ThresholdSweep.cxx)
 target_include_directories(toporoot_cli PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+# nlohmann-json: every JSON the CLI writes (summary.json, --format json).
+find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(toporoot_cli PUBLIC
   toporoot::Core
   TopoRoot::FiltersRoot
@@ -31,7 +33,8 @@ target_link_libraries(toporoot_cli PUBLIC
   VTK::CommonCore
   VTK::CommonDataModel
   VTK::CommonExecutionModel
-  VTK::IOXML)
+  VTK::IOXML
+  nlohmann_json::nlohmann_json)
 add_executable(toporoot main.cxx)
 target_link_libraries(toporoot PRIVATE toporoot_cli)
 install(TARGETS toporoot RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

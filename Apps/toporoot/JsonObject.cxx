@@ -1,7 +1,5 @@
 #include "JsonObject.h"
 
-#include "ResultTable.h"
-
 #include "vtkAbstractArray.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
@@ -10,66 +8,63 @@
 #include "vtkVariant.h"
 
 #include <cmath>
-#include <sstream>
 
 namespace toporootcli
 {
 namespace
 {
 // JSON has no NaN or infinity: they become null.
-std::string numberJson(double v)
+nlohmann::ordered_json numberJson(double v)
 {
-  if (!std::isfinite(v))
-    return "null";
-  std::ostringstream s;
-  s.precision(12);
-  s << v;
-  return s.str();
+  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+}
+
+// A name read from a file may hold bytes that are not UTF-8: replaced, not thrown on.
+std::string dump(const nlohmann::ordered_json& j, int indent)
+{
+  return j.dump(indent, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
 }
 } // namespace
 
 JsonObject& JsonObject::number(const std::string& key, double value)
 {
-  this->Members.emplace_back(key, numberJson(value));
+  this->Value[key] = numberJson(value);
   return *this;
 }
 
 JsonObject& JsonObject::text(const std::string& key, const std::string& value)
 {
-  this->Members.emplace_back(key, jsonString(value));
+  this->Value[key] = value;
   return *this;
 }
 
 JsonObject& JsonObject::numbers(const std::string& key, const std::vector<double>& values)
 {
-  std::string s = "[";
-  for (size_t i = 0; i < values.size(); ++i)
-    s += (i ? ", " : "") + numberJson(values[i]);
-  this->Members.emplace_back(key, s + "]");
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (double v : values)
+    list.push_back(numberJson(v));
+  this->Value[key] = std::move(list);
   return *this;
 }
 
 JsonObject& JsonObject::texts(const std::string& key, const std::vector<std::string>& values)
 {
-  std::string s = "[";
-  for (size_t i = 0; i < values.size(); ++i)
-    s += (i ? ", " : "") + jsonString(values[i]);
-  this->Members.emplace_back(key, s + "]");
+  this->Value[key] = values;
   return *this;
 }
 
 JsonObject& JsonObject::object(const std::string& key, const JsonObject& value)
 {
-  // Nested objects are indented when printed: keep the object, mark it.
-  this->Members.emplace_back(key, "\x01" + std::to_string(this->Nested.size()));
-  this->Nested.push_back(value);
+  this->Value[key] = value.Value;
   return *this;
 }
 
 JsonObject& JsonObject::objects(const std::string& key, const std::vector<JsonObject>& values)
 {
-  this->Members.emplace_back(key, "\x02" + std::to_string(this->Lists.size()));
-  this->Lists.push_back(values);
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const JsonObject& v : values)
+    list.push_back(v.Value);
+  this->Value[key] = std::move(list);
   return *this;
 }
 
@@ -118,31 +113,14 @@ JsonObject JsonObject::fromTableRow(vtkTable* table, long long row)
   return o;
 }
 
-std::string JsonObject::str(int indent) const
+std::string JsonObject::str() const
 {
-  if (this->Members.empty())
-    return "{}";
-  const std::string pad(static_cast<size_t>(indent + 2), ' '), end(static_cast<size_t>(indent), ' ');
-  std::string s = "{\n";
-  for (size_t i = 0; i < this->Members.size(); ++i)
-  {
-    const auto& [key, value] = this->Members[i];
-    s += pad + jsonString(key) + ": ";
-    if (!value.empty() && value[0] == '\x01')
-      s += this->Nested[std::stoul(value.substr(1))].str(indent + 2);
-    else if (!value.empty() && value[0] == '\x02')
-    {
-      const auto& list = this->Lists[std::stoul(value.substr(1))];
-      s += "[";
-      for (size_t k = 0; k < list.size(); ++k)
-        s += (k ? ", " : "") + list[k].str(indent + 2);
-      s += "]";
-    }
-    else
-      s += value;
-    s += i + 1 < this->Members.size() ? ",\n" : "\n";
-  }
-  return s + end + "}";
+  return dump(this->Value, 2);
+}
+
+std::string JsonObject::line() const
+{
+  return dump(this->Value, -1);
 }
 
 } // namespace toporootcli

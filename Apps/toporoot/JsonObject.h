@@ -1,8 +1,11 @@
-// A JSON object built key by key, in insertion order (summary.json).
+// A JSON object built key by key, in insertion order (summary.json), over
+// nlohmann::ordered_json: strings are escaped per RFC 8259 (control
+// characters as \u00XX, invalid UTF-8 replaced), non-finite numbers are null.
 #pragma once
 
+#include <nlohmann/json.hpp>
+
 #include <string>
-#include <utility>
 #include <vector>
 
 class vtkFieldData;
@@ -27,14 +30,14 @@ public:
   /// Row `row` of a table: column name -> value.
   static JsonObject fromTableRow(vtkTable* table, long long row);
 
-  /// Indented text, ending without a newline.
-  std::string str(int indent = 0) const;
+  /// Indented text (two spaces), ending without a newline.
+  std::string str() const;
+
+  /// The same on one line (JSON Lines).
+  std::string line() const;
 
 private:
-  // key -> JSON text, or a marker ("\x01 i", "\x02 i") of Nested[i] / Lists[i].
-  std::vector<std::pair<std::string, std::string>> Members;
-  std::vector<JsonObject> Nested;
-  std::vector<std::vector<JsonObject>> Lists;
+  nlohmann::ordered_json Value = nlohmann::ordered_json::object();
 };
 
 } // namespace toporootcli

@@ -1,6 +1,8 @@
 #include "ResultTable.h"
 
 #include "CsvTable.h"
+#include "JsonObject.h"
+#include "StrictNumbers.h"
 
 #include <algorithm>
 #include <cstdlib>
@@ -15,25 +17,6 @@
 
 namespace toporootcli
 {
-
-std::string jsonString(const std::string& s)
-{
-  std::string out = "\"";
-  for (char c : s)
-  {
-    if (c == '"' || c == '\\')
-      out += '\\';
-    if (c == '\n')
-    {
-      out += "\\n";
-      continue;
-    }
-    if (static_cast<unsigned char>(c) < 0x20)
-      continue;
-    out += c;
-  }
-  return out + "\"";
-}
 
 namespace
 {
@@ -71,13 +54,19 @@ void ResultTable::print(std::ostream& out, const std::string& format) const
   }
   if (format == "json")
   {
+    // One object per line (JSON Lines); a cell is a number when it is one.
     for (const auto& row : this->Rows)
     {
-      out << "{";
+      JsonObject line;
       for (size_t c = 0; c < n; ++c)
-        out << (c ? ", " : "") << jsonString(this->Columns[c]) << ": "
-            << (looksNumeric(row[c]) ? row[c] : jsonString(row[c]));
-      out << "}\n";
+      {
+        double v = 0;
+        if (toporoot::parseFiniteDouble(row[c], v))
+          line.number(this->Columns[c], v);
+        else
+          line.text(this->Columns[c], row[c]);
+      }
+      out << line.line() << "\n";
     }
     return;
   }

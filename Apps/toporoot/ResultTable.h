@@ -27,7 +27,4 @@ private:
 /// count, lengths, radius, tortuosity, angles, children.
 void printLevelTraits(vtkTable* levels, std::ostream& out, const std::string& format);
 
-/// `s` as a JSON string literal (quotes and escapes).
-std::string jsonString(const std::string& s);
-
 } // namespace toporootcli

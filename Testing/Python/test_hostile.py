@@ -314,6 +314,21 @@ class HostileInputTest(unittest.TestCase):
             f.write(data)
         self.betti_refused(os.path.join(self.tmp, "loop.tif"), "form a loop")
 
+    def test_json_holds_any_name(self):
+        # The hand-written JSON writer dropped control characters (and a
+        # "nan" cell went out as a bare nan): names now round-trip.
+        import json
+        self.write_bytes("ok.raw", bytes(k % 7 for k in range(8 * 8 * 8)))
+        name = "odd\tna\x01me \"q\" \u00e4.mhd"
+        path = self.metaimage(name, ["ObjectType = Image", "NDims = 3", "DimSize = 8 8 8",
+                                     "ElementType = MET_UCHAR", "ElementDataFile = ok.raw"])
+        p = subprocess.run([cli(), "betti", path, "--threshold", "1", "--format", "json"], capture_output=True,
+                           text=True, timeout=60)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        row = json.loads(p.stdout.strip())
+        self.assertEqual(row["input"], path)
+        self.assertEqual(row["beta0"], 1)
+
     def test_content_must_match_the_name(self):
         # Found by fuzz_cli_images: ITK picks its reader by content and our
         # checks go by the name, so a PNG named .vtp reached libpng unchecked
