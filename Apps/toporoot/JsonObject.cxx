@@ -8,15 +8,21 @@
 #include "vtkVariant.h"
 
 #include <cmath>
+#include <cstdint>
 
 namespace toporootcli
 {
 namespace
 {
-// JSON has no NaN or infinity: they become null.
+// JSON has no NaN or infinity: they become null. Whole numbers (counts,
+// dimensions) are written without a fraction.
 nlohmann::ordered_json numberJson(double v)
 {
-  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+  if (!std::isfinite(v))
+    return nullptr;
+  if (v == std::floor(v) && std::fabs(v) < 9007199254740992.0)
+    return static_cast<int64_t>(v);
+  return v;
 }
 
 // A name read from a file may hold bytes that are not UTF-8: replaced, not thrown on.

@@ -32,12 +32,22 @@
 
 #include <algorithm>
 #include <climits>
+#include <cstdarg>
 #include <cmath>
 #include <filesystem>
 #include <mutex>
 #include <sstream>
 
 vtkStandardNewMacro(vtkImageStackReader);
+
+// ITK's own copy of libtiff (symbols prefixed itk_), whose header ITK does
+// not install: its handlers of warnings and errors.
+extern "C"
+{
+  using ItkTiffHandler = void (*)(const char*, const char*, va_list);
+  ItkTiffHandler itk_TIFFSetWarningHandler(ItkTiffHandler);
+  ItkTiffHandler itk_TIFFSetErrorHandler(ItkTiffHandler);
+}
 
 namespace
 {
@@ -54,6 +64,11 @@ void registerImageIOFactories()
     // ITK's warnings (an Analyze file "is deprecated", ...) are not ours to
     // print: our own checks and errors say what matters, in one sentence.
     itk::Object::GlobalWarningDisplayOff();
+    // Nor are those of the libtiff inside ITK, which prints them to the
+    // terminal itself ("Unknown field with tag 512"); ITK turns its failures
+    // into exceptions, which we report.
+    itk_TIFFSetWarningHandler(nullptr);
+    itk_TIFFSetErrorHandler(nullptr);
     itk::PNGImageIOFactory::RegisterOneFactory();
     itk::TIFFImageIOFactory::RegisterOneFactory();
     itk::MetaImageIOFactory::RegisterOneFactory();

@@ -217,6 +217,7 @@ class HostileInputTest(unittest.TestCase):
                            text=True, timeout=60)
         self.assertEqual(p.returncode, 0, p.stderr)
         self.assertIn(dims, p.stdout)
+        self.assertEqual(p.stderr, "")  # nothing printed by the libraries behind our checks
 
     def test_compressed_data_is_inflated_and_counted(self):
         # ITK allocates the declared image before it inflates and leaves what
@@ -297,6 +298,8 @@ class HostileInputTest(unittest.TestCase):
         page = {256: 4, 257: 4, 258: 8, 259: 1, 262: 1, 277: 1}
         pixels = bytes(k % 3 for k in range(16))
         self.accepted(self.tiff("ok.tif", [(page, pixels), (page, pixels)]), "4x4x2")
+        # Found by fuzz_cli_images: libtiff (inside ITK) printed its warnings to the terminal.
+        self.accepted(self.tiff("tag.tif", [({**page, 512: 1}, pixels), (page, pixels)]), "4x4x2")
         no_bits = {t: v for t, v in page.items() if t != 258}
         self.betti_refused(self.tiff("bits.tif", [(page, pixels), (no_bits, pixels)]),
                            "(page 2) has 1 bits per sample")
