@@ -154,6 +154,7 @@ void thin(std::vector<uint8_t>& mask, const Key& distance2, const GridDims& d, C
     queued.set(i, true);
     pending[distance2[i]].push_back(i);
   };
+  double shape = 0; // voxels at the start: progress is the share deleted
   for (int64_t z = 0; z < d.nz; ++z)
     for (int64_t y = 0; y < d.ny; ++y)
       for (int64_t x = 0; x < d.nx; ++x)
@@ -161,6 +162,7 @@ void thin(std::vector<uint8_t>& mask, const Key& distance2, const GridDims& d, C
         const int64_t i = d.index(x, y, z);
         if (!mask[i])
           continue;
+        shape += 1;
         bool touches = d.onBorder(x, y, z);
         d.forEachNeighbour26(x, y, z, [&](int64_t j) { touches = touches || !mask[j]; });
         if (touches)
@@ -177,8 +179,7 @@ void thin(std::vector<uint8_t>& mask, const Key& distance2, const GridDims& d, C
     c[side / 2] += side % 2 == 0 ? 1 : -1;
     return !d.contains(c[0], c[1], c[2]) || !mask[d.index(c[0], c[1], c[2])];
   };
-  const double initial = static_cast<double>(std::max<size_t>(1, pending.size()));
-  double levels = 0;
+  double levels = 0, deleted = 0;
   while (!pending.empty())
   {
     const float key = pending.begin()->first;
@@ -203,6 +204,7 @@ void thin(std::vector<uint8_t>& mask, const Key& distance2, const GridDims& d, C
             !isSimplePoint(neighbourhoodCode(mask.data(), d, c[0], c[1], c[2]), connectivity))
             continue;
           mask[i] = 0;
+          deleted += 1;
           changed = true;
           d.forEachNeighbour26(c[0], c[1], c[2], [&](int64_t j) {
             if (!mask[j])
@@ -234,8 +236,9 @@ void thin(std::vector<uint8_t>& mask, const Key& distance2, const GridDims& d, C
     for (int64_t i : batch)
       queued.set(i, false);
     levels += 1;
-    if (std::fmod(levels, 64.0) == 0)
-      progress.update(std::min(0.99, levels / (levels + initial)));
+    // Often enough that an abort lands within a few levels of thinning.
+    if (std::fmod(levels, 8.0) == 0)
+      progress.update(std::min(0.99, deleted / std::max(1.0, shape)));
   }
   progress.update(1.0);
 }

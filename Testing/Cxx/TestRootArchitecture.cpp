@@ -236,10 +236,36 @@ TEST(RootArchitecture, CrownTraitsAgainstConstruction)
   EXPECT_NEAR(t.global.totalLength, expectedTotal, 1e-9);
   // Depth: from the stem top (z = 0) to the deepest nodal tip (70 + 160 cos 60).
   EXPECT_NEAR(t.global.depth, 70 + 160 * 0.5, 1e-9);
-  // Width: two opposite nodal roots' tips, 2 x 160 sin 60 apart, plus the
-  // laterals at their last junction reaching sideways... the tips are farthest.
-  EXPECT_GE(t.global.width, 2 * 160 * std::sin(kPi / 3) - 1e-9);
-  EXPECT_GT(t.global.convexHullVolume, 0);
+  // Width: the largest distance across the growth direction (z here)
+  // between two skeleton points, by brute force over every pair.
+  const auto& pts = crown.skeleton.points;
+  double width = 0;
+  for (size_t i = 0; i < pts.size(); ++i)
+    for (size_t j = i + 1; j < pts.size(); ++j)
+      width = std::max(width, std::hypot(pts[i][0] - pts[j][0], pts[i][1] - pts[j][1]));
+  EXPECT_NEAR(t.global.width, width, 1e-9 * width);
+  EXPECT_GE(width, 2 * 160 * std::sin(kPi / 3) - 1e-9); // opposite nodal tips at least
+  // Hull volume: invariant under a rigid motion, unchanged by a point inside
+  // (the centroid), and at most the bounding box.
+  std::vector<Point3> moved, inside = pts;
+  Point3 centroid{ 0, 0, 0 }, lo = pts[0], hi = pts[0];
+  const double c = std::cos(0.3), sn = std::sin(0.3);
+  for (const Point3& x : pts)
+  {
+    moved.push_back({ c * x[0] - sn * x[1] + 7, sn * x[0] + c * x[1] - 3, x[2] + 11 });
+    for (int k = 0; k < 3; ++k)
+    {
+      centroid[k] += x[k] / static_cast<double>(pts.size());
+      lo[k] = std::min(lo[k], x[k]);
+      hi[k] = std::max(hi[k], x[k]);
+    }
+  }
+  inside.push_back(centroid);
+  const double volume = t.global.convexHullVolume;
+  EXPECT_GT(volume, 0);
+  EXPECT_NEAR(convexHullVolume(moved), volume, 1e-9 * volume);
+  EXPECT_NEAR(convexHullVolume(inside), volume, 1e-9 * volume);
+  EXPECT_LE(volume, (hi[0] - lo[0]) * (hi[1] - lo[1]) * (hi[2] - lo[2]));
 }
 
 // A root bent along a circular arc (radius rho, starting horizontal at the

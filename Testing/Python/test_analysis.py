@@ -90,7 +90,8 @@ class AnalysisTest(unittest.TestCase):
         self.assertLessEqual(abs(int(ours["level 1"]["count"]) - int(truth["level 1"]["count"])),
                              0.1 * int(truth["level 1"]["count"]))
         total, true_total = float(ours["all roots"]["total_length"]), float(truth["all roots"]["total_length"])
-        self.assertLess(abs(total - true_total) / true_total, 0.15)
+        # 1.1 % measured at e = 0 (it was allowed 15 %).
+        self.assertLess(abs(total - true_total) / true_total, 0.025)
         # Per-root table with the hierarchy issue's columns.
         roots = rows(os.path.join(out, "roots.csv"))
         self.assertIn("level", roots[0])

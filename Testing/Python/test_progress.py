@@ -26,8 +26,12 @@ def simplifier():
 
 
 def skeletoniser():
+    # A thick cylinder (radius 26): thinning takes some thirty levels, so its
+    # progress is reported several times along the way.
+    x, y, z = numpy.mgrid[0:64, 0:64, 0:72]
+    rod = ((x - 31.5) ** 2 + (y - 31.5) ** 2 < 26 ** 2) & (z > 4) & (z < 67)
     f = toporoot.vtkRootSkeleton()
-    f.SetInputData(toporoot.image_from_array((volume() > 0.5).astype(numpy.uint8)))
+    f.SetInputData(toporoot.image_from_array(rod.astype(numpy.uint8)))
     return f
 
 
@@ -46,13 +50,23 @@ class ProgressTest(unittest.TestCase):
         for make, empty in ((simplifier, lambda o: o.GetPointData().GetNumberOfArrays() == 0),
                             (skeletoniser, lambda o: o.GetNumberOfPoints() == 0)):
             f = make()
+            seen = []
 
+            # Abort mid-run: after progress has been reported several times
+            # (not at the first poll), and check the filter then stops.
             def stop(caller, event):
-                if caller.GetProgress() > 0.1:
+                seen.append(caller.GetProgress())
+                if caller.GetProgress() >= 0.4 and not caller.GetAbortExecute():
                     caller.SetAbortExecute(1)
+                    seen.append("abort")
 
             f.AddObserver(vtkCommand.ProgressEvent, stop)
             f.Update()
+            self.assertIn("abort", seen, make.__name__)
+            before = seen[:seen.index("abort")]
+            self.assertGreaterEqual(len([p for p in before if 0 < p < 0.4]), 2, (make.__name__, seen))
+            after = [p for p in seen[seen.index("abort") + 1:] if p < 1.0]
+            self.assertLessEqual(len(after), 2, (make.__name__, seen))  # it stops, not runs on to the end
             self.assertTrue(empty(f.GetOutput()), make.__name__)
             # The filter works again once the request is withdrawn.
             f.RemoveAllObservers()
