@@ -14,6 +14,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <vector>
 
@@ -206,6 +207,7 @@ std::string checkMetaImageHeader(const std::string& path)
   std::string type, dataFile;
   bool compressed = false, binary = true, sawDimSize = false;
   double dataOffset = 0;
+  std::set<std::string> seenKeys;
   std::string line;
   for (int count = 0; std::getline(in, line); ++count)
   {
@@ -222,6 +224,13 @@ std::string checkMetaImageHeader(const std::string& path)
     const std::string key = lower(trim(line.substr(0, eq)));
     const std::string value = trim(line.substr(eq + 1));
     const std::vector<std::string> w = words(value);
+    // MetaIO reads a field's first line, our check would read its last, and
+    // MetaIO prints its own complaints: a header is plain text, each field once.
+    for (char c : key == "elementdatafile" ? std::string() : line)
+      if ((static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\r') || static_cast<unsigned char>(c) >= 0x7f)
+        return named(path) + " has a header line that is not plain text ('" + excerpt(line, 60) + "')";
+    if (!seenKeys.insert(key).second)
+      return named(path) + " has " + excerpt(trim(line.substr(0, eq))) + " twice in its header";
     if (key == "ndims")
     {
       if (!parseInteger(value, ndims) || ndims < 1 || ndims > 16)

@@ -156,6 +156,17 @@ class HostileInputTest(unittest.TestCase):
             return self.write(name, text)
         return self.write_bytes(name, text.encode() + raw)
 
+    def test_metaimage_header_is_plain_text_each_field_once(self):
+        # Found by fuzz_cli_images: with ElementType twice (the first wrong)
+        # MetaIO read the first, our check the last, and MetaIO printed four
+        # lines of its own before our sentence.
+        self.write_bytes("d.raw", bytes(8))
+        lines = ["ObjectType = Image", "NDims = 3", "DimSize = 2 2 2", "ElementType = Image",
+                 "ElementType = MET_UCHAR", "ElementDataFile = d.raw"]
+        self.betti_refused(self.metaimage("twice.mhd", lines), "ElementType twice in its header")
+        self.betti_refused(self.metaimage("bytes.mhd", ["ObjectType = Image\x7f"] + lines[1:3] + lines[4:]),
+                           "not plain text")
+
     def test_metaimage_well_formed_is_read(self):
         self.write_bytes("ok.raw", bytes(k % 7 for k in range(8 * 8 * 8)))
         path = self.metaimage("ok.mhd", ["ObjectType = Image", "NDims = 3", "DimSize = 8 8 8",
