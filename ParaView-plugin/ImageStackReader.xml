@@ -21,6 +21,12 @@
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Distance between consecutive slices of a 2D stack.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="VoxelSize" command="SetVoxelSize"
+                            number_of_elements="3" default_values="0 0 0">
+        <DoubleRangeDomain name="range" min="0 0 0"/>
+        <Documentation>Voxel size (x, y, z, world units) replacing the file's spacing; 0 0 0 keeps the
+        file's. Slices carry none: give it to measure in millimetres or centimetres.</Documentation>
+      </DoubleVectorProperty>
       <Hints>
         <ShowInMenu category="TopoRoot"/>
         <ReaderFactory extensions="mha mhd nrrd nhdr nii nii.gz"
