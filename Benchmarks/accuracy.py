@@ -32,7 +32,7 @@ inside a root, so the simplification cannot cut a root thinner than a voxel
 where roots touch (it cut the primary root of a maize plant below the stem);
 the handles it leaves are broken on the skeleton, where crossings pass over
 (chosen on Benchmarks/identity.py's seeds 1-2: recall 0.842 -> 0.878, nodal
-recall 0.764 -> 0.832, level agreement 0.683 -> 0.735). README "Synthetic
+recall 0.764 -> 0.832, level agreement 0.683 -> 0.735). docs/accuracy.md "Synthetic
 roots and the accuracy protocol" has the tables of each choice.
 """
 import argparse

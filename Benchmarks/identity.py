@@ -16,8 +16,8 @@ The voxel size of the plants is 0.4, 0.5 or 0.3 mm by seed (seed 1, 2, 3,
 then again), the noise 0, half a voxel and a voxel (uniform in [-e, e]).
 
 Every phantom is analysed with the stated protocol parameters (S = -h/4,
-N = -h, K = 0, --min-aspect 4; README "Synthetic roots"), never tuned per
-phantom. Parameters were chosen on seeds 1-2; the README reports seeds 3-5.
+N = -h, K = 0, --min-aspect 4; docs/accuracy.md), never tuned per
+phantom. Parameters were chosen on seeds 1-2; docs/accuracy.md reports seeds 3-5.
 
 Writes identity_runs.csv (one row per phantom), identity.md (per family and
 overall: means of recall, precision, F1, nodal recall and precision, level

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Turns the JSON lines of toporoot-bench into the Markdown tables of the README.
+"""Turns the JSON lines of toporoot-bench into the Markdown tables of docs/benchmarks.md.
 
     Benchmarks/run.sh --only simplify | python3 Benchmarks/table.py
 """

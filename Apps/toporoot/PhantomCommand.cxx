@@ -31,10 +31,10 @@ int runPhantom(const Arguments& args)
     "world units) with uniform per-voxel noise in [-e, e]. Writes DIR/image.vti and the\n"
     "ground truth with the names 'analyze' uses: DIR/truth/hierarchy.vtp, traits.csv,\n"
     "roots.csv, system.csv, roots.rsml. Analyse it with --S -h/4 --N -h --K 0 --min-aspect 4 for\n"
-    "a voxel size h (README: 'Synthetic roots and the accuracy protocol').");
+    "a voxel size h (docs/accuracy.md).");
   cl.addOption("out", "DIR", "folder for the image and the truth (created if missing)");
   cl.addOption("species", "protocol|maize|taproot",
-    "the thesis' crowns, or a plant at its real size (README: 'Synthetic roots')", "protocol");
+    "the thesis' crowns, or a plant at its real size (docs/accuracy.md)", "protocol");
   cl.addOption("excavation", "d", "maize, taproot: cut every root d cm below the seed (0: whole plant)", "0");
   cl.addFlag("generated-levels", "truth levels as generated (the thesis' protocol), not by the stem region");
   cl.addOption("seed", "n", "random seed of the architecture and of the noise", "1");

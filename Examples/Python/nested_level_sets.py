@@ -1,4 +1,4 @@
-"""Nested simplification of level sets of an image, as in the README.
+"""Nested simplification of level sets of an image, as in docs/algorithms.md (Nested shapes).
 
     PYTHONPATH=build/lib/python3/dist-packages python3 Examples/Python/nested_level_sets.py \
         ../shared/data/volumes/HeadMRVolume.mhd 50 80 110 [nest.vti]

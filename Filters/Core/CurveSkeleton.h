@@ -53,7 +53,7 @@ struct SkeletonParameters
   /// radius, so it means the same at any voxel size. Branches at least half
   /// as thick as the thickest point of the skeleton (the stem's free end)
   /// are spared. Default 5 (measured on the accuracy protocol,
-  /// Benchmarks/accuracy.py; README "Accuracy").
+  /// Benchmarks/accuracy.py; docs/accuracy.md).
   double minimumAspectRatio = 5.0;
   /// Passes of (1, 2, 1)/4 smoothing of branch points (ends and junctions
   /// fixed). Voxel staircases make raw lengths 5-15 % too long; measured on

@@ -5,7 +5,7 @@
   compared with their ground truth, trait by trait and root by root.
 - Benchmarks/identity.py on a maize plant and a taproot plant (seed 1, no
   noise): found roots matched one to one to true roots by tip.
-The bounds are what the protocols measured with room; the README's tables
+The bounds are what the protocols measured with room; the tables of docs/accuracy.md
 have the full runs."""
 import csv
 import os

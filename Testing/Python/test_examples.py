@@ -1,4 +1,4 @@
-"""The Python examples run as the README says (on the real data when present)."""
+"""The Python examples run as docs/user-guide.md says (on the real data when present)."""
 import os
 import subprocess
 import sys

@@ -44,7 +44,7 @@ class RealDataTest(unittest.TestCase):
         self.assertIn("stem", summary["decisions"])
 
     def test_components_lower_bound(self):
-        """The README's bound b0 >= 16 for the crown at N = 11, K = 19
+        """The bound in docs/algorithms.md, b0 >= 16 for the crown at N = 11, K = 19
         (Benchmarks/lower_bound.py, scipy) and the kernel test behind it."""
         import numpy
         from vtkmodules.util import numpy_support

@@ -2,7 +2,7 @@
 10 nodal roots rendered at 0.04 and 0.02 cm voxels (noise 0.01 cm drawn per
 voxel at each) must give the same roots and, within 5 %, the same total root
 length and skeleton length, each within 5 % of the ground truth's. The
-README's table has three systems, with and without laterals."""
+The table in docs/benchmarks.md has three systems, with and without laterals."""
 import json
 import os
 import subprocess
