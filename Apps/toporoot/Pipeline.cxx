@@ -33,6 +33,7 @@
 #include <fstream>
 #include <sstream>
 #include <iostream>
+#include <map>
 #include <algorithm>
 #include <fcntl.h>
 #include <sys/resource.h>
@@ -131,16 +132,24 @@ void onProgress(vtkObject* caller, unsigned long, void* clientData, void* callDa
   const double fraction = *static_cast<double*>(callData);
   const int percent = static_cast<int>(fraction * 100.0 + 0.5);
   auto* algorithm = static_cast<vtkAlgorithm*>(caller);
-  std::string label = algorithm->GetClassName();
-  if (label.compare(0, 3, "vtk") == 0)
-    label = label.substr(3);
+  // A step's name, not its class: the analysis says which of its steps runs.
+  static const std::map<std::string, std::string> kSteps = { { "vtkImageStackReader", "reading" },
+    { "vtkTopoRootPLYReader", "reading" }, { "vtkRSMLReader", "reading" }, { "vtkXMLPolyDataReader", "reading" },
+    { "vtkHollowStemFill", "hollow-stem filling" }, { "vtkTopologicalSimplification", "topological simplification" },
+    { "vtkNestedTopologicalSimplification", "nested simplification" }, { "vtkBettiNumbers", "Betti numbers" },
+    { "vtkRootSkeleton", "skeleton" }, { "vtkRootCycleBreaking", "cycle breaking" },
+    { "vtkRootHierarchy", "hierarchy" }, { "vtkRootTraits", "traits" }, { "vtkRootPhantomSource", "phantom" },
+    { "vtkRootAnalysis", "analysis" } };
+  const char* text = algorithm->GetProgressText();
+  const auto known = kSteps.find(algorithm->GetClassName());
+  std::string label = text && *text ? text : known != kSteps.end() ? known->second : algorithm->GetClassName();
   if (percent == state->LastPercent && label == state->Label)
     return;
   state->LastPercent = percent;
   state->Label = label;
   const int width = 30;
   const int filled = percent * width / 100;
-  std::fprintf(stderr, "\r%-24s [%s%s] %3d%%", label.c_str(), std::string(filled, '#').c_str(),
+  std::fprintf(stderr, "\r%-26s [%s%s] %3d%%", label.c_str(), std::string(filled, '#').c_str(),
     std::string(width - filled, ' ').c_str(), percent);
   std::fflush(stderr);
 }
@@ -198,7 +207,7 @@ void runPipeline(vtkAlgorithm* algorithm, bool showProgress)
   }
   if (state.Terminal)
   {
-    std::fprintf(stderr, "\r%*s\r", 24 + 40, "");
+    std::fprintf(stderr, "\r%*s\r", 26 + 40, "");
     std::fflush(stderr);
     for (size_t i = 0; i < stages.size(); ++i)
       stages[i]->RemoveObserver(tags[i]);

@@ -54,10 +54,12 @@ public:
   {
   }
 
-  bool run(vtkAlgorithm* step, double begin, double end)
+  bool run(vtkAlgorithm* step, const char* name, double begin, double end)
   {
     this->Begin = begin;
     this->End = end;
+    // The step's name is the analysis' progress text (the CLI's bar shows it).
+    this->Owner->SetProgressText(name);
     this->Error.clear();
     this->Step = step;
     vtkNew<vtkCallbackCommand> progress;
@@ -379,7 +381,7 @@ int vtkRootAnalysis::RequestData(
     hollow->SetConnectivity(this->Connectivity);
     hollow->SetAutomaticNeighbourhoodThreshold(this->AutomaticNeighbourhoodThreshold);
     hollow->SetNeighbourhoodThreshold(this->NeighbourhoodThreshold);
-    if (!runner.run(hollow, 0.02, 0.15))
+    if (!runner.run(hollow, "hollow-stem filling", 0.02, 0.15))
       return fail("hollow fill");
     logStep("hollow fill", runner.Seconds);
     // One N for both steps: the fill's, from the histogram of the scan.
@@ -398,7 +400,7 @@ int vtkRootAnalysis::RequestData(
     simplify->SetInputData(image);
   }
   image = nullptr;
-  if (!runner.run(simplify, 0.15, 0.65))
+  if (!runner.run(simplify, "topological simplification", 0.15, 0.65))
     return fail("topological simplification");
   logStep("simplification", runner.Seconds);
   hollow->SetInputData(nullptr);
@@ -418,7 +420,7 @@ int vtkRootAnalysis::RequestData(
   skeleton->SetNoiseVoxels(this->NoiseVoxels);
   skeleton->SetMinimumAspectRatio(this->MinimumAspectRatio);
   skeleton->SetConnectivity(this->Connectivity);
-  if (!runner.run(skeleton, 0.65, 0.85))
+  if (!runner.run(skeleton, "skeleton", 0.65, 0.85))
     return fail("skeleton");
   logStep("skeleton", runner.Seconds);
 
@@ -432,7 +434,7 @@ int vtkRootAnalysis::RequestData(
   breaking->SetTaproot(this->Taproot);
   breaking->SetStemEnd(this->StemEnd);
   breaking->SetMinimumAspectRatio(this->MinimumAspectRatio);
-  if (!runner.run(breaking, 0.85, 0.9))
+  if (!runner.run(breaking, "cycle breaking", 0.85, 0.9))
     return fail("cycle breaking");
   logStep("cycle breaking", runner.Seconds);
 
@@ -446,14 +448,14 @@ int vtkRootAnalysis::RequestData(
   hierarchy->SetContinuation(this->Continuation);
   hierarchy->SetStemEnd(this->StemEnd);
   hierarchy->SetGrowthDirection(this->GrowthDirection);
-  if (!runner.run(hierarchy, 0.9, 0.95))
+  if (!runner.run(hierarchy, "hierarchy", 0.9, 0.95))
     return fail("hierarchy");
   logStep("hierarchy", runner.Seconds);
 
   vtkNew<vtkRootTraits> traits;
   traits->SetInputConnection(hierarchy->GetOutputPort());
   traits->SetInputData(1, segmentation);
-  if (!runner.run(traits, 0.95, 1.0))
+  if (!runner.run(traits, "traits", 0.95, 1.0))
     return fail("traits");
   logStep("traits", runner.Seconds);
 
