@@ -3,6 +3,8 @@
 #include "CommandLine.h"
 #include "Commands.h"
 #include "JsonObject.h"
+#include "FieldText.h"
+#include "OutputFiles.h"
 #include "Pipeline.h"
 #include "ResultTable.h"
 #include "ThresholdSweep.h"

@@ -6,7 +6,8 @@
 #include "CommandLine.h"
 #include "Commands.h"
 #include "CsvTable.h"
-#include "Pipeline.h"
+#include "FieldText.h"
+#include "OutputFiles.h"
 
 #include "vtkNew.h"
 #include "vtkRootAnalysis.h"

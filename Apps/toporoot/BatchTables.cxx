@@ -2,7 +2,8 @@
 
 #include "CommandLine.h"
 #include "CsvTable.h"
-#include "Pipeline.h"
+#include "FieldText.h"
+#include "OutputFiles.h"
 
 #include <algorithm>
 #include <cmath>

@@ -11,10 +11,12 @@ add_library(toporoot_cli STATIC
   CommandLine.cxx
   CsvTable.cxx
   DemoCommand.cxx
+  FieldText.cxx
   HierarchyCommand.cxx
   HugePages.cxx
   JsonObject.cxx
   NestedCommand.cxx
+  OutputFiles.cxx
   PhantomCommand.cxx
   Pipeline.cxx
   ResultTable.cxx

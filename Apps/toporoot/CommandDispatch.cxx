@@ -2,7 +2,6 @@
 // and what the fuzz targets run in-process (Testing/Fuzz/fuzz_cli_*).
 #include "CommandLine.h"
 #include "Commands.h"
-#include "Pipeline.h"
 
 #include "Version.h"
 

@@ -3,7 +3,7 @@
 #include "CsvText.h"
 
 #include "CommandLine.h"
-#include "Pipeline.h"
+#include "OutputFiles.h"
 
 #include <fstream>
 #include <sstream>

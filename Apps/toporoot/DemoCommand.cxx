@@ -1,6 +1,7 @@
 // toporoot demo: the pipeline on generated shapes, needing no data at all.
 #include "CommandLine.h"
 #include "Commands.h"
+#include "FieldText.h"
 #include "Pipeline.h"
 #include "ResultTable.h"
 

@@ -2,6 +2,8 @@
 #include "AnalysisOptions.h"
 #include "CommandLine.h"
 #include "Commands.h"
+#include "FieldText.h"
+#include "OutputFiles.h"
 #include "Pipeline.h"
 #include "ResultTable.h"
 

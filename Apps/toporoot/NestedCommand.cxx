@@ -1,6 +1,8 @@
 // toporoot nested <input> [--levels a,b,c | --masks] [--strategy ..] --out nest.vti
 #include "CommandLine.h"
 #include "Commands.h"
+#include "FieldText.h"
+#include "OutputFiles.h"
 #include "Pipeline.h"
 #include "ResultTable.h"
 #include "StrictNumbers.h"

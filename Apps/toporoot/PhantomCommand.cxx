@@ -1,6 +1,8 @@
 // toporoot phantom --out DIR [--seed s] [--noise e] [--voxel-size h] [--rsml roots.rsml]
 #include "CommandLine.h"
 #include "Commands.h"
+#include "FieldText.h"
+#include "OutputFiles.h"
 #include "Pipeline.h"
 #include "ResultTable.h"
 #include "StrictNumbers.h"

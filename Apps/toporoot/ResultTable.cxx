@@ -8,7 +8,7 @@
 #include <cstdlib>
 #include <iomanip>
 
-#include "Pipeline.h"
+#include "FieldText.h"
 
 #include "vtkTable.h"
 #include "vtkVariant.h"

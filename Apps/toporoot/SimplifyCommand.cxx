@@ -1,6 +1,8 @@
 // toporoot simplify <input> --S .. [--N ..] [--K ..] [--mode ..] --out seg.vti
 #include "CommandLine.h"
 #include "Commands.h"
+#include "FieldText.h"
+#include "OutputFiles.h"
 #include "Pipeline.h"
 #include "ResultTable.h"
 

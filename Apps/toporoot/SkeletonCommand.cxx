@@ -1,6 +1,8 @@
 // toporoot skeleton <seg.vti> --out skel.vtp
 #include "CommandLine.h"
 #include "Commands.h"
+#include "FieldText.h"
+#include "OutputFiles.h"
 #include "Pipeline.h"
 #include "ResultTable.h"
 

@@ -2,6 +2,8 @@
 
 #include "CommandLine.h"
 #include "CsvTable.h"
+#include "FieldText.h"
+#include "OutputFiles.h"
 #include "Pipeline.h"
 
 #include "vtkDataArray.h"
