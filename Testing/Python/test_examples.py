@@ -17,6 +17,14 @@ class ExamplesTest(unittest.TestCase):
         self.assertEqual(p.returncode, 0, p.stderr)
         return p.stdout
 
+    def test_a_python_without_vtk_is_told_which_to_use(self):
+        # -S: no site packages, so no ParaView VTK; the package's own folder is on PYTHONPATH.
+        p = subprocess.run([sys.executable, "-S", "-c", "import toporoot"], capture_output=True, text=True,
+                           timeout=60)
+        self.assertNotEqual(p.returncode, 0)
+        self.assertIn("toporoot needs ParaView's VTK", p.stderr)
+        self.assertIn("/usr/bin/python3", p.stderr)
+
     def test_betti_of_image(self):
         out = self.run_example("betti_of_image.py", require_data("volumes", "ironProt.vtk"), "128")
         self.assertIn("Beta0 = 19", out)

@@ -13,6 +13,15 @@ pipeline object::
     print(toporoot.table_row(betti.GetOutput()))
 """
 
+import sys as _sys
+
+try:
+    import vtkmodules.vtkCommonCore  # noqa: F401
+except ImportError as _error:  # a Python without ParaView's VTK
+    raise ImportError(
+        "toporoot needs ParaView's VTK, which this Python (%s) does not have: run it with Debian's "
+        "/usr/bin/python3 (package python3-paraview) or with pvpython" % _sys.executable) from _error
+
 from .TopoRootFiltersTopology import *  # noqa: F401,F403
 from .TopoRootFiltersRoot import *  # noqa: F401,F403
 from .TopoRootIO import *  # noqa: F401,F403
