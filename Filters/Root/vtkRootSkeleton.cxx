@@ -54,7 +54,7 @@ int vtkRootSkeleton::FillInputPortInformation(int, vtkInformation* info)
 int vtkRootSkeleton::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkTopoRootThreads::Apply();
+  const int threads = vtkTopoRootThreads::Apply();
   vtkImageData* image = vtkImageData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
@@ -157,6 +157,7 @@ int vtkRootSkeleton::RequestData(
 
   vtkFieldData* fd = output->GetFieldData();
   using F = vtkTopoRootFieldData;
+  F::SetIntegers(fd, "Threads", { threads }); // the workers of its distance transform
   F::SetIntegers(fd, "Junctions", { s.junctions });
   F::SetIntegers(fd, "Ends", { s.ends });
   F::SetIntegers(fd, "Branches", { static_cast<int64_t>(s.branches.size()) });

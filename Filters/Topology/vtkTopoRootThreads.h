@@ -15,7 +15,9 @@
  *   vtkSMPTools::Initialize(n);
  * - with the Sequential backend (Debian's VTK) and no variable set, the
  *   hardware's threads: following a backend that never runs in parallel
- *   would make every filter single-threaded.
+ *   would make every filter single-threaded;
+ * - TOPOROOT_THREADS (a whole number 1 to 1024) sets exactly that many,
+ *   even beyond the cores, and takes precedence (for tests).
  * Results do not depend on the count (tested bit for bit).
  */
 #ifndef vtkTopoRootThreads_h

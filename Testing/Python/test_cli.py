@@ -198,13 +198,14 @@ class CliTest(unittest.TestCase):
         self.assertEqual([f for f in os.listdir(self.tmp) if f.startswith(".toporoot")], [])
 
     def test_thread_count_from_vtk_settings_changes_no_result(self):
-        # VTK_SMP_MAX_THREADS caps the core's threads (vtkTopoRootThreads); a
-        # noisy phantom goes through the parallel rasteriser, distance
-        # transform and Betti numbers at 1 and 2 threads.
+        # A noisy phantom goes through the parallel rasteriser, distance
+        # transform and Betti numbers at 1 and 2 threads: TOPOROOT_THREADS
+        # sets exactly that many (VTK_SMP_MAX_THREADS would give one worker
+        # twice on a 1-core machine), and the skeleton records it.
         outputs = []
         for threads in ("1", "2"):
             folder = os.path.join(self.tmp, "threads" + threads)
-            env = dict(os.environ, VTK_SMP_MAX_THREADS=threads)
+            env = dict(os.environ, TOPOROOT_THREADS=threads)
             for cmd in ([cli(), "phantom", "--out", folder, "--whorls", "1", "--nodal", "4", "--max-level", "2",
                          "--nodal-length", "1,2", "--noise", "0.02", "--no-progress"],
                         [cli(), "simplify", os.path.join(folder, "image.vti"), "--S", "0", "--N=-0.05", "--K", "0.05",
@@ -220,12 +221,23 @@ class CliTest(unittest.TestCase):
             reader.SetFileName(os.path.join(folder, "skel.vtp"))
             reader.Update()
             skeleton = reader.GetOutput()
+            self.assertEqual(skeleton.GetFieldData().GetArray("Threads").GetValue(0), int(threads))
             outputs.append((digest(os.path.join(folder, "image.vti")),
                             vtk_to_numpy(skeleton.GetPoints().GetData()).tobytes(),
                             vtk_to_numpy(skeleton.GetPointData().GetArray("Radius")).tobytes(),
                             vtk_to_numpy(skeleton.GetLines().GetConnectivityArray()).tobytes()))
         self.assertGreater(len(outputs[0][1]), 0)
         self.assertEqual(outputs[0], outputs[1])
+        # VTK's own cap holds too.
+        folder = os.path.join(self.tmp, "threads1")
+        p = subprocess.run([cli(), "skeleton", os.path.join(folder, "seg.vti"), "--out",
+                            os.path.join(folder, "capped.vtp"), "--no-progress"], capture_output=True, text=True,
+                           env=dict(os.environ, VTK_SMP_MAX_THREADS="1"), timeout=300)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        reader = vtkXMLPolyDataReader()
+        reader.SetFileName(os.path.join(folder, "capped.vtp"))
+        reader.Update()
+        self.assertEqual(reader.GetOutput().GetFieldData().GetArray("Threads").GetValue(0), 1)
 
     def test_runs_under_a_launcher(self):
         # The huge-pages restart must not exec the launcher (ld.so here,
