@@ -35,6 +35,17 @@ double sizeOf(const std::string& path)
   return error ? -1.0 : static_cast<double>(size);
 }
 
+// A byte or voxel count as text: whole up to 2^63, else in %g form (a
+// header may declare 1e31 bytes, which no integer type holds).
+std::string countText(double v)
+{
+  if (v >= 0 && v < 9.2e18)
+    return std::to_string(static_cast<long long>(v));
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
 std::string lower(std::string s)
 {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
@@ -71,7 +82,7 @@ std::string dimensionsText(const std::vector<double>& dims)
 {
   std::ostringstream s;
   for (size_t k = 0; k < dims.size(); ++k)
-    s << (k ? "x" : "") << static_cast<long long>(dims[k]);
+    s << (k ? "x" : "") << countText(dims[k]);
   return s.str();
 }
 
@@ -111,9 +122,9 @@ std::string sizeMismatch(const std::string& header, const std::string& data, dou
   const std::vector<double>& dims, const std::string& type)
 {
   std::ostringstream s;
-  s << named(data) << " holds " << static_cast<long long>(std::max(0.0, available)) << " bytes of image data but "
+  s << named(data) << " holds " << countText(std::max(0.0, available)) << " bytes of image data but "
     << (data == header ? "its header" : named(header)) << " declares " << dimensionsText(dims) << " voxels of "
-    << type << " (" << static_cast<long long>(expected) << " bytes)"
+    << type << " (" << countText(expected) << " bytes)"
     << (available < expected ? ": the file is truncated" : ": the file is larger than declared");
   return s.str();
 }
@@ -127,8 +138,8 @@ std::string beyondDeflate(const std::string& header, const std::string& data, do
 {
   std::ostringstream s;
   s << (data == header ? named(header) + " holds " : named(data) + " (named by " + named(header) + ") holds ")
-    << static_cast<long long>(std::max(0.0, stored)) << " compressed bytes, which zlib cannot expand to the "
-    << dimensionsText(dims) << " voxels of " << type << " (" << static_cast<long long>(expected)
+    << countText(std::max(0.0, stored)) << " compressed bytes, which zlib cannot expand to the "
+    << dimensionsText(dims) << " voxels of " << type << " (" << countText(expected)
     << " bytes) declared: the file is truncated or its header is wrong";
   return s.str();
 }
@@ -143,9 +154,9 @@ std::string inflatedMismatch(const std::string& header, const std::string& data,
     return "";
   std::ostringstream s;
   s << named(data) << " inflates to " << (z.bytes > expected ? "more than " : "")
-    << static_cast<long long>(std::min(z.bytes, expected)) << " bytes of image data but "
+    << countText(std::min(z.bytes, expected)) << " bytes of image data but "
     << (data == header ? "its header" : named(header)) << " declares " << dimensionsText(dims) << " voxels of "
-    << type << " (" << static_cast<long long>(expected) << " bytes)";
+    << type << " (" << countText(expected) << " bytes)";
   if (z.bytes > expected)
     s << ": the file is larger than declared";
   else
@@ -191,8 +202,7 @@ std::string checkImageFitsMemory(double nx, double ny, double nz, double bytesPe
     return "";
   std::ostringstream s;
   s.precision(3);
-  s << "not enough memory for a " << static_cast<long long>(nx) << "x" << static_cast<long long>(ny) << "x"
-    << static_cast<long long>(nz) << " image (" << voxels << " voxels, about " << bytes / 1e9
+  s << "not enough memory for a " << countText(nx) << "x" << countText(ny) << "x" << countText(nz) << " image (" << voxels << " voxels, about " << bytes / 1e9
     << " GB, twice that to analyse it; this machine has " << memory / 1e9 << " GB)";
   return s.str();
 }
@@ -447,7 +457,15 @@ std::string checkNiftiHeader(const std::string& path)
       return "the data file " + named(data) + " of the NIfTI header " + named(path) + " cannot be read";
   }
   else if (magic != "n+1")
-    return ""; // Analyze 7.5 and others: ITK's to check
+  {
+    // Analyze 7.5 (no NIfTI magic): its data is the .img beside a .hdr. A
+    // .nii without the magic was read as 122 M voxels from 799 bytes.
+    if (lower(fs::path(path).extension().string()) != ".hdr")
+      return named(path) + " has no NIfTI-1 magic ('n+1' in a .nii file; an Analyze header is a .hdr beside its .img)";
+    data = fs::path(path).replace_extension(".img").string();
+    if (sizeOf(data) < 0)
+      return "the data file " + named(data) + " of the Analyze header " + named(path) + " cannot be read";
+  }
   const double available = sizeOf(data) - std::floor(voxOffset);
   if (available < expected)
     return sizeMismatch(path, data, available, expected, dims, std::to_string(bitpix) + "-bit values");
@@ -702,6 +720,7 @@ struct XmlTag
 {
   std::string name;
   std::vector<std::pair<std::string, std::string>> attributes;
+  int64_t end = 0; // where its content starts
   const std::string* attribute(const std::string& key) const
   {
     for (const auto& [k, v] : this->attributes)
@@ -749,7 +768,7 @@ std::vector<std::pair<std::string, std::string>> attributesOf(const std::string&
 bool vtkXmlTags(const std::string& path, std::vector<XmlTag>& tags, std::string& problem)
 {
   const XmlNesting n = scanXmlNesting(path, 65, [&](const XmlStartTag& t) {
-    tags.push_back({ t.name, attributesOf(t.attributes) });
+    tags.push_back({ t.name, attributesOf(t.attributes), t.end });
     return true;
   });
   if (!n.readable)
@@ -761,6 +780,132 @@ bool vtkXmlTags(const std::string& path, std::vector<XmlTag>& tags, std::string&
   return problem.empty();
 }
 } // namespace
+
+// The content of an inline binary array as VTK's reader decodes it: base64,
+// in one or two segments (a compressed array's header is encoded apart).
+struct InlineBinary
+{
+  std::vector<unsigned char> head; // the first decoded bytes (its header)
+  double bytes = 0;                // all decoded bytes
+  double nulsAfter = 0;            // NUL bytes after the first `skip` (strings)
+  bool clean = true;               // only base64 characters and whitespace
+};
+
+InlineBinary readInlineBinary(const std::string& path, int64_t from, size_t keep, size_t skip)
+{
+  InlineBinary r;
+  std::ifstream in(path, std::ios::binary);
+  in.seekg(from);
+  auto value = [](int c) -> int {
+    if (c >= 'A' && c <= 'Z')
+      return c - 'A';
+    if (c >= 'a' && c <= 'z')
+      return c - 'a' + 26;
+    if (c >= '0' && c <= '9')
+      return c - '0' + 52;
+    return c == '+' ? 62 : c == '/' ? 63 : -1;
+  };
+  uint32_t quantum = 0;
+  int filled = 0;
+  auto emit = [&](unsigned char byte) {
+    if (r.head.size() < keep)
+      r.head.push_back(byte);
+    if (r.bytes >= static_cast<double>(skip) && byte == 0)
+      r.nulsAfter += 1;
+    r.bytes += 1;
+  };
+  std::streambuf* b = in.rdbuf();
+  for (int c = b->sbumpc(); c != std::char_traits<char>::eof() && c != '<'; c = b->sbumpc())
+  {
+    if (c == ' ' || c == '\n' || c == '\r' || c == '\t')
+      continue;
+    if (c == '=')
+    {
+      // The end of a segment: what its last quantum holds.
+      if (filled == 2)
+        emit(static_cast<unsigned char>(quantum >> 4));
+      else if (filled == 3)
+      {
+        emit(static_cast<unsigned char>(quantum >> 10));
+        emit(static_cast<unsigned char>(quantum >> 2));
+      }
+      quantum = 0;
+      filled = 0;
+      continue;
+    }
+    const int v = value(c);
+    if (v < 0)
+    {
+      r.clean = false;
+      break;
+    }
+    quantum = (quantum << 6) | static_cast<uint32_t>(v);
+    if (++filled == 4)
+    {
+      emit(static_cast<unsigned char>(quantum >> 16));
+      emit(static_cast<unsigned char>(quantum >> 8));
+      emit(static_cast<unsigned char>(quantum));
+      quantum = 0;
+      filled = 0;
+    }
+  }
+  return r;
+}
+
+uint64_t littleEndian(const std::vector<unsigned char>& bytes, size_t at, size_t width)
+{
+  uint64_t v = 0;
+  for (size_t k = 0; k < width && at + k < bytes.size(); ++k)
+    v |= uint64_t(bytes[at + k]) << (8 * k);
+  return v;
+}
+
+// "" when an inline binary array holds what its header says (VTK's reader
+// segfaulted on a String array whose header promised more bytes than there
+// were, and read a short numeric one as if whole).
+std::string inlineBinaryProblem(const std::string& path, const XmlTag& tag, const std::string& shown,
+  bool compressed, size_t headerBytes, double neededBytes, bool strings, double stringsNeeded)
+{
+  const std::string where = named(path) + " has a binary data array" + shown;
+  if (!compressed)
+  {
+    const InlineBinary r = readInlineBinary(path, tag.end, headerBytes, headerBytes);
+    if (!r.clean || r.bytes < static_cast<double>(headerBytes))
+      return where + " that is not base64 data with its size first";
+    const double declared = static_cast<double>(littleEndian(r.head, 0, headerBytes));
+    if (r.bytes - static_cast<double>(headerBytes) < declared)
+      return where + " of " + countText(declared) + " bytes that holds " +
+        countText(r.bytes - static_cast<double>(headerBytes)) + ": the file is truncated";
+    if (declared < neededBytes)
+      return where + " of " + countText(declared) + " bytes for " + countText(neededBytes) + " bytes of values";
+    if (strings && r.nulsAfter < stringsNeeded)
+      return where + " of " + countText(stringsNeeded) + " strings whose data ends " + countText(r.nulsAfter) +
+        " of them";
+    return "";
+  }
+  // Compressed: blocks, block size, last block's size, then each block's
+  // compressed size; the blocks follow.
+  const InlineBinary first = readInlineBinary(path, tag.end, 3 * headerBytes, 0);
+  if (!first.clean || first.bytes < static_cast<double>(3 * headerBytes))
+    return where + " that is not base64 data with its compression header first";
+  const double blocks = static_cast<double>(littleEndian(first.head, 0, headerBytes));
+  const double headerSize = static_cast<double>(headerBytes) * (3 + blocks);
+  if (headerSize > first.bytes || headerSize > 64e6)
+    return where + " whose compression header declares " + countText(blocks) + " blocks, more than it holds";
+  const InlineBinary r = readInlineBinary(path, tag.end, static_cast<size_t>(headerSize), 0);
+  double compressedBytes = 0;
+  for (double k = 0; k < blocks; ++k)
+    compressedBytes += static_cast<double>(littleEndian(r.head, static_cast<size_t>((3 + k) * headerBytes), headerBytes));
+  if (r.bytes - headerSize < compressedBytes)
+    return where + " of " + countText(compressedBytes) + " compressed bytes that holds " +
+      countText(r.bytes - headerSize) + ": the file is truncated";
+  const double blockSize = static_cast<double>(littleEndian(r.head, headerBytes, headerBytes));
+  const double last = static_cast<double>(littleEndian(r.head, 2 * headerBytes, headerBytes));
+  const double inflated = blocks == 0 ? 0 : (blocks - 1) * blockSize + (last > 0 ? last : blockSize);
+  if (inflated < neededBytes)
+    return where + " of " + countText(inflated) + " bytes for " + countText(neededBytes) + " bytes of values";
+  return "";
+}
 
 std::string checkVtkXmlFile(const std::string& path)
 {
@@ -775,6 +920,20 @@ std::string checkVtkXmlFile(const std::string& path)
     { "UInt16", 2 }, { "Int32", 4 }, { "UInt32", 4 }, { "Int64", 8 }, { "UInt64", 8 }, { "Float32", 4 },
     { "Float64", 8 }, { "String", 1 }, { "Bit", 1 } };
   auto whole = [](const std::string* text, int64_t& value) { return text && parseInteger(*text, value); };
+  // How inline binary arrays are framed: the size fields' width, compression.
+  size_t headerBytes = 4;
+  bool compressed = false;
+  // The piece being read (points and cells; -1 unknown) and its section.
+  double piecePoints = -1, pieceCells = -1;
+  std::string section;
+  for (const XmlTag& tag : tags)
+    if (tag.name == "VTKFile")
+    {
+      const std::string* header = tag.attribute("header_type");
+      headerBytes = header && *header == "UInt64" ? 8 : 4;
+      const std::string* compressor = tag.attribute("compressor");
+      compressed = compressor && !compressor->empty();
+    }
   for (const XmlTag& tag : tags)
   {
     if (tag.name == "DataArray" || tag.name == "Array")
@@ -800,8 +959,24 @@ std::string checkVtkXmlFile(const std::string& path)
       const double declared = double(tuples) * double(components) * bytes;
       if (declared > mostBytes)
         return named(path) + " has a data array" + shown + " of " + std::to_string(tuples) + " tuples of " +
-          std::to_string(components) + " components, more than its " + std::to_string(static_cast<long long>(fileBytes)) +
+          std::to_string(components) + " components, more than its " + countText(fileBytes) +
           " bytes can hold, even compressed";
+      // A point or cell array has one tuple per point or cell of its piece
+      // (VTK's reader segfaulted on a String array of 2 tuples for 8 points).
+      const double expectedTuples = section == "PointData" ? piecePoints : section == "CellData" ? pieceCells : -1;
+      if (tag.attribute("NumberOfTuples") && expectedTuples >= 0 && double(tuples) != expectedTuples)
+        return named(path) + " has a " + (section == "PointData" ? "point" : "cell") + " data array" + shown +
+          " of " + std::to_string(tuples) + " tuples for " + countText(expectedTuples) +
+          (section == "PointData" ? " points" : " cells");
+      const std::string* format = tag.attribute("format");
+      if (format && *format == "binary" && *type != "Bit")
+      {
+        const bool strings = *type == "String";
+        const std::string problem = inlineBinaryProblem(path, tag, shown, compressed, headerBytes,
+          strings ? 0.0 : declared, strings, double(tuples) * double(components));
+        if (!problem.empty())
+          return problem;
+      }
     }
     else if (tag.name == "ImageData" || (tag.name == "Piece" && tag.attribute("Extent")))
     {
@@ -822,6 +997,11 @@ std::string checkVtkXmlFile(const std::string& path)
           const std::string memory = checkImageFitsMemory(e[1] - e[0] + 1, e[3] - e[2] + 1, e[5] - e[4] + 1, 1);
           if (!memory.empty())
             return named(path) + ": " + memory;
+          if (tag.name == "Piece")
+          {
+            piecePoints = (e[1] - e[0] + 1) * (e[3] - e[2] + 1) * (e[5] - e[4] + 1);
+            pieceCells = std::max(1.0, e[1] - e[0]) * std::max(1.0, e[3] - e[2]) * std::max(1.0, e[5] - e[4]);
+          }
         }
       for (const char* key : { "Spacing", "Origin" })
         if (const std::string* given = tag.attribute(key))
@@ -840,13 +1020,20 @@ std::string checkVtkXmlFile(const std::string& path)
         }
     }
     else if (tag.name == "Piece")
+    {
+      piecePoints = 0;
+      pieceCells = 0;
       for (const char* key : { "NumberOfPoints", "NumberOfVerts", "NumberOfLines", "NumberOfStrips", "NumberOfPolys" })
         if (const std::string* given = tag.attribute(key))
         {
           int64_t n = 0;
           if (!parseInteger(*given, n) || n < 0 || double(n) > mostBytes)
             return named(path) + " has " + key + "=\"" + excerpt(*given) + "\", more than the file can hold";
+          (std::string(key) == "NumberOfPoints" ? piecePoints : pieceCells) += double(n);
         }
+    }
+    else
+      section = tag.name; // PointData, CellData, Points, Lines, FieldData, ...
   }
   return "";
 }
@@ -941,8 +1128,8 @@ std::string checkLegacyVtkFile(const std::string& path)
       const double available = in ? fileBytes - double(dataStart) : 0.0;
       const double needed = points * double(components) * (binary ? bytesOf(rest[1]) : 2.0) - (binary ? 0 : 1);
       if (needed > available)
-        return named(path) + " declares " + std::to_string(static_cast<long long>(points * components)) +
-          " values of " + excerpt(rest[1]) + ", more than the " + std::to_string(static_cast<long long>(available)) +
+        return named(path) + " declares " + countText(points * components) +
+          " values of " + excerpt(rest[1]) + ", more than the " + countText(available) +
           " bytes after its header hold";
       return "";
     }

@@ -21,7 +21,11 @@ XmlNesting scanXmlNesting(const std::string& path, int64_t limit,
   int64_t open = 0;
   std::streambuf* b = in.rdbuf();
   using Traits = std::char_traits<char>;
-  auto get = [&]() { return b->sbumpc(); };
+  int64_t offset = 0; // of the next character
+  auto get = [&]() {
+    ++offset;
+    return b->sbumpc();
+  };
   // Skips up to and including `end` (a sequence such as "-->"); false at EOF.
   auto skipPast = [&](const std::string& end) {
     size_t matched = 0;
@@ -117,6 +121,7 @@ XmlNesting scanXmlNesting(const std::string& path, int64_t limit,
     }
     ++n.elements;
     tag.selfClosing = previous == '/';
+    tag.end = offset;
     // VTK XML files end with raw binary data, which is no markup.
     if (tag.name == "AppendedData")
     {

@@ -29,6 +29,7 @@ struct XmlStartTag
   std::string name;
   std::string attributes;
   bool selfClosing = false;
+  int64_t end = 0; // the byte offset just past its '>' (where its content starts)
 };
 
 /// Scans `path` for its element nesting, stopping once `limit` levels are

@@ -237,10 +237,12 @@ TEST(VolumeFileChecks, LegitimateVariantsPass)
               "NDims = 2\nDimSize = 2 2\nElementType = MET_SHORT\nElementDataFile = LOCAL\n" + std::string(8, '\2') +
                 "\n")),
     "");
-  EXPECT_EQ(checkMetaImageHeader(writeFile("zip.mha",
+  // Compressed data is inflated and counted (legitimate streams pass in
+  // test_hostile.py, which has zlib at hand): two bytes are no zlib stream.
+  EXPECT_NE(checkMetaImageHeader(writeFile("zip.mha",
               "NDims = 3\nDimSize = 9 9 9\nElementType = MET_UCHAR\nCompressedData = True\nElementDataFile = LOCAL\n"
-              "xx")),
-    "");
+              "xx")).find("the file is truncated"),
+    std::string::npos);
   // NRRD: a detached header, and an attached one with comments and key/values.
   writeFile("data.raw", std::string(8, '\1'));
   EXPECT_EQ(checkNrrdHeader(writeFile("detached.nhdr",

@@ -56,7 +56,9 @@ inline FuzzCommandResult fuzzCommandLine(const toporootcli::Arguments& words, co
   std::cerr.rdbuf(oldErr);
   r.out = out.str();
   r.err = err.str();
-  if (std::filesystem::file_size(printed) != 0)
+  std::error_code missing;
+  const auto printedBytes = std::filesystem::file_size(printed, missing);
+  if (!missing && printedBytes != 0)
     __builtin_trap(); // a library wrote to the terminal beside our one sentence
   if (r.status < 0 || r.status > 2)
     __builtin_trap();

@@ -570,6 +570,25 @@ class HostileInputTest(unittest.TestCase):
                                                            'NumberOfComponents="99999999">0</DataArray>'),
                            "components")
         self.betti_refused(self.vtk_image("spacing.vti", spacing="1 abc 1"), "not three finite numbers above 0")
+        # Found by fuzz_cli_images: a binary String array whose size field promises more
+        # bytes than it holds segfaulted VTK's reader; a short numeric one was read as if whole.
+        import base64
+        framed = lambda data, size=None: base64.b64encode(struct.pack("<I", len(data) if size is None else size)
+                                                          + data).decode()
+        def field_strings(name, payload):
+            return self.write(name, '<?xml version="1.0"?>\n<VTKFile type="ImageData" version="1.0"><ImageData '
+                              'WholeExtent="0 1 0 1 0 1" Origin="0 0 0" Spacing="1 1 1"><FieldData><DataArray '
+                              'type="String" Name="S" NumberOfTuples="2" format="binary">%s</DataArray></FieldData>'
+                              '<Piece Extent="0 1 0 1 0 1"><PointData Scalars="I"><DataArray type="UInt8" Name="I" '
+                              'format="ascii">0 1 2 3 4 5 6 7</DataArray></PointData></Piece></ImageData></VTKFile>\n'
+                              % payload)
+        self.betti_refused(field_strings("strings.vti", framed(b"ab", size=100)), "the file is truncated")
+        self.betti_refused(field_strings("nul.vti", framed(b"abc\0")), "strings whose data ends 1")
+        p = subprocess.run([cli(), "betti", field_strings("two.vti", framed(b"a\0b\0")), "--threshold", "1"],
+                           capture_output=True, text=True, timeout=60)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.betti_refused(self.vtk_image("short.vti", '<DataArray type="UInt8" Name="I" format="binary">%s'
+                                                       '</DataArray>' % framed(bytes(3), size=8)), "holds 3")
         self.betti_refused(self.vtk_image("extent.vti", extent="0 100000 0 100000 0 100000"), "not enough memory")
         # The same check guards the skeleton input of 'hierarchy'.
         path = self.write("bad.vtp", '<?xml version="1.0"?>\n<VTKFile type="PolyData"><PolyData>'
