@@ -207,6 +207,50 @@ std::string checkImageFitsMemory(double nx, double ny, double nz, double bytesPe
   return s.str();
 }
 
+// A MetaImage file series ("ElementDataFile = slice%03d.raw 1 40 1"): one
+// file per slice along the last axis. MetaIO read a malformed pattern, or a
+// series with a file missing, as an image of whatever memory held.
+std::string metaImageSeriesProblem(const std::string& path, const std::string& dataFile,
+  const std::vector<double>& dims, double voxelBytes, const std::string& type)
+{
+  const std::vector<std::string> w = words(dataFile);
+  int64_t first = 0, last = 0, step = 0;
+  if (w.size() != 4 || !parseInteger(w[1], first) || !parseInteger(w[2], last) || !parseInteger(w[3], step) ||
+    step < 1 || last < first)
+    return named(path) + " has the file series '" + excerpt(dataFile, 60) +
+      "'; a series is 'pattern first last step' with first <= last and step >= 1";
+  // One conversion, %d with an optional zero flag and width: nothing else
+  // of the file's text is used as a format.
+  const std::string& pattern = w[0];
+  const size_t at = pattern.find('%');
+  size_t k = at + 1;
+  const bool zero = k < pattern.size() && pattern[k] == '0';
+  k += zero ? 1 : 0;
+  size_t width = 0;
+  while (k < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[k])) && width < 20)
+    width = width * 10 + static_cast<size_t>(pattern[k++] - '0');
+  if (k >= pattern.size() || pattern[k] != 'd' || pattern.find('%', k) != std::string::npos)
+    return named(path) + " has the file series pattern '" + excerpt(pattern) + "', which is not one %d";
+  const double count = double((last - first) / step + 1);
+  if (count != dims.back())
+    return named(path) + " names " + countText(count) + " files in its series for " + countText(dims.back()) +
+      " slices";
+  const double sliceBytes = product(dims) / dims.back() * voxelBytes;
+  for (int64_t i = first; i <= last; i += step)
+  {
+    std::string number = std::to_string(i);
+    if (number.size() < width)
+      number.insert(0, width - number.size(), zero ? '0' : ' ');
+    const std::string file = beside(path, pattern.substr(0, at) + number + pattern.substr(k + 1));
+    const double size = sizeOf(file);
+    if (size < 0)
+      return "the file " + named(file) + " of the series of " + named(path) + " cannot be read";
+    if (size < sliceBytes)
+      return sizeMismatch(path, file, size, sliceBytes, std::vector<double>(dims.begin(), dims.end() - 1), type);
+  }
+  return "";
+}
+
 std::string checkMetaImageHeader(const std::string& path)
 {
   std::ifstream in(path, std::ios::binary);
@@ -318,8 +362,10 @@ std::string checkMetaImageHeader(const std::string& path)
   if (const std::string memory = memoryOrEmpty(dims, voxelBytes); !memory.empty())
     return named(path) + ": " + memory;
   const std::string lowered = lower(dataFile);
-  if (!binary || lowered.rfind("list", 0) == 0 || dataFile.find('%') != std::string::npos)
-    return ""; // text or a file series: sizes are ITK's to check
+  if (binary && !compressed && dataFile.find('%') != std::string::npos)
+    return metaImageSeriesProblem(path, dataFile, dims, voxelBytes, type);
+  if (!binary || lowered.rfind("list", 0) == 0)
+    return ""; // text, or a list of files: ITK's to check
   const bool local = lowered == "local";
   const std::string data = local ? path : beside(path, dataFile);
   const double size = sizeOf(data);

@@ -35,6 +35,7 @@
 #include <cstdarg>
 #include <cmath>
 #include <filesystem>
+#include <iostream>
 #include <mutex>
 #include <sstream>
 
@@ -101,6 +102,25 @@ int vtkTypeOf(itk::IOComponentEnum component)
       return 0;
   }
 }
+
+// MetaIO (inside ITK) prints its complaints to std::cerr ("MetaImage: Read:
+// cannot construct file") before ITK throws; ITK's exception is what we
+// report, in one sentence, so what it prints while reading is held back.
+class QuietStandardError
+{
+public:
+  QuietStandardError()
+    : Saved(std::cerr.rdbuf(this->Held.rdbuf()))
+  {
+  }
+  ~QuietStandardError() { std::cerr.rdbuf(this->Saved); }
+  QuietStandardError(const QuietStandardError&) = delete;
+  QuietStandardError& operator=(const QuietStandardError&) = delete;
+
+private:
+  std::ostringstream Held;
+  std::streambuf* Saved;
+};
 
 // An ITK exception as one clause: its first line without the object's
 // address ("ITK ERROR: MetaImageIO(0x55807c8a3280): File cannot be read" ->
@@ -214,6 +234,7 @@ itk::ImageIOBase::Pointer readImageInformation(const std::string& file, int dims
     return nullptr;
   try
   {
+    const QuietStandardError quiet;
     io->ReadImageInformation();
   }
   catch (const itk::ExceptionObject& e)
@@ -568,7 +589,10 @@ bool vtkImageStackReader::ReadStack(vtkImageData* output, std::string& error)
       }
       io->SetIORegion(region);
       char* target = buffer + (this->IsStack ? k * sliceBytes : 0);
-      io->Read(target);
+      {
+        const QuietStandardError quiet;
+        io->Read(target);
+      }
       if (this->FlipRows)
       {
         const int pages = this->IsStack ? 1 : h.Dims[2];

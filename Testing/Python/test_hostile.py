@@ -167,6 +167,26 @@ class HostileInputTest(unittest.TestCase):
         self.betti_refused(self.metaimage("bytes.mhd", ["ObjectType = Image\x7f"] + lines[1:3] + lines[4:]),
                            "not plain text")
 
+    def test_metaimage_file_series_checked(self):
+        # Found by fuzz_cli_images: a malformed series pattern, or a series with
+        # a file missing, was read as an image of whatever memory held, and
+        # MetaIO printed its own line.
+        for k in range(1, 5):
+            self.write_bytes("sl%02d.raw" % k, bytes((k * j) % 5 for j in range(16)))
+        lines = ["ObjectType = Image", "NDims = 3", "DimSize = 4 4 4", "ElementType = MET_UCHAR"]
+        ok = self.metaimage("series.mhd", lines + ["ElementDataFile = sl%02d.raw 1 4 1"])
+        p = subprocess.run([cli(), "betti", ok, "--threshold", "1"], capture_output=True, text=True, timeout=60)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertEqual(p.stderr, "")
+        self.betti_refused(self.metaimage("pattern.mhd", lines + ["ElementDataFile = data.ra%w"]),
+                           "a series is 'pattern first last step'")
+        self.betti_refused(self.metaimage("format.mhd", lines + ["ElementDataFile = sl%s.raw 1 4 1"]),
+                           "which is not one %d")
+        self.betti_refused(self.metaimage("count.mhd", lines + ["ElementDataFile = sl%02d.raw 1 3 1"]),
+                           "names 3 files in its series for 4 slices")
+        os.remove(os.path.join(self.tmp, "sl04.raw"))
+        self.betti_refused(ok, "cannot be read")
+
     def test_metaimage_well_formed_is_read(self):
         self.write_bytes("ok.raw", bytes(k % 7 for k in range(8 * 8 * 8)))
         path = self.metaimage("ok.mhd", ["ObjectType = Image", "NDims = 3", "DimSize = 8 8 8",
