@@ -80,6 +80,22 @@ class UnitsTest(unittest.TestCase):
         ElementTree.ElementTree(rsml).write(path, xml_declaration=True, encoding="UTF-8")
         return path
 
+    def phantom(self, max_level=2):
+        """A small phantom crown in cm (0.1 cm voxels); its folder."""
+        phantom = os.path.join(self.tmp, "p")
+        code, _, err = run("phantom", "--out", phantom, "--nodal", "4", "--whorls", "1", "--max-level",
+                           str(max_level), "--nodal-length", "3,4", "--voxel-size", "0.1", "--no-progress")
+        self.assertEqual(code, 0, err)
+        return phantom
+
+    def analyze(self, phantom, name, *extra):
+        """`analyze` of the phantom's image at the protocol's thresholds for h = 0.1; its folder."""
+        out = os.path.join(self.tmp, name)
+        code, _, err = run("analyze", os.path.join(phantom, "image.vti"), "--out", out, "--S", "-0.025",
+                           "--N", "-0.1", "--K", "0", "--min-aspect", "4", "--no-progress", *extra)
+        self.assertEqual(code, 0, err)
+        return out
+
     def test_rsml_of_another_tool_reads_at_its_scale(self):
         # 25 pixels per cm: the primary root is 10 cm long, the lateral 4 cm.
         path = self.write_other_tools_rsml("other.rsml", 25)
@@ -108,14 +124,8 @@ class UnitsTest(unittest.TestCase):
     def test_analysis_writes_rsml_in_the_images_unit(self):
         # A phantom in cm: its image carries the unit, and the analysis' RSML
         # says cm at 1 pixel per cm, with lengths matching roots.csv.
-        phantom = os.path.join(self.tmp, "p")
-        code, _, err = run("phantom", "--out", phantom, "--nodal", "4", "--whorls", "1", "--max-level", "2",
-                           "--nodal-length", "3,4", "--voxel-size", "0.1", "--no-progress")
-        self.assertEqual(code, 0, err)
-        out = os.path.join(self.tmp, "a")
-        code, _, err = run("analyze", os.path.join(phantom, "image.vti"), "--out", out, "--S", "-0.025",
-                           "--N", "-0.1", "--K", "0", "--min-aspect", "4", "--no-progress")
-        self.assertEqual(code, 0, err)
+        phantom = self.phantom()
+        out = self.analyze(phantom, "a")
         unit, resolution, roots = rsml_roots(os.path.join(out, "roots.rsml"))
         self.assertEqual(unit, "cm")
         self.assertEqual(resolution, 1.0)
@@ -135,14 +145,7 @@ class UnitsTest(unittest.TestCase):
     def test_rsml_keeps_the_growth_direction(self):
         # Read back, our RSML gave other angles (a stem's emergence 20.8 -> 44.2
         # degrees): the direction they are measured against was not saved.
-        phantom = os.path.join(self.tmp, "p")
-        code, _, err = run("phantom", "--out", phantom, "--nodal", "4", "--whorls", "1", "--max-level", "2",
-                           "--nodal-length", "3,4", "--voxel-size", "0.1", "--no-progress")
-        self.assertEqual(code, 0, err)
-        out = os.path.join(self.tmp, "a")
-        code, _, err = run("analyze", os.path.join(phantom, "image.vti"), "--out", out, "--S", "-0.025", "--N", "-0.1",
-                           "--K", "0", "--min-aspect", "4", "--growth", "0.3,0.1,-1", "--no-progress")
-        self.assertEqual(code, 0, err)
+        out = self.analyze(self.phantom(), "a", "--growth", "0.3,0.1,-1")
         tree = ElementTree.parse(os.path.join(out, "roots.rsml"))
         g = next(e for e in tree.iter() if e.tag == "growth-direction")
         direction = [float(g.get(a)) for a in "xyz"]
@@ -177,17 +180,10 @@ class UnitsTest(unittest.TestCase):
 
     def test_voxel_size_scales_the_results(self):
         # The same phantom image read at twice its voxel size: twice the lengths, in the unit given.
-        phantom = os.path.join(self.tmp, "p")
-        code, _, err = run("phantom", "--out", phantom, "--nodal", "4", "--whorls", "1", "--max-level", "1",
-                           "--nodal-length", "3,4", "--voxel-size", "0.1", "--no-progress")
-        self.assertEqual(code, 0, err)
+        phantom = self.phantom(max_level=1)
         lengths = {}
         for name, extra in (("a", []), ("b", ["--voxel-size", "0.2", "--unit", "mm"])):
-            out = os.path.join(self.tmp, name)
-            thresholds = ["--S", "-0.025", "--N", "-0.1", "--K", "0"]
-            code, _, err = run("analyze", os.path.join(phantom, "image.vti"), "--out", out, *thresholds,
-                               "--min-aspect", "4", "--no-progress", *extra)
-            self.assertEqual(code, 0, err)
+            out = self.analyze(phantom, name, *extra)
             with open(os.path.join(out, "system.csv"), newline="") as f:
                 lengths[name] = float(next(csv.DictReader(f))["total_length"])
             unit = rsml_roots(os.path.join(out, "roots.rsml"))[0]
