@@ -2,6 +2,7 @@
 // and what the fuzz targets run in-process (Testing/Fuzz/fuzz_cli_*).
 #include "CommandLine.h"
 #include "Commands.h"
+#include "Excerpt.h"
 
 #include "Version.h"
 
@@ -49,12 +50,7 @@ void printUsage(std::ostream& out)
 // a file may hold control bytes, shown as '?'.
 std::string oneLine(const char* text)
 {
-  std::string s = text ? text : "";
-  for (char& c : s)
-    if (c == '\n' || c == '\r' || c == '\t')
-      c = ' ';
-    else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
-      c = '?';
+  std::string s = toporoot::terminalText(text ? text : "", false);
   while (!s.empty() && s.back() == ' ')
     s.pop_back();
   return s;

@@ -1,6 +1,7 @@
 #include "Pipeline.h"
 
 #include "CommandLine.h"
+#include "Excerpt.h"
 
 #include "vtkTopoRootProgress.h"
 
@@ -30,13 +31,7 @@ namespace
 // its control bytes are shown as '?', never sent to the terminal.
 std::string plainMessage(const char* text)
 {
-  std::string message = vtkTopoRootProgress::MessageText(text ? text : "");
-  for (char& c : message)
-    if (c == '\t')
-      c = ' ';
-    else if ((static_cast<unsigned char>(c) < 0x20 && c != '\n') || c == 0x7f)
-      c = '?';
-  return message;
+  return toporoot::terminalText(vtkTopoRootProgress::MessageText(text ? text : ""), true);
 }
 
 class CapturingOutputWindow : public vtkOutputWindow

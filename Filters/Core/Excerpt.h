@@ -20,4 +20,17 @@ inline std::string excerpt(std::string_view text, size_t max = 40)
   return text.size() > max ? out + "..." : out;
 }
 
+/// Text from a file or a library made safe for a terminal, whole: tabs as
+/// spaces, other control bytes as '?'; line ends kept (`keepLines`) or made
+/// spaces (a message on one line).
+inline std::string terminalText(std::string text, bool keepLines)
+{
+  for (char& c : text)
+    if (c == '\t' || (!keepLines && (c == '\n' || c == '\r')))
+      c = ' ';
+    else if ((static_cast<unsigned char>(c) < 0x20 && !(keepLines && c == '\n')) || c == 0x7f)
+      c = '?';
+  return text;
+}
+
 } // namespace toporoot
