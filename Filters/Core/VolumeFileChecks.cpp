@@ -827,6 +827,14 @@ bool vtkXmlTags(const std::string& path, std::vector<XmlTag>& tags, std::string&
 }
 } // namespace
 
+uint64_t littleEndian(const std::vector<unsigned char>& bytes, size_t at, size_t width)
+{
+  uint64_t v = 0;
+  for (size_t k = 0; k < width && at + k < bytes.size(); ++k)
+    v |= uint64_t(bytes[at + k]) << (8 * k);
+  return v;
+}
+
 // The content of an inline binary array as VTK's reader decodes it: base64,
 // in one or two segments (a compressed array's header is encoded apart).
 struct InlineBinary
@@ -837,7 +845,11 @@ struct InlineBinary
   bool clean = true;               // only base64 characters and whitespace
 };
 
-InlineBinary readInlineBinary(const std::string& path, int64_t from, size_t keep, size_t skip)
+// Keeps the first `keep` decoded bytes; with `blockCountWidth` (a compressed
+// array), the block count is the first field, and the whole header it sizes
+// is kept, in the same pass.
+InlineBinary readInlineBinary(
+  const std::string& path, int64_t from, size_t keep, size_t skip, size_t blockCountWidth = 0)
 {
   InlineBinary r;
   std::ifstream in(path, std::ios::binary);
@@ -855,7 +867,14 @@ InlineBinary readInlineBinary(const std::string& path, int64_t from, size_t keep
   int filled = 0;
   auto emit = [&](unsigned char byte) {
     if (r.head.size() < keep)
+    {
       r.head.push_back(byte);
+      if (blockCountWidth > 0 && r.head.size() == blockCountWidth)
+      {
+        const double blocks = static_cast<double>(littleEndian(r.head, 0, blockCountWidth));
+        keep = static_cast<size_t>(std::min(64e6 + 1, static_cast<double>(blockCountWidth) * (3 + blocks)));
+      }
+    }
     if (r.bytes >= static_cast<double>(skip) && byte == 0)
       r.nulsAfter += 1;
     r.bytes += 1;
@@ -898,14 +917,6 @@ InlineBinary readInlineBinary(const std::string& path, int64_t from, size_t keep
   return r;
 }
 
-uint64_t littleEndian(const std::vector<unsigned char>& bytes, size_t at, size_t width)
-{
-  uint64_t v = 0;
-  for (size_t k = 0; k < width && at + k < bytes.size(); ++k)
-    v |= uint64_t(bytes[at + k]) << (8 * k);
-  return v;
-}
-
 // "" when an inline binary array holds what its header says (VTK's reader
 // segfaulted on a String array whose header promised more bytes than there
 // were, and read a short numeric one as if whole).
@@ -931,14 +942,13 @@ std::string inlineBinaryProblem(const std::string& path, const XmlTag& tag, cons
   }
   // Compressed: blocks, block size, last block's size, then each block's
   // compressed size; the blocks follow.
-  const InlineBinary first = readInlineBinary(path, tag.end, 3 * headerBytes, 0);
-  if (!first.clean || first.bytes < static_cast<double>(3 * headerBytes))
+  const InlineBinary r = readInlineBinary(path, tag.end, headerBytes, 0, headerBytes);
+  if (!r.clean || r.bytes < static_cast<double>(3 * headerBytes))
     return where + " that is not base64 data with its compression header first";
-  const double blocks = static_cast<double>(littleEndian(first.head, 0, headerBytes));
+  const double blocks = static_cast<double>(littleEndian(r.head, 0, headerBytes));
   const double headerSize = static_cast<double>(headerBytes) * (3 + blocks);
-  if (headerSize > first.bytes || headerSize > 64e6)
+  if (headerSize > r.bytes || headerSize > 64e6)
     return where + " whose compression header declares " + countText(blocks) + " blocks, more than it holds";
-  const InlineBinary r = readInlineBinary(path, tag.end, static_cast<size_t>(headerSize), 0);
   double compressedBytes = 0;
   for (double k = 0; k < blocks; ++k)
     compressedBytes += static_cast<double>(littleEndian(r.head, static_cast<size_t>((3 + k) * headerBytes), headerBytes));
