@@ -1,6 +1,11 @@
 add_subdirectory(Cxx)
 add_subdirectory(Python)
 
+# Core's layering, read from the sources: no VTK or ITK, each stage folder
+# including only the stages it builds on, installed headers self-contained.
+add_test(NAME source.layers
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/scripts/check_layers.py")
+
 # A test that configures, builds and tests the project again, core only, in
 # build/<folder> with the extra CMake options given, so that one `ctest` run
 # covers the nested build too.

@@ -2,64 +2,80 @@
 # linear algebra, Qhull for hulls, zlib for the image checks), so it can be tested alone and linked into the VTK
 # modules, the CLI and the benchmarks.
 add_library(TopoRootCore STATIC
-  AnalysisWarnings.cpp
-  BettiNumbers.cpp
-  BridgeCandidates.cpp
-  ConnectedComponents.cpp
-  ConstrainedLabelling.cpp
-  ConvexHull.cpp
-  CsvText.cpp
-  CycleBreaking.cpp
-  CurveSkeleton.cpp
-  DistanceTransform.cpp
-  MaskedValues.cpp
-  FileSeries.cpp
-  GeometricCost.cpp
-  Grid.cpp
-  ExactSolver.cpp
-  Histogram.cpp
-  HollowStemFill.cpp
-  InflatedSize.cpp
-  LabellingProblem.cpp
-  LabellingSolver.cpp
-  LocalSearch.cpp
-  Morphology.cpp
-  NestedSearch.cpp
-  NestedSimplification.cpp
-  PieceDecomposition.cpp
-  PieceState.cpp
-  PlantRootSystem.cpp
-  PointGraph.cpp
-  RootContinuation.cpp
-  RootDrafts.cpp
-  RootCrossings.cpp
-  RootHierarchy.cpp
-  RootPhantom.cpp
-  RootRasterizer.cpp
-  RootSkeleton.cpp
-  RootTraits.cpp
-  SimplePoint.cpp
-  SimplificationCandidates.cpp
-  SkeletonBranches.cpp
-  SkeletonGraph.cpp
-  SkeletonTips.cpp
-  StemDetection.cpp
-  StrictNumbers.cpp
-  SyntheticRootSystem.cpp
-  ThresholdPlateau.cpp
-  TiffFileCheck.cpp
-  TopologicalSimplification.cpp
-  TopoRootPly.cpp
-  TopologyGraph.cpp
-  TopologyPreservingFront.cpp
-  VoxelCycles.cpp
-  VolumeFileChecks.cpp
-  XmlNesting.cpp
+  # Common
+  Common/CsvText.cpp
+  Common/DistanceTransform.cpp
+  Common/Grid.cpp
+  Common/MaskedValues.cpp
+  Common/Morphology.cpp
+  Common/StrictNumbers.cpp
+  # Topology
+  Topology/BettiNumbers.cpp
+  Topology/ConnectedComponents.cpp
+  Topology/SimplePoint.cpp
+  Topology/TopologyPreservingFront.cpp
+  Topology/VoxelCycles.cpp
+  # Segmentation
+  Segmentation/Histogram.cpp
+  Segmentation/HollowStemFill.cpp
+  Segmentation/ThresholdPlateau.cpp
+  # Simplification
+  Simplification/BridgeCandidates.cpp
+  Simplification/ConstrainedLabelling.cpp
+  Simplification/ExactSolver.cpp
+  Simplification/GeometricCost.cpp
+  Simplification/LabellingProblem.cpp
+  Simplification/LabellingSolver.cpp
+  Simplification/LocalSearch.cpp
+  Simplification/NestedSearch.cpp
+  Simplification/NestedSimplification.cpp
+  Simplification/PieceDecomposition.cpp
+  Simplification/PieceState.cpp
+  Simplification/SimplificationCandidates.cpp
+  Simplification/TopologicalSimplification.cpp
+  Simplification/TopologyGraph.cpp
+  # Skeleton
+  Skeleton/CurveSkeleton.cpp
+  Skeleton/PointGraph.cpp
+  Skeleton/RootSkeleton.cpp
+  Skeleton/SkeletonBranches.cpp
+  Skeleton/SkeletonGraph.cpp
+  Skeleton/SkeletonTips.cpp
+  # Architecture
+  Architecture/AnalysisWarnings.cpp
+  Architecture/ConvexHull.cpp
+  Architecture/CycleBreaking.cpp
+  Architecture/RootContinuation.cpp
+  Architecture/RootCrossings.cpp
+  Architecture/RootHierarchy.cpp
+  Architecture/RootTraits.cpp
+  Architecture/StemDetection.cpp
+  # Synthetic
+  Synthetic/PlantRootSystem.cpp
+  Synthetic/RootDrafts.cpp
+  Synthetic/RootPhantom.cpp
+  Synthetic/RootRasterizer.cpp
+  Synthetic/SyntheticRootSystem.cpp
+  # Formats
+  Formats/FileSeries.cpp
+  Formats/InflatedSize.cpp
+  Formats/TiffFileCheck.cpp
+  Formats/TopoRootPly.cpp
+  Formats/VolumeFileChecks.cpp
+  Formats/XmlNesting.cpp
 )
 add_library(toporoot::Core ALIAS TopoRootCore)
-configure_file(Version.h.in "${CMAKE_CURRENT_BINARY_DIR}/Version.h" @ONLY)
+configure_file(Common/Version.h.in "${CMAKE_CURRENT_BINARY_DIR}/Version.h" @ONLY)
+# One folder per stage of the pipeline, in layers: a folder includes only its
+# own headers and those of the folders it builds on (docs/architecture.md;
+# checked by the test core.layers). Headers are included by name.
+set(TOPOROOT_CORE_STAGES
+  Common Topology Segmentation Simplification Skeleton Architecture Synthetic Formats)
+foreach(_stage IN LISTS TOPOROOT_CORE_STAGES)
+  target_include_directories(TopoRootCore PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${_stage}>)
+endforeach()
 target_include_directories(TopoRootCore PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}>
   $<INSTALL_INTERFACE:include/toporoot>)
 target_compile_features(TopoRootCore PUBLIC cxx_std_17)
@@ -82,16 +98,27 @@ if(NOT TOPOROOT_CORE_ONLY OR TOPOROOT_FUZZ)
   # Same export set as the VTK modules, which link it (the fuzz build has them too).
   install(TARGETS TopoRootCore EXPORT TopoRoot
     ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
-  # The public interface: algorithms and what their declarations need. Test
-  # fixtures (AnalyticShapes.h) and the demo's phantom (RootPhantom.h) stay
-  # out, as do the solver's internal units.
+  # The public interface: algorithms and what their declarations need (the
+  # test core.layers checks that every header an installed one includes is
+  # installed too). Test fixtures (AnalyticShapes.h) and the demo's phantom
+  # (RootPhantom.h) stay out, as do the solver's internal units.
   install(FILES
-    BettiNumbers.h ConnectedComponents.h ConvexHull.h CurveSkeleton.h CycleBreaking.h
-    DistanceTransform.h FileSeries.h PointGraph.h RootHierarchy.h RootSkeleton.h RootTraits.h
-    RootRasterizer.h SkeletonBranches.h StemDetection.h SyntheticRootSystem.h TopoRootPly.h
-    GeometricCost.h Grid.h Histogram.h HollowStemFill.h LabellingProblem.h LabellingSolver.h
-    Morphology.h ConstrainedLabelling.h NestedSearch.h NestedSimplification.h Parallel.h Progress.h SimplePoint.h SimplificationCandidates.h
-    TopologicalSimplification.h TopologyGraph.h TopologyPreservingFront.h UnionFind.h
+    Common/DistanceTransform.h Common/Grid.h Common/Morphology.h Common/Parallel.h Common/Progress.h
+    Common/UnionFind.h Common/ScalarField.h Common/MaskedValues.h Common/VoxelArray.h
+    Topology/BettiNumbers.h Topology/ConnectedComponents.h Topology/SimplePoint.h
+    Topology/TopologyPreservingFront.h
+    Segmentation/Histogram.h Segmentation/HollowStemFill.h
+    Simplification/ConstrainedLabelling.h Simplification/GeometricCost.h
+    Simplification/LabellingProblem.h Simplification/LabellingSolver.h Simplification/NestedSearch.h
+    Simplification/NestedSimplification.h Simplification/SimplificationCandidates.h
+    Simplification/TopologicalSimplification.h Simplification/TopologyGraph.h
+    Skeleton/CurveSkeleton.h Skeleton/PointGraph.h Skeleton/RootSkeleton.h
+    Skeleton/SkeletonBranches.h
+    Architecture/ConvexHull.h Architecture/CycleBreaking.h Architecture/RootHierarchy.h
+    Architecture/RootTraits.h Architecture/StemDetection.h
+    Architecture/RootCrossings.h Architecture/RootContinuation.h
+    Synthetic/RootRasterizer.h Synthetic/SyntheticRootSystem.h
+    Formats/FileSeries.h Formats/TopoRootPly.h
     "${CMAKE_CURRENT_BINARY_DIR}/Version.h"
     DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/toporoot")
 endif()
