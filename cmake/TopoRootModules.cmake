@@ -1,5 +1,6 @@
 # Builds the VTK modules of TopoRoot and their Python wrapping (package `toporoot`).
 set(TOPOROOT_MODULE_FILES
+  "${CMAKE_SOURCE_DIR}/Filters/Common/vtk.module"
   "${CMAKE_SOURCE_DIR}/Filters/Topology/vtk.module"
   "${CMAKE_SOURCE_DIR}/Filters/Root/vtk.module"
   "${CMAKE_SOURCE_DIR}/Filters/IO/vtk.module"
@@ -7,7 +8,7 @@ set(TOPOROOT_MODULE_FILES
 
 vtk_module_scan(
   MODULE_FILES      ${TOPOROOT_MODULE_FILES}
-  REQUEST_MODULES   TopoRoot::FiltersTopology TopoRoot::FiltersRoot TopoRoot::IO
+  REQUEST_MODULES   TopoRoot::FiltersCommon TopoRoot::FiltersTopology TopoRoot::FiltersRoot TopoRoot::IO
                     TopoRoot::FiltersAnalysis
   PROVIDES_MODULES  TOPOROOT_MODULES
   ENABLE_TESTS      OFF)

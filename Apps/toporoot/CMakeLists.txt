@@ -28,6 +28,7 @@ target_include_directories(toporoot_cli PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(toporoot_cli PUBLIC
   toporoot::Core
+  TopoRoot::FiltersCommon
   TopoRoot::FiltersRoot
   TopoRoot::FiltersAnalysis
   TopoRoot::FiltersTopology

@@ -6,9 +6,9 @@
 #include "vtkRootSkeleton.h"
 #include "vtkRootTraits.h"
 #include "vtkTopoRootFieldData.h"
-#include "vtkTopoRootThreads.h"
 #include "vtkTopoRootImageInput.h"
 #include "vtkTopoRootProgress.h"
+#include "vtkTopoRootRequest.h"
 #include "vtkTopologicalSimplification.h"
 
 #include "AnalysisWarnings.h"
@@ -270,273 +270,265 @@ int vtkRootAnalysis::RequestUpdateExtent(
 int vtkRootAnalysis::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkTopoRootThreads::Apply();
-  vtkImageData* input = vtkImageData::GetData(inputVector[0]);
-  int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
-  vtkDataArray* scalars = this->GetInputArrayToProcess(0, inputVector, association);
-  {
-    const vtkTopoRootImageInput check(input, scalars, association, this->Connectivity);
-    if (!check.IsValid())
+  return vtkTopoRootRequest::Run(this, [&] {
+    vtkImageData* input = vtkImageData::GetData(inputVector[0]);
+    int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+    vtkDataArray* scalars = this->GetInputArrayToProcess(0, inputVector, association);
     {
-      vtkErrorMacro(<< check.GetError());
+      const vtkTopoRootImageInput check(input, scalars, association, this->Connectivity);
+      if (!check.IsValid())
+      {
+        vtkErrorMacro(<< check.GetError());
+        return 0;
+      }
+      scalars = check.GetScalars();
+    }
+    if (association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
+    {
+      vtkErrorMacro("The analysis works on point data; array '"
+        << (scalars && scalars->GetName() ? scalars->GetName() : "") << "' is on the cells.");
       return 0;
     }
-    scalars = check.GetScalars();
-  }
-  if (association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
-  {
-    vtkErrorMacro("The analysis works on point data; array '"
-      << (scalars && scalars->GetName() ? scalars->GetName() : "") << "' is on the cells.");
-    return 0;
-  }
-  vtkNew<vtkTable> steps;
-  vtkNew<vtkStringArray> stepNames;
-  stepNames->SetName("step");
-  vtkNew<vtkDoubleArray> stepSeconds, stepMemory;
-  stepSeconds->SetName("seconds");
-  stepMemory->SetName("peak_memory_mb");
-  auto logStep = [&](const char* name, double seconds) {
-    stepNames->InsertNextValue(name);
-    stepSeconds->InsertNextValue(seconds);
-    stepMemory->InsertNextValue(toporoot::peakMemoryMB());
-  };
+    vtkNew<vtkTable> steps;
+    vtkNew<vtkStringArray> stepNames;
+    stepNames->SetName("step");
+    vtkNew<vtkDoubleArray> stepSeconds, stepMemory;
+    stepSeconds->SetName("seconds");
+    stepMemory->SetName("peak_memory_mb");
+    auto logStep = [&](const char* name, double seconds) {
+      stepNames->InsertNextValue(name);
+      stepSeconds->InsertNextValue(seconds);
+      stepMemory->InsertNextValue(toporoot::peakMemoryMB());
+    };
 
-  // The image the chain works on: the input's selected array as the active
-  // scalars of a shallow copy, or its downsampled mean.
-  vtkSmartPointer<vtkImageData> image;
-  if (this->DownsampleFactor > 1)
-  {
-    int dims[3];
-    input->GetDimensions(dims);
-    if (dims[0] / this->DownsampleFactor < 3 || dims[1] / this->DownsampleFactor < 3 ||
-      dims[2] / this->DownsampleFactor < 3)
+    // The image the chain works on: the input's selected array as the active
+    // scalars of a shallow copy, or its downsampled mean.
+    vtkSmartPointer<vtkImageData> image;
+    if (this->DownsampleFactor > 1)
     {
-      vtkErrorMacro("Downsampling " << dims[0] << " x " << dims[1] << " x " << dims[2] << " voxels by "
-                                    << this->DownsampleFactor
-                                    << " leaves fewer than 3 voxels along an axis; choose a smaller factor.");
-      return 0;
+      int dims[3];
+      input->GetDimensions(dims);
+      if (dims[0] / this->DownsampleFactor < 3 || dims[1] / this->DownsampleFactor < 3 ||
+        dims[2] / this->DownsampleFactor < 3)
+      {
+        vtkErrorMacro("Downsampling " << dims[0] << " x " << dims[1] << " x " << dims[2] << " voxels by "
+                                      << this->DownsampleFactor
+                                      << " leaves fewer than 3 voxels along an axis; choose a smaller factor.");
+        return 0;
+      }
+      const auto start = std::chrono::steady_clock::now();
+      image = downsample(input, scalars, this->DownsampleFactor);
+      logStep("downsample", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     }
-    const auto start = std::chrono::steady_clock::now();
-    image = downsample(input, scalars, this->DownsampleFactor);
-    logStep("downsample", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-  }
-  else
-  {
-    image = vtkSmartPointer<vtkImageData>::New();
-    image->CopyStructure(input);
-    image->GetPointData()->SetScalars(scalars);
-  }
-  this->UpdateProgress(0.02);
-
-  double s = this->ShapeThreshold;
-  if (this->AutomaticShapeThreshold)
-  {
-    const auto start = std::chrono::steady_clock::now();
-    const vtkTopoRootImageInput view(image, image->GetPointData()->GetScalars(), association, this->Connectivity);
-    try
+    else
     {
+      image = vtkSmartPointer<vtkImageData>::New();
+      image->CopyStructure(input);
+      image->GetPointData()->SetScalars(scalars);
+    }
+    this->UpdateProgress(0.02);
+
+    double s = this->ShapeThreshold;
+    if (this->AutomaticShapeThreshold)
+    {
+      const auto start = std::chrono::steady_clock::now();
+      const vtkTopoRootImageInput view(image, image->GetPointData()->GetScalars(), association, this->Connectivity);
       std::vector<float> converted;
       s = toporoot::autoShapeThreshold(
         toporoot::Histogram(view.Field(converted), view.GetDims().voxelCount()));
+      logStep("shape threshold", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     }
-    catch (const std::exception& e)
+    if (!this->AutomaticNeighbourhoodThreshold && this->NeighbourhoodThreshold > s)
     {
-      vtkErrorMacro(<< vtkTopoRootProgress::Sentence(e, this));
+      vtkErrorMacro("The thresholds must satisfy N <= S; N = " << this->NeighbourhoodThreshold << " is above S = "
+                                                               << s << ".");
       return 0;
     }
-    logStep("shape threshold", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-  }
-  if (!this->AutomaticNeighbourhoodThreshold && this->NeighbourhoodThreshold > s)
-  {
-    vtkErrorMacro("The thresholds must satisfy N <= S; N = " << this->NeighbourhoodThreshold << " is above S = "
-                                                             << s << ".");
-    return 0;
-  }
-  if (!this->AutomaticKernelThreshold && this->KernelThreshold < s)
-  {
-    vtkErrorMacro("The thresholds must satisfy S <= K; K = " << this->KernelThreshold << " is below S = " << s
-                                                             << ".");
-    return 0;
-  }
-
-  StepRunner runner(this);
-  auto fail = [&](const char* step) {
-    vtkErrorMacro(<< runner.message() << (runner.message().empty() ? "" : " ") << "(step: " << step << ")");
-    return 0;
-  };
-  vtkNew<vtkHollowStemFill> hollow;
-  vtkNew<vtkTopologicalSimplification> simplify;
-  simplify->SetShapeThreshold(s);
-  simplify->SetConnectivity(this->Connectivity);
-  simplify->SetBridgeRounds(this->BridgeRounds);
-  simplify->SetTimeLimit(this->TimeLimit);
-  simplify->SetAutomaticNeighbourhoodThreshold(this->AutomaticNeighbourhoodThreshold);
-  simplify->SetNeighbourhoodThreshold(this->NeighbourhoodThreshold);
-  simplify->SetAutomaticKernelThreshold(this->AutomaticKernelThreshold);
-  simplify->SetKernelThreshold(this->KernelThreshold);
-  if (this->FillHollow)
-  {
-    hollow->SetInputData(image);
-    hollow->SetShapeThreshold(s);
-    hollow->SetConnectivity(this->Connectivity);
-    hollow->SetAutomaticNeighbourhoodThreshold(this->AutomaticNeighbourhoodThreshold);
-    hollow->SetNeighbourhoodThreshold(this->NeighbourhoodThreshold);
-    if (!runner.run(hollow, "hollow-stem filling", 0.02, 0.15))
-      return fail("hollow fill");
-    logStep("hollow fill", runner.Seconds);
-    // One N for both steps: the fill's, from the histogram of the scan.
-    vtkDataArray* n = hollow->GetOutput()->GetFieldData()->GetArray("NeighbourhoodThreshold");
-    if (n)
+    if (!this->AutomaticKernelThreshold && this->KernelThreshold < s)
     {
-      simplify->AutomaticNeighbourhoodThresholdOff();
-      simplify->SetNeighbourhoodThreshold(n->GetComponent(0, 0));
+      vtkErrorMacro("The thresholds must satisfy S <= K; K = " << this->KernelThreshold << " is below S = " << s
+                                                               << ".");
+      return 0;
     }
-    vtkNew<vtkImageData> filled;
-    filled->ShallowCopy(hollow->GetOutput());
-    simplify->SetInputData(filled);
-  }
-  else
-  {
-    simplify->SetInputData(image);
-  }
-  image = nullptr;
-  if (!runner.run(simplify, "topological simplification", 0.15, 0.65))
-    return fail("topological simplification");
-  logStep("simplification", runner.Seconds);
-  hollow->SetInputData(nullptr);
-  hollow->GetOutput()->Initialize(); // the filled image is no longer needed
 
-  vtkNew<vtkImageData> segmentation;
-  segmentation->ShallowCopy(simplify->GetOutput(0));
-  simplify->SetInputData(nullptr);
-  simplify->GetOutput(0)->Initialize();
-  simplify->GetOutputDataObject(1)->Initialize();
-  segmentation->GetPointData()->SetActiveScalars("Label");
-
-  vtkNew<vtkRootSkeleton> skeleton;
-  skeleton->SetInputData(segmentation);
-  skeleton->SetPruneRatio(this->PruneRatio);
-  skeleton->SetMinimumLength(this->MinimumLength);
-  skeleton->SetNoiseVoxels(this->NoiseVoxels);
-  skeleton->SetMinimumAspectRatio(this->MinimumAspectRatio);
-  skeleton->SetConnectivity(this->Connectivity);
-  if (!runner.run(skeleton, "skeleton", 0.65, 0.85))
-    return fail("skeleton");
-  logStep("skeleton", runner.Seconds);
-
-  vtkNew<vtkRootCycleBreaking> breaking;
-  breaking->SetInputConnection(skeleton->GetOutputPort());
-  breaking->SetLambda(this->Lambda);
-  breaking->SetStemLowerFraction(this->StemLowerFraction);
-  breaking->SetStemUpperFraction(this->StemUpperFraction);
-  breaking->SetStemRegionFactor(this->StemRegionFactor);
-  breaking->SetMultipleTillers(this->MultipleTillers);
-  breaking->SetTaproot(this->Taproot);
-  breaking->SetStemEnd(this->StemEnd);
-  breaking->SetMinimumAspectRatio(this->MinimumAspectRatio);
-  if (!runner.run(breaking, "cycle breaking", 0.85, 0.9))
-    return fail("cycle breaking");
-  logStep("cycle breaking", runner.Seconds);
-
-  vtkNew<vtkRootHierarchy> hierarchy;
-  hierarchy->SetInputConnection(breaking->GetOutputPort());
-  hierarchy->SetStemLowerFraction(this->StemLowerFraction);
-  hierarchy->SetStemUpperFraction(this->StemUpperFraction);
-  hierarchy->SetStemRegionFactor(this->StemRegionFactor);
-  hierarchy->SetTaproot(this->Taproot);
-  hierarchy->SetMultipleTillers(this->MultipleTillers);
-  hierarchy->SetContinuation(this->Continuation);
-  hierarchy->SetStemEnd(this->StemEnd);
-  hierarchy->SetGrowthDirection(this->GrowthDirection);
-  if (!runner.run(hierarchy, "hierarchy", 0.9, 0.95))
-    return fail("hierarchy");
-  logStep("hierarchy", runner.Seconds);
-
-  vtkNew<vtkRootTraits> traits;
-  traits->SetInputConnection(hierarchy->GetOutputPort());
-  traits->SetInputData(1, segmentation);
-  if (!runner.run(traits, "traits", 0.95, 1.0))
-    return fail("traits");
-  logStep("traits", runner.Seconds);
-
-  vtkImageData::GetData(outputVector, SEGMENTATION)->ShallowCopy(segmentation);
-  vtkPolyData::GetData(outputVector, SKELETON)->ShallowCopy(skeleton->GetOutput());
-  vtkPolyData* tree = vtkPolyData::GetData(outputVector, HIERARCHY);
-  tree->ShallowCopy(hierarchy->GetOutput());
-  vtkTable::GetData(outputVector, LEVEL_TRAITS)->ShallowCopy(traits->GetOutput(0));
-  vtkTable::GetData(outputVector, ROOT_TRAITS)->ShallowCopy(traits->GetOutputDataObject(1));
-  vtkTable::GetData(outputVector, SYSTEM_TRAITS)->ShallowCopy(traits->GetOutputDataObject(2));
-  steps->AddColumn(stepNames);
-  steps->AddColumn(stepSeconds);
-  steps->AddColumn(stepMemory);
-  vtkTable::GetData(outputVector, STEPS)->ShallowCopy(steps);
-
-  // The segmentation records S, N and K; the hierarchy records the chain's
-  // own parameters too, so hierarchy.vtp on disk says how it was made.
-  using F = vtkTopoRootFieldData;
-  vtkFieldData* fd = tree->GetFieldData();
-  F::SetNumber(fd, "ShapeThreshold", s);
-  F::SetNumber(fd, "AutomaticShapeThreshold", this->AutomaticShapeThreshold ? 1 : 0);
-  F::SetNumber(fd, "DownsampleFactor", this->DownsampleFactor);
-  F::SetNumber(fd, "FillHollow", this->FillHollow ? 1 : 0);
-  F::SetVersion(fd);
-  F::SetNumber(vtkImageData::GetData(outputVector, SEGMENTATION)->GetFieldData(), "AutomaticShapeThreshold",
-    this->AutomaticShapeThreshold ? 1 : 0);
-
-  // What makes the result doubtful, each with what to try.
-  toporoot::AnalysisFigures figures;
-  auto value = [](vtkDataObject* o, const char* name, int component = 0) {
-    vtkDataArray* a = vtkDataArray::SafeDownCast(o->GetFieldData()->GetAbstractArray(name));
-    return a && a->GetNumberOfTuples() > 0 && component < a->GetNumberOfComponents() * a->GetNumberOfTuples()
-      ? a->GetComponent(component / a->GetNumberOfComponents(), component % a->GetNumberOfComponents())
-      : 0.0;
-  };
-  for (int k = 0; k < 3; ++k)
-    figures.bettiAfter[static_cast<size_t>(k)] = static_cast<int64_t>(value(segmentation, "BettiAfter", k));
-  figures.timeLimitReached = value(segmentation, "TimeLimitReached") != 0;
-  figures.timeLimit = this->TimeLimit;
-  figures.shapeThreshold = s;
-  figures.neighbourhoodThreshold = value(segmentation, "NeighbourhoodThreshold");
-  figures.kernelThreshold = value(segmentation, "KernelThreshold");
-  figures.integerScan = this->DownsampleFactor == 1 && scalars->GetDataType() != VTK_FLOAT &&
-    scalars->GetDataType() != VTK_DOUBLE;
-  figures.automaticNeighbourhood = this->AutomaticNeighbourhoodThreshold;
-  figures.automaticKernel = this->AutomaticKernelThreshold;
-  figures.componentsDropped = static_cast<int64_t>(value(breaking->GetOutput(), "ComponentsDropped"));
-  figures.lengthDropped = value(breaking->GetOutput(), "LengthDropped");
-  figures.lengthKept = value(breaking->GetOutput(), "LengthKept");
-  figures.taproot = this->Taproot;
-  for (int k = 0; k < 3; ++k)
-    figures.growth[static_cast<size_t>(k)] = value(tree, "GrowthDirection", k);
-  figures.growthGiven = value(tree, "GrowthFromSkeleton") == 0;
-  if (vtkTable* system = vtkTable::GetData(outputVector, SYSTEM_TRAITS))
-    if (system->GetNumberOfRows() > 0 && system->GetColumnByName("root_count"))
-      figures.roots = system->GetValueByName(0, "root_count").ToLongLong();
-  // The stem's (primary root's) top: the first point of the first polyline.
-  if (tree->GetNumberOfLines() > 0 && tree->GetPointData()->GetArray("Radius"))
-  {
-    vtkIdType count = 0;
-    const vtkIdType* ids = nullptr;
-    tree->GetLines()->InitTraversal();
-    if (tree->GetLines()->GetNextCell(count, ids) && count > 0)
+    StepRunner runner(this);
+    auto fail = [&](const char* step) {
+      vtkErrorMacro(<< runner.message() << (runner.message().empty() ? "" : " ") << "(step: " << step << ")");
+      return 0;
+    };
+    vtkNew<vtkHollowStemFill> hollow;
+    vtkNew<vtkTopologicalSimplification> simplify;
+    simplify->SetShapeThreshold(s);
+    simplify->SetConnectivity(this->Connectivity);
+    simplify->SetBridgeRounds(this->BridgeRounds);
+    simplify->SetTimeLimit(this->TimeLimit);
+    simplify->SetAutomaticNeighbourhoodThreshold(this->AutomaticNeighbourhoodThreshold);
+    simplify->SetNeighbourhoodThreshold(this->NeighbourhoodThreshold);
+    simplify->SetAutomaticKernelThreshold(this->AutomaticKernelThreshold);
+    simplify->SetKernelThreshold(this->KernelThreshold);
+    if (this->FillHollow)
     {
-      double top[3], bounds[6];
-      tree->GetPoint(ids[0], top);
-      segmentation->GetBounds(bounds);
-      const double r = tree->GetPointData()->GetArray("Radius")->GetComponent(ids[0], 0);
-      double margin = r;
-      for (int a = 0; a < 3; ++a)
-        margin = std::max(margin, r + segmentation->GetSpacing()[a]);
-      for (int a = 0; a < 3; ++a)
-        figures.stemTopAtBorder = figures.stemTopAtBorder || top[a] - bounds[2 * a] <= margin ||
-          bounds[2 * a + 1] - top[a] <= margin;
+      hollow->SetInputData(image);
+      hollow->SetShapeThreshold(s);
+      hollow->SetConnectivity(this->Connectivity);
+      hollow->SetAutomaticNeighbourhoodThreshold(this->AutomaticNeighbourhoodThreshold);
+      hollow->SetNeighbourhoodThreshold(this->NeighbourhoodThreshold);
+      if (!runner.run(hollow, "hollow-stem filling", 0.02, 0.15))
+        return fail("hollow fill");
+      logStep("hollow fill", runner.Seconds);
+      // One N for both steps: the fill's, from the histogram of the scan.
+      vtkDataArray* n = hollow->GetOutput()->GetFieldData()->GetArray("NeighbourhoodThreshold");
+      if (n)
+      {
+        simplify->AutomaticNeighbourhoodThresholdOff();
+        simplify->SetNeighbourhoodThreshold(n->GetComponent(0, 0));
+      }
+      vtkNew<vtkImageData> filled;
+      filled->ShallowCopy(hollow->GetOutput());
+      simplify->SetInputData(filled);
     }
-  }
-  vtkNew<vtkStringArray> warnings;
-  warnings->SetName("Warnings");
-  for (const std::string& w : toporoot::analysisWarnings(figures))
-    warnings->InsertNextValue(w);
-  fd->AddArray(warnings);
-  this->UpdateProgress(1.0);
-  return 1;
+    else
+    {
+      simplify->SetInputData(image);
+    }
+    image = nullptr;
+    if (!runner.run(simplify, "topological simplification", 0.15, 0.65))
+      return fail("topological simplification");
+    logStep("simplification", runner.Seconds);
+    hollow->SetInputData(nullptr);
+    hollow->GetOutput()->Initialize(); // the filled image is no longer needed
+
+    vtkNew<vtkImageData> segmentation;
+    segmentation->ShallowCopy(simplify->GetOutput(0));
+    simplify->SetInputData(nullptr);
+    simplify->GetOutput(0)->Initialize();
+    simplify->GetOutputDataObject(1)->Initialize();
+    segmentation->GetPointData()->SetActiveScalars("Label");
+
+    vtkNew<vtkRootSkeleton> skeleton;
+    skeleton->SetInputData(segmentation);
+    skeleton->SetPruneRatio(this->PruneRatio);
+    skeleton->SetMinimumLength(this->MinimumLength);
+    skeleton->SetNoiseVoxels(this->NoiseVoxels);
+    skeleton->SetMinimumAspectRatio(this->MinimumAspectRatio);
+    skeleton->SetConnectivity(this->Connectivity);
+    if (!runner.run(skeleton, "skeleton", 0.65, 0.85))
+      return fail("skeleton");
+    logStep("skeleton", runner.Seconds);
+
+    vtkNew<vtkRootCycleBreaking> breaking;
+    breaking->SetInputConnection(skeleton->GetOutputPort());
+    breaking->SetLambda(this->Lambda);
+    breaking->SetStemLowerFraction(this->StemLowerFraction);
+    breaking->SetStemUpperFraction(this->StemUpperFraction);
+    breaking->SetStemRegionFactor(this->StemRegionFactor);
+    breaking->SetMultipleTillers(this->MultipleTillers);
+    breaking->SetTaproot(this->Taproot);
+    breaking->SetStemEnd(this->StemEnd);
+    breaking->SetMinimumAspectRatio(this->MinimumAspectRatio);
+    if (!runner.run(breaking, "cycle breaking", 0.85, 0.9))
+      return fail("cycle breaking");
+    logStep("cycle breaking", runner.Seconds);
+
+    vtkNew<vtkRootHierarchy> hierarchy;
+    hierarchy->SetInputConnection(breaking->GetOutputPort());
+    hierarchy->SetStemLowerFraction(this->StemLowerFraction);
+    hierarchy->SetStemUpperFraction(this->StemUpperFraction);
+    hierarchy->SetStemRegionFactor(this->StemRegionFactor);
+    hierarchy->SetTaproot(this->Taproot);
+    hierarchy->SetMultipleTillers(this->MultipleTillers);
+    hierarchy->SetContinuation(this->Continuation);
+    hierarchy->SetStemEnd(this->StemEnd);
+    hierarchy->SetGrowthDirection(this->GrowthDirection);
+    if (!runner.run(hierarchy, "hierarchy", 0.9, 0.95))
+      return fail("hierarchy");
+    logStep("hierarchy", runner.Seconds);
+
+    vtkNew<vtkRootTraits> traits;
+    traits->SetInputConnection(hierarchy->GetOutputPort());
+    traits->SetInputData(1, segmentation);
+    if (!runner.run(traits, "traits", 0.95, 1.0))
+      return fail("traits");
+    logStep("traits", runner.Seconds);
+
+    vtkImageData::GetData(outputVector, SEGMENTATION)->ShallowCopy(segmentation);
+    vtkPolyData::GetData(outputVector, SKELETON)->ShallowCopy(skeleton->GetOutput());
+    vtkPolyData* tree = vtkPolyData::GetData(outputVector, HIERARCHY);
+    tree->ShallowCopy(hierarchy->GetOutput());
+    vtkTable::GetData(outputVector, LEVEL_TRAITS)->ShallowCopy(traits->GetOutput(0));
+    vtkTable::GetData(outputVector, ROOT_TRAITS)->ShallowCopy(traits->GetOutputDataObject(1));
+    vtkTable::GetData(outputVector, SYSTEM_TRAITS)->ShallowCopy(traits->GetOutputDataObject(2));
+    steps->AddColumn(stepNames);
+    steps->AddColumn(stepSeconds);
+    steps->AddColumn(stepMemory);
+    vtkTable::GetData(outputVector, STEPS)->ShallowCopy(steps);
+
+    // The segmentation records S, N and K; the hierarchy records the chain's
+    // own parameters too, so hierarchy.vtp on disk says how it was made.
+    using F = vtkTopoRootFieldData;
+    vtkFieldData* fd = tree->GetFieldData();
+    F::SetNumber(fd, "ShapeThreshold", s);
+    F::SetNumber(fd, "AutomaticShapeThreshold", this->AutomaticShapeThreshold ? 1 : 0);
+    F::SetNumber(fd, "DownsampleFactor", this->DownsampleFactor);
+    F::SetNumber(fd, "FillHollow", this->FillHollow ? 1 : 0);
+    F::SetVersion(fd);
+    F::SetNumber(vtkImageData::GetData(outputVector, SEGMENTATION)->GetFieldData(), "AutomaticShapeThreshold",
+      this->AutomaticShapeThreshold ? 1 : 0);
+
+    // What makes the result doubtful, each with what to try.
+    toporoot::AnalysisFigures figures;
+    auto value = [](vtkDataObject* o, const char* name, int component = 0) {
+      vtkDataArray* a = vtkDataArray::SafeDownCast(o->GetFieldData()->GetAbstractArray(name));
+      return a && a->GetNumberOfTuples() > 0 && component < a->GetNumberOfComponents() * a->GetNumberOfTuples()
+        ? a->GetComponent(component / a->GetNumberOfComponents(), component % a->GetNumberOfComponents())
+        : 0.0;
+    };
+    for (int k = 0; k < 3; ++k)
+      figures.bettiAfter[static_cast<size_t>(k)] = static_cast<int64_t>(value(segmentation, "BettiAfter", k));
+    figures.timeLimitReached = value(segmentation, "TimeLimitReached") != 0;
+    figures.timeLimit = this->TimeLimit;
+    figures.shapeThreshold = s;
+    figures.neighbourhoodThreshold = value(segmentation, "NeighbourhoodThreshold");
+    figures.kernelThreshold = value(segmentation, "KernelThreshold");
+    figures.integerScan = this->DownsampleFactor == 1 && scalars->GetDataType() != VTK_FLOAT &&
+      scalars->GetDataType() != VTK_DOUBLE;
+    figures.automaticNeighbourhood = this->AutomaticNeighbourhoodThreshold;
+    figures.automaticKernel = this->AutomaticKernelThreshold;
+    figures.componentsDropped = static_cast<int64_t>(value(breaking->GetOutput(), "ComponentsDropped"));
+    figures.lengthDropped = value(breaking->GetOutput(), "LengthDropped");
+    figures.lengthKept = value(breaking->GetOutput(), "LengthKept");
+    figures.taproot = this->Taproot;
+    for (int k = 0; k < 3; ++k)
+      figures.growth[static_cast<size_t>(k)] = value(tree, "GrowthDirection", k);
+    figures.growthGiven = value(tree, "GrowthFromSkeleton") == 0;
+    if (vtkTable* system = vtkTable::GetData(outputVector, SYSTEM_TRAITS))
+      if (system->GetNumberOfRows() > 0 && system->GetColumnByName("root_count"))
+        figures.roots = system->GetValueByName(0, "root_count").ToLongLong();
+    // The stem's (primary root's) top: the first point of the first polyline.
+    if (tree->GetNumberOfLines() > 0 && tree->GetPointData()->GetArray("Radius"))
+    {
+      vtkIdType count = 0;
+      const vtkIdType* ids = nullptr;
+      tree->GetLines()->InitTraversal();
+      if (tree->GetLines()->GetNextCell(count, ids) && count > 0)
+      {
+        double top[3], bounds[6];
+        tree->GetPoint(ids[0], top);
+        segmentation->GetBounds(bounds);
+        const double r = tree->GetPointData()->GetArray("Radius")->GetComponent(ids[0], 0);
+        double margin = r;
+        for (int a = 0; a < 3; ++a)
+          margin = std::max(margin, r + segmentation->GetSpacing()[a]);
+        for (int a = 0; a < 3; ++a)
+          figures.stemTopAtBorder = figures.stemTopAtBorder || top[a] - bounds[2 * a] <= margin ||
+            bounds[2 * a + 1] - top[a] <= margin;
+      }
+    }
+    vtkNew<vtkStringArray> warnings;
+    warnings->SetName("Warnings");
+    for (const std::string& w : toporoot::analysisWarnings(figures))
+      warnings->InsertNextValue(w);
+    fd->AddArray(warnings);
+    return 1;
+  });
 }

@@ -3,9 +3,9 @@
 #include "vtkRSMLReader.h"
 #include "vtkRootSkeletonData.h"
 #include "vtkTopoRootArrayRange.h"
-#include "vtkTopoRootThreads.h"
 #include "vtkTopoRootFieldData.h"
 #include "vtkTopoRootProgress.h"
+#include "vtkTopoRootRequest.h"
 
 #include "PlantRootSystem.h"
 #include "RootRasterizer.h"
@@ -220,62 +220,50 @@ int vtkRootPhantomSource::RequestInformation(
 int vtkRootPhantomSource::RequestData(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
-  vtkTopoRootThreads::Apply();
-  if (!this->Current && !this->MakeArchitecture())
-    return 0;
-  const Architecture& a = *this->Current;
-  vtkImageData* image = vtkImageData::GetData(outputVector, 0);
-  vtkPolyData* truth = vtkPolyData::GetData(outputVector, 1);
-  toporoot::RasterParameters rp;
-  rp.band = this->Band;
-  rp.noise = this->Noise;
-  rp.seed = static_cast<uint64_t>(this->Seed);
-  // A generated stem (or taproot) is cut at its top, as an excavated plant
-  // is; its truth starts there.
-  if (this->RSMLFileName.empty())
-    rp.flatStarts = { 0 };
-  std::vector<float> values;
-  try
-  {
+  return vtkTopoRootRequest::Run(this, [&] {
+    if (!this->Current && !this->MakeArchitecture())
+      return 0;
+    const Architecture& a = *this->Current;
+    vtkImageData* image = vtkImageData::GetData(outputVector, 0);
+    vtkPolyData* truth = vtkPolyData::GetData(outputVector, 1);
+    toporoot::RasterParameters rp;
+    rp.band = this->Band;
+    rp.noise = this->Noise;
+    rp.seed = static_cast<uint64_t>(this->Seed);
+    // A generated stem (or taproot) is cut at its top, as an excavated plant
+    // is; its truth starts there.
+    if (this->RSMLFileName.empty())
+      rp.flatStarts = { 0 };
+    std::vector<float> values;
     vtkTopoRootProgress sink(this);
     values = toporoot::rasterizeSignedDistance(a.skeleton, a.grid, rp, toporoot::ProgressRange(&sink, 0, 0.95));
-  }
-  catch (const toporoot::Aborted&)
-  {
-    return 1; // aborted: an empty output, as VTK filters leave it
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro(<< vtkTopoRootProgress::Sentence(e, this));
-    return 0;
-  }
-  const toporoot::RasterGrid& g = a.grid;
-  image->SetDimensions(static_cast<int>(g.dims.nx), static_cast<int>(g.dims.ny), static_cast<int>(g.dims.nz));
-  image->SetSpacing(g.spacing, g.spacing, g.spacing);
-  image->SetOrigin(g.origin.data());
-  vtkNew<vtkFloatArray> distance;
-  distance->SetName("SignedDistance");
-  distance->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
-  std::memcpy(distance->GetPointer(0), values.data(), values.size() * sizeof(float));
-  values = std::vector<float>();
-  vtkTopoRootArrayRange::Store(distance);
-  image->GetPointData()->SetScalars(distance);
-  using F = vtkTopoRootFieldData;
-  for (vtkFieldData* fd : { image->GetFieldData(), truth->GetFieldData() })
-  {
-    F::SetNumber(fd, "VoxelSize", this->VoxelSize);
-    F::SetNumber(fd, "Noise", this->Noise);
-    F::SetNumber(fd, "Seed", this->Seed);
-    F::SetNumber(fd, "Roots", static_cast<double>(a.truth.roots.size()));
-    if (!this->RSMLFileName.empty())
-      F::SetString(fd, "Architecture", this->RSMLFileName);
-    else
-      F::SetString(fd, "Architecture", this->Species == Maize ? "maize" : this->Species == Taproot ? "taproot" : "protocol");
-    F::SetNumber(fd, "ExcavationDepth", this->ExcavationDepth);
-    F::SetVersion(fd);
-  }
-  vtkRootSkeletonData::FromCore(a.skeleton, truth);
-  vtkRootSkeletonData::AddHierarchy(a.truth, truth);
-  this->UpdateProgress(1.0);
-  return 1;
+    const toporoot::RasterGrid& g = a.grid;
+    image->SetDimensions(static_cast<int>(g.dims.nx), static_cast<int>(g.dims.ny), static_cast<int>(g.dims.nz));
+    image->SetSpacing(g.spacing, g.spacing, g.spacing);
+    image->SetOrigin(g.origin.data());
+    vtkNew<vtkFloatArray> distance;
+    distance->SetName("SignedDistance");
+    distance->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
+    std::memcpy(distance->GetPointer(0), values.data(), values.size() * sizeof(float));
+    values = std::vector<float>();
+    vtkTopoRootArrayRange::Store(distance);
+    image->GetPointData()->SetScalars(distance);
+    using F = vtkTopoRootFieldData;
+    for (vtkFieldData* fd : { image->GetFieldData(), truth->GetFieldData() })
+    {
+      F::SetNumber(fd, "VoxelSize", this->VoxelSize);
+      F::SetNumber(fd, "Noise", this->Noise);
+      F::SetNumber(fd, "Seed", this->Seed);
+      F::SetNumber(fd, "Roots", static_cast<double>(a.truth.roots.size()));
+      if (!this->RSMLFileName.empty())
+        F::SetString(fd, "Architecture", this->RSMLFileName);
+      else
+        F::SetString(fd, "Architecture", this->Species == Maize ? "maize" : this->Species == Taproot ? "taproot" : "protocol");
+      F::SetNumber(fd, "ExcavationDepth", this->ExcavationDepth);
+      F::SetVersion(fd);
+    }
+    vtkRootSkeletonData::FromCore(a.skeleton, truth);
+    vtkRootSkeletonData::AddHierarchy(a.truth, truth);
+    return 1;
+  });
 }

@@ -4,6 +4,7 @@
 #include "FileSeries.h"
 #include "VolumeFileChecks.h"
 #include "vtkTopoRootArrayRange.h"
+#include "vtkTopoRootRequest.h"
 
 #include "vtkDataArray.h"
 #include "vtkDataArraySelection.h"
@@ -617,28 +618,30 @@ bool vtkImageStackReader::ReadStack(vtkImageData* output, std::string& error)
 int vtkImageStackReader::RequestData(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
-  vtkImageData* output = vtkImageData::GetData(outputVector);
-  if (this->VTKImage)
-  {
-    output->ShallowCopy(this->VTKImage);
-    output->SetSpacing(this->Info.Spacing);
+  return vtkTopoRootRequest::Run(this, [&] {
+    vtkImageData* output = vtkImageData::GetData(outputVector);
+    if (this->VTKImage)
+    {
+      output->ShallowCopy(this->VTKImage);
+      output->SetSpacing(this->Info.Spacing);
+      this->AddSpatialUnit(output);
+      return 1;
+    }
+    if (this->Files.empty())
+    {
+      vtkErrorMacro(<< "No image to read: " << (this->FileName.empty() ? "no file name" : this->FileName));
+      return 0;
+    }
+    std::string error;
+    if (!this->ReadStack(output, error))
+    {
+      output->Initialize();
+      vtkErrorMacro(<< error);
+      return 0;
+    }
     this->AddSpatialUnit(output);
     return 1;
-  }
-  if (this->Files.empty())
-  {
-    vtkErrorMacro(<< "No image to read: " << (this->FileName.empty() ? "no file name" : this->FileName));
-    return 0;
-  }
-  std::string error;
-  if (!this->ReadStack(output, error))
-  {
-    output->Initialize();
-    vtkErrorMacro(<< error);
-    return 0;
-  }
-  this->AddSpatialUnit(output);
-  return 1;
+  });
 }
 
 void vtkImageStackReader::AddSpatialUnit(vtkImageData* output) const

@@ -1,5 +1,7 @@
 #include "vtkRSMLReader.h"
 
+#include "vtkTopoRootRequest.h"
+
 #include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -195,171 +197,173 @@ void readRoot(vtkXMLDataElement* root, int parentId, int depth, Reading& r)
 
 int vtkRSMLReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
-  vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  if (this->FileName.empty())
-  {
-    vtkErrorMacro("No file name: set FileName to an .rsml file.");
-    return 0;
-  }
-  if (!std::ifstream(this->FileName))
-  {
-    vtkErrorMacro("Cannot open '" << this->FileName << "'.");
-    return 0;
-  }
-  const toporoot::XmlNesting nesting = toporoot::scanXmlNesting(this->FileName, kMaxNesting);
-  if (nesting.exceeded)
-  {
-    vtkErrorMacro("'" << this->FileName << "' nests its XML elements more than " << kMaxNesting
-                      << " deep; an RSML root system does not.");
-    return 0;
-  }
-  vtkNew<vtkXMLDataParser> parser;
-  parser->SetFileName(this->FileName.c_str());
-  parser->SetIgnoreCharacterData(0);
-  // The parser's own messages are collected, and reported as one sentence of ours.
-  std::string parserMessage;
-  vtkNew<vtkCallbackCommand> quiet;
-  quiet->SetClientData(&parserMessage);
-  quiet->SetCallback([](vtkObject*, unsigned long, void* clientData, void* callData) {
-    auto* message = static_cast<std::string*>(clientData);
-    if (!message->empty() || !callData)
-      return;
-    // "ERROR: In file, line N\nvtkXMLDataParser (0x..): Error parsing ...\n" -> "Error parsing ..."
-    std::string text = static_cast<const char*>(callData);
-    const size_t start = text.find("): ");
-    text = start == std::string::npos ? text : text.substr(start + 3);
-    *message = text.substr(0, text.find('\n'));
-  });
-  parser->AddObserver(vtkCommand::ErrorEvent, quiet);
-  parser->AddObserver(vtkCommand::WarningEvent, quiet);
-  vtkXMLDataElement* top = parser->Parse() ? parser->GetRootElement() : nullptr;
-  if (!top)
-  {
-    vtkErrorMacro("'" << this->FileName << "' is not XML, so not RSML"
-                      << (parserMessage.empty() ? "" : " (the XML parser says: ") << toporoot::excerpt(parserMessage, 200)
-                      << (parserMessage.empty() ? "" : ")") << ".");
-    return 0;
-  }
-  if (localName(top) != "rsml")
-  {
-    vtkErrorMacro("'" << this->FileName << "' is XML but not RSML (its root element is <" << localName(top)
-                      << ">, not <rsml>).");
-    return 0;
-  }
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  vtkNew<vtkCellArray> lines;
-  vtkNew<vtkFloatArray> radius;
-  radius->SetName("Radius");
-  vtkNew<vtkIntArray> pointLevel, pointRoot, level, rootId, parent;
-  pointLevel->SetName("Level");
-  pointRoot->SetName("RootId");
-  level->SetName("Level");
-  rootId->SetName("RootId");
-  parent->SetName("ParentRootId");
-  vtkNew<vtkUnsignedCharArray> region;
-  region->SetName("StemRegion");
-  Reading r{ points, lines, radius, pointLevel, pointRoot, level, rootId, parent, region };
-  int plants = 0;
-  std::vector<double> growth; // a plant's "growth-direction" property (vtkRSMLWriter writes it)
-  if (vtkXMLDataElement* scene = child(top, "scene"))
-    for (int i = 0; i < scene->GetNumberOfNestedElements() && r.error.empty(); ++i)
+  return vtkTopoRootRequest::Run(this, [&] {
+    vtkPolyData* output = vtkPolyData::GetData(outputVector);
+    if (this->FileName.empty())
     {
-      vtkXMLDataElement* plant = scene->GetNestedElement(i);
-      if (localName(plant) != "plant")
-        continue;
-      ++plants;
-      vtkXMLDataElement* properties = child(plant, "properties");
-      if (vtkXMLDataElement* g = properties ? child(properties, "growth-direction") : nullptr)
-      {
-        double v[3];
-        bool ok = true;
-        for (int a = 0; a < 3; ++a)
-        {
-          const char name[2] = { "xyz"[a], 0 };
-          const char* value = g->GetAttribute(name);
-          ok = ok && value && toporoot::parseFiniteDouble(value, v[a]);
-        }
-        if (!ok || (v[0] == 0 && v[1] == 0 && v[2] == 0))
-        {
-          vtkErrorMacro("'" << this->FileName << "' has a growth-direction that is not three finite numbers x, y, z "
-                            "(not all 0).");
-          return 0;
-        }
-        if (plants == 1)
-          growth.assign(v, v + 3);
-      }
-      for (int k = 0; k < plant->GetNumberOfNestedElements() && r.error.empty(); ++k)
-        if (localName(plant->GetNestedElement(k)) == "root")
-          readRoot(plant->GetNestedElement(k), -1, 1, r);
-    }
-  if (!r.error.empty())
-  {
-    vtkErrorMacro("'" << this->FileName << "': " << r.error << ".");
-    return 0;
-  }
-  // RSML geometry and diameters are in pixels, <resolution> pixels per
-  // <unit> (SmartRoot: inch and 300 for 300 dpi): the output is in the unit.
-  vtkXMLDataElement* metadata = child(top, "metadata");
-  double pixelsPerUnit = 1;
-  if (vtkXMLDataElement* resolution = metadata ? child(metadata, "resolution") : nullptr)
-    if (!text(resolution).empty() &&
-      (!toporoot::parseFiniteDouble(text(resolution), pixelsPerUnit) || !(pixelsPerUnit > 0)))
-    {
-      vtkErrorMacro("'" << this->FileName << "' has resolution \"" << toporoot::excerpt(text(resolution))
-                        << "\"; RSML's resolution is pixels per unit, a number above 0.");
+      vtkErrorMacro("No file name: set FileName to an .rsml file.");
       return 0;
     }
-  if (pixelsPerUnit != 1)
-  {
-    for (vtkIdType p = 0; p < points->GetNumberOfPoints(); ++p)
+    if (!std::ifstream(this->FileName))
     {
-      double x[3];
-      points->GetPoint(p, x);
-      points->SetPoint(p, x[0] / pixelsPerUnit, x[1] / pixelsPerUnit, x[2] / pixelsPerUnit);
+      vtkErrorMacro("Cannot open '" << this->FileName << "'.");
+      return 0;
     }
-    for (vtkIdType p = 0; p < radius->GetNumberOfTuples(); ++p)
-      radius->SetValue(p, static_cast<float>(radius->GetValue(p) / pixelsPerUnit));
-  }
-  if (lines->GetNumberOfCells() == 0)
-  {
-    vtkErrorMacro("'" << this->FileName << "' holds no root with a polyline of two points or more.");
-    return 0;
-  }
-  output->SetPoints(points);
-  output->SetLines(lines);
-  output->GetPointData()->AddArray(radius);
-  output->GetPointData()->AddArray(pointLevel);
-  output->GetPointData()->AddArray(pointRoot);
-  output->GetCellData()->AddArray(level);
-  output->GetCellData()->AddArray(rootId);
-  output->GetCellData()->AddArray(parent);
-  output->GetCellData()->AddArray(region);
-  output->GetCellData()->SetActiveScalars("Level");
-  vtkFieldData* fd = output->GetFieldData();
-  if (!growth.empty() && plants == 1)
-  {
-    vtkNew<vtkDoubleArray> g;
-    g->SetName("GrowthDirection");
-    g->SetNumberOfComponents(3);
-    g->InsertNextTuple(growth.data());
-    fd->AddArray(g);
-  }
-  for (const char* name : { "unit", "resolution", "software" })
-  {
-    vtkNew<vtkStringArray> a;
-    std::string label = name;
-    label[0] = static_cast<char>(std::toupper(label[0]));
-    a->SetName(label.c_str());
-    a->InsertNextValue(metadata && child(metadata, name) ? text(child(metadata, name)) : "");
-    fd->AddArray(a);
-  }
-  for (const auto& [name, value] : { std::make_pair("Plants", plants), std::make_pair("Roots", r.roots) })
-  {
-    vtkNew<vtkIntArray> a;
-    a->SetName(name);
-    a->InsertNextValue(value);
-    fd->AddArray(a);
-  }
-  return 1;
+    const toporoot::XmlNesting nesting = toporoot::scanXmlNesting(this->FileName, kMaxNesting);
+    if (nesting.exceeded)
+    {
+      vtkErrorMacro("'" << this->FileName << "' nests its XML elements more than " << kMaxNesting
+                        << " deep; an RSML root system does not.");
+      return 0;
+    }
+    vtkNew<vtkXMLDataParser> parser;
+    parser->SetFileName(this->FileName.c_str());
+    parser->SetIgnoreCharacterData(0);
+    // The parser's own messages are collected, and reported as one sentence of ours.
+    std::string parserMessage;
+    vtkNew<vtkCallbackCommand> quiet;
+    quiet->SetClientData(&parserMessage);
+    quiet->SetCallback([](vtkObject*, unsigned long, void* clientData, void* callData) {
+      auto* message = static_cast<std::string*>(clientData);
+      if (!message->empty() || !callData)
+        return;
+      // "ERROR: In file, line N\nvtkXMLDataParser (0x..): Error parsing ...\n" -> "Error parsing ..."
+      std::string text = static_cast<const char*>(callData);
+      const size_t start = text.find("): ");
+      text = start == std::string::npos ? text : text.substr(start + 3);
+      *message = text.substr(0, text.find('\n'));
+    });
+    parser->AddObserver(vtkCommand::ErrorEvent, quiet);
+    parser->AddObserver(vtkCommand::WarningEvent, quiet);
+    vtkXMLDataElement* top = parser->Parse() ? parser->GetRootElement() : nullptr;
+    if (!top)
+    {
+      vtkErrorMacro("'" << this->FileName << "' is not XML, so not RSML"
+                        << (parserMessage.empty() ? "" : " (the XML parser says: ") << toporoot::excerpt(parserMessage, 200)
+                        << (parserMessage.empty() ? "" : ")") << ".");
+      return 0;
+    }
+    if (localName(top) != "rsml")
+    {
+      vtkErrorMacro("'" << this->FileName << "' is XML but not RSML (its root element is <" << localName(top)
+                        << ">, not <rsml>).");
+      return 0;
+    }
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    vtkNew<vtkCellArray> lines;
+    vtkNew<vtkFloatArray> radius;
+    radius->SetName("Radius");
+    vtkNew<vtkIntArray> pointLevel, pointRoot, level, rootId, parent;
+    pointLevel->SetName("Level");
+    pointRoot->SetName("RootId");
+    level->SetName("Level");
+    rootId->SetName("RootId");
+    parent->SetName("ParentRootId");
+    vtkNew<vtkUnsignedCharArray> region;
+    region->SetName("StemRegion");
+    Reading r{ points, lines, radius, pointLevel, pointRoot, level, rootId, parent, region };
+    int plants = 0;
+    std::vector<double> growth; // a plant's "growth-direction" property (vtkRSMLWriter writes it)
+    if (vtkXMLDataElement* scene = child(top, "scene"))
+      for (int i = 0; i < scene->GetNumberOfNestedElements() && r.error.empty(); ++i)
+      {
+        vtkXMLDataElement* plant = scene->GetNestedElement(i);
+        if (localName(plant) != "plant")
+          continue;
+        ++plants;
+        vtkXMLDataElement* properties = child(plant, "properties");
+        if (vtkXMLDataElement* g = properties ? child(properties, "growth-direction") : nullptr)
+        {
+          double v[3];
+          bool ok = true;
+          for (int a = 0; a < 3; ++a)
+          {
+            const char name[2] = { "xyz"[a], 0 };
+            const char* value = g->GetAttribute(name);
+            ok = ok && value && toporoot::parseFiniteDouble(value, v[a]);
+          }
+          if (!ok || (v[0] == 0 && v[1] == 0 && v[2] == 0))
+          {
+            vtkErrorMacro("'" << this->FileName << "' has a growth-direction that is not three finite numbers x, y, z "
+                              "(not all 0).");
+            return 0;
+          }
+          if (plants == 1)
+            growth.assign(v, v + 3);
+        }
+        for (int k = 0; k < plant->GetNumberOfNestedElements() && r.error.empty(); ++k)
+          if (localName(plant->GetNestedElement(k)) == "root")
+            readRoot(plant->GetNestedElement(k), -1, 1, r);
+      }
+    if (!r.error.empty())
+    {
+      vtkErrorMacro("'" << this->FileName << "': " << r.error << ".");
+      return 0;
+    }
+    // RSML geometry and diameters are in pixels, <resolution> pixels per
+    // <unit> (SmartRoot: inch and 300 for 300 dpi): the output is in the unit.
+    vtkXMLDataElement* metadata = child(top, "metadata");
+    double pixelsPerUnit = 1;
+    if (vtkXMLDataElement* resolution = metadata ? child(metadata, "resolution") : nullptr)
+      if (!text(resolution).empty() &&
+        (!toporoot::parseFiniteDouble(text(resolution), pixelsPerUnit) || !(pixelsPerUnit > 0)))
+      {
+        vtkErrorMacro("'" << this->FileName << "' has resolution \"" << toporoot::excerpt(text(resolution))
+                          << "\"; RSML's resolution is pixels per unit, a number above 0.");
+        return 0;
+      }
+    if (pixelsPerUnit != 1)
+    {
+      for (vtkIdType p = 0; p < points->GetNumberOfPoints(); ++p)
+      {
+        double x[3];
+        points->GetPoint(p, x);
+        points->SetPoint(p, x[0] / pixelsPerUnit, x[1] / pixelsPerUnit, x[2] / pixelsPerUnit);
+      }
+      for (vtkIdType p = 0; p < radius->GetNumberOfTuples(); ++p)
+        radius->SetValue(p, static_cast<float>(radius->GetValue(p) / pixelsPerUnit));
+    }
+    if (lines->GetNumberOfCells() == 0)
+    {
+      vtkErrorMacro("'" << this->FileName << "' holds no root with a polyline of two points or more.");
+      return 0;
+    }
+    output->SetPoints(points);
+    output->SetLines(lines);
+    output->GetPointData()->AddArray(radius);
+    output->GetPointData()->AddArray(pointLevel);
+    output->GetPointData()->AddArray(pointRoot);
+    output->GetCellData()->AddArray(level);
+    output->GetCellData()->AddArray(rootId);
+    output->GetCellData()->AddArray(parent);
+    output->GetCellData()->AddArray(region);
+    output->GetCellData()->SetActiveScalars("Level");
+    vtkFieldData* fd = output->GetFieldData();
+    if (!growth.empty() && plants == 1)
+    {
+      vtkNew<vtkDoubleArray> g;
+      g->SetName("GrowthDirection");
+      g->SetNumberOfComponents(3);
+      g->InsertNextTuple(growth.data());
+      fd->AddArray(g);
+    }
+    for (const char* name : { "unit", "resolution", "software" })
+    {
+      vtkNew<vtkStringArray> a;
+      std::string label = name;
+      label[0] = static_cast<char>(std::toupper(label[0]));
+      a->SetName(label.c_str());
+      a->InsertNextValue(metadata && child(metadata, name) ? text(child(metadata, name)) : "");
+      fd->AddArray(a);
+    }
+    for (const auto& [name, value] : { std::make_pair("Plants", plants), std::make_pair("Roots", r.roots) })
+    {
+      vtkNew<vtkIntArray> a;
+      a->SetName(name);
+      a->InsertNextValue(value);
+      fd->AddArray(a);
+    }
+    return 1;
+  });
 }

@@ -6,4 +6,5 @@ vtk_module_add_module(TopoRoot::FiltersRoot
     vtkRootSkeleton
     vtkRootSkeletonData
     vtkRootTraits)
-vtk_module_link(TopoRoot::FiltersRoot PRIVATE toporoot::Core)
+# Public: vtkRootSkeletonData.h hands out the core's skeleton and hierarchy types.
+vtk_module_link(TopoRoot::FiltersRoot PUBLIC toporoot::Core)

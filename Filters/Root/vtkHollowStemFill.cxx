@@ -1,10 +1,10 @@
 #include "vtkHollowStemFill.h"
 
 #include "vtkTopoRootArrayRange.h"
-#include "vtkTopoRootThreads.h"
 #include "vtkTopoRootFieldData.h"
 #include "vtkTopoRootImageInput.h"
 #include "vtkTopoRootProgress.h"
+#include "vtkTopoRootRequest.h"
 
 #include "Histogram.h"
 #include "HollowStemFill.h"
@@ -42,84 +42,72 @@ void vtkHollowStemFill::PrintSelf(ostream& os, vtkIndent indent)
 int vtkHollowStemFill::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkTopoRootThreads::Apply();
-  vtkImageData* image = vtkImageData::GetData(inputVector[0]);
-  vtkImageData* output = vtkImageData::GetData(outputVector);
-  int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
-  vtkDataArray* scalars = this->GetInputArrayToProcess(0, inputVector, association);
-  const vtkTopoRootImageInput input(image, scalars, association, this->Connectivity);
-  if (!input.IsValid())
-  {
-    vtkErrorMacro(<< input.GetError());
-    return 0;
-  }
-  const std::string error = input.CheckThreshold("ShapeThreshold", this->ShapeThreshold);
-  if (!error.empty())
-  {
-    vtkErrorMacro(<< error);
-    return 0;
-  }
-  std::vector<float> converted; // only for array types the core does not read as they are
-  const toporoot::ScalarField intensity = input.Field(converted);
-  double n = this->NeighbourhoodThreshold;
-  if (this->AutomaticNeighbourhoodThreshold)
-  {
-    const toporoot::Histogram histogram(intensity, input.GetDims().voxelCount());
-    n = toporoot::autoNeighbourhoodThreshold(histogram, this->ShapeThreshold);
-  }
-  if (!(n <= this->ShapeThreshold))
-  {
-    vtkErrorMacro("NeighbourhoodThreshold (" << n << ") must not exceed ShapeThreshold ("
-                                             << this->ShapeThreshold << ").");
-    return 0;
-  }
+  return vtkTopoRootRequest::Run(this, [&] {
+    vtkImageData* image = vtkImageData::GetData(inputVector[0]);
+    vtkImageData* output = vtkImageData::GetData(outputVector);
+    int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+    vtkDataArray* scalars = this->GetInputArrayToProcess(0, inputVector, association);
+    const vtkTopoRootImageInput input(image, scalars, association, this->Connectivity);
+    if (!input.IsValid())
+    {
+      vtkErrorMacro(<< input.GetError());
+      return 0;
+    }
+    const std::string error = input.CheckThreshold("ShapeThreshold", this->ShapeThreshold);
+    if (!error.empty())
+    {
+      vtkErrorMacro(<< error);
+      return 0;
+    }
+    std::vector<float> converted; // only for array types the core does not read as they are
+    const toporoot::ScalarField intensity = input.Field(converted);
+    double n = this->NeighbourhoodThreshold;
+    if (this->AutomaticNeighbourhoodThreshold)
+    {
+      const toporoot::Histogram histogram(intensity, input.GetDims().voxelCount());
+      n = toporoot::autoNeighbourhoodThreshold(histogram, this->ShapeThreshold);
+    }
+    if (!(n <= this->ShapeThreshold))
+    {
+      vtkErrorMacro("NeighbourhoodThreshold (" << n << ") must not exceed ShapeThreshold ("
+                                               << this->ShapeThreshold << ").");
+      return 0;
+    }
 
-  vtkTopoRootProgress progress(this, 0.0, 0.95);
-  toporoot::HollowFillResult fill;
-  try
-  {
+    vtkTopoRootProgress progress(this, 0.0, 0.95);
+    toporoot::HollowFillResult fill;
     fill = toporoot::findHollowFill(intensity, input.GetDims(), n, this->ShapeThreshold,
       input.GetConnectivity(),
       toporoot::ProgressRange(&progress, 0.0, 1.0));
-  }
-  catch (const toporoot::Aborted&)
-  {
+
+    // The output shares every input array but the processed one, which is copied.
+    output->ShallowCopy(image);
+    vtkSmartPointer<vtkDataArray> values = vtkSmartPointer<vtkDataArray>::Take(scalars->NewInstance());
+    values->DeepCopy(scalars);
+    // Integer arrays: the smallest representable value >= S.
+    const bool integral = values->GetDataType() != VTK_FLOAT && values->GetDataType() != VTK_DOUBLE;
+    const double raised = integral ? std::ceil(this->ShapeThreshold) : this->ShapeThreshold;
+    for (int64_t i : fill.voxels)
+      values->SetComponent(static_cast<vtkIdType>(i), 0, raised);
+    vtkTopoRootArrayRange::Store(values);
+    vtkDataSetAttributes* attributes = association == vtkDataObject::FIELD_ASSOCIATION_CELLS
+      ? static_cast<vtkDataSetAttributes*>(output->GetCellData())
+      : static_cast<vtkDataSetAttributes*>(output->GetPointData());
+    const bool wasScalars = attributes->GetScalars() == scalars;
+    if (scalars->GetName())
+      attributes->RemoveArray(scalars->GetName());
+    if (wasScalars)
+      attributes->SetScalars(values);
+    else
+      attributes->AddArray(values);
+
+    vtkFieldData* fd = output->GetFieldData();
+    vtkTopoRootFieldData::SetIntegers(fd, "VoidsFilled", { fill.voids });
+    vtkTopoRootFieldData::SetIntegers(fd, "VoxelsChanged", { static_cast<int64_t>(fill.voxels.size()) });
+    vtkTopoRootFieldData::SetNumber(fd, "ShapeThreshold", this->ShapeThreshold);
+    vtkTopoRootFieldData::SetNumber(fd, "NeighbourhoodThreshold", n);
+    vtkTopoRootFieldData::SetIntegers(fd, "Connectivity", { this->Connectivity });
+    vtkTopoRootFieldData::SetVersion(fd);
     return 1;
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro(<< vtkTopoRootProgress::Sentence(e, this));
-    return 0;
-  }
-
-  // The output shares every input array but the processed one, which is copied.
-  output->ShallowCopy(image);
-  vtkSmartPointer<vtkDataArray> values = vtkSmartPointer<vtkDataArray>::Take(scalars->NewInstance());
-  values->DeepCopy(scalars);
-  // Integer arrays: the smallest representable value >= S.
-  const bool integral = values->GetDataType() != VTK_FLOAT && values->GetDataType() != VTK_DOUBLE;
-  const double raised = integral ? std::ceil(this->ShapeThreshold) : this->ShapeThreshold;
-  for (int64_t i : fill.voxels)
-    values->SetComponent(static_cast<vtkIdType>(i), 0, raised);
-  vtkTopoRootArrayRange::Store(values);
-  vtkDataSetAttributes* attributes = association == vtkDataObject::FIELD_ASSOCIATION_CELLS
-    ? static_cast<vtkDataSetAttributes*>(output->GetCellData())
-    : static_cast<vtkDataSetAttributes*>(output->GetPointData());
-  const bool wasScalars = attributes->GetScalars() == scalars;
-  if (scalars->GetName())
-    attributes->RemoveArray(scalars->GetName());
-  if (wasScalars)
-    attributes->SetScalars(values);
-  else
-    attributes->AddArray(values);
-
-  vtkFieldData* fd = output->GetFieldData();
-  vtkTopoRootFieldData::SetIntegers(fd, "VoidsFilled", { fill.voids });
-  vtkTopoRootFieldData::SetIntegers(fd, "VoxelsChanged", { static_cast<int64_t>(fill.voxels.size()) });
-  vtkTopoRootFieldData::SetNumber(fd, "ShapeThreshold", this->ShapeThreshold);
-  vtkTopoRootFieldData::SetNumber(fd, "NeighbourhoodThreshold", n);
-  vtkTopoRootFieldData::SetIntegers(fd, "Connectivity", { this->Connectivity });
-  vtkTopoRootFieldData::SetVersion(fd);
-  this->UpdateProgress(1.0);
-  return 1;
+  });
 }

@@ -2,9 +2,8 @@
 
 #include "vtkRootSkeletonData.h"
 #include "vtkTopoRootFieldData.h"
-#include "vtkTopoRootThreads.h"
 #include "vtkTopoRootImageInput.h"
-#include "vtkTopoRootProgress.h"
+#include "vtkTopoRootRequest.h"
 
 #include "RootTraits.h"
 
@@ -70,112 +69,104 @@ void column(vtkTable* t, const char* name, const std::vector<Row>& rows, Value&&
 int vtkRootTraits::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkTopoRootThreads::Apply();
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
-  toporoot::RootSkeleton skeleton;
-  toporoot::HierarchyResult hierarchy;
-  std::string error;
-  if (!vtkRootSkeletonData::HierarchyToCore(input, skeleton, hierarchy, error))
-  {
-    vtkErrorMacro(<< error);
-    return 0;
-  }
-  toporoot::TraitParameters p;
-  p.emergenceFraction = this->EmergenceFraction;
-  p.midpointFraction = this->MidpointFraction;
-  toporoot::TraitsResult t;
-  try
-  {
-    t = toporoot::computeRootTraits(skeleton, hierarchy, p);
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro(<< vtkTopoRootProgress::Sentence(e, this));
-    return 0;
-  }
-  this->UpdateProgress(0.6);
-  if (vtkImageData* image = vtkImageData::GetData(inputVector[1]))
-  {
-    int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
-    vtkDataArray* scalars = this->GetInputArrayToProcess(0, inputVector, association);
-    const vtkTopoRootImageInput segmentation(image, scalars, association, 26);
-    if (!segmentation.IsValid())
+  return vtkTopoRootRequest::Run(this, [&] {
+    vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+    toporoot::RootSkeleton skeleton;
+    toporoot::HierarchyResult hierarchy;
+    std::string error;
+    if (!vtkRootSkeletonData::HierarchyToCore(input, skeleton, hierarchy, error))
     {
-      vtkErrorMacro(<< "The segmentation: " << segmentation.GetError());
+      vtkErrorMacro(<< error);
       return 0;
     }
-    // Positive values (denorm_min: the smallest double above 0).
-    const std::vector<uint8_t> mask =
-      segmentation.ThresholdMask(std::numeric_limits<double>::denorm_min());
-    double spacing[3];
-    image->GetSpacing(spacing);
-    toporoot::measureSegmentation(mask.data(), segmentation.GetDims(), spacing, t.global);
-  }
+    toporoot::TraitParameters p;
+    p.emergenceFraction = this->EmergenceFraction;
+    p.midpointFraction = this->MidpointFraction;
+    toporoot::TraitsResult t;
+    t = toporoot::computeRootTraits(skeleton, hierarchy, p);
+    this->UpdateProgress(0.6);
+    if (vtkImageData* image = vtkImageData::GetData(inputVector[1]))
+    {
+      int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+      vtkDataArray* scalars = this->GetInputArrayToProcess(0, inputVector, association);
+      const vtkTopoRootImageInput segmentation(image, scalars, association, 26);
+      if (!segmentation.IsValid())
+      {
+        vtkErrorMacro(<< "The segmentation: " << segmentation.GetError());
+        return 0;
+      }
+      // Positive values (denorm_min: the smallest double above 0).
+      const std::vector<uint8_t> mask =
+        segmentation.ThresholdMask(std::numeric_limits<double>::denorm_min());
+      double spacing[3];
+      image->GetSpacing(spacing);
+      toporoot::measureSegmentation(mask.data(), segmentation.GetDims(), spacing, t.global);
+    }
 
-  using Level = toporoot::LevelTraitRow;
-  vtkTable* levels = vtkTable::GetData(outputVector, 0);
-  {
-    vtkNew<vtkStringArray> group;
-    group->SetName("group");
-    for (const Level& l : t.levels)
-      group->InsertNextValue(l.group);
-    levels->AddColumn(group);
-  }
-  column<Level, vtkIntArray>(levels, "level", t.levels, [](const Level& l) { return l.level; });
-  column<Level, vtkIntArray>(levels, "count", t.levels, [](const Level& l) { return static_cast<int>(l.count); });
-  column<Level, vtkDoubleArray>(levels, "total_length", t.levels, [](const Level& l) { return l.totalLength; });
-  column<Level, vtkDoubleArray>(levels, "average_length", t.levels, [](const Level& l) { return l.averageLength; });
-  column<Level, vtkDoubleArray>(levels, "average_radius", t.levels, [](const Level& l) { return l.averageRadius; });
-  column<Level, vtkDoubleArray>(
-    levels, "average_tortuosity", t.levels, [](const Level& l) { return l.averageTortuosity; });
-  column<Level, vtkDoubleArray>(
-    levels, "average_emergence_angle", t.levels, [](const Level& l) { return l.averageEmergenceAngle; });
-  column<Level, vtkDoubleArray>(
-    levels, "average_midpoint_angle", t.levels, [](const Level& l) { return l.averageMidpointAngle; });
-  column<Level, vtkDoubleArray>(levels, "average_tip_angle", t.levels, [](const Level& l) { return l.averageTipAngle; });
-  column<Level, vtkDoubleArray>(levels, "average_children", t.levels, [](const Level& l) { return l.averageChildren; });
+    using Level = toporoot::LevelTraitRow;
+    vtkTable* levels = vtkTable::GetData(outputVector, 0);
+    {
+      vtkNew<vtkStringArray> group;
+      group->SetName("group");
+      for (const Level& l : t.levels)
+        group->InsertNextValue(l.group);
+      levels->AddColumn(group);
+    }
+    column<Level, vtkIntArray>(levels, "level", t.levels, [](const Level& l) { return l.level; });
+    column<Level, vtkIntArray>(levels, "count", t.levels, [](const Level& l) { return static_cast<int>(l.count); });
+    column<Level, vtkDoubleArray>(levels, "total_length", t.levels, [](const Level& l) { return l.totalLength; });
+    column<Level, vtkDoubleArray>(levels, "average_length", t.levels, [](const Level& l) { return l.averageLength; });
+    column<Level, vtkDoubleArray>(levels, "average_radius", t.levels, [](const Level& l) { return l.averageRadius; });
+    column<Level, vtkDoubleArray>(
+      levels, "average_tortuosity", t.levels, [](const Level& l) { return l.averageTortuosity; });
+    column<Level, vtkDoubleArray>(
+      levels, "average_emergence_angle", t.levels, [](const Level& l) { return l.averageEmergenceAngle; });
+    column<Level, vtkDoubleArray>(
+      levels, "average_midpoint_angle", t.levels, [](const Level& l) { return l.averageMidpointAngle; });
+    column<Level, vtkDoubleArray>(levels, "average_tip_angle", t.levels, [](const Level& l) { return l.averageTipAngle; });
+    column<Level, vtkDoubleArray>(levels, "average_children", t.levels, [](const Level& l) { return l.averageChildren; });
 
-  using Root = toporoot::RootTraitRow;
-  vtkTable* roots = vtkTable::GetData(outputVector, 1);
-  column<Root, vtkIntArray>(roots, "root_id", t.roots, [](const Root& r) { return r.id; });
-  column<Root, vtkIntArray>(roots, "parent_id", t.roots, [](const Root& r) { return r.parent; });
-  column<Root, vtkIntArray>(roots, "level", t.roots, [](const Root& r) { return r.level; });
-  column<Root, vtkDoubleArray>(roots, "length", t.roots, [](const Root& r) { return r.length; });
-  column<Root, vtkDoubleArray>(roots, "radius", t.roots, [](const Root& r) { return r.radius; });
-  column<Root, vtkDoubleArray>(roots, "tortuosity", t.roots, [](const Root& r) { return r.tortuosity; });
-  column<Root, vtkDoubleArray>(roots, "emergence_angle", t.roots, [](const Root& r) { return r.emergenceAngle; });
-  column<Root, vtkDoubleArray>(roots, "midpoint_angle", t.roots, [](const Root& r) { return r.midpointAngle; });
-  column<Root, vtkDoubleArray>(roots, "tip_angle", t.roots, [](const Root& r) { return r.tipAngle; });
-  column<Root, vtkIntArray>(roots, "children", t.roots, [](const Root& r) { return r.children; });
-  const char* axes[3] = { "x", "y", "z" };
-  for (int a = 0; a < 3; ++a)
-    column<Root, vtkDoubleArray>(roots, (std::string("base_") + axes[a]).c_str(), t.roots,
-      [a](const Root& r) { return r.base[a]; });
-  for (int a = 0; a < 3; ++a)
-    column<Root, vtkDoubleArray>(roots, (std::string("tip_") + axes[a]).c_str(), t.roots,
-      [a](const Root& r) { return r.tip[a]; });
+    using Root = toporoot::RootTraitRow;
+    vtkTable* roots = vtkTable::GetData(outputVector, 1);
+    column<Root, vtkIntArray>(roots, "root_id", t.roots, [](const Root& r) { return r.id; });
+    column<Root, vtkIntArray>(roots, "parent_id", t.roots, [](const Root& r) { return r.parent; });
+    column<Root, vtkIntArray>(roots, "level", t.roots, [](const Root& r) { return r.level; });
+    column<Root, vtkDoubleArray>(roots, "length", t.roots, [](const Root& r) { return r.length; });
+    column<Root, vtkDoubleArray>(roots, "radius", t.roots, [](const Root& r) { return r.radius; });
+    column<Root, vtkDoubleArray>(roots, "tortuosity", t.roots, [](const Root& r) { return r.tortuosity; });
+    column<Root, vtkDoubleArray>(roots, "emergence_angle", t.roots, [](const Root& r) { return r.emergenceAngle; });
+    column<Root, vtkDoubleArray>(roots, "midpoint_angle", t.roots, [](const Root& r) { return r.midpointAngle; });
+    column<Root, vtkDoubleArray>(roots, "tip_angle", t.roots, [](const Root& r) { return r.tipAngle; });
+    column<Root, vtkIntArray>(roots, "children", t.roots, [](const Root& r) { return r.children; });
+    const char* axes[3] = { "x", "y", "z" };
+    for (int a = 0; a < 3; ++a)
+      column<Root, vtkDoubleArray>(roots, (std::string("base_") + axes[a]).c_str(), t.roots,
+        [a](const Root& r) { return r.base[a]; });
+    for (int a = 0; a < 3; ++a)
+      column<Root, vtkDoubleArray>(roots, (std::string("tip_") + axes[a]).c_str(), t.roots,
+        [a](const Root& r) { return r.tip[a]; });
 
-  vtkTable* global = vtkTable::GetData(outputVector, 2);
-  const toporoot::GlobalTraits& g = t.global;
-  const std::pair<const char*, double> values[] = { { "stem_length", g.stemLength },
-    { "stem_radius", g.stemRadius }, { "total_length", g.totalLength },
-    { "root_count", static_cast<double>(g.rootCount) }, { "average_length", g.averageLength },
-    { "depth", g.depth }, { "width", g.width }, { "convex_hull_volume", g.convexHullVolume },
-    { "volume", g.volume }, { "surface_area", g.surfaceArea }, { "growth_x", g.growth[0] },
-    { "growth_y", g.growth[1] }, { "growth_z", g.growth[2] } };
-  for (const auto& [name, value] : values)
-  {
-    vtkNew<vtkDoubleArray> a;
-    a->SetName(name);
-    a->InsertNextValue(value);
-    global->AddColumn(a);
-  }
-  for (vtkTable* table : { levels, roots, global })
-  {
-    vtkTopoRootFieldData::SetNumber(table->GetFieldData(), "EmergenceFraction", this->EmergenceFraction);
-    vtkTopoRootFieldData::SetNumber(table->GetFieldData(), "MidpointFraction", this->MidpointFraction);
-    vtkTopoRootFieldData::SetVersion(table->GetFieldData());
-  }
-  this->UpdateProgress(1.0);
-  return 1;
+    vtkTable* global = vtkTable::GetData(outputVector, 2);
+    const toporoot::GlobalTraits& g = t.global;
+    const std::pair<const char*, double> values[] = { { "stem_length", g.stemLength },
+      { "stem_radius", g.stemRadius }, { "total_length", g.totalLength },
+      { "root_count", static_cast<double>(g.rootCount) }, { "average_length", g.averageLength },
+      { "depth", g.depth }, { "width", g.width }, { "convex_hull_volume", g.convexHullVolume },
+      { "volume", g.volume }, { "surface_area", g.surfaceArea }, { "growth_x", g.growth[0] },
+      { "growth_y", g.growth[1] }, { "growth_z", g.growth[2] } };
+    for (const auto& [name, value] : values)
+    {
+      vtkNew<vtkDoubleArray> a;
+      a->SetName(name);
+      a->InsertNextValue(value);
+      global->AddColumn(a);
+    }
+    for (vtkTable* table : { levels, roots, global })
+    {
+      vtkTopoRootFieldData::SetNumber(table->GetFieldData(), "EmergenceFraction", this->EmergenceFraction);
+      vtkTopoRootFieldData::SetNumber(table->GetFieldData(), "MidpointFraction", this->MidpointFraction);
+      vtkTopoRootFieldData::SetVersion(table->GetFieldData());
+    }
+    return 1;
+  });
 }

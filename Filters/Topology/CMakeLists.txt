@@ -2,11 +2,5 @@ vtk_module_add_module(TopoRoot::FiltersTopology
   CLASSES
     vtkBettiNumbers
     vtkNestedTopologicalSimplification
-    vtkTopologicalSimplification
-  NOWRAP_CLASSES
-    vtkTopoRootArrayRange
-    vtkTopoRootFieldData
-    vtkTopoRootImageInput
-    vtkTopoRootProgress
-    vtkTopoRootThreads)
-vtk_module_link(TopoRoot::FiltersTopology PUBLIC toporoot::Core)
+    vtkTopologicalSimplification)
+vtk_module_link(TopoRoot::FiltersTopology PRIVATE toporoot::Core)

@@ -1,10 +1,10 @@
 #include "vtkNestedTopologicalSimplification.h"
 
 #include "vtkTopoRootArrayRange.h"
-#include "vtkTopoRootThreads.h"
 #include "vtkTopoRootFieldData.h"
 #include "vtkTopoRootImageInput.h"
 #include "vtkTopoRootProgress.h"
+#include "vtkTopoRootRequest.h"
 
 #include "NestedSimplification.h"
 
@@ -178,39 +178,37 @@ int vtkNestedTopologicalSimplification::RequestInformation(
 int vtkNestedTopologicalSimplification::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkTopoRootThreads::Apply();
-  vtkImageData* image = vtkImageData::GetData(inputVector[0], 0);
-  vtkImageData* output = vtkImageData::GetData(outputVector, 0);
-  vtkTable* table = vtkTable::GetData(outputVector, 1);
-  const int connections = inputVector[0]->GetNumberOfInformationObjects();
-  if (this->InputMode != MASKS && connections > 1)
-  {
-    vtkErrorMacro(<< "Several inputs are connected: set InputMode to MASKS to give one mask per "
-                     "input, or connect one image.");
-    return 0;
-  }
-  int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
-  vtkDataArray* scalars = this->GetInputArrayToProcess(0, inputVector, association);
-  if (association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
-  {
-    vtkErrorMacro(<< "Select a point-data array: nested shapes are read from point data.");
-    return 0;
-  }
-  const vtkTopoRootImageInput input(image, scalars, association, this->Connectivity);
-  if (!input.IsValid())
-  {
-    vtkErrorMacro(<< input.GetError());
-    return 0;
-  }
-  const toporoot::GridDims dims = input.GetDims();
-  double spacing[3];
-  image->GetSpacing(spacing);
+  return vtkTopoRootRequest::Run(this, [&] {
+    vtkImageData* image = vtkImageData::GetData(inputVector[0], 0);
+    vtkImageData* output = vtkImageData::GetData(outputVector, 0);
+    vtkTable* table = vtkTable::GetData(outputVector, 1);
+    const int connections = inputVector[0]->GetNumberOfInformationObjects();
+    if (this->InputMode != MASKS && connections > 1)
+    {
+      vtkErrorMacro(<< "Several inputs are connected: set InputMode to MASKS to give one mask per "
+                       "input, or connect one image.");
+      return 0;
+    }
+    int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+    vtkDataArray* scalars = this->GetInputArrayToProcess(0, inputVector, association);
+    if (association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
+    {
+      vtkErrorMacro(<< "Select a point-data array: nested shapes are read from point data.");
+      return 0;
+    }
+    const vtkTopoRootImageInput input(image, scalars, association, this->Connectivity);
+    if (!input.IsValid())
+    {
+      vtkErrorMacro(<< input.GetError());
+      return 0;
+    }
+    const toporoot::GridDims dims = input.GetDims();
+    double spacing[3];
+    image->GetSpacing(spacing);
 
-  std::vector<float> converted; // only for array types the core does not read as they are
-  std::vector<uint8_t> kernel, neighbourhood;
-  toporoot::NestedShapes shapes;
-  try
-  {
+    std::vector<float> converted; // only for array types the core does not read as they are
+    std::vector<uint8_t> kernel, neighbourhood;
+    toporoot::NestedShapes shapes;
     if (this->InputMode == LEVEL_SETS)
     {
       if (this->Levels.empty())
@@ -295,155 +293,138 @@ int vtkNestedTopologicalSimplification::RequestData(
         pointers.push_back(m.data());
       shapes = toporoot::nestedShapesFromMasks(pointers, dims, spacing);
     }
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro(<< vtkTopoRootProgress::Sentence(e, this));
-    return 0;
-  }
-  std::string error;
-  if (!this->KernelArrayName.empty())
-    error = pointMask(image, this->KernelArrayName, "kernel", dims, kernel);
-  if (error.empty() && !this->NeighbourhoodArrayName.empty())
-    error = pointMask(image, this->NeighbourhoodArrayName, "neighbourhood", dims, neighbourhood);
-  if (!error.empty())
-  {
-    vtkErrorMacro(<< error);
-    return 0;
-  }
+    std::string error;
+    if (!this->KernelArrayName.empty())
+      error = pointMask(image, this->KernelArrayName, "kernel", dims, kernel);
+    if (error.empty() && !this->NeighbourhoodArrayName.empty())
+      error = pointMask(image, this->NeighbourhoodArrayName, "neighbourhood", dims, neighbourhood);
+    if (!error.empty())
+    {
+      vtkErrorMacro(<< error);
+      return 0;
+    }
 
-  toporoot::NestedSimplificationParameters p;
-  p.connectivity = input.GetConnectivity();
-  p.cost = this->GeometricCost == AUTOMATIC_COST
-    ? toporoot::defaultNestedCost(shapes)
-    : static_cast<toporoot::GeometricCostType>(this->GeometricCost);
-  p.bridgeRounds = this->BridgeRounds;
-  p.solver.exactLimit = this->ExactLimit;
-  p.search.strategy = strategyOf(this->Strategy);
-  p.search.beamWidth = this->BeamWidth;
-  p.search.timeLimitSeconds = this->TimeLimit;
-  p.search.conflictChoice = this->ConflictChoice == 1 ? toporoot::ConflictChoice::SmallestDifference
-                                                      : toporoot::ConflictChoice::LargestDifference;
-  if (!(this->TimeLimit >= 0))
-  {
-    vtkErrorMacro(<< "TimeLimit must be a number of seconds, at least 0 (inf: no limit), not " << this->TimeLimit
-                  << ".");
-    return 0;
-  }
+    toporoot::NestedSimplificationParameters p;
+    p.connectivity = input.GetConnectivity();
+    p.cost = this->GeometricCost == AUTOMATIC_COST
+      ? toporoot::defaultNestedCost(shapes)
+      : static_cast<toporoot::GeometricCostType>(this->GeometricCost);
+    p.bridgeRounds = this->BridgeRounds;
+    p.solver.exactLimit = this->ExactLimit;
+    p.search.strategy = strategyOf(this->Strategy);
+    p.search.beamWidth = this->BeamWidth;
+    p.search.timeLimitSeconds = this->TimeLimit;
+    p.search.conflictChoice = this->ConflictChoice == 1 ? toporoot::ConflictChoice::SmallestDifference
+                                                        : toporoot::ConflictChoice::LargestDifference;
+    if (!(this->TimeLimit >= 0))
+    {
+      vtkErrorMacro(<< "TimeLimit must be a number of seconds, at least 0 (inf: no limit), not " << this->TimeLimit
+                    << ".");
+      return 0;
+    }
 
-  vtkTopoRootProgress progress(this);
-  toporoot::NestedSimplificationResult r;
-  try
-  {
+    vtkTopoRootProgress progress(this);
+    toporoot::NestedSimplificationResult r;
     r = toporoot::simplifyNestedShapes(shapes, p, kernel.empty() ? nullptr : kernel.data(),
       neighbourhood.empty() ? nullptr : neighbourhood.data(), &progress);
-  }
-  catch (const toporoot::Aborted&)
-  {
-    return 1;
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro(<< vtkTopoRootProgress::Sentence(e, this));
-    return 0;
-  }
 
-  output->CopyStructure(image);
-  vtkNew<vtkUnsignedShortArray> index;
-  index->SetName("NestingIndex");
-  index->SetNumberOfTuples(static_cast<vtkIdType>(r.nestingIndex.size()));
-  std::copy(r.nestingIndex.begin(), r.nestingIndex.end(), index->GetPointer(0));
-  vtkTopoRootArrayRange::Store(index);
-  output->GetPointData()->SetScalars(index);
+    output->CopyStructure(image);
+    vtkNew<vtkUnsignedShortArray> index;
+    index->SetName("NestingIndex");
+    index->SetNumberOfTuples(static_cast<vtkIdType>(r.nestingIndex.size()));
+    std::copy(r.nestingIndex.begin(), r.nestingIndex.end(), index->GetPointer(0));
+    vtkTopoRootArrayRange::Store(index);
+    output->GetPointData()->SetScalars(index);
 
-  // The table: one row per shape, then the total.
-  const int n = shapes.shapeCount;
-  const int64_t rows = n + 1;
-  auto shape = [&](int64_t row) -> const toporoot::NestedShapeReport* {
-    return row < n ? &r.shapes[static_cast<size_t>(row)] : nullptr;
-  };
-  auto sum = [&](const std::function<double(const toporoot::NestedShapeReport&)>& f) {
-    double total = 0;
-    for (const auto& s : r.shapes)
-      total += f(s);
-    return total;
-  };
-  auto column = [&](const char* name, const std::function<double(const toporoot::NestedShapeReport&)>& f,
-                  bool integer = true) {
-    addColumn(table, name, rows, [&](int64_t row) { return shape(row) ? f(*shape(row)) : sum(f); }, integer);
-  };
-  vtkNew<vtkStringArray> names;
-  names->SetName("shape");
-  for (int i = 1; i <= n; ++i)
-    names->InsertNextValue(std::to_string(i));
-  names->InsertNextValue("total");
-  table->AddColumn(names);
-  if (shapes.isLevelSets())
-    addColumn(table, "level", rows,
-      [&](int64_t row) { return shape(row) ? shape(row)->level : std::nan(""); }, false);
-  column("b0_before", [](const auto& s) { return double(s.before.b0); });
-  column("b1_before", [](const auto& s) { return double(s.before.b1); });
-  column("b2_before", [](const auto& s) { return double(s.before.b2); });
-  column("b0_after", [](const auto& s) { return double(s.after.b0); });
-  column("b1_after", [](const auto& s) { return double(s.after.b1); });
-  column("b2_after", [](const auto& s) { return double(s.after.b2); });
-  column("geometric_cost", [](const auto& s) { return s.geometricCost; }, false);
-  column("voxels_cut", [](const auto& s) { return double(s.voxelsCut); });
-  column("voxels_filled", [](const auto& s) { return double(s.voxelsFilled); });
-  column("cuts", [](const auto& s) { return double(s.cutNodes); });
-  column("fills", [](const auto& s) { return double(s.fillNodes); });
-  column("cuts_removed", [](const auto& s) { return double(s.cutsRemoved); });
-  column("fills_added", [](const auto& s) { return double(s.fillsAdded); });
-  column("b0_independent", [](const auto& s) { return double(s.independent.b0); });
-  column("b1_independent", [](const auto& s) { return double(s.independent.b1); });
-  column("b2_independent", [](const auto& s) { return double(s.independent.b2); });
-
-  using F = vtkTopoRootFieldData;
-  const int64_t before[3] = { int64_t(sum([](const auto& s) { return double(s.before.b0); })),
-    int64_t(sum([](const auto& s) { return double(s.before.b1); })),
-    int64_t(sum([](const auto& s) { return double(s.before.b2); })) };
-  const int64_t after[3] = { int64_t(sum([](const auto& s) { return double(s.after.b0); })),
-    int64_t(sum([](const auto& s) { return double(s.after.b1); })),
-    int64_t(sum([](const auto& s) { return double(s.after.b2); })) };
-  for (vtkFieldData* fd : { output->GetFieldData(), table->GetFieldData() })
-  {
-    F::SetIntegers(fd, "ShapeCount", { n });
-    F::SetIntegers(fd, "BettiBefore", { before[0], before[1], before[2] });
-    F::SetIntegers(fd, "BettiAfter", { after[0], after[1], after[2] });
-    F::SetNumber(fd, "GeometricCost", r.geometricCost);
-    F::SetIntegers(fd, "Candidates", { r.candidates });
-    F::SetIntegers(fd, "Overlaps", { r.overlaps });
-    F::SetIntegers(fd, "InitialConflicts", { r.search.initialConflicts });
-    F::SetIntegers(fd, "IndependentViolationVoxels", { r.independentViolationVoxels });
-    F::SetIntegers(fd, "StatesExpanded", { r.search.statesExpanded });
-    F::SetIntegers(fd, "StatesCreated", { r.search.statesCreated });
-    F::SetIntegers(fd, "InfeasibleStates", { r.search.infeasibleStates });
-    F::SetIntegers(fd, "ShapeSolves", { r.search.shapeSolves });
-    F::SetIntegers(fd, "TimeLimitReached", { r.search.timeLimitReached ? 1 : 0 });
-    F::SetIntegers(fd, "ShapeTimeLimitReached", { r.search.shapeTimeLimitReached ? 1 : 0 });
-    F::SetIntegers(fd, "FellBackToPropagation", { r.search.fellBackToPropagation ? 1 : 0 });
-    F::SetNumber(fd, "SecondsCandidates", r.seconds.candidates);
-    F::SetNumber(fd, "SecondsSearch", r.seconds.search);
-    F::SetNumber(fd, "SecondsOutput", r.seconds.output);
-    F::SetString(fd, "InputMode", inputModeName(this->InputMode));
-    F::SetString(fd, "Strategy", toporoot::nestedStrategyName(p.search.strategy));
-    F::SetIntegers(fd, "BeamWidth", { this->BeamWidth });
-    F::SetNumber(fd, "TimeLimit", this->TimeLimit);
-    F::SetIntegers(fd, "ConflictChoice", { this->ConflictChoice });
-    F::SetString(fd, "GeometricCostType", toporoot::geometricCostName(p.cost));
-    F::SetIntegers(fd, "Connectivity", { this->Connectivity });
-    F::SetIntegers(fd, "ExactLimit", { this->ExactLimit });
-    F::SetIntegers(fd, "BridgeRounds", { this->BridgeRounds });
+    // The table: one row per shape, then the total.
+    const int n = shapes.shapeCount;
+    const int64_t rows = n + 1;
+    auto shape = [&](int64_t row) -> const toporoot::NestedShapeReport* {
+      return row < n ? &r.shapes[static_cast<size_t>(row)] : nullptr;
+    };
+    auto sum = [&](const std::function<double(const toporoot::NestedShapeReport&)>& f) {
+      double total = 0;
+      for (const auto& s : r.shapes)
+        total += f(s);
+      return total;
+    };
+    auto column = [&](const char* name, const std::function<double(const toporoot::NestedShapeReport&)>& f,
+                    bool integer = true) {
+      addColumn(table, name, rows, [&](int64_t row) { return shape(row) ? f(*shape(row)) : sum(f); }, integer);
+    };
+    vtkNew<vtkStringArray> names;
+    names->SetName("shape");
+    for (int i = 1; i <= n; ++i)
+      names->InsertNextValue(std::to_string(i));
+    names->InsertNextValue("total");
+    table->AddColumn(names);
     if (shapes.isLevelSets())
+      addColumn(table, "level", rows,
+        [&](int64_t row) { return shape(row) ? shape(row)->level : std::nan(""); }, false);
+    column("b0_before", [](const auto& s) { return double(s.before.b0); });
+    column("b1_before", [](const auto& s) { return double(s.before.b1); });
+    column("b2_before", [](const auto& s) { return double(s.before.b2); });
+    column("b0_after", [](const auto& s) { return double(s.after.b0); });
+    column("b1_after", [](const auto& s) { return double(s.after.b1); });
+    column("b2_after", [](const auto& s) { return double(s.after.b2); });
+    column("geometric_cost", [](const auto& s) { return s.geometricCost; }, false);
+    column("voxels_cut", [](const auto& s) { return double(s.voxelsCut); });
+    column("voxels_filled", [](const auto& s) { return double(s.voxelsFilled); });
+    column("cuts", [](const auto& s) { return double(s.cutNodes); });
+    column("fills", [](const auto& s) { return double(s.fillNodes); });
+    column("cuts_removed", [](const auto& s) { return double(s.cutsRemoved); });
+    column("fills_added", [](const auto& s) { return double(s.fillsAdded); });
+    column("b0_independent", [](const auto& s) { return double(s.independent.b0); });
+    column("b1_independent", [](const auto& s) { return double(s.independent.b1); });
+    column("b2_independent", [](const auto& s) { return double(s.independent.b2); });
+
+    using F = vtkTopoRootFieldData;
+    const int64_t before[3] = { int64_t(sum([](const auto& s) { return double(s.before.b0); })),
+      int64_t(sum([](const auto& s) { return double(s.before.b1); })),
+      int64_t(sum([](const auto& s) { return double(s.before.b2); })) };
+    const int64_t after[3] = { int64_t(sum([](const auto& s) { return double(s.after.b0); })),
+      int64_t(sum([](const auto& s) { return double(s.after.b1); })),
+      int64_t(sum([](const auto& s) { return double(s.after.b2); })) };
+    for (vtkFieldData* fd : { output->GetFieldData(), table->GetFieldData() })
     {
-      vtkNew<vtkDoubleArray> levels;
-      levels->SetName("Levels");
-      for (double l : shapes.levels)
-        levels->InsertNextValue(l);
-      fd->RemoveArray("Levels");
-      fd->AddArray(levels);
+      F::SetIntegers(fd, "ShapeCount", { n });
+      F::SetIntegers(fd, "BettiBefore", { before[0], before[1], before[2] });
+      F::SetIntegers(fd, "BettiAfter", { after[0], after[1], after[2] });
+      F::SetNumber(fd, "GeometricCost", r.geometricCost);
+      F::SetIntegers(fd, "Candidates", { r.candidates });
+      F::SetIntegers(fd, "Overlaps", { r.overlaps });
+      F::SetIntegers(fd, "InitialConflicts", { r.search.initialConflicts });
+      F::SetIntegers(fd, "IndependentViolationVoxels", { r.independentViolationVoxels });
+      F::SetIntegers(fd, "StatesExpanded", { r.search.statesExpanded });
+      F::SetIntegers(fd, "StatesCreated", { r.search.statesCreated });
+      F::SetIntegers(fd, "InfeasibleStates", { r.search.infeasibleStates });
+      F::SetIntegers(fd, "ShapeSolves", { r.search.shapeSolves });
+      F::SetIntegers(fd, "TimeLimitReached", { r.search.timeLimitReached ? 1 : 0 });
+      F::SetIntegers(fd, "ShapeTimeLimitReached", { r.search.shapeTimeLimitReached ? 1 : 0 });
+      F::SetIntegers(fd, "FellBackToPropagation", { r.search.fellBackToPropagation ? 1 : 0 });
+      F::SetNumber(fd, "SecondsCandidates", r.seconds.candidates);
+      F::SetNumber(fd, "SecondsSearch", r.seconds.search);
+      F::SetNumber(fd, "SecondsOutput", r.seconds.output);
+      F::SetString(fd, "InputMode", inputModeName(this->InputMode));
+      F::SetString(fd, "Strategy", toporoot::nestedStrategyName(p.search.strategy));
+      F::SetIntegers(fd, "BeamWidth", { this->BeamWidth });
+      F::SetNumber(fd, "TimeLimit", this->TimeLimit);
+      F::SetIntegers(fd, "ConflictChoice", { this->ConflictChoice });
+      F::SetString(fd, "GeometricCostType", toporoot::geometricCostName(p.cost));
+      F::SetIntegers(fd, "Connectivity", { this->Connectivity });
+      F::SetIntegers(fd, "ExactLimit", { this->ExactLimit });
+      F::SetIntegers(fd, "BridgeRounds", { this->BridgeRounds });
+      if (shapes.isLevelSets())
+      {
+        vtkNew<vtkDoubleArray> levels;
+        levels->SetName("Levels");
+        for (double l : shapes.levels)
+          levels->InsertNextValue(l);
+        fd->RemoveArray("Levels");
+        fd->AddArray(levels);
+      }
+      F::SetVersion(fd);
     }
-    F::SetVersion(fd);
-  }
-  return 1;
+    return 1;
+  });
 }

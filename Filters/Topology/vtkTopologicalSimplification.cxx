@@ -1,10 +1,10 @@
 #include "vtkTopologicalSimplification.h"
 
 #include "vtkTopoRootArrayRange.h"
-#include "vtkTopoRootThreads.h"
 #include "vtkTopoRootFieldData.h"
 #include "vtkTopoRootImageInput.h"
 #include "vtkTopoRootProgress.h"
+#include "vtkTopoRootRequest.h"
 
 #include "Histogram.h"
 #include "TopologicalSimplification.h"
@@ -130,167 +130,156 @@ int vtkTopologicalSimplification::RequestInformation(
 int vtkTopologicalSimplification::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkTopoRootThreads::Apply();
-  vtkImageData* image = vtkImageData::GetData(inputVector[0]);
-  vtkImageData* segmentation = vtkImageData::GetData(outputVector, 0);
-  vtkImageData* candidates = vtkImageData::GetData(outputVector, 1);
+  return vtkTopoRootRequest::Run(this, [&] {
+    vtkImageData* image = vtkImageData::GetData(inputVector[0]);
+    vtkImageData* segmentation = vtkImageData::GetData(outputVector, 0);
+    vtkImageData* candidates = vtkImageData::GetData(outputVector, 1);
 
-  int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
-  vtkDataArray* scalars = this->GetInputArrayToProcess(0, inputVector, association);
-  const vtkTopoRootImageInput input(image, scalars, association, this->Connectivity);
-  if (!input.IsValid())
-  {
-    vtkErrorMacro(<< input.GetError());
-    return 0;
-  }
-  std::string error = input.CheckThreshold("ShapeThreshold", this->ShapeThreshold);
-  if (!error.empty())
-  {
-    vtkErrorMacro(<< error);
-    return 0;
-  }
-  std::vector<float> converted; // only for array types the core does not read as they are
-  const toporoot::ScalarField intensity = input.Field(converted);
-  const toporoot::GridDims dims = input.GetDims();
-
-  if (!(this->TimeLimit >= 0))
-  {
-    vtkErrorMacro(<< "TimeLimit must be a number of seconds, at least 0 (inf: no limit), not " << this->TimeLimit
-                  << ".");
-    return 0;
-  }
-  toporoot::SimplificationParameters p;
-  p.shapeThreshold = this->ShapeThreshold;
-  p.connectivity = input.GetConnectivity();
-  p.cost = static_cast<toporoot::GeometricCostType>(this->GeometricCost);
-  p.solver.mode = static_cast<toporoot::SolverMode>(this->Mode);
-  p.solver.exactLimit = this->ExactLimit;
-  p.solver.timeLimitSeconds = this->TimeLimit;
-  p.solver.windowSize = this->WindowSize;
-  p.bridgeRounds = this->BridgeRounds;
-  p.morphologicalRadius = this->MorphologicalRadius;
-  p.method = static_cast<toporoot::CandidateMethod>(this->CandidateMethod);
-
-  std::vector<uint8_t> kernelMask, neighbourhoodMask;
-  if (p.method == toporoot::CandidateMethod::Masks)
-  {
-    if (!maskFromArray(image, association, this->KernelArrayName, "kernel", kernelMask, error) ||
-      !maskFromArray(
-        image, association, this->NeighbourhoodArrayName, "neighbourhood", neighbourhoodMask, error))
+    int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+    vtkDataArray* scalars = this->GetInputArrayToProcess(0, inputVector, association);
+    const vtkTopoRootImageInput input(image, scalars, association, this->Connectivity);
+    if (!input.IsValid())
+    {
+      vtkErrorMacro(<< input.GetError());
+      return 0;
+    }
+    std::string error = input.CheckThreshold("ShapeThreshold", this->ShapeThreshold);
+    if (!error.empty())
     {
       vtkErrorMacro(<< error);
       return 0;
     }
-  }
-  else if (p.method == toporoot::CandidateMethod::Thresholds)
-  {
-    const toporoot::Histogram histogram(intensity, dims.voxelCount());
-    p.neighbourhoodThreshold = this->AutomaticNeighbourhoodThreshold
-      ? toporoot::autoNeighbourhoodThreshold(histogram, p.shapeThreshold)
-      : this->NeighbourhoodThreshold;
-    p.kernelThreshold = this->AutomaticKernelThreshold
-      ? toporoot::autoKernelThreshold(histogram, p.shapeThreshold)
-      : this->KernelThreshold;
-    if (this->AutomaticNeighbourhoodThreshold && p.neighbourhoodThreshold >= p.shapeThreshold)
-      vtkWarningMacro("The automatic neighbourhood threshold equals S = "
-        << p.shapeThreshold << ": no voxel can be filled. Set N below S to allow fills.");
-  }
+    std::vector<float> converted; // only for array types the core does not read as they are
+    const toporoot::ScalarField intensity = input.Field(converted);
+    const toporoot::GridDims dims = input.GetDims();
 
-  double spacing[3];
-  image->GetSpacing(spacing);
-  vtkTopoRootProgress progress(this);
-  toporoot::SimplificationResult r;
-  try
-  {
+    if (!(this->TimeLimit >= 0))
+    {
+      vtkErrorMacro(<< "TimeLimit must be a number of seconds, at least 0 (inf: no limit), not " << this->TimeLimit
+                    << ".");
+      return 0;
+    }
+    toporoot::SimplificationParameters p;
+    p.shapeThreshold = this->ShapeThreshold;
+    p.connectivity = input.GetConnectivity();
+    p.cost = static_cast<toporoot::GeometricCostType>(this->GeometricCost);
+    p.solver.mode = static_cast<toporoot::SolverMode>(this->Mode);
+    p.solver.exactLimit = this->ExactLimit;
+    p.solver.timeLimitSeconds = this->TimeLimit;
+    p.solver.windowSize = this->WindowSize;
+    p.bridgeRounds = this->BridgeRounds;
+    p.morphologicalRadius = this->MorphologicalRadius;
+    p.method = static_cast<toporoot::CandidateMethod>(this->CandidateMethod);
+
+    std::vector<uint8_t> kernelMask, neighbourhoodMask;
+    if (p.method == toporoot::CandidateMethod::Masks)
+    {
+      if (!maskFromArray(image, association, this->KernelArrayName, "kernel", kernelMask, error) ||
+        !maskFromArray(
+          image, association, this->NeighbourhoodArrayName, "neighbourhood", neighbourhoodMask, error))
+      {
+        vtkErrorMacro(<< error);
+        return 0;
+      }
+    }
+    else if (p.method == toporoot::CandidateMethod::Thresholds)
+    {
+      const toporoot::Histogram histogram(intensity, dims.voxelCount());
+      p.neighbourhoodThreshold = this->AutomaticNeighbourhoodThreshold
+        ? toporoot::autoNeighbourhoodThreshold(histogram, p.shapeThreshold)
+        : this->NeighbourhoodThreshold;
+      p.kernelThreshold = this->AutomaticKernelThreshold
+        ? toporoot::autoKernelThreshold(histogram, p.shapeThreshold)
+        : this->KernelThreshold;
+      if (this->AutomaticNeighbourhoodThreshold && p.neighbourhoodThreshold >= p.shapeThreshold)
+        vtkWarningMacro("The automatic neighbourhood threshold equals S = "
+          << p.shapeThreshold << ": no voxel can be filled. Set N below S to allow fills.");
+    }
+
+    double spacing[3];
+    image->GetSpacing(spacing);
+    vtkTopoRootProgress progress(this);
+    toporoot::SimplificationResult r;
     r = toporoot::simplifyTopology(intensity, dims, spacing, p,
       kernelMask.empty() ? nullptr : kernelMask.data(),
       neighbourhoodMask.empty() ? nullptr : neighbourhoodMask.data(), &progress);
-  }
-  catch (const toporoot::Aborted&)
-  {
+    std::vector<float>().swap(converted); // before the outputs are made
+    if (p.method == toporoot::CandidateMethod::Morphological && r.candidates.kernelVoxels == 0 &&
+      r.cutsRemoved > 0)
+    {
+      vtkWarningMacro("The opening of the shape is empty: no part of the shape is protected.");
+    }
+
+    const bool cells = association == vtkDataObject::FIELD_ASSOCIATION_CELLS;
+    auto attach = [&](vtkImageData* out, std::initializer_list<vtkDataArray*> arrays) {
+      out->CopyStructure(image);
+      vtkDataSetAttributes* a = cells ? static_cast<vtkDataSetAttributes*>(out->GetCellData())
+                                      : static_cast<vtkDataSetAttributes*>(out->GetPointData());
+      bool first = true;
+      for (vtkDataArray* array : arrays)
+      {
+        if (first)
+          a->SetScalars(array);
+        else
+          a->AddArray(array);
+        first = false;
+      }
+    };
+    auto label = adoptArray<vtkUnsignedCharArray>("Label", r.label);
+    auto edit = adoptArray<vtkSignedCharArray>("Edit", r.edit);
+    attach(segmentation, { label, edit });
+    auto code = adoptArray<vtkUnsignedCharArray>("Candidate", r.candidateMap);
+    auto node = adoptArray<vtkIntArray>("NodeId", r.nodeOfVoxel);
+    attach(candidates, { code, node });
+
+    for (vtkImageData* out : { segmentation, candidates })
+    {
+      vtkFieldData* fd = out->GetFieldData();
+      using F = vtkTopoRootFieldData;
+      F::SetIntegers(fd, "BettiBefore", { r.before.b0, r.before.b1, r.before.b2 });
+      F::SetIntegers(fd, "BettiAfter", { r.after.b0, r.after.b1, r.after.b2 });
+      F::SetIntegers(fd, "EulerBefore", { r.before.euler });
+      F::SetIntegers(fd, "EulerAfter", { r.after.euler });
+      F::SetNumber(fd, "GeometricCost", r.geometricCost);
+      F::SetIntegers(fd, "VoxelsCut", { r.voxelsCut });
+      F::SetIntegers(fd, "VoxelsFilled", { r.voxelsFilled });
+      F::SetIntegers(fd, "CutsRemoved", { r.cutsRemoved });
+      F::SetIntegers(fd, "FillsAdded", { r.fillsAdded });
+      F::SetIntegers(fd, "CandidateVoxels",
+        { r.candidates.kernelVoxels, r.candidates.cutVoxels, r.candidates.fillVoxels });
+      F::SetIntegers(fd, "Nodes", { r.kernelNodes, r.cutNodes, r.fillNodes, r.neighbourhoodNodes });
+      F::SetIntegers(fd, "Edges", { r.edges });
+      F::SetIntegers(fd, "Bridges", { r.bridgeNodes, r.bridgeVoxels });
+      F::SetIntegers(fd, "Pieces", { r.solver.pieces });
+      F::SetIntegers(fd, "PiecesSolved", { r.solver.exactPieces, r.solver.heuristicPieces });
+      F::SetIntegers(fd, "FreeNodesSolved", { r.solver.exactFreeNodes, r.solver.heuristicFreeNodes });
+      F::SetIntegers(fd, "LargestPiece", { r.solver.largestPiece });
+      F::SetIntegers(fd, "TimeLimitReached", { r.solver.timeLimitReached ? 1 : 0 });
+      F::SetNumber(fd, "SecondsCandidates", r.seconds.candidates);
+      F::SetNumber(fd, "SecondsGraph", r.seconds.graph);
+      F::SetNumber(fd, "SecondsSolve", r.seconds.solve);
+      F::SetNumber(fd, "SecondsBetti", r.seconds.betti);
+      F::SetNumber(fd, "ShapeThreshold", p.shapeThreshold);
+      if (p.method == toporoot::CandidateMethod::Thresholds)
+      {
+        F::SetNumber(fd, "NeighbourhoodThreshold", p.neighbourhoodThreshold);
+        F::SetNumber(fd, "KernelThreshold", p.kernelThreshold);
+      }
+      if (p.method == toporoot::CandidateMethod::Morphological)
+        F::SetNumber(fd, "MorphologicalRadius", p.morphologicalRadius);
+      F::SetString(fd, "CandidateMethod", methodName(this->CandidateMethod));
+      F::SetString(fd, "Mode", toporoot::solverModeName(p.solver.mode));
+      F::SetString(fd, "GeometricCostType",
+        toporoot::geometricCostName(p.method == toporoot::CandidateMethod::Morphological
+            ? toporoot::GeometricCostType::Unit
+            : p.cost));
+      F::SetIntegers(fd, "Connectivity", { this->Connectivity });
+      F::SetIntegers(fd, "ExactLimit", { this->ExactLimit });
+      F::SetNumber(fd, "TimeLimit", this->TimeLimit);
+      F::SetIntegers(fd, "WindowSize", { this->WindowSize });
+      F::SetIntegers(fd, "BridgeRounds", { this->BridgeRounds });
+      F::SetVersion(fd);
+    }
     return 1;
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro(<< vtkTopoRootProgress::Sentence(e, this));
-    return 0;
-  }
-  std::vector<float>().swap(converted); // before the outputs are made
-  if (p.method == toporoot::CandidateMethod::Morphological && r.candidates.kernelVoxels == 0 &&
-    r.cutsRemoved > 0)
-  {
-    vtkWarningMacro("The opening of the shape is empty: no part of the shape is protected.");
-  }
-
-  const bool cells = association == vtkDataObject::FIELD_ASSOCIATION_CELLS;
-  auto attach = [&](vtkImageData* out, std::initializer_list<vtkDataArray*> arrays) {
-    out->CopyStructure(image);
-    vtkDataSetAttributes* a = cells ? static_cast<vtkDataSetAttributes*>(out->GetCellData())
-                                    : static_cast<vtkDataSetAttributes*>(out->GetPointData());
-    bool first = true;
-    for (vtkDataArray* array : arrays)
-    {
-      if (first)
-        a->SetScalars(array);
-      else
-        a->AddArray(array);
-      first = false;
-    }
-  };
-  auto label = adoptArray<vtkUnsignedCharArray>("Label", r.label);
-  auto edit = adoptArray<vtkSignedCharArray>("Edit", r.edit);
-  attach(segmentation, { label, edit });
-  auto code = adoptArray<vtkUnsignedCharArray>("Candidate", r.candidateMap);
-  auto node = adoptArray<vtkIntArray>("NodeId", r.nodeOfVoxel);
-  attach(candidates, { code, node });
-
-  for (vtkImageData* out : { segmentation, candidates })
-  {
-    vtkFieldData* fd = out->GetFieldData();
-    using F = vtkTopoRootFieldData;
-    F::SetIntegers(fd, "BettiBefore", { r.before.b0, r.before.b1, r.before.b2 });
-    F::SetIntegers(fd, "BettiAfter", { r.after.b0, r.after.b1, r.after.b2 });
-    F::SetIntegers(fd, "EulerBefore", { r.before.euler });
-    F::SetIntegers(fd, "EulerAfter", { r.after.euler });
-    F::SetNumber(fd, "GeometricCost", r.geometricCost);
-    F::SetIntegers(fd, "VoxelsCut", { r.voxelsCut });
-    F::SetIntegers(fd, "VoxelsFilled", { r.voxelsFilled });
-    F::SetIntegers(fd, "CutsRemoved", { r.cutsRemoved });
-    F::SetIntegers(fd, "FillsAdded", { r.fillsAdded });
-    F::SetIntegers(fd, "CandidateVoxels",
-      { r.candidates.kernelVoxels, r.candidates.cutVoxels, r.candidates.fillVoxels });
-    F::SetIntegers(fd, "Nodes", { r.kernelNodes, r.cutNodes, r.fillNodes, r.neighbourhoodNodes });
-    F::SetIntegers(fd, "Edges", { r.edges });
-    F::SetIntegers(fd, "Bridges", { r.bridgeNodes, r.bridgeVoxels });
-    F::SetIntegers(fd, "Pieces", { r.solver.pieces });
-    F::SetIntegers(fd, "PiecesSolved", { r.solver.exactPieces, r.solver.heuristicPieces });
-    F::SetIntegers(fd, "FreeNodesSolved", { r.solver.exactFreeNodes, r.solver.heuristicFreeNodes });
-    F::SetIntegers(fd, "LargestPiece", { r.solver.largestPiece });
-    F::SetIntegers(fd, "TimeLimitReached", { r.solver.timeLimitReached ? 1 : 0 });
-    F::SetNumber(fd, "SecondsCandidates", r.seconds.candidates);
-    F::SetNumber(fd, "SecondsGraph", r.seconds.graph);
-    F::SetNumber(fd, "SecondsSolve", r.seconds.solve);
-    F::SetNumber(fd, "SecondsBetti", r.seconds.betti);
-    F::SetNumber(fd, "ShapeThreshold", p.shapeThreshold);
-    if (p.method == toporoot::CandidateMethod::Thresholds)
-    {
-      F::SetNumber(fd, "NeighbourhoodThreshold", p.neighbourhoodThreshold);
-      F::SetNumber(fd, "KernelThreshold", p.kernelThreshold);
-    }
-    if (p.method == toporoot::CandidateMethod::Morphological)
-      F::SetNumber(fd, "MorphologicalRadius", p.morphologicalRadius);
-    F::SetString(fd, "CandidateMethod", methodName(this->CandidateMethod));
-    F::SetString(fd, "Mode", toporoot::solverModeName(p.solver.mode));
-    F::SetString(fd, "GeometricCostType",
-      toporoot::geometricCostName(p.method == toporoot::CandidateMethod::Morphological
-          ? toporoot::GeometricCostType::Unit
-          : p.cost));
-    F::SetIntegers(fd, "Connectivity", { this->Connectivity });
-    F::SetIntegers(fd, "ExactLimit", { this->ExactLimit });
-    F::SetNumber(fd, "TimeLimit", this->TimeLimit);
-    F::SetIntegers(fd, "WindowSize", { this->WindowSize });
-    F::SetIntegers(fd, "BridgeRounds", { this->BridgeRounds });
-    F::SetVersion(fd);
-  }
-  return 1;
+  });
 }

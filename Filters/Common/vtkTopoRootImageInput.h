@@ -13,7 +13,7 @@
 
 #include "Grid.h"
 #include "ScalarField.h"
-#include "TopoRootFiltersTopologyModule.h" // for export macro
+#include "TopoRootFiltersCommonModule.h" // for export macro
 
 #include <cstdint>
 #include <string>
@@ -22,7 +22,7 @@
 class vtkDataArray;
 class vtkImageData;
 
-class TOPOROOTFILTERSTOPOLOGY_EXPORT vtkTopoRootImageInput
+class TOPOROOTFILTERSCOMMON_EXPORT vtkTopoRootImageInput
 {
 public:
   /// `association` is vtkDataObject::FIELD_ASSOCIATION_POINTS or _CELLS.

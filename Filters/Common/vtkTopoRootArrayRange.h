@@ -12,7 +12,7 @@
 #ifndef vtkTopoRootArrayRange_h
 #define vtkTopoRootArrayRange_h
 
-#include "TopoRootFiltersTopologyModule.h" // for export macro
+#include "TopoRootFiltersCommonModule.h" // for export macro
 #include "vtkType.h"                        // for vtkIdType
 
 #include <cmath>
@@ -21,7 +21,7 @@
 
 class vtkDataArray;
 
-class TOPOROOTFILTERSTOPOLOGY_EXPORT vtkTopoRootArrayRange
+class TOPOROOTFILTERSCOMMON_EXPORT vtkTopoRootArrayRange
 {
 public:
   /// For a single-component array in contiguous memory: stores its range

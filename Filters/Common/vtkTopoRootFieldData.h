@@ -9,7 +9,7 @@
 #ifndef vtkTopoRootFieldData_h
 #define vtkTopoRootFieldData_h
 
-#include "TopoRootFiltersTopologyModule.h" // for export macro
+#include "TopoRootFiltersCommonModule.h" // for export macro
 
 #include <cstdint>
 #include <initializer_list>
@@ -17,7 +17,7 @@
 
 class vtkFieldData;
 
-class TOPOROOTFILTERSTOPOLOGY_EXPORT vtkTopoRootFieldData
+class TOPOROOTFILTERSCOMMON_EXPORT vtkTopoRootFieldData
 {
 public:
   static void SetNumber(vtkFieldData* fd, const char* name, double value);

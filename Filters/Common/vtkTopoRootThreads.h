@@ -23,9 +23,9 @@
 #ifndef vtkTopoRootThreads_h
 #define vtkTopoRootThreads_h
 
-#include "TopoRootFiltersTopologyModule.h" // for export macro
+#include "TopoRootFiltersCommonModule.h" // for export macro
 
-class TOPOROOTFILTERSTOPOLOGY_EXPORT vtkTopoRootThreads
+class TOPOROOTFILTERSCOMMON_EXPORT vtkTopoRootThreads
 {
 public:
   /// Sets the core's worker count as above and returns it.

@@ -10,14 +10,14 @@
 #define vtkTopoRootProgress_h
 
 #include "Progress.h"
-#include "TopoRootFiltersTopologyModule.h" // for export macro
+#include "TopoRootFiltersCommonModule.h" // for export macro
 
 #include <exception>
 #include <string>
 
 class vtkAlgorithm;
 
-class TOPOROOTFILTERSTOPOLOGY_EXPORT vtkTopoRootProgress : public toporoot::ProgressSink
+class TOPOROOTFILTERSCOMMON_EXPORT vtkTopoRootProgress : public toporoot::ProgressSink
 {
 public:
   /// Progress of the computation is mapped onto [begin, end] of the algorithm's.

@@ -1,0 +1,22 @@
+#include "vtkTopoRootRequest.h"
+
+#include "vtkTopoRootProgress.h"
+#include "vtkTopoRootThreads.h"
+
+#include <vtkAlgorithm.h>
+#include <vtkSetGet.h>
+
+void vtkTopoRootRequest::Begin()
+{
+  vtkTopoRootThreads::Apply();
+}
+
+void vtkTopoRootRequest::Finish(vtkAlgorithm* filter)
+{
+  filter->UpdateProgress(1.0);
+}
+
+void vtkTopoRootRequest::Fail(vtkAlgorithm* filter, const std::exception& e)
+{
+  vtkErrorWithObjectMacro(filter, << vtkTopoRootProgress::Sentence(e, filter));
+}
