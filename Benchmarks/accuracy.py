@@ -50,17 +50,17 @@ import root_matching  # noqa: E402
 
 # Trait name -> how to read it from an analysis or truth folder.
 TRAITS = [
-    ("nodal root count", "levels", "level 1", "count"),
-    ("nodal total length", "levels", "level 1", "total_length"),
-    ("nodal average length", "levels", "level 1", "average_length"),
-    ("nodal emergence angle", "levels", "level 1", "average_emergence_angle"),
-    ("nodal tip angle", "levels", "level 1", "average_tip_angle"),
+    ("nodal root count", "levels", "nodal", "count"),
+    ("nodal total length", "levels", "nodal", "total_length"),
+    ("nodal average length", "levels", "nodal", "average_length"),
+    ("nodal emergence angle", "levels", "nodal", "average_emergence_angle"),
+    ("nodal tip angle", "levels", "nodal", "average_tip_angle"),
     ("lateral root count", "levels", "laterals", "count"),
     ("lateral total length", "levels", "laterals", "total_length"),
-    ("first-order lateral count", "levels", "level 2", "count"),
-    ("first-order lateral emergence angle", "levels", "level 2", "average_emergence_angle"),
-    ("first-order lateral midpoint angle", "levels", "level 2", "average_midpoint_angle"),
-    ("first-order lateral tip angle", "levels", "level 2", "average_tip_angle"),
+    ("first-order lateral count", "levels", "lateral 1", "count"),
+    ("first-order lateral emergence angle", "levels", "lateral 1", "average_emergence_angle"),
+    ("first-order lateral midpoint angle", "levels", "lateral 1", "average_midpoint_angle"),
+    ("first-order lateral tip angle", "levels", "lateral 1", "average_tip_angle"),
     ("total root count", "system", None, "root_count"),
     ("total length", "system", None, "total_length"),
     ("stem length", "system", None, "stem_length"),
@@ -91,8 +91,12 @@ CONFIGS = {
 
 
 def read_csv(path):
-    with open(path, newline="") as f:
-        return list(csv.DictReader(f))
+    return root_matching.read_trait_csv(path)
+
+
+def number(cell):
+    """A table cell as a number; an empty cell (no value) as NaN."""
+    return float(cell) if cell != "" else math.nan
 
 
 def trait_values(folder):
@@ -102,9 +106,9 @@ def trait_values(folder):
     for name, table, group, column in TRAITS:
         if table == "levels":
             row = levels.get(group)
-            values[name] = float(row[column]) if row else (0.0 if column == "count" else math.nan)
+            values[name] = number(row[column]) if row else (0.0 if column == "count" else math.nan)
         else:
-            values[name] = float(system[column])
+            values[name] = number(system[column])
     return values
 
 

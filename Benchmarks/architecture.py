@@ -47,7 +47,7 @@ def hierarchy(cli, skeleton, out, runs, extra=()):
         times.append(seconds)
         peaks.append(peak)
     rows = {r["group"]: r for r in map(json.loads, stdout.strip().splitlines())}
-    per_level = {g: r["count"] for g, r in rows.items() if g == "stem" or g.startswith("level")}
+    per_level = {g: r["count"] for g, r in rows.items() if g not in ("laterals", "all roots")}
     return sorted(times)[len(times) // 2], max(peaks), per_level
 
 
@@ -101,7 +101,7 @@ def main():
                 print(json.dumps({"name": "architecture", "input": "591-4 skeleton of the original TopoRoot",
                                   "labelling": label, "seconds": round(seconds, 3), "peak_rss_mib": round(peak, 1),
                                   "roots_per_level": per_level, "level_agreement_percent": round(share, 1),
-                                  "nodal_roots_ours": per_level.get("level 1"),
+                                  "nodal_roots_ours": per_level.get("nodal"),
                                   "nodal_roots_original": original_nodal}))
         else:
             print("architecture.py: %s not found; skipping 591-4" % ply, file=sys.stderr)

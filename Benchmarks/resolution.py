@@ -14,13 +14,15 @@ with first-order laterals of 0.04 cm, one voxel thick at h = 0.04 cm, so the
 coarse grid cannot be expected to see them as the fine one does).
 """
 import argparse
-import csv
 import json
 import os
 import shutil
 import subprocess
 import sys
 import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import root_matching  # noqa: E402
 
 CONFIGS = {
     "nodal": ["--whorls", "2", "--nodal", "10", "--max-level", "1", "--nodal-length", "3,4"],
@@ -44,7 +46,7 @@ def skeleton_figures(path):
 
 
 def system(path):
-    row = next(csv.DictReader(open(path)))
+    row = root_matching.read_trait_csv(path)[0]
     return int(row["root_count"]), float(row["total_length"])
 
 

@@ -40,18 +40,41 @@ import statistics
 import sys
 
 
+# Trait columns whose CSV names carry a unit ("length_cm", "volume_mm3",
+# "tip_angle_deg"; Apps/toporoot/TraitColumns.h): the benchmarks compare
+# tables in one unit, and read them by the trait's own name.
+_UNIT_BASES = ("length", "radius", "diameter", "depth", "width", "volume", "surface_area",
+               "base_x", "base_y", "base_z", "tip_x", "tip_y", "tip_z")
+
+
+def trait_name(column):
+    """A trait table's column name without its unit: total_length_cm -> total_length."""
+    if column.endswith("_angle_deg"):
+        return column[:-len("_deg")]
+    head, _, unit = column.rpartition("_")
+    if head and unit.isalnum() and any(head == b or head.endswith("_" + b) for b in _UNIT_BASES):
+        return head
+    return column
+
+
+def read_trait_csv(path):
+    """Rows of a trait table (traits.csv, roots.csv, system.csv) as dicts by trait name."""
+    with open(path, newline="") as f:
+        return [{trait_name(k): v for k, v in r.items()} for r in csv.DictReader(f)]
+
+
 def read_roots(folder):
-    """Rows of roots.csv as dicts of floats (ids and levels as ints)."""
-    with open(os.path.join(folder, "roots.csv"), newline="") as f:
-        rows = []
-        for r in csv.DictReader(f):
-            row = {k: float(v) for k, v in r.items() if v not in ("", None)}
-            for k in ("root_id", "parent_id", "level"):
-                row[k] = int(row[k])
-            row["tip"] = (row["tip_x"], row["tip_y"], row["tip_z"])
-            row["base"] = (row["base_x"], row["base_y"], row["base_z"])
-            rows.append(row)
-        return rows
+    """Rows of roots.csv as dicts of floats (ids and levels as ints; a stem's empty parent -1)."""
+    rows = []
+    for r in read_trait_csv(os.path.join(folder, "roots.csv")):
+        row = {k: float(v) for k, v in r.items() if v not in ("", None) and k != "level_name"}
+        row.setdefault("parent_id", -1)
+        for k in ("root_id", "parent_id", "level"):
+            row[k] = int(row[k])
+        row["tip"] = (row["tip_x"], row["tip_y"], row["tip_z"])
+        row["base"] = (row["base_x"], row["base_y"], row["base_z"])
+        rows.append(row)
+    return rows
 
 
 def _segment_distance(p, a, b):

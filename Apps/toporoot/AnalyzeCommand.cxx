@@ -164,7 +164,7 @@ int runAnalyze(const Arguments& args)
   writeData(segmentation, path("segmentation.vti"));
   writeData(analysis->GetSkeleton(), path("skeleton.vtp"));
   writeData(hierarchy, path("hierarchy.vtp"));
-  writeTraitTables(analysis->GetLevelTraits(), analysis->GetRootTraits(), analysis->GetSystemTraits(), dir);
+  writeTraitTables(analysis->GetLevelTraits(), analysis->GetRootTraits(), analysis->GetSystemTraits(), dir, unit);
   writeRsml(hierarchy, path("roots.rsml"), unit);
   if (sweep)
     writeSweep(sweepReport, dir);
@@ -181,7 +181,6 @@ int runAnalyze(const Arguments& args)
     .numbers("spacing", { spacing[0], spacing[1], spacing[2] })
     .text("unit", unit)
     .text("type", scalars ? scalars->GetDataTypeAsString() : "none");
-  JsonObject parameters = JsonObject::fromFieldData(hierarchy->GetFieldData());
   std::vector<std::string> warnings = sweepWarnings;
   if (auto* w = vtkStringArray::SafeDownCast(hierarchy->GetFieldData()->GetAbstractArray("Warnings")))
     for (vtkIdType i = 0; i < w->GetNumberOfValues(); ++i)
@@ -223,14 +222,17 @@ int runAnalyze(const Arguments& args)
     .number("neighbourhood_threshold", fieldValue(segmentation, "NeighbourhoodThreshold"))
     .number("kernel_threshold", fieldValue(segmentation, "KernelThreshold"))
     .object("segmentation", JsonObject::fromFieldData(segmentation->GetFieldData()))
-    .object("skeleton", JsonObject::fromFieldData(analysis->GetSkeleton()->GetFieldData()))
-    .object("hierarchy", parameters)
+    .object("skeleton",
+      JsonObject::fromFieldData(analysis->GetSkeleton()->GetFieldData(), { segmentation->GetFieldData() }))
+    .object("hierarchy",
+      JsonObject::fromFieldData(
+        hierarchy->GetFieldData(), { segmentation->GetFieldData(), analysis->GetSkeleton()->GetFieldData() }))
     .object("decisions", decisions)
     .texts("warnings", warnings);
   if (sweep)
     summary.object("sweep", sweepJson(sweepReport));
   summary
-    .object("system", JsonObject::fromTableRow(analysis->GetSystemTraits(), 0))
+    .object("system", JsonObject::fromTraitRow(analysis->GetSystemTraits(), 0, unit))
     .objects("steps", stepList)
     .number("seconds", secondsSince(start))
     .number("peak_memory_mb", toporoot::peakMemoryMB());
@@ -243,7 +245,7 @@ int runAnalyze(const Arguments& args)
             << numberText(std::round(secondsSince(start) * 100) / 100) << " s; results in " << dir << "\n";
   for (const std::string& w : warnings)
     std::cerr << "toporoot analyze: warning: " << w << "\n";
-  printLevelTraits(analysis->GetLevelTraits(), std::cout, format);
+  printLevelTraits(analysis->GetLevelTraits(), std::cout, format, unit);
   return 0;
 }
 

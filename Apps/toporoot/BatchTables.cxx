@@ -15,7 +15,8 @@ namespace toporootcli
 namespace fs = std::filesystem;
 
 // One row per finished sample: its name, the whole-system traits, then the
-// count and total and average length of each hierarchy group.
+// count and total and average length and emergence angle of each hierarchy
+// group, under the names (and units) of the sample's own tables.
 CsvTable sampleRow(const std::string& name, const fs::path& folder)
 {
   const CsvTable system = CsvTable::read((folder / "system.csv").string());
@@ -28,8 +29,15 @@ CsvTable sampleRow(const std::string& name, const fs::path& folder)
     row.header.push_back(system.header[c]);
     row.rows[0].push_back(system.rows.empty() ? "" : system.rows[0][c]);
   }
+  // The columns by their trait, whatever unit their names carry.
+  auto columnOf = [&](const std::string& trait) {
+    for (size_t c = 0; c < levels.header.size(); ++c)
+      if (levels.header[c] == trait || levels.header[c].rfind(trait + "_", 0) == 0)
+        return static_cast<int>(c);
+    return levels.column(trait); // throws, naming it
+  };
   const int group = levels.column("group");
-  for (const char* g : { "stem", "level 1", "level 2", "level 3", "laterals", "all roots" })
+  for (const char* g : { "stem", "nodal", "lateral 1", "lateral 2", "laterals", "all roots" })
   {
     std::string key = g;
     std::replace(key.begin(), key.end(), ' ', '_');
@@ -37,17 +45,21 @@ CsvTable sampleRow(const std::string& name, const fs::path& folder)
     for (const auto& r : levels.rows)
       if (r[static_cast<size_t>(group)] == g)
         found = &r;
-    for (const char* column : { "count", "total_length", "average_length", "average_emergence_angle" })
+    for (const char* trait : { "count", "total_length", "average_length", "average_emergence_angle" })
     {
-      row.header.push_back(key + "_" + column);
-      const int c = levels.column(column);
-      row.rows[0].push_back(found ? (*found)[static_cast<size_t>(c)] : "0");
+      const int c = columnOf(trait);
+      row.header.push_back(key + "_" + levels.header[static_cast<size_t>(c)]);
+      // A group the sample lacks has no roots and no length; its averages have no value.
+      const bool sum = trait == std::string("count") || trait == std::string("total_length");
+      row.rows[0].push_back(found ? (*found)[static_cast<size_t>(c)] : sum ? "0" : "");
     }
   }
   return row;
 }
 
 // traits.csv of a batch folder: one row per finished sample, in name order.
+// Samples in different units (or from another version) have other columns:
+// refused rather than put under the first sample's names.
 void writeCombinedTable(const std::string& out, const std::vector<CsvTable>& rows)
 {
   CsvTable combined;
@@ -55,6 +67,9 @@ void writeCombinedTable(const std::string& out, const std::vector<CsvTable>& row
   {
     if (combined.header.empty())
       combined.header = row.header;
+    else if (row.header != combined.header)
+      throw RunError("sample '" + row.rows[0][0] + "' has other trait columns than sample '" + combined.rows[0][0] +
+        "' (another unit?); the tables of each sample are in its folder.");
     combined.rows.push_back(row.rows[0]);
   }
   combined.write((fs::path(out) / "traits.csv").string());

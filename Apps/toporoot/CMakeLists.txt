@@ -22,7 +22,8 @@ add_library(toporoot_cli STATIC
   ResultTable.cxx
   SimplifyCommand.cxx
   SkeletonCommand.cxx
-  ThresholdSweep.cxx)
+  ThresholdSweep.cxx
+  TraitColumns.cxx)
 target_include_directories(toporoot_cli PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 # nlohmann-json: every JSON the CLI writes (summary.json, --format json).
 find_package(nlohmann_json 3 REQUIRED)

@@ -238,7 +238,7 @@ void architecturePipeline(ResultTable& table)
       }
     return std::string("0");
   };
-  for (const char* group : { "stem", "level 1", "level 2", "all roots" })
+  for (const char* group : { "stem", "nodal", "lateral 1", "all roots" })
     table.addRow({ group, value(measured, group, "count", 1), value(expected, group, "count", 1),
       value(measured, group, "total_length", 10), value(expected, group, "total_length", 10),
       value(measured, group, "average_emergence_angle", 10), value(expected, group, "average_emergence_angle", 10),

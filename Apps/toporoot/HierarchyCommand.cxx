@@ -6,7 +6,9 @@
 #include "OutputFiles.h"
 #include "Pipeline.h"
 #include "ResultTable.h"
+#include "TraitColumns.h"
 
+#include "vtkFieldData.h"
 #include "vtkImageStackReader.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
@@ -15,6 +17,7 @@
 #include "vtkRootHierarchy.h"
 #include "vtkRootTraits.h"
 #include "vtkSmartPointer.h"
+#include "vtkStringArray.h"
 #include "vtkTable.h"
 #include "vtkTopoRootPLYReader.h"
 #include "vtkVariant.h"
@@ -58,7 +61,8 @@ int runHierarchy(const Arguments& args)
   cl.addOption("segmentation", "seg.vti", "the segmentation, for volume and surface area");
   addHierarchyOptions(cl);
   cl.addOption("min-aspect", "a", "remove detached pieces shorter than a x their radius", "5");
-  cl.addOption("unit", "name", "unit of the coordinates, for RSML", "pixel");
+  cl.addOption("unit", "name",
+    "unit of the coordinates, for the tables and RSML (default: an RSML input's own, else pixel)");
   cl.addSummaryOptions();
   if (cl.parseOrHelp(args))
     return 0;
@@ -141,26 +145,40 @@ int runHierarchy(const Arguments& args)
     traits->SetSegmentationConnection(segmentation->GetOutputPort());
   }
   runPipeline(traits, progress);
+  // The unit the coordinates are in: an RSML file says it (its reader scales
+  // pixels to it); a skeleton does not, so --unit or pixels.
+  std::string unit = cl.has("unit") ? cl.text("unit") : "pixel";
+  if (ext == ".rsml")
+  {
+    vtkFieldData* read = source->GetOutputDataObject(0)->GetFieldData();
+    auto* units = vtkStringArray::SafeDownCast(read->GetAbstractArray("Unit"));
+    const std::string fileUnit = units && units->GetNumberOfValues() > 0 ? units->GetValue(0) : "";
+    if (!fileUnit.empty() && cl.has("unit") && cl.text("unit") != fileUnit)
+      throw UsageError("--unit " + cl.text("unit") + " differs from the unit of '" + input + "' (" + fileUnit +
+        "), in which its coordinates are; leave --unit out.");
+    if (!fileUnit.empty())
+      unit = fileUnit;
+  }
 
   vtkPolyData* result = vtkPolyData::SafeDownCast(tree->GetOutputDataObject(0));
   writeData(result, out);
   if (cl.has("traits"))
-    writeTableCsv(traits->GetOutput(0), cl.text("traits"));
+    writeTraitCsv(traits->GetOutput(0), cl.text("traits"), unit);
   if (cl.has("roots"))
-    writeTableCsv(vtkTable::SafeDownCast(traits->GetOutputDataObject(1)), cl.text("roots"));
+    writeTraitCsv(vtkTable::SafeDownCast(traits->GetOutputDataObject(1)), cl.text("roots"), unit);
   if (cl.has("system"))
-    writeTableCsv(vtkTable::SafeDownCast(traits->GetOutputDataObject(2)), cl.text("system"));
+    writeTraitCsv(vtkTable::SafeDownCast(traits->GetOutputDataObject(2)), cl.text("system"), unit);
   if (cl.has("rsml"))
-    writeRsml(result, cl.text("rsml"), cl.text("unit"));
+    writeRsml(result, cl.text("rsml"), unit);
   if (ext != ".rsml")
   {
     vtkPolyData* broken = breaking->GetOutput();
-    std::cerr << "toporoot hierarchy: kept the longest of " << numberText(fieldValue(broken, "Components"))
+    std::cerr << "toporoot hierarchy: kept the longest of " << numberText(fieldValue(broken, "ComponentsBefore"))
               << " components (" << numberText(fieldValue(broken, "ComponentsDropped")) << " dropped, length "
               << numberText(std::round(fieldValue(broken, "LengthDropped") * 100) / 100) << "); broke "
               << numberText(fieldValue(broken, "CyclesBefore")) << " cycles.\n";
   }
-  printLevelTraits(traits->GetOutput(0), std::cout, format);
+  printLevelTraits(traits->GetOutput(0), std::cout, format, unit);
   return 0;
 }
 

@@ -1,5 +1,7 @@
 #include "JsonObject.h"
 
+#include "TraitColumns.h"
+
 #include "vtkAbstractArray.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
@@ -74,7 +76,29 @@ JsonObject& JsonObject::objects(const std::string& key, const std::vector<JsonOb
   return *this;
 }
 
-JsonObject JsonObject::fromFieldData(vtkFieldData* fd)
+namespace
+{
+nlohmann::ordered_json arrayValue(vtkAbstractArray* a)
+{
+  if (auto* d = vtkDataArray::SafeDownCast(a))
+  {
+    const vtkIdType n = d->GetNumberOfTuples() * d->GetNumberOfComponents();
+    if (n == 1)
+      return numberJson(d->GetComponent(0, 0));
+    nlohmann::ordered_json list = nlohmann::ordered_json::array();
+    for (vtkIdType t = 0; t < d->GetNumberOfTuples(); ++t)
+      for (int c = 0; c < d->GetNumberOfComponents(); ++c)
+        list.push_back(numberJson(d->GetComponent(t, c)));
+    return list;
+  }
+  if (auto* s = vtkStringArray::SafeDownCast(a))
+    if (s->GetNumberOfValues() > 0)
+      return s->GetValue(0);
+  return nullptr;
+}
+} // namespace
+
+JsonObject JsonObject::fromFieldData(vtkFieldData* fd, const std::vector<vtkFieldData*>& upstream)
 {
   JsonObject o;
   for (int i = 0; i < fd->GetNumberOfArrays(); ++i)
@@ -82,39 +106,32 @@ JsonObject JsonObject::fromFieldData(vtkFieldData* fd)
     vtkAbstractArray* a = fd->GetAbstractArray(i);
     if (!a || !a->GetName())
       continue;
-    if (auto* d = vtkDataArray::SafeDownCast(a))
-    {
-      const vtkIdType n = d->GetNumberOfTuples() * d->GetNumberOfComponents();
-      if (n == 1)
-        o.number(a->GetName(), d->GetComponent(0, 0));
-      else
-      {
-        std::vector<double> values;
-        for (vtkIdType t = 0; t < d->GetNumberOfTuples(); ++t)
-          for (int c = 0; c < d->GetNumberOfComponents(); ++c)
-            values.push_back(d->GetComponent(t, c));
-        o.numbers(a->GetName(), values);
-      }
-    }
-    else if (auto* s = vtkStringArray::SafeDownCast(a))
-    {
-      if (s->GetNumberOfValues() > 0)
-        o.text(a->GetName(), s->GetValue(0));
-    }
+    const nlohmann::ordered_json value = arrayValue(a);
+    if (value.is_null())
+      continue;
+    bool inherited = false;
+    for (vtkFieldData* before : upstream)
+      if (vtkAbstractArray* b = before ? before->GetAbstractArray(a->GetName()) : nullptr)
+        inherited = inherited || arrayValue(b) == value;
+    if (!inherited)
+      o.Value[a->GetName()] = value;
   }
   return o;
 }
 
-JsonObject JsonObject::fromTableRow(vtkTable* table, long long row)
+JsonObject JsonObject::fromTraitRow(vtkTable* table, long long row, const std::string& unit)
 {
   JsonObject o;
+  const std::vector<std::string> names = traitHeader(table, unit);
   for (vtkIdType c = 0; c < table->GetNumberOfColumns(); ++c)
   {
     const vtkVariant v = table->GetValue(row, c);
     if (v.IsString())
-      o.text(table->GetColumnName(c), v.ToString());
+      o.text(names[static_cast<size_t>(c)], v.ToString());
+    else if (traitCellText(table, row, static_cast<int>(c)).empty())
+      o.Value[names[static_cast<size_t>(c)]] = nullptr;
     else
-      o.number(table->GetColumnName(c), v.ToDouble());
+      o.number(names[static_cast<size_t>(c)], v.ToDouble());
   }
   return o;
 }

@@ -25,10 +25,14 @@ public:
   JsonObject& objects(const std::string& key, const std::vector<JsonObject>& values);
 
   /// Every numeric array of `fd` (one value, or a list for several
-  /// components or tuples) and every string array (its first value).
-  static JsonObject fromFieldData(vtkFieldData* fd);
-  /// Row `row` of a table: column name -> value.
-  static JsonObject fromTableRow(vtkTable* table, long long row);
+  /// components or tuples) and every string array (its first value), except
+  /// those an upstream step's field data (`upstream`) already holds with the
+  /// same value: field data flows down a pipeline, and each step's section of
+  /// summary.json holds that step's own figures once.
+  static JsonObject fromFieldData(vtkFieldData* fd, const std::vector<vtkFieldData*>& upstream = {});
+  /// Row `row` of a trait table: the column names of the CSV files (with
+  /// their units, TraitColumns.h) -> value (null where it has no meaning).
+  static JsonObject fromTraitRow(vtkTable* table, long long row, const std::string& unit);
 
   /// Indented text (two spaces), ending without a newline.
   std::string str() const;

@@ -4,6 +4,7 @@
 #include "CsvTable.h"
 #include "FieldText.h"
 #include "Pipeline.h"
+#include "TraitColumns.h"
 
 #include "vtkDataObject.h"
 #include "vtkImageData.h"
@@ -171,40 +172,29 @@ void commitTemporary(const std::string& temporary, const std::string& path)
 
 void writeTableCsv(vtkTable* table, const std::string& path)
 {
-  const std::string temporary = temporaryPathFor(path);
+  CsvTable csv;
+  for (vtkIdType c = 0; c < table->GetNumberOfColumns(); ++c)
+    csv.header.push_back(table->GetColumnName(c) ? table->GetColumnName(c) : "");
+  for (vtkIdType r = 0; r < table->GetNumberOfRows(); ++r)
   {
-    std::ofstream out(temporary);
-    const vtkIdType columns = table->GetNumberOfColumns();
     std::vector<std::string> cells;
-    for (vtkIdType c = 0; c < columns; ++c)
-      cells.push_back(table->GetColumnName(c) ? table->GetColumnName(c) : "");
-    out << CsvTable::line(cells);
-    for (vtkIdType r = 0; r < table->GetNumberOfRows(); ++r)
+    for (vtkIdType c = 0; c < table->GetNumberOfColumns(); ++c)
     {
-      cells.clear();
-      for (vtkIdType c = 0; c < columns; ++c)
-      {
-        const vtkVariant v = table->GetValue(r, c);
-        cells.push_back(v.IsString() ? v.ToString() : numberText(v.ToDouble()));
-      }
-      out << CsvTable::line(cells);
+      const vtkVariant v = table->GetValue(r, c);
+      cells.push_back(v.IsString() ? v.ToString() : numberText(v.ToDouble()));
     }
-    out.close();
-    if (!out)
-    {
-      std::remove(temporary.c_str());
-      throw RunError("cannot write '" + path + "': " + whyWritingFailed(path, ""));
-    }
+    csv.rows.push_back(std::move(cells));
   }
-  commitTemporary(temporary, path);
+  csv.write(path);
 }
 
-void writeTraitTables(vtkTable* levels, vtkTable* roots, vtkTable* system, const std::string& folder)
+void writeTraitTables(
+  vtkTable* levels, vtkTable* roots, vtkTable* system, const std::string& folder, const std::string& unit)
 {
   const std::filesystem::path f(folder);
-  writeTableCsv(levels, (f / "traits.csv").string());
-  writeTableCsv(roots, (f / "roots.csv").string());
-  writeTableCsv(system, (f / "system.csv").string());
+  writeTraitCsv(levels, (f / "traits.csv").string(), unit);
+  writeTraitCsv(roots, (f / "roots.csv").string(), unit);
+  writeTraitCsv(system, (f / "system.csv").string(), unit);
 }
 
 void writeRsml(vtkPolyData* hierarchy, const std::string& path, const std::string& unit)

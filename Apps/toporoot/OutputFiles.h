@@ -26,8 +26,10 @@ void writeData(vtkDataObject* data, const std::string& path);
 void writeTableCsv(vtkTable* table, const std::string& path);
 
 /// The three tables of vtkRootTraits as `folder`/traits.csv, roots.csv and
-/// system.csv (the names analyze and phantom share).
-void writeTraitTables(vtkTable* levels, vtkTable* roots, vtkTable* system, const std::string& folder);
+/// system.csv (the names analyze and phantom share), with units in their
+/// headers (TraitColumns.h).
+void writeTraitTables(
+  vtkTable* levels, vtkTable* roots, vtkTable* system, const std::string& folder, const std::string& unit);
 
 /// A hierarchy as RSML (vtkRSMLWriter writes it atomically); RunError on failure.
 void writeRsml(vtkPolyData* hierarchy, const std::string& path, const std::string& unit);

@@ -138,13 +138,13 @@ int runPhantom(const Arguments& args)
   vtkPolyData* truth = phantom->GetTruth();
   writeData(truth, truthPath("hierarchy.vtp"));
   writeTraitTables(traits->GetOutput(0), vtkTable::SafeDownCast(traits->GetOutputDataObject(1)),
-    vtkTable::SafeDownCast(traits->GetOutputDataObject(2)), truthDir);
+    vtkTable::SafeDownCast(traits->GetOutputDataObject(2)), truthDir, cl.text("unit"));
   writeRsml(truth, truthPath("roots.rsml"), cl.text("unit"));
   int dims[3];
   phantom->GetOutput()->GetDimensions(dims);
   std::cerr << "toporoot phantom: " << dims[0] << " x " << dims[1] << " x " << dims[2] << " voxels of "
             << numberText(h) << " in " << image << "; ground truth in " << truthDir << "\n";
-  printLevelTraits(traits->GetOutput(0), std::cout, cl.format());
+  printLevelTraits(traits->GetOutput(0), std::cout, cl.format(), cl.text("unit"));
   return 0;
 }
 

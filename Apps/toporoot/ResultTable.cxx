@@ -9,6 +9,7 @@
 #include <iomanip>
 
 #include "FieldText.h"
+#include "TraitColumns.h"
 
 #include "vtkTable.h"
 #include "vtkVariant.h"
@@ -61,7 +62,9 @@ void ResultTable::print(std::ostream& out, const std::string& format) const
       for (size_t c = 0; c < n; ++c)
       {
         double v = 0;
-        if (toporoot::parseFiniteDouble(row[c], v))
+        if (row[c].empty())
+          line.number(this->Columns[c], std::nan("")); // no value: null
+        else if (toporoot::parseFiniteDouble(row[c], v))
           line.number(this->Columns[c], v);
         else
           line.text(this->Columns[c], row[c]);
@@ -96,27 +99,34 @@ void ResultTable::print(std::ostream& out, const std::string& format) const
 
 namespace
 {
+// A cell of a trait table, rounded for reading (1/scale); empty without meaning.
 std::string cell(vtkTable* t, vtkIdType row, const char* column, double scale = 100)
 {
-  const vtkVariant v = t->GetValueByName(row, column);
-  if (v.IsString())
-    return v.ToString();
-  const double x = v.ToDouble();
-  if (std::isnan(x))
-    return "-";
-  return numberText(std::round(x * scale) / scale);
+  const int c = t->GetColumnIndex(column);
+  const vtkVariant v = t->GetValue(row, c);
+  if (v.IsString() || traitCellText(t, row, c).empty())
+    return traitCellText(t, row, c);
+  return numberText(std::round(v.ToDouble() * scale) / scale);
 }
 } // namespace
 
-void printLevelTraits(vtkTable* levels, std::ostream& out, const std::string& format)
+void printLevelTraits(vtkTable* levels, std::ostream& out, const std::string& format, const std::string& unit)
 {
-  ResultTable table({ "group", "count", "total_length", "average_length", "average_radius",
-    "average_tortuosity", "emergence_angle", "tip_angle", "children" });
+  // The CSV's names (TraitColumns.h), for a subset of its columns.
+  const std::pair<const char*, double> columns[] = { { "group", 1 }, { "count", 1 }, { "total_length", 100 },
+    { "average_length", 100 }, { "average_diameter", 100 }, { "average_tortuosity", 1000 },
+    { "average_emergence_angle", 10 }, { "average_tip_angle", 10 }, { "average_children", 100 } };
+  std::vector<std::string> header;
+  for (const auto& [name, scale] : columns)
+    header.push_back(traitColumnName(name, unit));
+  ResultTable table(header);
   for (vtkIdType r = 0; r < levels->GetNumberOfRows(); ++r)
-    table.addRow({ cell(levels, r, "group"), cell(levels, r, "count"), cell(levels, r, "total_length"),
-      cell(levels, r, "average_length"), cell(levels, r, "average_radius"),
-      cell(levels, r, "average_tortuosity", 1000), cell(levels, r, "average_emergence_angle", 10),
-      cell(levels, r, "average_tip_angle", 10), cell(levels, r, "average_children") });
+  {
+    std::vector<std::string> cells;
+    for (const auto& [name, scale] : columns)
+      cells.push_back(cell(levels, r, name, scale));
+    table.addRow(cells);
+  }
   table.print(out, format);
 }
 

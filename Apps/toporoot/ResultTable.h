@@ -24,7 +24,8 @@ private:
 };
 
 /// The per-level traits of vtkRootTraits (output 0) as a ResultTable: group,
-/// count, lengths, radius, tortuosity, angles, children.
-void printLevelTraits(vtkTable* levels, std::ostream& out, const std::string& format);
+/// count, lengths, diameter, tortuosity, angles, children, under the names
+/// traits.csv gives them (with `unit`); empty cells where there is no value.
+void printLevelTraits(vtkTable* levels, std::ostream& out, const std::string& format, const std::string& unit);
 
 } // namespace toporootcli

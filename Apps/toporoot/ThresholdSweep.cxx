@@ -24,11 +24,11 @@ namespace toporootcli
 {
 namespace
 {
-// The level-1 count of a level table (0 when there is no level-1 row).
+// The nodal (level 1) count of a level table (0 when there is no such row).
 double nodalCount(vtkTable* levels)
 {
   for (vtkIdType r = 0; r < levels->GetNumberOfRows(); ++r)
-    if (levels->GetValueByName(r, "group").ToString() == "level 1")
+    if (levels->GetValueByName(r, "level").ToInt() == 1)
       return levels->GetValueByName(r, "count").ToDouble();
   return 0;
 }

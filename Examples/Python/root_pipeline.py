@@ -80,7 +80,7 @@ def main(path, s, n, k, out_prefix=None):
         print("architecture: %s failed (see the message above); is this a root system?" % problems[0])
         return
     print("cycle breaking: kept 1 of %s components, broke %s cycles" % (
-        field(breaking.GetOutput(), "Components"), field(breaking.GetOutput(), "CyclesBefore")))
+        field(breaking.GetOutput(), "ComponentsBefore"), field(breaking.GetOutput(), "CyclesBefore")))
     levels = traits.GetOutputDataObject(0)
     for row in range(levels.GetNumberOfRows()):
         count = levels.GetValueByName(row, "count").ToInt()

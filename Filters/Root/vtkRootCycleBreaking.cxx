@@ -104,13 +104,13 @@ int vtkRootCycleBreaking::RequestData(
 
     using F = vtkTopoRootFieldData;
     vtkFieldData* fd = output->GetFieldData();
-    F::SetNumber(fd, "Components", static_cast<double>(r.components));
+    F::SetNumber(fd, "ComponentsBefore", static_cast<double>(r.components));
     F::SetNumber(fd, "ComponentsDropped", static_cast<double>(r.componentsDropped));
     F::SetNumber(fd, "LengthKept", r.lengthKept);
     F::SetNumber(fd, "LengthDropped", r.lengthDropped);
     F::SetNumber(fd, "CyclesBefore", static_cast<double>(r.cyclesBefore));
-    F::SetNumber(fd, "Junctions", static_cast<double>(r.junctions));
-    F::SetNumber(fd, "Branches", static_cast<double>(r.branches));
+    F::SetNumber(fd, "KeptJunctions", static_cast<double>(r.junctions));
+    F::SetNumber(fd, "KeptBranches", static_cast<double>(r.branches));
     F::SetNumber(fd, "Arcs", static_cast<double>(r.arcs));
     F::SetNumber(fd, "ArcsDetached", static_cast<double>(r.arcsDetached));
     F::SetNumber(fd, "DetachedPiecesRemoved", static_cast<double>(r.detachedPiecesRemoved));

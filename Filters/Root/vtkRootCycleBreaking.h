@@ -16,9 +16,13 @@
  *
  * Output: the tree as polydata. Points: the input's (same ids, point data
  * copied), then one copy per detached end (point data Detached = 1). One
- * polyline per branch; cell data BranchId and Length. Field data: Components,
- * ComponentsDropped, LengthKept, LengthDropped, CyclesBefore, Junctions,
- * Branches, Arcs, ArcsDetached, StemPathPoints, the parameters and the version.
+ * polyline per branch; cell data BranchId and Length. Field data:
+ * ComponentsBefore (of the input's point graph), ComponentsDropped,
+ * LengthKept, LengthDropped, CyclesBefore, KeptJunctions and KeptBranches (of
+ * the kept component's junction-branch graph), Arcs, ArcsDetached,
+ * StemPathPoints, the parameters and the version. (Names of their own, not
+ * the skeleton's Components, Junctions and Branches, which the output also
+ * carries in its field data from upstream.)
  * The result is checked to be a tree (one component, no cycle).
  */
 #ifndef vtkRootCycleBreaking_h

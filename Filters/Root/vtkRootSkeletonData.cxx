@@ -296,11 +296,5 @@ void vtkRootSkeletonData::GetLevelColour(int level, unsigned char rgb[3])
 //------------------------------------------------------------------------------
 std::string vtkRootSkeletonData::GetLevelName(int level)
 {
-  if (level < 0)
-    return "unassigned";
-  if (level == 0)
-    return "stem";
-  if (level == 1)
-    return "nodal";
-  return "lateral " + std::to_string(level - 1);
+  return toporoot::levelName(level);
 }

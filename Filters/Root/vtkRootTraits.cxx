@@ -118,6 +118,8 @@ int vtkRootTraits::RequestData(
     column<Level, vtkDoubleArray>(levels, "average_length", t.levels, [](const Level& l) { return l.averageLength; });
     column<Level, vtkDoubleArray>(levels, "average_radius", t.levels, [](const Level& l) { return l.averageRadius; });
     column<Level, vtkDoubleArray>(
+      levels, "average_diameter", t.levels, [](const Level& l) { return 2 * l.averageRadius; });
+    column<Level, vtkDoubleArray>(
       levels, "average_tortuosity", t.levels, [](const Level& l) { return l.averageTortuosity; });
     column<Level, vtkDoubleArray>(
       levels, "average_emergence_angle", t.levels, [](const Level& l) { return l.averageEmergenceAngle; });
@@ -131,8 +133,16 @@ int vtkRootTraits::RequestData(
     column<Root, vtkIntArray>(roots, "root_id", t.roots, [](const Root& r) { return r.id; });
     column<Root, vtkIntArray>(roots, "parent_id", t.roots, [](const Root& r) { return r.parent; });
     column<Root, vtkIntArray>(roots, "level", t.roots, [](const Root& r) { return r.level; });
+    {
+      vtkNew<vtkStringArray> name;
+      name->SetName("level_name");
+      for (const Root& r : t.roots)
+        name->InsertNextValue(toporoot::levelName(r.level));
+      roots->AddColumn(name);
+    }
     column<Root, vtkDoubleArray>(roots, "length", t.roots, [](const Root& r) { return r.length; });
     column<Root, vtkDoubleArray>(roots, "radius", t.roots, [](const Root& r) { return r.radius; });
+    column<Root, vtkDoubleArray>(roots, "diameter", t.roots, [](const Root& r) { return 2 * r.radius; });
     column<Root, vtkDoubleArray>(roots, "tortuosity", t.roots, [](const Root& r) { return r.tortuosity; });
     column<Root, vtkDoubleArray>(roots, "emergence_angle", t.roots, [](const Root& r) { return r.emergenceAngle; });
     column<Root, vtkDoubleArray>(roots, "midpoint_angle", t.roots, [](const Root& r) { return r.midpointAngle; });
@@ -149,7 +159,7 @@ int vtkRootTraits::RequestData(
     vtkTable* global = vtkTable::GetData(outputVector, 2);
     const toporoot::GlobalTraits& g = t.global;
     const std::pair<const char*, double> values[] = { { "stem_length", g.stemLength },
-      { "stem_radius", g.stemRadius }, { "total_length", g.totalLength },
+      { "stem_radius", g.stemRadius }, { "stem_diameter", 2 * g.stemRadius }, { "total_length", g.totalLength },
       { "root_count", static_cast<double>(g.rootCount) }, { "average_length", g.averageLength },
       { "depth", g.depth }, { "width", g.width }, { "convex_hull_volume", g.convexHullVolume },
       { "volume", g.volume }, { "surface_area", g.surfaceArea }, { "growth_x", g.growth[0] },

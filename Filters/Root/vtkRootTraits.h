@@ -6,16 +6,21 @@
  * (optional): the segmentation, an image whose selected array is a binary
  * mask (Label), for the system's volume and surface area.
  *
- * Output 0: one row per group: stem, level 1 .. L, laterals (levels >= 2),
- * all roots (levels >= 1); columns group, level, count, total_length,
- * average_length, average_radius, average_tortuosity,
+ * Output 0: one row per group: stem, each level by name (nodal, lateral 1 ..
+ * lateral L-1), laterals (levels >= 2), all roots (levels >= 1); columns
+ * group, level (-1 for laterals and all roots), count, total_length,
+ * average_length, average_radius, average_diameter, average_tortuosity,
  * average_emergence_angle, average_midpoint_angle, average_tip_angle,
- * average_children. Output 1: one row per root: root_id, parent_id, level,
- * length, radius, tortuosity, emergence_angle, midpoint_angle, tip_angle,
- * children, base_x, base_y, base_z, tip_x, tip_y, tip_z. Output 2: one row of
- * whole-system traits: stem_length, stem_radius, total_length, root_count,
- * average_length, depth, width, convex_hull_volume, volume, surface_area
- * (the last two -1 without a segmentation), growth_x, growth_y, growth_z.
+ * average_children. Output 1: one row per root: root_id, parent_id (-1 for a
+ * stem), level, level_name, length, radius, diameter, tortuosity,
+ * emergence_angle, midpoint_angle, tip_angle, children, base_x, base_y,
+ * base_z, tip_x, tip_y, tip_z. Output 2: one row of whole-system traits:
+ * stem_length, stem_radius, stem_diameter, total_length, root_count,
+ * average_length, depth, width, convex_hull_volume, volume, surface_area,
+ * growth_x, growth_y, growth_z. A value without meaning is NaN: a stem's
+ * angles, averages over an empty group, volume and surface area without a
+ * segmentation (the CLI writes these as empty cells, and -1 ids and levels
+ * too).
  * World units and degrees; angles are between the growth direction and the
  * chord from a root's base to its point at EmergenceFraction /
  * MidpointFraction of its length / its tip.

@@ -338,5 +338,5 @@ TEST(HostileHierarchy, HugeLevelIsRefusedBeforeAllocating)
   }
   h.roots[1].level = h.levels = 2;
   h.level[2] = 2;
-  EXPECT_EQ(computeRootTraits(s, h).levels.size(), 5u); // stem, level 1, level 2, laterals, all roots
+  EXPECT_EQ(computeRootTraits(s, h).levels.size(), 5u); // stem, nodal, lateral 1, laterals, all roots
 }

@@ -216,17 +216,17 @@ TEST(RootArchitecture, CrownTraitsAgainstConstruction)
   for (const LevelTraitRow& row : t.levels)
     rows[row.group] = row;
   EXPECT_EQ(rows.at("stem").count, 1);
-  EXPECT_EQ(rows.at("level 1").count, 12);
-  EXPECT_EQ(rows.at("level 2").count, 36);
-  EXPECT_EQ(rows.at("level 3").count, 24);
+  EXPECT_EQ(rows.at("nodal").count, 12);
+  EXPECT_EQ(rows.at("lateral 1").count, 36);
+  EXPECT_EQ(rows.at("lateral 2").count, 24);
   EXPECT_EQ(rows.at("laterals").count, 60);
   EXPECT_EQ(rows.at("all roots").count, 72);
   // From the parent's surface: perpendicular to parents of radius 1.5 and 0.4.
-  EXPECT_NEAR(rows.at("level 2").totalLength, 36 * (30.0 - 1.5), 1e-9);
-  EXPECT_NEAR(rows.at("level 3").totalLength, 24 * (10.0 - 0.4), 1e-9);
-  EXPECT_NEAR(rows.at("level 1").averageChildren, 3.0, 1e-12);
-  EXPECT_NEAR(rows.at("level 2").averageChildren, 24.0 / 36.0, 1e-12);
-  EXPECT_NEAR(rows.at("level 1").averageEmergenceAngle, 60, 1e-6);
+  EXPECT_NEAR(rows.at("lateral 1").totalLength, 36 * (30.0 - 1.5), 1e-9);
+  EXPECT_NEAR(rows.at("lateral 2").totalLength, 24 * (10.0 - 0.4), 1e-9);
+  EXPECT_NEAR(rows.at("nodal").averageChildren, 3.0, 1e-12);
+  EXPECT_NEAR(rows.at("lateral 1").averageChildren, 24.0 / 36.0, 1e-12);
+  EXPECT_NEAR(rows.at("nodal").averageEmergenceAngle, 60, 1e-6);
   EXPECT_NEAR(t.global.stemLength, 100, 1e-9);
   EXPECT_NEAR(t.global.stemRadius, 10, 1e-9);
   EXPECT_EQ(t.global.rootCount, 72);

@@ -65,8 +65,8 @@ class AnalysisTest(unittest.TestCase):
         self.assertAlmostEqual(lo, -0.25, places=5)
         self.assertAlmostEqual(hi, 1.0, delta=0.03)  # the stem's axis, 1 cm inside
         levels = {r["group"]: r for r in rows(os.path.join(self.phantom, "truth", "traits.csv"))}
-        self.assertEqual(int(levels["level 1"]["count"]), 6)
-        self.assertGreater(int(levels["level 2"]["count"]), 0)
+        self.assertEqual(int(levels["nodal"]["count"]), 6)
+        self.assertGreater(int(levels["lateral 1"]["count"]), 0)
         truth_roots = rows(os.path.join(self.phantom, "truth", "roots.csv"))
         self.assertEqual(len(truth_roots), int(levels["all roots"]["count"]) + 1)
         # The truth's RSML reads back with the same roots.
@@ -87,15 +87,16 @@ class AnalysisTest(unittest.TestCase):
         # Nodal root count within 10 % of the truth at e = 0 (here exact).
         ours = {r["group"]: r for r in rows(os.path.join(out, "traits.csv"))}
         truth = {r["group"]: r for r in rows(os.path.join(self.phantom, "truth", "traits.csv"))}
-        self.assertLessEqual(abs(int(ours["level 1"]["count"]) - int(truth["level 1"]["count"])),
-                             0.1 * int(truth["level 1"]["count"]))
-        total, true_total = float(ours["all roots"]["total_length"]), float(truth["all roots"]["total_length"])
+        self.assertLessEqual(abs(int(ours["nodal"]["count"]) - int(truth["nodal"]["count"])),
+                             0.1 * int(truth["nodal"]["count"]))
+        total, true_total = float(ours["all roots"]["total_length_cm"]), float(truth["all roots"]["total_length_cm"])
         # 1.1 % measured at e = 0 (it was allowed 15 %).
         self.assertLess(abs(total - true_total) / true_total, 0.025)
         # Per-root table with the hierarchy issue's columns.
         roots = rows(os.path.join(out, "roots.csv"))
         self.assertIn("level", roots[0])
-        self.assertIn("length", roots[0])
+        self.assertIn("length_cm", roots[0])
+        self.assertIn("diameter_cm", roots[0])
         # Readable outputs.
         seg = vtkXMLImageDataReader()
         seg.SetFileName(os.path.join(out, "segmentation.vti"))
@@ -180,7 +181,7 @@ class AnalysisTest(unittest.TestCase):
         full = summary["input"]["dimensions"]
         self.assertEqual(list(seg.GetOutput().GetDimensions()), [d // 2 for d in full])
         ours = {r["group"]: r for r in rows(os.path.join(out, "traits.csv"))}
-        self.assertEqual(int(ours["level 1"]["count"]), 6)
+        self.assertEqual(int(ours["nodal"]["count"]), 6)
 
     def test_bad_input_one_sentence_before_computing(self):
         image = os.path.join(self.phantom, "image.vti")
@@ -263,7 +264,7 @@ class AnalysisTest(unittest.TestCase):
                            "--S", "50", "--N", "40", "--K", "60", "--format", "csv")
         self.assertEqual(code, 0, err)
         ours = {r["group"]: r for r in rows(os.path.join(out, "traits.csv"))}
-        self.assertEqual(int(ours["level 1"]["count"]), 6)
+        self.assertEqual(int(ours["nodal"]["count"]), 6)
 
     def test_batch_forwards_values_equal_to_the_samples_path(self):
         # The samples folder is named like an option's value: "0".
@@ -298,7 +299,7 @@ class AnalysisTest(unittest.TestCase):
             self.assertEqual(status["plant%d" % k]["status"], "done")
         table = rows(os.path.join(out, "traits.csv"))
         self.assertEqual([r["sample"] for r in table], ["plant1", "plant2", "plant3", "plant4"])
-        self.assertEqual([r["level_1_count"] for r in table], ["6"] * 4)
+        self.assertEqual([r["nodal_count"] for r in table], ["6"] * 4)
         self.assertIn("1 failed", err)
 
     def test_batch_killed_and_resumed_equals_uninterrupted(self):
@@ -430,7 +431,7 @@ class AnalysisTest(unittest.TestCase):
                 parsed = list(csv.DictReader(f))
             self.assertEqual(sorted(r["sample"] for r in parsed), sorted(names), table)
         with open(os.path.join(out, "traits.csv"), newline="", encoding="utf-8") as f:
-            self.assertEqual({r["level_1_count"] for r in csv.DictReader(f)}, {"6"})
+            self.assertEqual({r["nodal_count"] for r in csv.DictReader(f)}, {"6"})
         # The merge reads them back as written.
         merged = os.path.join(self.tmp, "batch-odd-merged")
         code, _, err = run("batch", "--merge", out, "--out", merged)

@@ -148,21 +148,21 @@ class HierarchyTest(unittest.TestCase):
         traits.Update()
         levels = traits.GetOutputDataObject(0)
         rows = {levels.GetValueByName(r, "group").ToString(): r for r in range(levels.GetNumberOfRows())}
-        self.assertEqual(levels.GetValueByName(rows["level 1"], "count").ToInt(), 8)
-        self.assertEqual(levels.GetValueByName(rows["level 2"], "count").ToInt(), 16)
+        self.assertEqual(levels.GetValueByName(rows["nodal"], "count").ToInt(), 8)
+        self.assertEqual(levels.GetValueByName(rows["lateral 1"], "count").ToInt(), 16)
         # Measured from the parent's surface: perpendicular to a nodal root of radius 1.2.
-        self.assertAlmostEqual(levels.GetValueByName(rows["level 2"], "total_length").ToDouble(), 16 * (20.0 - 1.2),
+        self.assertAlmostEqual(levels.GetValueByName(rows["lateral 1"], "total_length").ToDouble(), 16 * (20.0 - 1.2),
                                places=4)
-        self.assertAlmostEqual(levels.GetValueByName(rows["level 1"], "average_emergence_angle").ToDouble(), 60, 5)
-        self.assertAlmostEqual(levels.GetValueByName(rows["level 2"], "average_tip_angle").ToDouble(), 90, 5)
+        self.assertAlmostEqual(levels.GetValueByName(rows["nodal"], "average_emergence_angle").ToDouble(), 60, 5)
+        self.assertAlmostEqual(levels.GetValueByName(rows["lateral 1"], "average_tip_angle").ToDouble(), 90, 5)
         roots = traits.GetOutputDataObject(1)
         names = [roots.GetColumnName(c) for c in range(roots.GetNumberOfColumns())]
-        self.assertEqual(names, ["root_id", "parent_id", "level", "length", "radius", "tortuosity",
+        self.assertEqual(names, ["root_id", "parent_id", "level", "level_name", "length", "radius", "diameter", "tortuosity",
                                  "emergence_angle", "midpoint_angle", "tip_angle", "children",
                                  "base_x", "base_y", "base_z", "tip_x", "tip_y", "tip_z"])
         system = traits.GetOutputDataObject(2)
         self.assertEqual(system.GetValueByName(0, "root_count").ToInt(), 24)
-        self.assertEqual(system.GetValueByName(0, "volume").ToDouble(), -1)
+        self.assertTrue(math.isnan(system.GetValueByName(0, "volume").ToDouble()))
 
     def test_bad_input(self):
         empty = vtkPolyData()
@@ -377,12 +377,12 @@ class HierarchyCliTest(unittest.TestCase):
         self.assertEqual(code, 0, err)
         rows = [json.loads(line) for line in stdout.strip().splitlines()]
         by_group = {r["group"]: r for r in rows}
-        self.assertEqual(by_group["level 1"]["count"], 8)
+        self.assertEqual(by_group["nodal"]["count"], 8)
         self.assertIn("broke 1 cycles", err)
         with open(roots) as f:
             table = list(csv.DictReader(f))
         self.assertEqual(sum(1 for r in table if r["level"] == "1"), 8)
-        self.assertIn("emergence_angle", table[0])
+        self.assertIn("emergence_angle_deg", table[0])
         with open(traits) as f:
             self.assertEqual(next(csv.reader(f))[0], "group")
         self.assertTrue(os.path.exists(rsml))
@@ -422,9 +422,9 @@ class HierarchyCliTest(unittest.TestCase):
                                 "--system", os.path.join(self.tmp, "system.csv"))
         self.assertEqual(code, 0, err)
         rows = {r["group"]: r for r in map(json.loads, stdout.strip().splitlines())}
-        print("CT crown:", rows["level 1"]["count"], "nodal roots")
-        self.assertGreaterEqual(rows["level 1"]["count"], 30)
-        self.assertLessEqual(rows["level 1"]["count"], 100)
+        print("CT crown:", rows["nodal"]["count"], "nodal roots")
+        self.assertGreaterEqual(rows["nodal"]["count"], 30)
+        self.assertLessEqual(rows["nodal"]["count"], 100)
         from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
         reader = vtkXMLPolyDataReader()
         reader.SetFileName(tree)
@@ -445,8 +445,8 @@ class HierarchyCliTest(unittest.TestCase):
         self.assertEqual(len(edges), len(used) - 1)
         with open(os.path.join(self.tmp, "system.csv")) as f:
             system = next(csv.DictReader(f))
-        self.assertGreater(float(system["volume"]), 0)
-        self.assertGreater(float(system["surface_area"]), 0)
+        self.assertGreater(float(system["volume_px3"]), 0)
+        self.assertGreater(float(system["surface_area_px2"]), 0)
 
 
 if __name__ == "__main__":

@@ -40,7 +40,7 @@ try:
     analysis.UpdatePipeline()
     levels = servermanager.Fetch(analysis, idx=3)
     groups = {levels.GetValueByName(r, "group").ToString(): r for r in range(levels.GetNumberOfRows())}
-    nodal = levels.GetValueByName(groups["level 1"], "count").ToInt() if "level 1" in groups else -1
+    nodal = levels.GetValueByName(groups["nodal"], "count").ToInt() if "nodal" in groups else -1
     # The session is a client/server one (the analysis ran in pvserver).
     remote = servermanager.ActiveConnection.IsRemote()
     Disconnect()

@@ -55,7 +55,7 @@ class ExamplesTest(unittest.TestCase):
             out = self.run_example("root_pipeline.py", require_data("ct-maize-root-crown"),
                                    "15", "11", "19", prefix)
             self.assertIn("broke 26 cycles", out)
-            self.assertIn("level 1", out)
+            self.assertIn("nodal", out)
             for suffix in ("-hierarchy.vtp", ".rsml"):
                 self.assertTrue(os.path.exists(prefix + suffix))
 

@@ -246,7 +246,7 @@ out.GetPointData().AddArray(radius)
     check(counts == [1, 4, 8], "hierarchy of the generated skeleton: roots per level 1 4 8, got %s" % counts)
     table = servermanager.Fetch(traits, idx=0)
     groups = [table.GetValueByName(r, "group").ToString() for r in range(table.GetNumberOfRows())]
-    check(groups == ["stem", "level 1", "level 2", "laterals", "all roots"], "traits groups, got %s" % groups)
+    check(groups == ["stem", "nodal", "lateral 1", "laterals", "all roots"], "traits groups, got %s" % groups)
     system = servermanager.Fetch(traits, idx=2)
     check(system.GetValueByName(0, "root_count").ToInt() == 12, "system table counts 12 roots")
 
@@ -255,7 +255,7 @@ out.GetPointData().AddArray(radius)
     analysis.UpdatePipeline()
     levels = servermanager.Fetch(analysis, idx=3)
     rows = {levels.GetValueByName(r, "group").ToString(): r for r in range(levels.GetNumberOfRows())}
-    check("level 1" in rows and levels.GetValueByName(rows["level 1"], "count").ToInt() == 6,
+    check("nodal" in rows and levels.GetValueByName(rows["nodal"], "count").ToInt() == 6,
           "the analysis of a 6-nodal-root phantom finds 6 nodal roots")
     steps = servermanager.Fetch(analysis, idx=6)
     check(steps.GetNumberOfRows() >= 6, "the analysis logs its steps")

@@ -21,7 +21,7 @@ printed = io.StringIO()
 with redirect_stdout(printed):
     runpy.run_path(example, run_name="__main__")
 print(printed.getvalue())
-if "level 1" not in printed.getvalue():
+if "nodal" not in printed.getvalue():
     print("FAILED: the example printed no per-level traits")
     sys.exit(1)
 reader = vtkPNGReader()

@@ -106,13 +106,14 @@ class UnitsTest(unittest.TestCase):
         self.assertEqual(code, 0, err)
         with open(os.path.join(out, "roots.csv"), newline="") as f:
             rows = list(csv.DictReader(f))
-        lengths = sorted(float(r["length"]) for r in rows)
+        lengths = sorted(float(r["length_cm"]) for r in rows)
         self.assertEqual(len(lengths), 2)
         # The lateral is measured from its parent's surface: 4 cm less the primary's radius.
         self.assertAlmostEqual(lengths[0], 4.0 - 0.2, places=4)
         self.assertAlmostEqual(lengths[1], 10.0, places=4)
         # Diameters of 10 and 4 pixels at 25 per cm.
-        self.assertEqual(sorted(round(float(r["radius"]), 4) for r in rows), [0.08, 0.2])
+        self.assertEqual(sorted(round(float(r["radius_cm"]), 4) for r in rows), [0.08, 0.2])
+        self.assertEqual(sorted(round(float(r["diameter_cm"]), 4) for r in rows), [0.16, 0.4])
 
     def test_resolution_must_be_a_number_above_zero(self):
         for bad in ("0", "-3", "abc"):
@@ -157,12 +158,25 @@ class UnitsTest(unittest.TestCase):
         code, _, err = run("hierarchy", os.path.join(out, "roots.rsml"), "--out", os.path.join(back, "t.vtp"),
                            "--roots", os.path.join(back, "roots.csv"), "--no-progress")
         self.assertEqual(code, 0, err)
-        stems = []
+        stems, nodal = [], []
         for folder in (out, back):
             with open(os.path.join(folder, "roots.csv"), newline="") as f:
-                stems.append(next(r for r in csv.DictReader(f) if r["level"] == "0"))
-        for column in ("length", "emergence_angle", "tip_angle"):
-            self.assertAlmostEqual(float(stems[0][column]), float(stems[1][column]), places=4, msg=column)
+                rows = list(csv.DictReader(f))
+            stems.append(next(r for r in rows if r["level"] == "0"))
+            nodal.append(sorted((float(r["emergence_angle_deg"]), float(r["tip_angle_deg"])) for r in rows
+                                if r["level"] == "1"))
+        self.assertAlmostEqual(float(stems[0]["length_cm"]), float(stems[1]["length_cm"]), places=4)
+        # A stem has no parent, and no angles: empty cells, in both.
+        self.assertEqual([s["emergence_angle_deg"] for s in stems], ["", ""])
+        # The nodal roots' angles, measured against the saved direction, come
+        # back within 4 degrees (measured 1.5 to 4: RSML has no stem region, so
+        # a nodal root's base moves to its first point). Against the stem's axis
+        # instead, 17 degrees from the direction given, they would not.
+        self.assertEqual(len(nodal[0]), len(nodal[1]))
+        self.assertGreater(len(nodal[0]), 0)
+        for (e0, t0), (e1, t1) in zip(nodal[0], nodal[1]):
+            self.assertAlmostEqual(e0, e1, delta=5)
+            self.assertAlmostEqual(t0, t1, delta=5)
 
     def test_voxel_size_and_unit_of_slices(self):
         crown = require_data("ct-maize-root-crown")
@@ -185,7 +199,7 @@ class UnitsTest(unittest.TestCase):
         for name, extra in (("a", []), ("b", ["--voxel-size", "0.2", "--unit", "mm"])):
             out = self.analyze(phantom, name, *extra)
             with open(os.path.join(out, "system.csv"), newline="") as f:
-                lengths[name] = float(next(csv.DictReader(f))["total_length"])
+                lengths[name] = float(next(csv.DictReader(f))["total_length_" + ("cm" if name == "a" else "mm")])
             unit = rsml_roots(os.path.join(out, "roots.rsml"))[0]
             self.assertEqual(unit, "cm" if name == "a" else "mm")
         self.assertAlmostEqual(lengths["b"] / lengths["a"], 2.0, delta=0.02)

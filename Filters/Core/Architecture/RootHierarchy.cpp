@@ -375,4 +375,15 @@ HierarchyResult computeHierarchy(const RootSkeleton& s, const HierarchyParameter
   return r;
 }
 
+std::string levelName(int32_t level)
+{
+  if (level < 0)
+    return "unassigned";
+  if (level == 0)
+    return "stem";
+  if (level == 1)
+    return "nodal";
+  return "lateral " + std::to_string(level - 1);
+}
+
 } // namespace toporoot

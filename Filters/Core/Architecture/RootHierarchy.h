@@ -8,6 +8,7 @@
 #include "StemDetection.h"
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace toporoot
@@ -60,6 +61,11 @@ struct HierarchyResult
   double stemThreshold = 0;
   int stemThresholdRaised = 0;
 };
+
+/// The name of a level, the same in every table, legend and file: "stem" (0),
+/// "nodal" (1: nodal roots, or a taproot's primary root), "lateral 1" (2:
+/// first-order laterals), "lateral 2" (3), ...; "unassigned" below 0.
+std::string levelName(int32_t level);
 
 /// Throws std::invalid_argument when `tree` is not a tree (one component, no
 /// cycle: break cycles first) or has no stem (outside taproot mode).

@@ -494,9 +494,18 @@ TraitsResult computeRootTraits(const RootSkeleton& s, const HierarchyResult& h, 
     auto onSkeleton = [&](double fromBase) {
       return pointAlong(s, ids, std::max(start.from, start.from - start.extra + fromBase));
     };
-    r.emergenceAngle = angleTo(h.growth, r.base, onSkeleton(emergenceAt));
-    r.midpointAngle = angleTo(h.growth, r.base, onSkeleton(p.midpointFraction * along));
-    r.tipAngle = angleTo(h.growth, r.base, r.tip);
+    if (r.level == 0)
+    {
+      // A stem emerges from no parent, and the growth direction is its own
+      // axis: its angles say nothing, so they are NaN (empty cells), not 0.
+      r.emergenceAngle = r.midpointAngle = r.tipAngle = std::numeric_limits<double>::quiet_NaN();
+    }
+    else
+    {
+      r.emergenceAngle = angleTo(h.growth, r.base, onSkeleton(emergenceAt));
+      r.midpointAngle = angleTo(h.growth, r.base, onSkeleton(p.midpointFraction * along));
+      r.tipAngle = angleTo(h.growth, r.base, r.tip);
+    }
     t.roots.push_back(r);
   }
   for (const HierarchyRoot& root : h.roots)
@@ -526,7 +535,7 @@ TraitsResult computeRootTraits(const RootSkeleton& s, const HierarchyResult& h, 
   }
   t.levels.push_back(summarise("stem", 0, stems));
   for (int32_t level = 1; level <= levels; ++level)
-    t.levels.push_back(summarise("level " + std::to_string(level), level, byLevel[level]));
+    t.levels.push_back(summarise(levelName(level), level, byLevel[level]));
   t.levels.push_back(summarise("laterals", -1, laterals));
   t.levels.push_back(summarise("all roots", -1, all));
 

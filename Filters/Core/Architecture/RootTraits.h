@@ -7,6 +7,7 @@
 #include "RootSkeleton.h"
 
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -29,7 +30,8 @@ struct TraitParameters
 /// of the polyline from there / its tip: 0 = growing straight down (along the growth direction),
 /// 90 = horizontal, 180 = straight up. The emergence point is at least two
 /// parent radii and four point spacings from the base (the junction's region,
-/// where a skeleton leaves its parent square to it).
+/// where a skeleton leaves its parent square to it). A stem's angles are NaN:
+/// it has no parent, and the growth direction is its own axis.
 struct RootTraitRow
 {
   int32_t id = -1, parent = -1, level = 0;
@@ -48,8 +50,10 @@ struct RootTraitRow
   Point3 base{ 0, 0, 0 }, tip{ 0, 0, 0 };
 };
 
-/// A group of roots: "stem", "level k", "laterals" (levels >= 2), "all roots"
-/// (levels >= 1). Averages are over the group's roots (NaN for an empty group).
+/// A group of roots: "stem", each level by its name (levelName: "nodal",
+/// "lateral 1", ...), "laterals" (levels >= 2), "all roots" (levels >= 1).
+/// Averages are over the group's roots (NaN for an empty group, and for the
+/// stem's angles, which have no meaning).
 struct LevelTraitRow
 {
   std::string group;
@@ -68,7 +72,8 @@ struct GlobalTraits
   double depth = 0;            // extent of the skeleton along the growth direction
   double width = 0;            // largest distance between two points across it
   double convexHullVolume = 0; // of the skeleton points
-  double volume = -1, surfaceArea = -1; // of the segmentation, when given (else -1)
+  /// Of the segmentation, when given; NaN (an empty cell) otherwise.
+  double volume = std::numeric_limits<double>::quiet_NaN(), surfaceArea = std::numeric_limits<double>::quiet_NaN();
   Point3 growth{ 0, 0, 1 };
 };
 
