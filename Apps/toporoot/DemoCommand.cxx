@@ -236,9 +236,21 @@ void architecturePipeline(ResultTable& table)
         const double x = t->GetValueByName(r, column).ToDouble();
         return std::isnan(x) ? std::string("-") : numberText(std::round(x * scale) / scale);
       }
-    return std::string("0");
+    // A group the table lacks: no roots, no length, and no angle.
+    return std::string(column == std::string("count") || column == std::string("total_length") ? "0" : "-");
   };
-  for (const char* group : { "stem", "nodal", "lateral 1", "all roots" })
+  // Every level either table has (a level found but not in the truth is a
+  // mistake to show), then all roots.
+  std::vector<std::string> groups;
+  for (vtkTable* t : { expected, measured })
+    for (vtkIdType r = 0; r < t->GetNumberOfRows(); ++r)
+    {
+      const std::string g = t->GetValueByName(r, "group").ToString();
+      if (t->GetValueByName(r, "level").ToInt() >= 0 && std::find(groups.begin(), groups.end(), g) == groups.end())
+        groups.push_back(g);
+    }
+  groups.push_back("all roots");
+  for (const std::string& group : groups)
     table.addRow({ group, value(measured, group, "count", 1), value(expected, group, "count", 1),
       value(measured, group, "total_length", 10), value(expected, group, "total_length", 10),
       value(measured, group, "average_emergence_angle", 10), value(expected, group, "average_emergence_angle", 10),

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <iomanip>
+#include <sstream>
 
 #include "FieldText.h"
 #include "TraitColumns.h"
@@ -80,14 +81,17 @@ void ResultTable::print(std::ostream& out, const std::string& format) const
     for (const auto& row : this->Rows)
       width[c] = std::max(width[c], row[c].size());
   }
+  // Numbers (and "-", no number) right-aligned; no spaces at the end of a line.
   auto line = [&](const std::vector<std::string>& cells, bool header) {
+    std::ostringstream text;
     for (size_t c = 0; c < n; ++c)
     {
-      const bool right = !header && looksNumeric(cells[c]);
-      out << (c ? "  " : "") << (right ? std::right : std::left) << std::setw(int(width[c]))
-          << cells[c];
+      const bool right = !header && (looksNumeric(cells[c]) || cells[c] == "-");
+      text << (c ? "  " : "") << (right ? std::right : std::left) << std::setw(int(width[c])) << cells[c];
     }
-    out << std::left << "\n";
+    std::string s = text.str();
+    s.erase(s.find_last_not_of(' ') + 1);
+    out << s << "\n";
   };
   line(this->Columns, true);
   for (size_t c = 0; c < n; ++c)
