@@ -2,10 +2,12 @@
   <ProxyGroup name="filters">
     <SourceProxy name="TopoRootRootTraits" class="vtkRootTraits" label="TopoRoot Root Traits">
       <Documentation short_help="Traits per level, per root and of the whole root system (thesis 3.4.4).">
-        Three tables: one row per level group (stem, level 1..L, laterals, all roots) with
-        counts, lengths, radii, tortuosity, emergence, midpoint and tip angles and children;
-        one row per root; one row of whole-system traits (depth, width, convex hull volume,
-        and with a segmentation its volume and surface area). World units and degrees.
+        Three tables: one row per level group (stem, nodal, lateral 1 .. , laterals, all
+        roots) with counts, lengths, radii and diameters, tortuosity, emergence, midpoint and
+        tip angles and children; one row per root (with its level's name); one row of
+        whole-system traits (depth, width, convex hull volume, and with a segmentation its
+        volume and surface area). World units and degrees; nan where a value has no meaning
+        (a stem's angles, volume without a segmentation).
       </Documentation>
       <InputProperty name="Input" port_index="0" command="SetInputConnection">
         <ProxyGroupDomain name="groups">

@@ -6,6 +6,7 @@
 
 #include "vtkRootAnalysis.h"
 
+#include <algorithm>
 #include <sstream>
 
 namespace toporootcli
@@ -37,17 +38,9 @@ std::array<double, 3> voxelSize(const CommandLine& cl)
   std::array<double, 3> size = { 0, 0, 0 };
   if (!cl.has("voxel-size"))
     return size;
-  std::vector<double> values;
-  std::string word;
-  std::istringstream in(cl.text("voxel-size"));
-  bool ok = true;
-  while (std::getline(in, word, ','))
-  {
-    double v = 0;
-    ok = ok && toporoot::parseFiniteDouble(word, v) && v > 0;
-    values.push_back(v);
-  }
-  if (!ok || (values.size() != 1 && values.size() != 3))
+  const std::vector<double> values = cl.numbers("voxel-size", 0, "one size h or three x,y,z");
+  const bool positive = std::all_of(values.begin(), values.end(), [](double v) { return v > 0; });
+  if (!positive || (values.size() != 1 && values.size() != 3))
     throw UsageError("--voxel-size must be one size h or three x,y,z, each a number above 0 (not '" +
       cl.text("voxel-size") + "').");
   for (int a = 0; a < 3; ++a)
@@ -122,11 +115,10 @@ HierarchyOptions hierarchyOptions(const CommandLine& cl)
   o.thresholdStem = stemEnd == "threshold";
   if (cl.has("growth"))
   {
-    double* g = o.growth;
-    std::istringstream in(cl.text("growth"));
-    char c1 = 0, c2 = 0;
-    if (!(in >> g[0] >> c1 >> g[1] >> c2 >> g[2]) || c1 != ',' || c2 != ',' || (g[0] == 0 && g[1] == 0 && g[2] == 0))
-      throw UsageError("--growth must be three numbers x,y,z, not all zero.");
+    const std::vector<double> g = cl.numbers("growth", 3, "three numbers x,y,z");
+    if (g[0] == 0 && g[1] == 0 && g[2] == 0)
+      throw UsageError("--growth must not be 0,0,0: it is a direction.");
+    std::copy(g.begin(), g.end(), o.growth);
   }
   return o;
 }

@@ -142,35 +142,8 @@ int runBatch(const Arguments& args)
   checkOutputPath(input, (fs::path(out) / "traits.csv").string(), "out", ".csv");
   checkOutputPath(input, (fs::path(out) / "status.csv").string(), "out", ".csv");
 
-  // The options every `analyze` gets: the command line minus the samples
-  // (the positional) and the batch's own options.
-  Arguments forwarded;
-  bool positionalSeen = false;
-  for (size_t i = 0; i < rest.size(); ++i)
-  {
-    const std::string& a = rest[i];
-    if (a.compare(0, 2, "--") != 0)
-    {
-      if (!positionalSeen)
-      {
-        positionalSeen = true;
-        continue;
-      }
-      forwarded.push_back(a);
-      continue;
-    }
-    const size_t equals = a.find('=');
-    const std::string name = a.substr(2, equals == std::string::npos ? std::string::npos : equals - 2);
-    const bool value = equals == std::string::npos && cl.takesValue(name) && i + 1 < rest.size();
-    if (name == "out" || name == "jobs" || name == "shard" || name == "format" || name == "no-progress")
-    {
-      i += value ? 1 : 0;
-      continue;
-    }
-    forwarded.push_back(a);
-    if (value)
-      forwarded.push_back(rest[++i]);
-  }
+  // The options every `analyze` gets: those given, minus the batch's own.
+  const Arguments forwarded = cl.givenOptions({ "out", "jobs", "shard", "format", "no-progress" });
   // One batch at a time writes a folder: a second one (or a resumed one
   // while the first still runs) is refused. The lock goes with the process.
   const std::string lockPath = (fs::path(out) / ".batch.lock").string();

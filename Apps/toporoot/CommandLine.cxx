@@ -1,5 +1,7 @@
 #include "CommandLine.h"
 
+#include <algorithm>
+
 #include "StrictNumbers.h"
 
 
@@ -209,6 +211,40 @@ double CommandLine::number(const std::string& name) const
   if (!toporoot::parseFiniteDouble(t, v))
     throw UsageError("--" + name + " must be a number, not '" + t + "'.");
   return v;
+}
+
+std::vector<std::string> CommandLine::givenOptions(const std::vector<std::string>& except) const
+{
+  std::vector<std::string> words;
+  for (const auto& [name, value] : this->Values)
+  {
+    const Argument& a = this->find(name);
+    if (a.positional || std::find(except.begin(), except.end(), name) != except.end())
+      continue;
+    words.push_back(a.flag ? "--" + name : "--" + name + "=" + value);
+  }
+  return words;
+}
+
+std::vector<double> CommandLine::numbers(const std::string& name, size_t count, const std::string& form) const
+{
+  const std::string t = this->text(name);
+  std::vector<double> values;
+  size_t start = 0;
+  bool ok = true;
+  while (ok)
+  {
+    const size_t comma = t.find(',', start);
+    double v = 0;
+    ok = toporoot::parseFiniteDouble(t.substr(start, comma == std::string::npos ? std::string::npos : comma - start), v);
+    values.push_back(v);
+    if (comma == std::string::npos)
+      break;
+    start = comma + 1;
+  }
+  if (!ok || (count > 0 && values.size() != count))
+    throw UsageError("--" + name + " must be " + form + ", numbers separated by commas, not '" + t + "'.");
+  return values;
 }
 
 double CommandLine::seconds(const std::string& name) const

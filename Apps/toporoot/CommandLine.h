@@ -59,9 +59,16 @@ public:
   bool takesValue(const std::string& name) const;
   std::string text(const std::string& name) const;
   double number(const std::string& name) const;
+  /// Numbers separated by commas ("0.3,0.1,-1"), each strict; `count` of them
+  /// unless it is 0 (any number, at least one). UsageError naming `form`
+  /// ("x,y,z") otherwise.
+  std::vector<double> numbers(const std::string& name, size_t count, const std::string& form) const;
   /// A duration: a number of at least 0, or inf.
   double seconds(const std::string& name) const;
   int integer(const std::string& name) const;
+  /// The options given (not the positionals), but those named in `except`,
+  /// as words to pass on to another command: "--name=value" or "--flag", by name.
+  std::vector<std::string> givenOptions(const std::vector<std::string>& except) const;
   /// One of `allowed` (for enumerated options).
   std::string choice(const std::string& name, const std::vector<std::string>& allowed) const;
 

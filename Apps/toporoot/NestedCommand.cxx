@@ -32,19 +32,6 @@ std::vector<std::string> splitCommas(const std::string& text)
   return parts;
 }
 
-std::vector<double> levelsFrom(const std::string& text)
-{
-  std::vector<double> levels;
-  for (const std::string& part : splitCommas(text))
-  {
-    double value = 0;
-    if (!toporoot::parseFiniteDouble(part, value))
-      throw UsageError("--levels must be numbers separated by commas, not '" + text + "'.");
-    levels.push_back(value);
-  }
-  return levels;
-}
-
 std::string cell(vtkTable* t, vtkIdType row, const char* column)
 {
   const vtkVariant v = t->GetValueByName(row, column);
@@ -113,7 +100,7 @@ int runNested(const Arguments& args)
   }
   if (cl.has("levels"))
   {
-    const std::vector<double> levels = levelsFrom(cl.text("levels"));
+    const std::vector<double> levels = cl.numbers("levels", 0, "the thresholds t1,t2,...");
     nested->SetInputMode(vtkNestedTopologicalSimplification::LEVEL_SETS);
     nested->SetNumberOfLevels(static_cast<int>(levels.size()));
     for (size_t i = 0; i < levels.size(); ++i)

@@ -63,19 +63,10 @@ int runPhantom(const Arguments& args)
     throw UsageError("--whorls must be 0 to 20 and --nodal 0 to 1000.");
   if (level < 1 || level > 3)
     throw UsageError("--max-level must be 1, 2 or 3.");
-  double lengths[2];
-  {
-    const std::string t = cl.text("nodal-length");
-    const size_t comma = t.find(',');
-    bool numbers = comma != std::string::npos;
-    for (int k = 0; k < 2 && numbers; ++k)
-    {
-      const std::string part = k == 0 ? t.substr(0, comma) : t.substr(comma + 1);
-      numbers = toporoot::parseFiniteDouble(part, lengths[k]);
-    }
-    if (!numbers || !(lengths[0] > 0 && lengths[0] <= lengths[1]))
-      throw UsageError("--nodal-length must be min,max with 0 < min <= max.");
-  }
+  const std::vector<double> range = cl.numbers("nodal-length", 2, "min,max");
+  const double lengths[2] = { range[0], range[1] };
+  if (!(lengths[0] > 0 && lengths[0] <= lengths[1]))
+    throw UsageError("--nodal-length must be min,max with 0 < min <= max.");
   const double h = cl.number("voxel-size"), noise = cl.number("noise"), margin = cl.number("margin");
   if (!(h > 0) || !(noise >= 0) || !(margin >= 0))
     throw UsageError("--voxel-size must be positive, --noise and --margin not negative.");

@@ -193,6 +193,8 @@ TEST(RootArchitecture, CrownTraitsAgainstConstruction)
       EXPECT_NEAR(r.length, 100, 1e-9);
       EXPECT_NEAR(r.radius, 10, 1e-9);
       EXPECT_EQ(r.children, 12);
+      // No parent, and the growth direction is its own axis: no angles.
+      EXPECT_TRUE(std::isnan(r.emergenceAngle) && std::isnan(r.midpointAngle) && std::isnan(r.tipAngle));
       continue;
     }
     EXPECT_NEAR(r.tortuosity, 1, 1e-9);
@@ -658,7 +660,11 @@ TEST(RootArchitecture, OrientationInvariance)
   for (size_t k = 0; k < ta.roots.size(); ++k)
   {
     // acos near 0 turns rounding into sqrt(2 x 1e-16) rad, about 1e-6 degrees.
-    EXPECT_NEAR(ta.roots[k].emergenceAngle, tb.roots[k].emergenceAngle, 1e-5);
+    // A stem has no angles (NaN) in either orientation.
+    if (ta.roots[k].level == 0)
+      EXPECT_TRUE(std::isnan(ta.roots[k].emergenceAngle) && std::isnan(tb.roots[k].emergenceAngle));
+    else
+      EXPECT_NEAR(ta.roots[k].emergenceAngle, tb.roots[k].emergenceAngle, 1e-5);
     EXPECT_NEAR(ta.roots[k].length, tb.roots[k].length, 1e-9);
   }
   EXPECT_NEAR(ta.global.width, tb.global.width, 1e-6);

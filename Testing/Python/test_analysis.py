@@ -106,10 +106,27 @@ class AnalysisTest(unittest.TestCase):
         tree = vtkXMLPolyDataReader()
         tree.SetFileName(os.path.join(out, "hierarchy.vtp"))
         tree.Update()
-        self.assertEqual(tree.GetOutput().GetNumberOfCells() >= len(roots), True)
+        # One polyline per root of roots.csv, and the stem region's other parts.
+        cells = tree.GetOutput()
+        region = cells.GetCellData().GetArray("StemRegion")
+        self.assertEqual(sum(1 for c in range(cells.GetNumberOfCells()) if region.GetValue(c) == 0), len(roots))
         # summary.json: inputs, parameters, figures, steps with seconds and memory, version.
         summary = json.load(open(os.path.join(out, "summary.json")))
-        self.assertEqual(summary["input"]["dimensions"][0] > 0, True)
+        image = vtkXMLImageDataReader()
+        image.SetFileName(os.path.join(self.phantom, "image.vti"))
+        image.Update()
+        self.assertEqual(summary["input"]["dimensions"], list(image.GetOutput().GetDimensions()))
+        # Each step's own figures, once: nothing a later section repeats from an earlier one.
+        sections = ("segmentation", "skeleton", "hierarchy")
+        for k, later in enumerate(sections):
+            for earlier in sections[:k]:
+                repeated = [key for key, value in summary[later].items() if summary[earlier].get(key) == value]
+                self.assertEqual(repeated, [], (later, earlier))
+        self.assertEqual(summary["skeleton"]["Components"], 1)
+        self.assertIn("ComponentsBefore", summary["hierarchy"])
+        # The system traits under the names (and units) of system.csv.
+        with open(os.path.join(out, "system.csv"), newline="") as f:
+            self.assertEqual(list(summary["system"]), next(csv.reader(f)))
         self.assertEqual(summary["shape_threshold"], 0)
         self.assertEqual(summary["neighbourhood_threshold"], -0.05)
         steps = [s["step"] for s in summary["steps"]]

@@ -42,13 +42,7 @@ Point3 tangentInto(const RootSkeleton& s, const std::vector<int32_t>& branch, bo
     if (along >= reach)
       break;
   }
-  Point3 t{ s.points[end][0] - s.points[from][0], s.points[end][1] - s.points[from][1],
-    s.points[end][2] - s.points[from][2] };
-  const double norm = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
-  if (norm > 0)
-    for (double& c : t)
-      c /= norm;
-  return t;
+  return unit(subtract(s.points[end], s.points[from]));
 }
 
 } // namespace
@@ -188,8 +182,7 @@ CycleBreakingResult breakCycles(const RootSkeleton& s, const CycleBreakingParame
       const Arc& o = arcs[other];
       if (&o == &a)
         continue;
-      angle = std::min(angle,
-        1 + a.tangent[0] * o.tangent[0] + a.tangent[1] * o.tangent[1] + a.tangent[2] * o.tangent[2]);
+      angle = std::min(angle, 1 + dot(a.tangent, o.tangent));
     }
     const double dis = farthest > 0 ? stemDistance[j] / farthest : 0;
     // Arcs in the stem region (where nodal roots leave the stem) come right

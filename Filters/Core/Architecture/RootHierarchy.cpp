@@ -122,7 +122,7 @@ Point3 axisOf(const RootSkeleton& s, const std::vector<int32_t>& path)
 {
   const Point3& a = s.points[path.front()];
   const Point3& b = s.points[path.back()];
-  const Point3 chord{ b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+  const Point3 chord = subtract(b, a);
   double thickest = 0;
   for (int32_t q : path)
     thickest = std::max(thickest, s.radius[q]);

@@ -19,11 +19,11 @@ constexpr double kDegrees = 180.0 / 3.14159265358979323846;
 
 double angleTo(const Point3& growth, const Point3& from, const Point3& to)
 {
-  const Point3 v{ to[0] - from[0], to[1] - from[1], to[2] - from[2] };
-  const double norm = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  const Point3 v = subtract(to, from);
+  const double norm = std::sqrt(dot(v, v));
   if (!(norm > 0))
     return 0;
-  const double c = (v[0] * growth[0] + v[1] * growth[1] + v[2] * growth[2]) / norm;
+  const double c = dot(v, growth) / norm;
   return std::acos(std::clamp(c, -1.0, 1.0)) * kDegrees;
 }
 
@@ -39,7 +39,7 @@ Point3 pointAlong(const RootSkeleton& s, const std::vector<int32_t>& ids, double
     if (walked + l >= at && l > 0)
     {
       const double t = (at - walked) / l;
-      return { a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2]) };
+      return add(a, scaled(subtract(b, a), t));
     }
     walked += l;
   }
@@ -157,12 +157,10 @@ public:
     for (const auto& [a, b] : this->Segments)
     {
       const Point3& p = this->S.points[a];
-      const Point3 v{ this->S.points[b][0] - p[0], this->S.points[b][1] - p[1], this->S.points[b][2] - p[2] };
-      const double vv = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
-      const double t = vv > 0
-        ? std::clamp(((x[0] - p[0]) * v[0] + (x[1] - p[1]) * v[1] + (x[2] - p[2]) * v[2]) / vv, 0.0, 1.0)
-        : 0.0;
-      const Point3 c{ p[0] + t * v[0], p[1] + t * v[1], p[2] + t * v[2] };
+      const Point3 v = subtract(this->S.points[b], p);
+      const double vv = dot(v, v);
+      const double t = vv > 0 ? std::clamp(dot(subtract(x, p), v) / vv, 0.0, 1.0) : 0.0;
+      const Point3 c = add(p, scaled(v, t));
       d = std::min(d, distance(x, c) - ((1 - t) * this->S.radius[a] + t * this->S.radius[b]));
     }
     return d;
@@ -248,25 +246,22 @@ double gapToSurface(const RootSkeleton& s, const std::vector<int32_t>& parent, c
     arc += distance(s.points[parent[onward]], s.points[parent[onward + 1]]);
   const Point3& a0 = s.points[parent[behind]];
   const Point3& a1 = s.points[parent[onward]];
-  Point3 axis{ a1[0] - a0[0], a1[1] - a0[1], a1[2] - a0[2] };
-  const double axisNorm = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
+  const Point3 axis = subtract(a1, a0);
+  const double axisNorm = std::sqrt(dot(axis, axis));
   const Point3 ahead = pointAlong(s, ids, std::min(length, 2 * radius));
-  Point3 u{ ahead[0] - base[0], ahead[1] - base[1], ahead[2] - base[2] };
-  const double uNorm = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
-  Point3 w{ base[0] - q[0], base[1] - q[1], base[2] - q[2] };
+  const Point3 u = subtract(ahead, base);
+  const double uNorm = std::sqrt(dot(u, u));
+  const Point3 w = subtract(base, q);
   if (axisNorm > 0 && uNorm > 0)
   {
-    auto perpendicular = [&](Point3 v) {
-      const double along = (v[0] * axis[0] + v[1] * axis[1] + v[2] * axis[2]) / (axisNorm * axisNorm);
-      return Point3{ v[0] - along * axis[0], v[1] - along * axis[1], v[2] - along * axis[2] };
-    };
+    auto perpendicular = [&](const Point3& v) { return subtract(v, scaled(axis, dot(v, axis) / (axisNorm * axisNorm))); };
     const Point3 wp = perpendicular(w);
-    const Point3 up = perpendicular({ u[0] / uNorm, u[1] / uNorm, u[2] / uNorm });
+    const Point3 up = perpendicular(unit(u));
     // |wp + t up| = radius: the crossing behind an outside base (t < 0) or
     // ahead of an inside one (t > 0).
-    const double A = up[0] * up[0] + up[1] * up[1] + up[2] * up[2];
-    const double B = 2 * (wp[0] * up[0] + wp[1] * up[1] + wp[2] * up[2]);
-    const double C = wp[0] * wp[0] + wp[1] * wp[1] + wp[2] * wp[2] - radius * radius;
+    const double A = dot(up, up);
+    const double B = 2 * dot(wp, up);
+    const double C = dot(wp, wp) - radius * radius;
     const double disc = B * B - 4 * A * C;
     if (A > 1e-6 && disc >= 0)
     {
@@ -355,7 +350,7 @@ bool startBeyondJunction(const RootSkeleton& s, const std::vector<int32_t>& pare
   const double l = distance(f, g);
   if (!(l > 0) || !(tube.signedDistance(f) > 0))
     return false;
-  const Point3 back{ (f[0] - g[0]) / l, (f[1] - g[1]) / l, (f[2] - g[2]) / l };
+  const Point3 back = unit(subtract(f, g)); // l > 0: f - g divided by l
   auto at = [&](double t) { return add(f, scaled(back, t)); };
   const double step = 0.25 * spacing, limit = readAt + 2 * rp;
   double outside = 0;
@@ -563,20 +558,16 @@ TraitsResult computeRootTraits(const RootSkeleton& s, const HierarchyResult& h, 
   // Depth along the growth direction; width across it (an orthonormal u, v).
   const Point3& z = h.growth;
   Point3 u = std::abs(z[0]) < 0.9 ? Point3{ 1, 0, 0 } : Point3{ 0, 1, 0 };
-  const double d = u[0] * z[0] + u[1] * z[1] + u[2] * z[2];
-  u = { u[0] - d * z[0], u[1] - d * z[1], u[2] - d * z[2] };
-  const double nu = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
-  for (double& c : u)
-    c /= nu;
-  const Point3 v{ z[1] * u[2] - z[2] * u[1], z[2] * u[0] - z[0] * u[2], z[0] * u[1] - z[1] * u[0] };
+  u = unit(subtract(u, scaled(z, dot(u, z))));
+  const Point3 v = cross(z, u);
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   std::vector<std::array<double, 2>> across;
   for (const Point3& q : points)
   {
-    const double along = q[0] * z[0] + q[1] * z[1] + q[2] * z[2];
+    const double along = dot(q, z);
     lo = std::min(lo, along);
     hi = std::max(hi, along);
-    across.push_back({ q[0] * u[0] + q[1] * u[1] + q[2] * u[2], q[0] * v[0] + q[1] * v[1] + q[2] * v[2] });
+    across.push_back({ dot(q, u), dot(q, v) });
   }
   g.depth = points.empty() ? 0 : hi - lo;
   g.width = diameter2D(std::move(across));
