@@ -421,7 +421,8 @@ class AnalysisTest(unittest.TestCase):
         self.assertEqual(err.count("analysed again"), 4, err)
         self.assertIn("0 skipped", err)
         with open(os.path.join(out, "samples", "plant1", "options.txt")) as f:
-            self.assertIn("--min-aspect\n8\n", f.read())
+            # As parsed, by name: "--min-aspect 8" and "--min-aspect=8" in any order are the same options.
+            self.assertIn("--min-aspect=8\n", f.read())
         # A second batch on a folder being written is refused.
         with open(os.path.join(out, ".batch.lock"), "a") as lock:
             fcntl.flock(lock, fcntl.LOCK_EX)
