@@ -82,34 +82,15 @@ int runBatch(const Arguments& args)
   cl.addOption("out", "DIR", "folder of the results");
   cl.addOption("jobs", "N", "samples analysed at once (also -j N)", "1");
   cl.addOption("shard", "i/n", "analyse only the i-th of n shares of the samples");
-  cl.addFlag("merge", "combine the batch folders given after --merge into --out");
+  cl.addList("merge", "DIR", "combine these batch folders (the words up to the next option) into --out");
+  cl.addShortName('j', "jobs");
   addAnalysisOptions(cl);
   cl.addSummaryOptions();
-  Arguments rest;
-  std::vector<std::string> mergeFolders;
-  bool merging = false;
-  for (size_t i = 0; i < args.size(); ++i)
-  {
-    if (args[i] == "-j" && i + 1 < args.size())
-    {
-      rest.push_back("--jobs");
-      rest.push_back(args[++i]);
-    }
-    else if (args[i] == "--merge")
-    {
-      merging = true;
-      rest.push_back(args[i]);
-      // The folders run to the next option (-j N included).
-      while (i + 1 < args.size() && args[i + 1].compare(0, 1, "-") != 0)
-        mergeFolders.push_back(args[++i]);
-    }
-    else
-      rest.push_back(args[i]);
-  }
-  if (cl.parseOrHelp(rest))
+  if (cl.parseOrHelp(args))
     return 0;
-  if (merging)
+  if (cl.has("merge"))
   {
+    const std::vector<std::string> mergeFolders = cl.list("merge");
     if (mergeFolders.empty())
       throw UsageError("--merge needs the batch folders to combine.");
     return runMerge(cl, mergeFolders);
@@ -143,7 +124,7 @@ int runBatch(const Arguments& args)
   checkOutputPath(input, (fs::path(out) / "status.csv").string(), "out", ".csv");
 
   // The options every `analyze` gets: those given, minus the batch's own.
-  const Arguments forwarded = cl.givenOptions({ "out", "jobs", "shard", "format", "no-progress" });
+  const Arguments forwarded = cl.givenOptions({ "out", "jobs", "shard", "format", "no-progress", "merge" });
   // One batch at a time writes a folder: a second one (or a resumed one
   // while the first still runs) is refused. The lock goes with the process.
   const std::string lockPath = (fs::path(out) / ".batch.lock").string();

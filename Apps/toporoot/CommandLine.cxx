@@ -50,6 +50,21 @@ void CommandLine::addFlag(const std::string& name, const std::string& help)
   this->Arguments.push_back(a);
 }
 
+void CommandLine::addList(const std::string& name, const std::string& valueName, const std::string& help)
+{
+  Argument a;
+  a.name = name;
+  a.valueName = valueName;
+  a.help = help;
+  a.list = true;
+  this->Arguments.push_back(a);
+}
+
+void CommandLine::addShortName(char letter, const std::string& name)
+{
+  this->ShortNames[std::string("-") + letter] = name;
+}
+
 void CommandLine::addImageInput()
 {
   this->addPositional("input", "directory of PNG/TIFF slices, wildcard pattern, or 3D image file");
@@ -107,7 +122,8 @@ void CommandLine::parse(const std::vector<std::string>& args)
 
   for (size_t i = 0; i < args.size(); ++i)
   {
-    const std::string& arg = args[i];
+    const auto shortName = this->ShortNames.find(args[i]);
+    const std::string& arg = shortName != this->ShortNames.end() ? "--" + shortName->second : args[i];
     if (arg == "-h" || arg == "--help")
     {
       this->Help = true;
@@ -131,6 +147,15 @@ void CommandLine::parse(const std::vector<std::string>& args)
           option = &a;
       if (!option)
         throw UsageError("unknown option --" + name + " for '" + this->Command + "'.");
+      if (option->list)
+      {
+        if (hasValue)
+          throw UsageError("--" + name + " takes the words after it, not '=" + value + "'.");
+        this->Values[name] = "1";
+        while (i + 1 < args.size() && args[i + 1].compare(0, 1, "-") != 0)
+          this->Lists[name].push_back(args[++i]);
+        continue;
+      }
       if (option->flag)
       {
         if (hasValue)
@@ -175,7 +200,7 @@ std::string CommandLine::usage() const
   for (const Argument& a : this->Arguments)
   {
     std::string head = a.positional ? "<" + a.name + ">"
-                                    : "--" + a.name + (a.flag ? "" : " " + a.valueName);
+                                    : "--" + a.name + (a.flag ? "" : " " + a.valueName + (a.list ? " ..." : ""));
     s << "  " << head;
     const size_t width = 26;
     s << (head.size() + 2 < width ? std::string(width - head.size() - 2, ' ') : "\n" + std::string(width, ' '));
@@ -191,6 +216,12 @@ std::string CommandLine::usage() const
 bool CommandLine::has(const std::string& name) const
 {
   return this->Values.count(name) > 0 || !this->find(name).defaultValue.empty();
+}
+
+std::vector<std::string> CommandLine::list(const std::string& name) const
+{
+  const auto it = this->Lists.find(name);
+  return it == this->Lists.end() ? std::vector<std::string>() : it->second;
 }
 
 std::string CommandLine::text(const std::string& name) const
@@ -221,7 +252,9 @@ std::vector<std::string> CommandLine::givenOptions(const std::vector<std::string
     const Argument& a = this->find(name);
     if (a.positional || std::find(except.begin(), except.end(), name) != except.end())
       continue;
-    words.push_back(a.flag ? "--" + name : "--" + name + "=" + value);
+    words.push_back(a.flag || a.list ? "--" + name : "--" + name + "=" + value);
+    for (const std::string& item : this->list(name))
+      words.push_back(item);
   }
   return words;
 }

@@ -33,6 +33,11 @@ public:
   void addOption(const std::string& name, const std::string& valueName, const std::string& help,
     const std::string& defaultValue = "");
   void addFlag(const std::string& name, const std::string& help);
+  /// --name A B C: the words after it, up to the next one starting with '-'
+  /// (read back with list()).
+  void addList(const std::string& name, const std::string& valueName, const std::string& help);
+  /// -x for the option --name (as "-x VALUE").
+  void addShortName(char letter, const std::string& name);
 
   // Arguments most commands share.
   /// <input>: a slice directory, wildcard pattern or 3D image file.
@@ -58,6 +63,8 @@ public:
   /// Whether option --name is declared and takes a value (not a flag).
   bool takesValue(const std::string& name) const;
   std::string text(const std::string& name) const;
+  /// The words of a list option (empty when not given).
+  std::vector<std::string> list(const std::string& name) const;
   double number(const std::string& name) const;
   /// Numbers separated by commas ("0.3,0.1,-1"), each strict; `count` of them
   /// unless it is 0 (any number, at least one). UsageError naming `form`
@@ -80,6 +87,7 @@ private:
     std::string help;
     std::string defaultValue;
     bool flag = false;
+    bool list = false;
     bool positional = false;
     bool required = false;
   };
@@ -89,6 +97,8 @@ private:
   std::string Summary;
   std::vector<Argument> Arguments;
   std::map<std::string, std::string> Values;
+  std::map<std::string, std::vector<std::string>> Lists;
+  std::map<std::string, std::string> ShortNames; // "-x" -> "name"
   bool Help = false;
 };
 
