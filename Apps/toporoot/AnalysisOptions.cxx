@@ -29,8 +29,8 @@ void addAnalysisOptions(CommandLine& cl)
   addHierarchyOptions(cl);
   cl.addOption("voxel-size", "h|x,y,z", "voxel size in world units, replacing the file's (slices carry none)");
   cl.addOption("unit", "name",
-    "unit of the voxel size, for RSML and summary.json (default: the file's, mm for MetaImage, NRRD and "
-    "NIfTI; pixel for slices without --voxel-size)");
+    "unit of the voxel size, for the tables, RSML and summary.json (default: the file's: a NRRD's space "
+    "units, else mm for MetaImage, NRRD and NIfTI; pixel for slices without --voxel-size)");
 }
 
 std::array<double, 3> voxelSize(const CommandLine& cl)

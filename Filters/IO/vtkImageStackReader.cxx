@@ -507,7 +507,16 @@ int vtkImageStackReader::RequestInformation(
     }
   }
   this->SpatialUnit.clear();
-  if (readByVTK)
+  const bool nrrd = ext == ".nrrd" || ext == ".nhdr";
+  if (nrrd)
+  {
+    // The header's "space units" (or axis "units") where it gives them;
+    // ITK and VTK keep the spacing's numbers as written either way.
+    toporoot::NrrdDeclaration declared;
+    if (toporoot::checkNrrdHeader(this->Files.front(), declared).empty())
+      this->SpatialUnit = declared.spaceUnit.empty() ? "mm" : toporoot::excerpt(declared.spaceUnit, 32);
+  }
+  else if (readByVTK)
   {
     auto* unit = vtkStringArray::SafeDownCast(this->VTKImage->GetFieldData()->GetAbstractArray("SpatialUnit"));
     if (unit && unit->GetNumberOfValues() == 1)

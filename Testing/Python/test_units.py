@@ -217,6 +217,33 @@ class UnitsTest(unittest.TestCase):
         bounds = reader.GetOutput().GetBounds()
         self.assertAlmostEqual(bounds[1], widest / 300.0, places=4)
 
+    def write_nrrd(self, name, geometry):
+        path = os.path.join(self.tmp, name)
+        with open(path, "wb") as f:
+            f.write(("NRRD0004\ntype: uchar\ndimension: 3\nsizes: 4 4 4\n" + geometry + "encoding: raw\n\n").encode()
+                    + bytes(range(64)))
+        return path
+
+    def test_nrrd_space_units(self):
+        # The header's unit names the spacing's unit (space units with space
+        # directions, or the axes' units with spacings); none means ITK's mm.
+        import toporoot
+        space = "space dimension: 3\nspace directions: (0.5,0,0) (0,0.5,0) (0,0,0.5)\n"
+        spacings = "spacings: 0.5 0.5 0.5\n"
+        for geometry, want in ((space + 'space units: "cm" "cm" "cm"\n', "cm"),
+                               (spacings + 'units: "microns" "microns" "microns"\n', "um"),
+                               (spacings + 'units: "" "" ""\n', "mm"), (spacings, "mm"), (space, "mm")):
+            reader = toporoot.vtkImageStackReader()
+            reader.SetFileName(self.write_nrrd("u.nrrd", geometry))
+            reader.Update()
+            self.assertEqual(reader.GetSpatialUnit(), want, geometry)
+            self.assertEqual(reader.GetOutput().GetSpacing(), (0.5, 0.5, 0.5), geometry)
+        # One unit for all axes: a header mixing them is refused, with both named.
+        code, _, err = run("betti", self.write_nrrd("mixed.nrrd", space + 'space units: "mm" "cm" "mm"\n'),
+                           "--threshold", "1")
+        self.assertEqual(code, 1, err)
+        self.assertIn("different units (mm and cm)", err)
+        self.assertEqual(len(err.strip().splitlines()), 1, err)
 
 if __name__ == "__main__":
     run_tests()

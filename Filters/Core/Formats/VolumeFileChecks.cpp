@@ -518,6 +518,55 @@ std::string checkNiftiHeader(const std::string& path)
   return "";
 }
 
+namespace
+{
+// The quoted strings of a NRRD field ("mm" "mm" "mm"); false for text that
+// is not a list of them.
+bool quotedStrings(const std::string& value, std::vector<std::string>& out)
+{
+  out.clear();
+  size_t k = 0;
+  while (true)
+  {
+    while (k < value.size() && (value[k] == ' ' || value[k] == '\t'))
+      ++k;
+    if (k == value.size())
+      return true;
+    if (value[k] != '"')
+      return false;
+    const size_t end = value.find('"', k + 1);
+    if (end == std::string::npos)
+      return false;
+    out.push_back(value.substr(k + 1, end - k - 1));
+    k = end + 1;
+  }
+}
+
+// One unit name for the spatial axes: their units, the empty ("???" or "")
+// ones left out. Microns have several spellings.
+std::string commonUnit(const std::vector<std::string>& units, std::string& unit)
+{
+  unit.clear();
+  for (std::string u : units)
+  {
+    u = lower(trim(u));
+    if (u.empty() || u == "???" || u == "none")
+      continue;
+    if (u == "micron" || u == "microns" || u == "micrometer" || u == "micrometers" || u == "\xc2\xb5m" ||
+      u == "\xb5m" || u == "\xce\xbcm")
+      u = "um";
+    else if (u == "millimeter" || u == "millimeters" || u == "millimetre" || u == "millimetres")
+      u = "mm";
+    else if (u == "centimeter" || u == "centimeters" || u == "centimetre" || u == "centimetres")
+      u = "cm";
+    if (!unit.empty() && u != unit)
+      return "axes in different units (" + unit + " and " + u + "): TopoRoot needs one unit for all three";
+    unit = u;
+  }
+  return "";
+}
+} // namespace
+
 std::string checkNrrdHeader(const std::string& path)
 {
   NrrdDeclaration declared;
@@ -535,7 +584,8 @@ std::string checkNrrdHeader(const std::string& path, NrrdDeclaration& declared)
     return named(path) + " does not start with a NRRD magic line (NRRD0001 to NRRD0005)";
   int64_t dimension = -1, byteSkip = 0, lineSkip = 0;
   std::vector<std::string> sizeWords;
-  std::string type, encoding, dataFile;
+  std::string type, encoding, dataFile, unitsFrom;
+  declared.spaceUnit.clear();
   bool ended = false, endian = false;
   for (int count = 0; std::getline(in, line); ++count)
   {
@@ -597,6 +647,20 @@ std::string checkNrrdHeader(const std::string& path, NrrdDeclaration& declared)
           return named(path) + " has " + key + " '" + excerpt(value, 60) + "', which is not a list of numbers";
       }
     }
+    else if (key == "space units" || key == "units")
+    {
+      std::vector<std::string> units;
+      if (!quotedStrings(value, units))
+        return named(path) + " has " + key + " '" + excerpt(value, 60) + "', which is not a list of quoted names";
+      // "units" are per axis, non-spatial ones too; "space units" win.
+      if (key == "space units" || unitsFrom.empty())
+      {
+        const std::string problem = commonUnit(units, declared.spaceUnit);
+        if (!problem.empty())
+          return named(path) + " has " + problem;
+        unitsFrom = key;
+      }
+    }
     else if (key == "byte skip" || key == "byteskip")
     {
       if (!parseInteger(value, byteSkip) || byteSkip < -1)
@@ -612,8 +676,8 @@ std::string checkNrrdHeader(const std::string& path, NrrdDeclaration& declared)
       // The NRRD format's fields; VTK's reader misreads a file around any
       // other (a damaged "spacings" gave an image of 8 components).
       static const std::vector<std::string> kFields = { "content", "min", "max", "oldmin", "old min",
-        "oldmax", "old max", "centers", "centerings", "labels", "units", "kinds", "space", "space dimension", "space directions",
-        "space origin", "space units", "measurement frame", "sample units", "sampleunits", "number", "block size",
+        "oldmax", "old max", "centers", "centerings", "labels", "kinds", "space", "space dimension", "space directions",
+        "space origin", "measurement frame", "sample units", "sampleunits", "number", "block size",
         "blocksize" };
       if (std::find(kFields.begin(), kFields.end(), key) == kFields.end())
         return named(path) + " has an unknown NRRD field '" + excerpt(key) + "'";

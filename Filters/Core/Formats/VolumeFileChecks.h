@@ -42,6 +42,10 @@ struct NrrdDeclaration
   int elementBytes = 0;
   std::string encoding;
   bool endian = false; // an "endian" field is given
+  /// The unit of the spatial axes ("space units", or "units" of the axes
+  /// with a spacing), one for all: "mm", "cm", "um" (for "microns", "µm"),
+  /// another name as written; empty when the header says none.
+  std::string spaceUnit;
 };
 
 /// checkNrrdHeader, which also gives what the header declares (when it
