@@ -560,7 +560,8 @@ std::string commonUnit(const std::vector<std::string>& units, std::string& unit)
     else if (u == "centimeter" || u == "centimeters" || u == "centimetre" || u == "centimetres")
       u = "cm";
     if (!unit.empty() && u != unit)
-      return "axes in different units (" + unit + " and " + u + "): TopoRoot needs one unit for all three";
+      return "axes in different units (" + excerpt(unit, 20) + " and " + excerpt(u, 20) +
+        "): TopoRoot needs one unit for all three";
     unit = u;
   }
   return "";
