@@ -11,7 +11,8 @@ cd "$(dirname "$0")/.."
 # ninja to keep rebuilds (and CI) fast; matplotlib for the accuracy plot;
 # scikit-image, the peer of the skeleton benchmark (and slice reading in the
 # Betti peer); clang with its sanitizer and libFuzzer runtime for the fuzz
-# targets (Testing/Fuzz); Qhull for convex hulls; nlohmann-json for JSON.
+# targets (Testing/Fuzz); Qhull for convex hulls; nlohmann-json for JSON;
+# Slurm, whose daemons the job-array test starts on localhost.
 packages=(
   cmake g++ make ninja-build ccache
   paraview paraview-dev python3-paraview
@@ -26,6 +27,7 @@ packages=(
   xvfb xauth python3-gudhi python3-scipy python3-numpy libxml2-utils python3-matplotlib python3-skimage
   clang libclang-rt-14-dev
   libqhull-dev nlohmann-json3-dev
+  slurm-wlm
 )
 
 missing=()
