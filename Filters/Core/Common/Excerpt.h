@@ -33,4 +33,10 @@ inline std::string terminalText(std::string text, bool keepLines)
   return text;
 }
 
+/// A file's path as a message names it: in quotes, terminal-safe.
+inline std::string quotedPath(const std::string& path)
+{
+  return "'" + terminalText(path, false) + "'";
+}
+
 } // namespace toporoot

@@ -1,5 +1,7 @@
 #include "TiffFileCheck.h"
 
+#include "Excerpt.h"
+
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -82,21 +84,16 @@ struct Page
   bool tiled = false;
 };
 
-std::string named(const std::string& path)
-{
-  return "'" + path + "'";
-}
-
 } // namespace
 
 std::string checkTiffFile(const std::string& path)
 {
   TiffFile f(path);
   if (!f.Open())
-    return "cannot open " + named(path);
+    return "cannot open " + quotedPath(path);
   unsigned char head[4] = {};
   if (!f.Read(0, head, 4) || !((head[0] == 'I' && head[1] == 'I') || (head[0] == 'M' && head[1] == 'M')))
-    return named(path) + " is not a TIFF file (its byte-order mark is wrong)";
+    return quotedPath(path) + " is not a TIFF file (its byte-order mark is wrong)";
   f.BigEndian = head[0] == 'M';
   uint64_t magic = 0, next = 0;
   f.Unsigned(2, 2, magic);
@@ -105,19 +102,19 @@ std::string checkTiffFile(const std::string& path)
     uint64_t offsetBytes = 0;
     f.Big = true;
     if (!f.Unsigned(4, 2, offsetBytes) || offsetBytes != 8 || !f.Unsigned(8, 8, next))
-      return named(path) + " has a damaged BigTIFF header";
+      return quotedPath(path) + " has a damaged BigTIFF header";
   }
   else if (magic != 42 || !f.Unsigned(4, 4, next))
-    return named(path) + " is not a TIFF file (its magic number is " + std::to_string(magic) + ", not 42)";
+    return quotedPath(path) + " is not a TIFF file (its magic number is " + std::to_string(magic) + ", not 42)";
 
   const size_t countBytes = f.Big ? 8 : 2, entryBytes = f.Big ? 20 : 12, inlineBytes = f.Big ? 8 : 4;
   std::set<uint64_t> seen;
   Page first;
   for (int page = 1; next != 0; ++page)
   {
-    const std::string where = named(path) + (page > 1 ? " (page " + std::to_string(page) + ")" : std::string());
+    const std::string where = quotedPath(path) + (page > 1 ? " (page " + std::to_string(page) + ")" : std::string());
     if (page > 1000000)
-      return named(path) + " has more than a million pages";
+      return quotedPath(path) + " has more than a million pages";
     if (!seen.insert(next).second)
       return where + " is a page seen before: its pages form a loop";
     uint64_t entries = 0;
@@ -225,7 +222,7 @@ std::string checkTiffFile(const std::string& path)
       return where + " has a directory that runs past the end of the file";
   }
   if (seen.empty())
-    return named(path) + " has no image (its first directory offset is 0)";
+    return quotedPath(path) + " has no image (its first directory offset is 0)";
   return "";
 }
 

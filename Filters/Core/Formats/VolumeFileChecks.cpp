@@ -67,17 +67,6 @@ std::vector<std::string> words(const std::string& s)
   return out;
 }
 
-// A path in quotes; control characters (a data file name read from a
-// header may hold any byte) shown as '?'.
-std::string named(const std::string& path)
-{
-  std::string shown = path;
-  for (char& c : shown)
-    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
-      c = '?';
-  return "'" + shown + "'";
-}
-
 std::string dimensionsText(const std::vector<double>& dims)
 {
   std::ostringstream s;
@@ -122,8 +111,8 @@ std::string sizeMismatch(const std::string& header, const std::string& data, dou
   const std::vector<double>& dims, const std::string& type)
 {
   std::ostringstream s;
-  s << named(data) << " holds " << countText(std::max(0.0, available)) << " bytes of image data but "
-    << (data == header ? "its header" : named(header)) << " declares " << dimensionsText(dims) << " voxels of "
+  s << quotedPath(data) << " holds " << countText(std::max(0.0, available)) << " bytes of image data but "
+    << (data == header ? "its header" : quotedPath(header)) << " declares " << dimensionsText(dims) << " voxels of "
     << type << " (" << countText(expected) << " bytes)"
     << (available < expected ? ": the file is truncated" : ": the file is larger than declared");
   return s.str();
@@ -137,7 +126,7 @@ std::string beyondDeflate(const std::string& header, const std::string& data, do
   const std::vector<double>& dims, const std::string& type)
 {
   std::ostringstream s;
-  s << (data == header ? named(header) + " holds " : named(data) + " (named by " + named(header) + ") holds ")
+  s << (data == header ? quotedPath(header) + " holds " : quotedPath(data) + " (named by " + quotedPath(header) + ") holds ")
     << countText(std::max(0.0, stored)) << " compressed bytes, which zlib cannot expand to the "
     << dimensionsText(dims) << " voxels of " << type << " (" << countText(expected)
     << " bytes) declared: the file is truncated or its header is wrong";
@@ -153,9 +142,9 @@ std::string inflatedMismatch(const std::string& header, const std::string& data,
   if (z.bytes >= expected && (atLeast || (z.bytes == expected && z.complete)))
     return "";
   std::ostringstream s;
-  s << named(data) << " inflates to " << (z.bytes > expected ? "more than " : "")
+  s << quotedPath(data) << " inflates to " << (z.bytes > expected ? "more than " : "")
     << countText(std::min(z.bytes, expected)) << " bytes of image data but "
-    << (data == header ? "its header" : named(header)) << " declares " << dimensionsText(dims) << " voxels of "
+    << (data == header ? "its header" : quotedPath(header)) << " declares " << dimensionsText(dims) << " voxels of "
     << type << " (" << countText(expected) << " bytes)";
   if (z.bytes > expected)
     s << ": the file is larger than declared";
@@ -217,7 +206,7 @@ std::string metaImageSeriesProblem(const std::string& path, const std::string& d
   int64_t first = 0, last = 0, step = 0;
   if (w.size() != 4 || !parseInteger(w[1], first) || !parseInteger(w[2], last) || !parseInteger(w[3], step) ||
     step < 1 || last < first)
-    return named(path) + " has the file series '" + excerpt(dataFile, 60) +
+    return quotedPath(path) + " has the file series '" + excerpt(dataFile, 60) +
       "'; a series is 'pattern first last step' with first <= last and step >= 1";
   // One conversion, %d with an optional zero flag and width: nothing else
   // of the file's text is used as a format.
@@ -230,10 +219,10 @@ std::string metaImageSeriesProblem(const std::string& path, const std::string& d
   while (k < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[k])) && width < 20)
     width = width * 10 + static_cast<size_t>(pattern[k++] - '0');
   if (k >= pattern.size() || pattern[k] != 'd' || pattern.find('%', k) != std::string::npos)
-    return named(path) + " has the file series pattern '" + excerpt(pattern) + "', which is not one %d";
+    return quotedPath(path) + " has the file series pattern '" + excerpt(pattern) + "', which is not one %d";
   const double count = double((last - first) / step + 1);
   if (count != dims.back())
-    return named(path) + " names " + countText(count) + " files in its series for " + countText(dims.back()) +
+    return quotedPath(path) + " names " + countText(count) + " files in its series for " + countText(dims.back()) +
       " slices";
   const double sliceBytes = product(dims) / dims.back() * voxelBytes;
   for (int64_t i = first; i <= last; i += step)
@@ -244,7 +233,7 @@ std::string metaImageSeriesProblem(const std::string& path, const std::string& d
     const std::string file = beside(path, pattern.substr(0, at) + number + pattern.substr(k + 1));
     const double size = sizeOf(file);
     if (size < 0)
-      return "the file " + named(file) + " of the series of " + named(path) + " cannot be read";
+      return "the file " + quotedPath(file) + " of the series of " + quotedPath(path) + " cannot be read";
     if (size < sliceBytes)
       return sizeMismatch(path, file, size, sliceBytes, std::vector<double>(dims.begin(), dims.end() - 1), type);
   }
@@ -255,7 +244,7 @@ std::string checkMetaImageHeader(const std::string& path)
 {
   std::ifstream in(path, std::ios::binary);
   if (!in)
-    return "cannot open " + named(path);
+    return "cannot open " + quotedPath(path);
   int64_t ndims = -1, channels = 1, headerSize = 0, compressedSize = -1;
   std::vector<double> dims;
   std::string type, dataFile;
@@ -266,13 +255,13 @@ std::string checkMetaImageHeader(const std::string& path)
   for (int count = 0; std::getline(in, line); ++count)
   {
     if (count > 10000)
-      return named(path) + " has no ElementDataFile line in its first 10000 lines: it is not a MetaImage header";
+      return quotedPath(path) + " has no ElementDataFile line in its first 10000 lines: it is not a MetaImage header";
     const size_t eq = line.find('=');
     if (eq == std::string::npos)
     {
       if (trim(line).empty())
         continue;
-      return named(path) + " has a header line without '=' ('" + excerpt(trim(line), 60) +
+      return quotedPath(path) + " has a header line without '=' ('" + excerpt(trim(line), 60) +
         "'): it is not a MetaImage header";
     }
     const std::string key = lower(trim(line.substr(0, eq)));
@@ -282,40 +271,40 @@ std::string checkMetaImageHeader(const std::string& path)
     // MetaIO prints its own complaints: a header is plain text, each field once.
     for (char c : key == "elementdatafile" ? std::string() : line)
       if ((static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\r') || static_cast<unsigned char>(c) >= 0x7f)
-        return named(path) + " has a header line that is not plain text ('" + excerpt(line, 60) + "')";
+        return quotedPath(path) + " has a header line that is not plain text ('" + excerpt(line, 60) + "')";
     if (!seenKeys.insert(key).second)
-      return named(path) + " has " + excerpt(trim(line.substr(0, eq))) + " twice in its header";
+      return quotedPath(path) + " has " + excerpt(trim(line.substr(0, eq))) + " twice in its header";
     if (key == "ndims")
     {
       if (!parseInteger(value, ndims) || ndims < 1 || ndims > 16)
-        return named(path) + " has NDims = " + excerpt(value, 40) + "; a MetaImage has 1 to 16 dimensions";
+        return quotedPath(path) + " has NDims = " + excerpt(value, 40) + "; a MetaImage has 1 to 16 dimensions";
     }
     else if (key == "dimsize")
     {
       sawDimSize = true;
       if (!positiveSizes(w, dims))
-        return named(path) + " has DimSize = " + excerpt(value, 60) + "; sizes are whole numbers of at least 1";
+        return quotedPath(path) + " has DimSize = " + excerpt(value, 60) + "; sizes are whole numbers of at least 1";
     }
     else if (key == "elementtype")
       type = value;
     else if (key == "elementnumberofchannels")
     {
       if (!parseInteger(value, channels) || channels < 1 || channels > 1024)
-        return named(path) + " has ElementNumberOfChannels = " + excerpt(value, 40);
+        return quotedPath(path) + " has ElementNumberOfChannels = " + excerpt(value, 40);
     }
     else if (key == "compresseddata")
       compressed = lower(value) == "true";
     else if (key == "compresseddatasize")
     {
       if (!parseInteger(value, compressedSize) || compressedSize < 0)
-        return named(path) + " has CompressedDataSize = " + excerpt(value, 40);
+        return quotedPath(path) + " has CompressedDataSize = " + excerpt(value, 40);
     }
     else if (key == "binarydata")
       binary = lower(value) != "false";
     else if (key == "headersize")
     {
       if (!parseInteger(value, headerSize) || headerSize < -1)
-        return named(path) + " has HeaderSize = " + excerpt(value, 40);
+        return quotedPath(path) + " has HeaderSize = " + excerpt(value, 40);
     }
     else if (key == "elementspacing" || key == "elementsize")
     {
@@ -323,7 +312,7 @@ std::string checkMetaImageHeader(const std::string& path)
       {
         double v = 0;
         if (!parseFiniteDouble(x, v) || !(v > 0))
-          return named(path) + " has " + excerpt(trim(line.substr(0, eq))) + " = " + excerpt(value, 60) +
+          return quotedPath(path) + " has " + excerpt(trim(line.substr(0, eq))) + " = " + excerpt(value, 60) +
             "; spacings are finite numbers above 0";
       }
     }
@@ -331,7 +320,7 @@ std::string checkMetaImageHeader(const std::string& path)
       key == "rotation" || key == "orientation" || key == "centerofrotation")
     {
       if (!allFinite(w))
-        return named(path) + " has " + excerpt(trim(line.substr(0, eq))) + " = " + excerpt(value, 60) +
+        return quotedPath(path) + " has " + excerpt(trim(line.substr(0, eq))) + " = " + excerpt(value, 60) +
           ", which is not a list of finite numbers";
     }
     else if (key == "elementdatafile")
@@ -342,11 +331,11 @@ std::string checkMetaImageHeader(const std::string& path)
     }
   }
   if (dataFile.empty())
-    return named(path) + " has no ElementDataFile line: it is not a complete MetaImage header";
+    return quotedPath(path) + " has no ElementDataFile line: it is not a complete MetaImage header";
   if (ndims < 1)
-    return named(path) + " has no NDims line";
+    return quotedPath(path) + " has no NDims line";
   if (!sawDimSize || static_cast<int64_t>(dims.size()) != ndims)
-    return named(path) + " has " + std::to_string(dims.size()) + " sizes in DimSize for NDims = " +
+    return quotedPath(path) + " has " + std::to_string(dims.size()) + " sizes in DimSize for NDims = " +
       std::to_string(ndims);
   static const std::array<std::pair<const char*, int>, 12> kSizes = { { { "MET_UCHAR", 1 }, { "MET_CHAR", 1 },
     { "MET_USHORT", 2 }, { "MET_SHORT", 2 }, { "MET_UINT", 4 }, { "MET_INT", 4 }, { "MET_ULONG", 8 },
@@ -356,11 +345,11 @@ std::string checkMetaImageHeader(const std::string& path)
     if (type == name)
       elementBytes = bytes;
   if (elementBytes == 0)
-    return named(path) + (type.empty() ? std::string(" has no ElementType")
+    return quotedPath(path) + (type.empty() ? std::string(" has no ElementType")
                                        : " has ElementType " + excerpt(type) + ", not a MetaImage scalar type");
   const double voxelBytes = double(elementBytes) * double(channels);
   if (const std::string memory = memoryOrEmpty(dims, voxelBytes); !memory.empty())
-    return named(path) + ": " + memory;
+    return quotedPath(path) + ": " + memory;
   const std::string lowered = lower(dataFile);
   if (binary && !compressed && dataFile.find('%') != std::string::npos)
     return metaImageSeriesProblem(path, dataFile, dims, voxelBytes, type);
@@ -370,7 +359,7 @@ std::string checkMetaImageHeader(const std::string& path)
   const std::string data = local ? path : beside(path, dataFile);
   const double size = sizeOf(data);
   if (size < 0)
-    return "the data file " + named(data) + " named by " + named(path) + " cannot be read";
+    return "the data file " + quotedPath(data) + " named by " + quotedPath(path) + " cannot be read";
   const double expected = product(dims) * voxelBytes;
   const double offset = local ? dataOffset : (headerSize > 0 ? double(headerSize) : 0.0);
   const double available = size - offset;
@@ -394,19 +383,19 @@ std::string checkNiftiHeader(const std::string& path)
 {
   std::ifstream in(path, std::ios::binary);
   if (!in)
-    return "cannot open " + named(path);
+    return "cannot open " + quotedPath(path);
   std::array<unsigned char, 348> h{};
   in.read(reinterpret_cast<char*>(h.data()), h.size());
   std::streamsize got = in.gcount();
   if (got < 4)
-    return named(path) + " is too short to be a NIfTI file";
+    return quotedPath(path) + " is too short to be a NIfTI file";
   // .nii.gz: the header is the first inflated bytes.
   const bool gzip = h[0] == 0x1f && h[1] == 0x8b;
   if (gzip)
   {
     const InflatedSize z = inflatedSize(path, 0, -1, 1e300, h.size());
     if (z.head.size() < 4)
-      return named(path) + " is a gzip file without a NIfTI header inside" +
+      return quotedPath(path) + " is a gzip file without a NIfTI header inside" +
         (z.problem.empty() ? std::string() : " (zlib: " + excerpt(z.problem, 60) + ")");
     h.fill(0);
     std::copy(z.head.begin(), z.head.end(), h.begin());
@@ -423,12 +412,12 @@ std::string checkNiftiHeader(const std::string& path)
   {
     swap(reinterpret_cast<unsigned char*>(&sizeofHeader), 4);
     if (sizeofHeader != 348 && sizeofHeader != 540)
-      return named(path) + " is not a NIfTI file (its header size field is neither 348 nor 540)";
+      return quotedPath(path) + " is not a NIfTI file (its header size field is neither 348 nor 540)";
   }
   if (sizeofHeader == 540)
     return ""; // NIfTI-2: ITK's to check
   if (got < 348)
-    return named(path) + " ends inside its NIfTI header (" + std::to_string(got) + " of 348 bytes)";
+    return quotedPath(path) + " ends inside its NIfTI header (" + std::to_string(got) + " of 348 bytes)";
   auto i16 = [&](size_t at) {
     unsigned char b[2] = { h[at], h[at + 1] };
     swap(b, 2);
@@ -445,18 +434,18 @@ std::string checkNiftiHeader(const std::string& path)
   };
   const int16_t ndim = i16(40);
   if (ndim < 1 || ndim > 7)
-    return named(path) + " declares " + std::to_string(ndim) + " dimensions; a NIfTI image has 1 to 7";
+    return quotedPath(path) + " declares " + std::to_string(ndim) + " dimensions; a NIfTI image has 1 to 7";
   std::vector<double> dims;
   for (int k = 1; k <= ndim; ++k)
   {
     const int16_t d = i16(40 + 2 * k);
     if (d < 1)
-      return named(path) + " declares size " + std::to_string(d) + " along dimension " + std::to_string(k);
+      return quotedPath(path) + " declares size " + std::to_string(d) + " along dimension " + std::to_string(k);
     dims.push_back(d);
   }
   const int16_t bitpix = i16(72);
   if (bitpix <= 0 || bitpix % 8 != 0 || bitpix > 256)
-    return named(path) + " declares " + std::to_string(bitpix) + " bits per voxel";
+    return quotedPath(path) + " declares " + std::to_string(bitpix) + " bits per voxel";
   // The data type codes of NIfTI-1 with their sizes; the NIfTI library
   // prints its own error to the terminal on any other.
   static const std::array<std::pair<int16_t, int16_t>, 16> kDataTypes = { { { 2, 8 }, { 4, 16 }, { 8, 32 },
@@ -467,23 +456,23 @@ std::string checkNiftiHeader(const std::string& path)
   for (const auto& [code, bits] : kDataTypes)
     knownType = knownType || (code == datatype && bits == bitpix);
   if (!knownType)
-    return named(path) + " declares data type " + std::to_string(datatype) + " with " + std::to_string(bitpix) +
+    return quotedPath(path) + " declares data type " + std::to_string(datatype) + " with " + std::to_string(bitpix) +
       " bits per voxel, which is no NIfTI-1 type";
   for (int k = 1; k <= ndim; ++k)
     if (!std::isfinite(f32(76 + 4 * k)))
-      return named(path) + " has a non-finite voxel spacing (pixdim[" + std::to_string(k) + "])";
+      return quotedPath(path) + " has a non-finite voxel spacing (pixdim[" + std::to_string(k) + "])";
   // scl_slope, scl_inter, the quaternion, its offsets and the sform rows.
   for (size_t at : { 112u, 116u })
     if (!std::isfinite(f32(at)))
-      return named(path) + " has a non-finite intensity scaling";
+      return quotedPath(path) + " has a non-finite intensity scaling";
   for (size_t at = 256; at < 344; at += 4)
     if (!std::isfinite(f32(at)))
-      return named(path) + " has a non-finite orientation (qform or sform)";
+      return quotedPath(path) + " has a non-finite orientation (qform or sform)";
   const double voxOffset = f32(108);
   if (!std::isfinite(voxOffset) || voxOffset < 0)
-    return named(path) + " has a data offset (vox_offset) that is not a number of at least 0";
+    return quotedPath(path) + " has a data offset (vox_offset) that is not a number of at least 0";
   if (const std::string memory = memoryOrEmpty(dims, bitpix / 8.0); !memory.empty())
-    return named(path) + ": " + memory;
+    return quotedPath(path) + ": " + memory;
   const std::string magic(reinterpret_cast<const char*>(h.data()) + 344, 3);
   std::string data = path;
   const double expected = product(dims) * (bitpix / 8.0);
@@ -500,17 +489,17 @@ std::string checkNiftiHeader(const std::string& path)
   {
     data = fs::path(path).replace_extension(".img").string();
     if (sizeOf(data) < 0)
-      return "the data file " + named(data) + " of the NIfTI header " + named(path) + " cannot be read";
+      return "the data file " + quotedPath(data) + " of the NIfTI header " + quotedPath(path) + " cannot be read";
   }
   else if (magic != "n+1")
   {
     // Analyze 7.5 (no NIfTI magic): its data is the .img beside a .hdr. A
     // .nii without the magic was read as 122 M voxels from 799 bytes.
     if (lower(fs::path(path).extension().string()) != ".hdr")
-      return named(path) + " has no NIfTI-1 magic ('n+1' in a .nii file; an Analyze header is a .hdr beside its .img)";
+      return quotedPath(path) + " has no NIfTI-1 magic ('n+1' in a .nii file; an Analyze header is a .hdr beside its .img)";
     data = fs::path(path).replace_extension(".img").string();
     if (sizeOf(data) < 0)
-      return "the data file " + named(data) + " of the Analyze header " + named(path) + " cannot be read";
+      return "the data file " + quotedPath(data) + " of the Analyze header " + quotedPath(path) + " cannot be read";
   }
   const double available = sizeOf(data) - std::floor(voxOffset);
   if (available < expected)
@@ -578,11 +567,11 @@ std::string checkNrrdHeader(const std::string& path, NrrdDeclaration& declared)
 {
   std::ifstream in(path, std::ios::binary);
   if (!in)
-    return "cannot open " + named(path);
+    return "cannot open " + quotedPath(path);
   std::string line;
   if (!std::getline(in, line) || line.rfind("NRRD000", 0) != 0 || line.size() < 8 ||
     !std::isdigit(static_cast<unsigned char>(line[7])))
-    return named(path) + " does not start with a NRRD magic line (NRRD0001 to NRRD0005)";
+    return quotedPath(path) + " does not start with a NRRD magic line (NRRD0001 to NRRD0005)";
   int64_t dimension = -1, byteSkip = 0, lineSkip = 0;
   std::vector<std::string> sizeWords;
   std::string type, encoding, dataFile, unitsFrom;
@@ -591,7 +580,7 @@ std::string checkNrrdHeader(const std::string& path, NrrdDeclaration& declared)
   for (int count = 0; std::getline(in, line); ++count)
   {
     if (count > 10000)
-      return named(path) + " has no end to its NRRD header in 10000 lines";
+      return quotedPath(path) + " has no end to its NRRD header in 10000 lines";
     // A last line without its newline is read, but ends no header.
     const bool last = in.eof();
     if (!line.empty() && line.back() == '\r')
@@ -604,7 +593,7 @@ std::string checkNrrdHeader(const std::string& path, NrrdDeclaration& declared)
     // A NRRD header is text: VTK's reader hung on a NUL inside "spacings".
     for (char c : line)
       if ((static_cast<unsigned char>(c) < 0x20 && c != '\t') || c == 0x7f)
-        return named(path) + " has a control character in its NRRD header ('" + excerpt(line, 60) + "')";
+        return quotedPath(path) + " has a control character in its NRRD header ('" + excerpt(line, 60) + "')";
     if (line[0] == '#')
     {
       if (last)
@@ -613,7 +602,7 @@ std::string checkNrrdHeader(const std::string& path, NrrdDeclaration& declared)
     }
     const size_t colon = line.find(':');
     if (colon == std::string::npos)
-      return named(path) + " has a NRRD header line without a field name ('" + excerpt(line, 60) + "')";
+      return quotedPath(path) + " has a NRRD header line without a field name ('" + excerpt(line, 60) + "')";
     if (colon + 1 < line.size() && line[colon + 1] == '=')
     {
       if (last)
@@ -625,7 +614,7 @@ std::string checkNrrdHeader(const std::string& path, NrrdDeclaration& declared)
     if (key == "dimension")
     {
       if (!parseInteger(value, dimension) || dimension < 1 || dimension > 16)
-        return named(path) + " has dimension " + excerpt(value, 40) + "; a NRRD has 1 to 16";
+        return quotedPath(path) + " has dimension " + excerpt(value, 40) + "; a NRRD has 1 to 16";
     }
     else if (key == "sizes")
       sizeWords = words(value);
@@ -645,32 +634,32 @@ std::string checkNrrdHeader(const std::string& path, NrrdDeclaration& declared)
       {
         double v = 0;
         if (lower(w) != "nan" && !parseFiniteDouble(w, v))
-          return named(path) + " has " + key + " '" + excerpt(value, 60) + "', which is not a list of numbers";
+          return quotedPath(path) + " has " + key + " '" + excerpt(value, 60) + "', which is not a list of numbers";
       }
     }
     else if (key == "space units" || key == "units")
     {
       std::vector<std::string> units;
       if (!quotedStrings(value, units))
-        return named(path) + " has " + key + " '" + excerpt(value, 60) + "', which is not a list of quoted names";
+        return quotedPath(path) + " has " + key + " '" + excerpt(value, 60) + "', which is not a list of quoted names";
       // "units" are per axis, non-spatial ones too; "space units" win.
       if (key == "space units" || unitsFrom.empty())
       {
         const std::string problem = commonUnit(units, declared.spaceUnit);
         if (!problem.empty())
-          return named(path) + " has " + problem;
+          return quotedPath(path) + " has " + problem;
         unitsFrom = key;
       }
     }
     else if (key == "byte skip" || key == "byteskip")
     {
       if (!parseInteger(value, byteSkip) || byteSkip < -1)
-        return named(path) + " has byte skip " + excerpt(value, 40);
+        return quotedPath(path) + " has byte skip " + excerpt(value, 40);
     }
     else if (key == "line skip" || key == "lineskip")
     {
       if (!parseInteger(value, lineSkip) || lineSkip < 0)
-        return named(path) + " has line skip " + excerpt(value, 40);
+        return quotedPath(path) + " has line skip " + excerpt(value, 40);
     }
     else
     {
@@ -681,18 +670,18 @@ std::string checkNrrdHeader(const std::string& path, NrrdDeclaration& declared)
         "space origin", "measurement frame", "sample units", "sampleunits", "number", "block size",
         "blocksize" };
       if (std::find(kFields.begin(), kFields.end(), key) == kFields.end())
-        return named(path) + " has an unknown NRRD field '" + excerpt(key) + "'";
+        return quotedPath(path) + " has an unknown NRRD field '" + excerpt(key) + "'";
     }
     if (last)
       break;
   }
   if (!ended && dataFile.empty())
-    return named(path) + " ends inside its NRRD header (no blank line before the data, and no data file)";
+    return quotedPath(path) + " ends inside its NRRD header (no blank line before the data, and no data file)";
   if (dimension < 1)
-    return named(path) + " has no dimension field";
+    return quotedPath(path) + " has no dimension field";
   std::vector<double> dims;
   if (!positiveSizes(sizeWords, dims) || static_cast<int64_t>(dims.size()) != dimension)
-    return named(path) + " has sizes that are not " + std::to_string(dimension) + " whole numbers of at least 1";
+    return quotedPath(path) + " has sizes that are not " + std::to_string(dimension) + " whole numbers of at least 1";
   static const std::vector<std::pair<std::vector<std::string>, int>> kTypes = {
     { { "signed char", "int8", "int8_t", "uchar", "unsigned char", "uint8", "uint8_t" }, 1 },
     { { "short", "short int", "signed short", "signed short int", "int16", "int16_t", "ushort", "unsigned short",
@@ -708,13 +697,13 @@ std::string checkNrrdHeader(const std::string& path, NrrdDeclaration& declared)
     if (std::find(names.begin(), names.end(), type) != names.end())
       elementBytes = bytes;
   if (elementBytes == 0)
-    return named(path) + " has type '" + excerpt(type, 40) + "', not a NRRD scalar type this reader takes";
+    return quotedPath(path) + " has type '" + excerpt(type, 40) + "', not a NRRD scalar type this reader takes";
   static const std::vector<std::string> kEncodings = { "raw", "txt", "text", "ascii", "hex", "gz", "gzip", "bz2",
     "bzip2" };
   if (std::find(kEncodings.begin(), kEncodings.end(), encoding) == kEncodings.end())
-    return named(path) + " has encoding '" + excerpt(encoding, 40) + "', not a NRRD encoding";
+    return quotedPath(path) + " has encoding '" + excerpt(encoding, 40) + "', not a NRRD encoding";
   if (const std::string memory = memoryOrEmpty(dims, elementBytes); !memory.empty())
-    return named(path) + ": " + memory;
+    return quotedPath(path) + ": " + memory;
   declared.sizes.clear();
   for (double d : dims)
     declared.sizes.push_back(static_cast<int64_t>(d));
@@ -729,7 +718,7 @@ std::string checkNrrdHeader(const std::string& path, NrrdDeclaration& declared)
   const std::string data = dataFile.empty() ? path : beside(path, dataFile);
   const double size = sizeOf(data);
   if (size < 0)
-    return "the data file " + named(data) + " named by " + named(path) + " cannot be read";
+    return "the data file " + quotedPath(data) + " named by " + quotedPath(path) + " cannot be read";
   const double offset = dataFile.empty() ? static_cast<double>(in.tellg()) : 0.0;
   const double expected = product(dims) * elementBytes;
   if (gzip)
@@ -750,12 +739,12 @@ std::string checkPngFile(const std::string& path)
 {
   std::ifstream in(path, std::ios::binary);
   if (!in)
-    return "cannot open " + named(path);
+    return "cannot open " + quotedPath(path);
   static const unsigned char kSignature[8] = { 0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n' };
   unsigned char signature[8] = {};
   in.read(reinterpret_cast<char*>(signature), 8);
   if (in.gcount() < 8 || std::memcmp(signature, kSignature, 8) != 0)
-    return named(path) + " is not a PNG file (its signature is wrong)";
+    return quotedPath(path) + " is not a PNG file (its signature is wrong)";
   static const std::array<uint32_t, 256> kCrc = [] {
     std::array<uint32_t, 256> t{};
     for (uint32_t n = 0; n < 256; ++n)
@@ -779,48 +768,48 @@ std::string checkPngFile(const std::string& path)
     unsigned char head[8];
     in.read(reinterpret_cast<char*>(head), 8);
     if (in.gcount() < 8)
-      return named(path) + " is cut short: it ends before its IEND chunk";
+      return quotedPath(path) + " is cut short: it ends before its IEND chunk";
     const uint32_t length = be32(head);
     const std::string kind(reinterpret_cast<const char*>(head) + 4, 4);
     if (length > 0x7fffffffu || at + 12 + double(length) > fileBytes)
-      return named(path) + " is cut short: chunk " + std::to_string(chunk) + " declares " +
+      return quotedPath(path) + " is cut short: chunk " + std::to_string(chunk) + " declares " +
         std::to_string(length) + " bytes the file does not hold";
     for (char c : kind)
       if (!std::isalpha(static_cast<unsigned char>(c)))
-        return named(path) + " has a chunk whose type is not four letters: it is damaged";
+        return quotedPath(path) + " has a chunk whose type is not four letters: it is damaged";
     data.resize(length + 4);
     std::memcpy(data.data(), head + 4, 4);
     in.read(reinterpret_cast<char*>(data.data()) + 4, length);
     unsigned char crcBytes[4];
     in.read(reinterpret_cast<char*>(crcBytes), 4);
     if (!in)
-      return named(path) + " is cut short inside its " + kind + " chunk";
+      return quotedPath(path) + " is cut short inside its " + kind + " chunk";
     uint32_t crc = 0xffffffffu;
     for (unsigned char b : data)
       crc = kCrc[(crc ^ b) & 0xff] ^ (crc >> 8);
     if ((crc ^ 0xffffffffu) != be32(crcBytes))
-      return named(path) + " has a damaged " + kind + " chunk (its CRC does not match)";
+      return quotedPath(path) + " has a damaged " + kind + " chunk (its CRC does not match)";
     at += 12 + double(length);
     if (first)
     {
       if (kind != "IHDR" || length != 13)
-        return named(path) + " does not start with an IHDR chunk";
+        return quotedPath(path) + " does not start with an IHDR chunk";
       const uint32_t width = be32(data.data() + 4), height = be32(data.data() + 8);
       const int depth = data[12], colour = data[13];
       if (width == 0 || height == 0 || width > 1000000 || height > 1000000)
-        return named(path) + " declares a " + std::to_string(width) + "x" + std::to_string(height) +
+        return quotedPath(path) + " declares a " + std::to_string(width) + "x" + std::to_string(height) +
           " image; PNG slices of 1 to 1000000 pixels a side are read";
       const bool depthOk = (colour == 0 && (depth == 1 || depth == 2 || depth == 4 || depth == 8 || depth == 16)) ||
         (colour == 3 && (depth == 1 || depth == 2 || depth == 4 || depth == 8)) ||
         ((colour == 2 || colour == 4 || colour == 6) && (depth == 8 || depth == 16));
       if (!depthOk || data[14] != 0 || data[15] != 0 || data[16] > 1)
-        return named(path) + " has an IHDR chunk with an invalid bit depth, colour type, compression, filter "
+        return quotedPath(path) + " has an IHDR chunk with an invalid bit depth, colour type, compression, filter "
                               "or interlace method";
       first = false;
     }
     sawData = sawData || kind == "IDAT";
     if (kind == "IEND")
-      return sawData ? "" : named(path) + " has no image data (IDAT chunk)";
+      return sawData ? "" : quotedPath(path) + " has no image data (IDAT chunk)";
   }
 }
 
@@ -883,11 +872,11 @@ bool vtkXmlTags(const std::string& path, std::vector<XmlTag>& tags, std::string&
     return true;
   });
   if (!n.readable)
-    problem = "cannot open " + named(path);
+    problem = "cannot open " + quotedPath(path);
   else if (n.oversizedTag)
-    problem = named(path) + " has a tag longer than 64 MB: it is not a VTK XML file";
+    problem = quotedPath(path) + " has a tag longer than 64 MB: it is not a VTK XML file";
   else if (n.exceeded)
-    problem = named(path) + " nests its XML elements more than 64 deep; a VTK file does not";
+    problem = quotedPath(path) + " nests its XML elements more than 64 deep; a VTK file does not";
   return problem.empty();
 }
 } // namespace
@@ -988,7 +977,7 @@ InlineBinary readInlineBinary(
 std::string inlineBinaryProblem(const std::string& path, const XmlTag& tag, const std::string& shown,
   bool compressed, size_t headerBytes, double neededBytes, bool strings, double stringsNeeded)
 {
-  const std::string where = named(path) + " has a binary data array" + shown;
+  const std::string where = quotedPath(path) + " has a binary data array" + shown;
   if (!compressed)
   {
     const InlineBinary r = readInlineBinary(path, tag.end, headerBytes, headerBytes);
@@ -1067,26 +1056,26 @@ std::string checkVtkXmlFile(const std::string& path)
         if (type && *type == t)
           bytes = b;
       if (bytes == 0)
-        return named(path) + " has a data array" + shown + " of type '" + (type ? excerpt(*type) : "") +
+        return quotedPath(path) + " has a data array" + shown + " of type '" + (type ? excerpt(*type) : "") +
           "', which VTK files do not have";
       int64_t components = 1, tuples = 0;
       if (tag.attribute("NumberOfComponents") &&
         (!whole(tag.attribute("NumberOfComponents"), components) || components < 1 || components > 4096))
-        return named(path) + " has a data array" + shown + " with " +
+        return quotedPath(path) + " has a data array" + shown + " with " +
           excerpt(*tag.attribute("NumberOfComponents")) + " components (1 to 4096 are read)";
       if (tag.attribute("NumberOfTuples") && (!whole(tag.attribute("NumberOfTuples"), tuples) || tuples < 0))
-        return named(path) + " has a data array" + shown + " with " + excerpt(*tag.attribute("NumberOfTuples")) +
+        return quotedPath(path) + " has a data array" + shown + " with " + excerpt(*tag.attribute("NumberOfTuples")) +
           " tuples";
       const double declared = double(tuples) * double(components) * bytes;
       if (declared > mostBytes)
-        return named(path) + " has a data array" + shown + " of " + std::to_string(tuples) + " tuples of " +
+        return quotedPath(path) + " has a data array" + shown + " of " + std::to_string(tuples) + " tuples of " +
           std::to_string(components) + " components, more than its " + countText(fileBytes) +
           " bytes can hold, even compressed";
       // A point or cell array has one tuple per point or cell of its piece
       // (VTK's reader segfaulted on a String array of 2 tuples for 8 points).
       const double expectedTuples = section == "PointData" ? piecePoints : section == "CellData" ? pieceCells : -1;
       if (tag.attribute("NumberOfTuples") && expectedTuples >= 0 && double(tuples) != expectedTuples)
-        return named(path) + " has a " + (section == "PointData" ? "point" : "cell") + " data array" + shown +
+        return quotedPath(path) + " has a " + (section == "PointData" ? "point" : "cell") + " data array" + shown +
           " of " + std::to_string(tuples) + " tuples for " + countText(expectedTuples) +
           (section == "PointData" ? " points" : " cells");
       const std::string* format = tag.attribute("format");
@@ -1114,10 +1103,10 @@ std::string checkVtkXmlFile(const std::string& path)
             e.push_back(double(v));
           }
           if (e.size() != 6 || e[1] < e[0] || e[3] < e[2] || e[5] < e[4])
-            return named(path) + " has " + key + "=\"" + excerpt(*extent) + "\", not six whole numbers in order";
+            return quotedPath(path) + " has " + key + "=\"" + excerpt(*extent) + "\", not six whole numbers in order";
           const std::string memory = checkImageFitsMemory(e[1] - e[0] + 1, e[3] - e[2] + 1, e[5] - e[4] + 1, 1);
           if (!memory.empty())
-            return named(path) + ": " + memory;
+            return quotedPath(path) + ": " + memory;
           if (tag.name == "Piece")
           {
             piecePoints = (e[1] - e[0] + 1) * (e[3] - e[2] + 1) * (e[5] - e[4] + 1);
@@ -1136,7 +1125,7 @@ std::string checkVtkXmlFile(const std::string& path)
               ok = ok && parseFiniteDouble(x, v) && v > 0;
             }
           if (!ok)
-            return named(path) + " has " + key + "=\"" + excerpt(*given) + "\", not three finite numbers" +
+            return quotedPath(path) + " has " + key + "=\"" + excerpt(*given) + "\", not three finite numbers" +
               (std::string(key) == "Spacing" ? " above 0" : "");
         }
     }
@@ -1149,7 +1138,7 @@ std::string checkVtkXmlFile(const std::string& path)
         {
           int64_t n = 0;
           if (!parseInteger(*given, n) || n < 0 || double(n) > mostBytes)
-            return named(path) + " has " + key + "=\"" + excerpt(*given) + "\", more than the file can hold";
+            return quotedPath(path) + " has " + key + "=\"" + excerpt(*given) + "\", more than the file can hold";
           (std::string(key) == "NumberOfPoints" ? piecePoints : pieceCells) += double(n);
         }
     }
@@ -1163,11 +1152,11 @@ std::string checkLegacyVtkFile(const std::string& path)
 {
   std::ifstream in(path, std::ios::binary);
   if (!in)
-    return "cannot open " + named(path);
+    return "cannot open " + quotedPath(path);
   std::string line;
   std::getline(in, line);
   if (line.rfind("# vtk DataFile Version", 0) != 0)
-    return named(path) + " does not start with '# vtk DataFile Version': it is not a legacy VTK file";
+    return quotedPath(path) + " does not start with '# vtk DataFile Version': it is not a legacy VTK file";
   std::getline(in, line); // the title
   std::string mode;
   // VTK's reader takes blank lines before the file type (files of VTK 1.0 have one).
@@ -1176,7 +1165,7 @@ std::string checkLegacyVtkFile(const std::string& path)
   }
   mode = lower(trim(mode));
   if (mode != "ascii" && mode != "binary")
-    return named(path) + " says '" + excerpt(mode) + "' where ASCII or BINARY belongs";
+    return quotedPath(path) + " says '" + excerpt(mode) + "' where ASCII or BINARY belongs";
   const bool binary = mode == "binary";
   static const std::vector<std::pair<std::string, int>> kTypes = { { "bit", 1 }, { "unsigned_char", 1 },
     { "char", 1 }, { "unsigned_short", 2 }, { "short", 2 }, { "unsigned_int", 4 }, { "int", 4 },
@@ -1201,16 +1190,16 @@ std::string checkLegacyVtkFile(const std::string& path)
     if (key == "dataset")
     {
       if (rest.empty() || lower(rest[0]) != "structured_points")
-        return named(path) + " holds a " + (rest.empty() ? std::string("dataset") : excerpt(rest[0])) +
+        return quotedPath(path) + " holds a " + (rest.empty() ? std::string("dataset") : excerpt(rest[0])) +
           ", not an image (STRUCTURED_POINTS)";
     }
     else if (key == "dimensions")
     {
       if (!positiveSizes(rest, dims) || dims.size() != 3)
-        return named(path) + " has DIMENSIONS " + excerpt(trim(line.substr(10)), 60) +
+        return quotedPath(path) + " has DIMENSIONS " + excerpt(trim(line.substr(10)), 60) +
           ", not three whole numbers of at least 1";
       if (const std::string memory = memoryOrEmpty(dims, 1); !memory.empty())
-        return named(path) + ": " + memory;
+        return quotedPath(path) + ": " + memory;
     }
     else if (key == "spacing" || key == "aspect_ratio" || key == "origin")
     {
@@ -1221,27 +1210,27 @@ std::string checkLegacyVtkFile(const std::string& path)
         ok = parseFiniteDouble(rest[k], v) && v > 0;
       }
       if (!ok)
-        return named(path) + " has " + excerpt(w[0]) + " " + excerpt(trim(line.substr(w[0].size())), 60) +
+        return quotedPath(path) + " has " + excerpt(w[0]) + " " + excerpt(trim(line.substr(w[0].size())), 60) +
           ", not three finite numbers" + (key == "origin" ? "" : " above 0");
     }
     else if (key == "point_data")
     {
       int64_t n = 0;
       if (rest.size() != 1 || !parseInteger(rest[0], n) || n < 0)
-        return named(path) + " has POINT_DATA " + excerpt(trim(line.substr(10))) + ", not a count";
+        return quotedPath(path) + " has POINT_DATA " + excerpt(trim(line.substr(10))) + ", not a count";
       points = double(n);
       if (!dims.empty() && points != product(dims))
-        return named(path) + " has POINT_DATA " + std::to_string(n) + " for DIMENSIONS " + dimensionsText(dims);
+        return quotedPath(path) + " has POINT_DATA " + std::to_string(n) + " for DIMENSIONS " + dimensionsText(dims);
     }
     else if (key == "scalars")
     {
       int64_t components = 1;
       if (rest.size() < 2 || bytesOf(rest[1]) == 0 ||
         (rest.size() > 2 && (!parseInteger(rest[2], components) || components < 1 || components > 4)))
-        return named(path) + " has SCALARS " + excerpt(trim(line.substr(7)), 60) +
+        return quotedPath(path) + " has SCALARS " + excerpt(trim(line.substr(7)), 60) +
           ", not a name, a VTK type and 1 to 4 components";
       if (points < 0)
-        return named(path) + " has SCALARS before POINT_DATA";
+        return quotedPath(path) + " has SCALARS before POINT_DATA";
       // The data follows, after a LOOKUP_TABLE line.
       std::streamoff dataStart = in.tellg();
       if (std::getline(in, line) && lower(trim(line)).rfind("lookup_table", 0) == 0)
@@ -1249,7 +1238,7 @@ std::string checkLegacyVtkFile(const std::string& path)
       const double available = in ? fileBytes - double(dataStart) : 0.0;
       const double needed = points * double(components) * (binary ? bytesOf(rest[1]) : 2.0) - (binary ? 0 : 1);
       if (needed > available)
-        return named(path) + " declares " + countText(points * components) +
+        return quotedPath(path) + " declares " + countText(points * components) +
           " values of " + excerpt(rest[1]) + ", more than the " + countText(available) +
           " bytes after its header hold";
       return "";
@@ -1258,12 +1247,12 @@ std::string checkLegacyVtkFile(const std::string& path)
     {
       int64_t arrays = 0;
       if (rest.size() != 2 || !parseInteger(rest[1], arrays) || arrays < 0 || arrays > 1000)
-        return named(path) + " has FIELD " + excerpt(trim(line.substr(5)), 60) + ", not a name and 0 to 1000 arrays";
+        return quotedPath(path) + " has FIELD " + excerpt(trim(line.substr(5)), 60) + ", not a name and 0 to 1000 arrays";
       return ""; // arrays of a FIELD are VTK's to read; an image's scalars come first in ours
     }
   }
   if (dims.empty())
-    return named(path) + " has no DIMENSIONS line";
+    return quotedPath(path) + " has no DIMENSIONS line";
   return "";
 }
 
