@@ -204,21 +204,15 @@ itk::ImageIOBase::Pointer openImageIO(const std::string& file, std::string& erro
   }
   // ITK picks its reader by content; our checks go by the name. A PNG named
   // .vtp aborted inside libpng, unchecked: the name must match the content.
-  struct Format
-  {
-    const char* reader;
-    const char* name;
-    std::vector<std::string> extensions;
-  };
-  static const std::vector<Format> kFormats = { { "PNGImageIO", "PNG", { ".png" } },
-    { "TIFFImageIO", "TIFF", { ".tif", ".tiff" } }, { "NiftiImageIO", "NIfTI", { ".nii", ".nii.gz", ".hdr", ".img" } },
-    { "MetaImageIO", "MetaImage", { ".mha", ".mhd" } }, { "NrrdImageIO", "NRRD", { ".nrrd", ".nhdr" } } };
-  const std::string ext = toporoot::fileExtension(file);
-  for (const Format& f : kFormats)
-    if (std::string(f.reader) == io->GetNameOfClass() && !contains(f.extensions, ext))
+  using toporoot::ImageFormat;
+  static const std::pair<const char*, ImageFormat> kReaders[] = { { "PNGImageIO", ImageFormat::Png },
+    { "TIFFImageIO", ImageFormat::Tiff }, { "NiftiImageIO", ImageFormat::Nifti },
+    { "MetaImageIO", ImageFormat::MetaImage }, { "NrrdImageIO", ImageFormat::Nrrd } };
+  for (const auto& [reader, format] : kReaders)
+    if (std::string(reader) == io->GetNameOfClass() && toporoot::imageFormatOf(file) != format)
     {
-      error = "'" + file + "' holds a " + f.name + " image but is not named " + f.extensions[0] +
-        ": name a file by its format.";
+      error = "'" + file + "' holds a " + toporoot::imageFormatName(format) + " image but is not named " +
+        toporoot::imageFormatExtension(format) + ": name a file by its format.";
       return nullptr;
     }
   io->SetFileName(file);

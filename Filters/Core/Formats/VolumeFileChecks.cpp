@@ -1256,23 +1256,76 @@ std::string checkLegacyVtkFile(const std::string& path)
   return "";
 }
 
+namespace
+{
+struct FormatNames
+{
+  ImageFormat format;
+  const char* name;
+  std::vector<const char*> extensions; // the first is the one a message suggests
+};
+const std::vector<FormatNames>& formatTable()
+{
+  static const std::vector<FormatNames> table = { { ImageFormat::MetaImage, "MetaImage", { ".mha", ".mhd" } },
+    { ImageFormat::Nifti, "NIfTI", { ".nii", ".nii.gz", ".hdr", ".img" } },
+    { ImageFormat::Nrrd, "NRRD", { ".nrrd", ".nhdr" } }, { ImageFormat::Png, "PNG", { ".png" } },
+    { ImageFormat::Tiff, "TIFF", { ".tif", ".tiff" } }, { ImageFormat::VtkXml, "VTK XML", { ".vti", ".vtp" } },
+    { ImageFormat::VtkLegacy, "legacy VTK", { ".vtk" } } };
+  return table;
+}
+const FormatNames* namesOf(ImageFormat format)
+{
+  for (const FormatNames& f : formatTable())
+    if (f.format == format)
+      return &f;
+  return nullptr;
+}
+} // namespace
+
+ImageFormat imageFormatOf(const std::string& path)
+{
+  const std::string ext = lower(fileExtension(path));
+  for (const FormatNames& f : formatTable())
+    for (const char* e : f.extensions)
+      if (ext == e)
+        return f.format;
+  return ImageFormat::Unknown;
+}
+
+const char* imageFormatName(ImageFormat format)
+{
+  const FormatNames* f = namesOf(format);
+  return f ? f->name : "unknown";
+}
+
+const char* imageFormatExtension(ImageFormat format)
+{
+  const FormatNames* f = namesOf(format);
+  return f ? f->extensions.front() : "";
+}
+
 std::string checkImageFile(const std::string& path)
 {
-  std::string ext = lower(fileExtension(path));
-  if (ext == ".mha" || ext == ".mhd")
-    return checkMetaImageHeader(path);
-  if (ext == ".nii" || ext == ".nii.gz" || ext == ".hdr")
-    return checkNiftiHeader(path);
-  if (ext == ".nrrd" || ext == ".nhdr")
-    return checkNrrdHeader(path);
-  if (ext == ".png")
-    return checkPngFile(path);
-  if (ext == ".tif" || ext == ".tiff")
-    return checkTiffFile(path);
-  if (ext == ".vti" || ext == ".vtp")
-    return checkVtkXmlFile(path);
-  if (ext == ".vtk")
-    return checkLegacyVtkFile(path);
+  switch (imageFormatOf(path))
+  {
+    case ImageFormat::MetaImage:
+      return checkMetaImageHeader(path);
+    case ImageFormat::Nifti:
+      // An Analyze .img is checked through its .hdr (ITK opens the pair).
+      return lower(fileExtension(path)) == ".img" ? "" : checkNiftiHeader(path);
+    case ImageFormat::Nrrd:
+      return checkNrrdHeader(path);
+    case ImageFormat::Png:
+      return checkPngFile(path);
+    case ImageFormat::Tiff:
+      return checkTiffFile(path);
+    case ImageFormat::VtkXml:
+      return checkVtkXmlFile(path);
+    case ImageFormat::VtkLegacy:
+      return checkLegacyVtkFile(path);
+    case ImageFormat::Unknown:
+      break;
+  }
   return "";
 }
 

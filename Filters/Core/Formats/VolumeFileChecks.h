@@ -70,6 +70,25 @@ std::string checkVtkXmlFile(const std::string& path);
 /// left to VTK, past its count of arrays (0 to 1000).
 std::string checkLegacyVtkFile(const std::string& path);
 
+/// The image formats we read, by their file names: the one place that knows
+/// which extensions a format has (the checks below and the reader's match of
+/// a file's name to the reader ITK picks by content both go by it).
+enum class ImageFormat
+{
+  Unknown,
+  MetaImage, // .mha .mhd
+  Nifti,     // .nii .nii.gz, and Analyze's .hdr (header) / .img (data)
+  Nrrd,      // .nrrd .nhdr
+  Png,       // .png
+  Tiff,      // .tif .tiff
+  VtkXml,    // .vti .vtp
+  VtkLegacy  // .vtk
+};
+ImageFormat imageFormatOf(const std::string& path);
+/// "MetaImage", "NIfTI", ...; its first extension (".mha", ".nii", ...).
+const char* imageFormatName(ImageFormat format);
+const char* imageFormatExtension(ImageFormat format);
+
 /// The check for `path` by its extension ("" for formats not checked here).
 std::string checkImageFile(const std::string& path);
 
