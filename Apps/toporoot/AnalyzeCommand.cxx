@@ -161,6 +161,9 @@ int runAnalyze(const Arguments& args)
   const auto writing = std::chrono::steady_clock::now();
   vtkImageData* segmentation = analysis->GetSegmentation();
   vtkPolyData* hierarchy = analysis->GetHierarchy();
+  for (vtkDataObject* data : { static_cast<vtkDataObject*>(segmentation),
+         static_cast<vtkDataObject*>(analysis->GetSkeleton()), static_cast<vtkDataObject*>(hierarchy) })
+    setSpatialUnit(data, unit);
   writeData(segmentation, path("segmentation.vti"));
   writeData(analysis->GetSkeleton(), path("skeleton.vtp"));
   writeData(hierarchy, path("hierarchy.vtp"));

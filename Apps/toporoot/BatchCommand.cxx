@@ -196,8 +196,21 @@ int runBatch(const Arguments& args)
         }
       }
       const auto row = rowOf.find(s.name);
-      if (row != rowOf.end())
-        rows.push_back(row->second);
+      if (row == rowOf.end())
+        continue;
+      // One table holds one unit: a sample whose columns differ from the
+      // first one's (another unit) is failed with the reason, not merged.
+      if (!rows.empty() && row->second.header != rows.front().header)
+      {
+        const std::string first = rows.front().rows[0][0];
+        outcome[s.name] = { "failed", outcome[s.name].seconds,
+          "its tables have other columns (another unit?) than those of sample '" + first +
+            "': its results are in its folder; analyse it in a batch of its own." };
+        unreadable.insert(s.name);
+        rowOf.erase(row);
+        continue;
+      }
+      rows.push_back(row->second);
     }
     finished = rows.size();
     writeCombinedTable(out, rows);

@@ -9,6 +9,7 @@
 #include "TraitColumns.h"
 
 #include "vtkFieldData.h"
+#include "vtkImageData.h"
 #include "vtkImageStackReader.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
@@ -146,18 +147,30 @@ int runHierarchy(const Arguments& args)
   }
   runPipeline(traits, progress);
   // The unit the coordinates are in: an RSML file says it (its reader scales
-  // pixels to it); a skeleton does not, so --unit or pixels.
-  std::string unit = cl.has("unit") ? cl.text("unit") : "pixel";
+  // pixels to it), and so do our skeleton and hierarchy files and the
+  // segmentation; the original tool's PLY is in voxels. Else --unit, else
+  // "unknown", with a warning.
+  vtkDataObject* read = source->GetOutputDataObject(0);
+  std::string unit = cl.has("unit") ? cl.text("unit") : spatialUnitOf(read);
+  if (unit.empty() && cl.has("segmentation"))
+    unit = imageUnit(segmentation->GetSpatialUnit(), segmentation->GetOutput()->GetSpacing());
+  if (unit.empty())
+    unit = ext == ".ply" ? "pixel" : "";
+  if (unit.empty() && ext != ".rsml")
+  {
+    unit = "unknown";
+    std::cerr << "toporoot hierarchy: warning: '" << input << "' does not say the unit of its coordinates; "
+              << "the tables call it 'unknown' (give --unit).\n";
+  }
   if (ext == ".rsml")
   {
-    vtkFieldData* read = source->GetOutputDataObject(0)->GetFieldData();
-    auto* units = vtkStringArray::SafeDownCast(read->GetAbstractArray("Unit"));
+    auto* units = vtkStringArray::SafeDownCast(read->GetFieldData()->GetAbstractArray("Unit"));
     const std::string fileUnit = units && units->GetNumberOfValues() > 0 ? units->GetValue(0) : "";
     if (!fileUnit.empty() && cl.has("unit") && cl.text("unit") != fileUnit)
       throw UsageError("--unit " + cl.text("unit") + " differs from the unit of '" + input + "' (" + fileUnit +
         "), in which its coordinates are; leave --unit out.");
-    if (!fileUnit.empty())
-      unit = fileUnit;
+    // RSML without a unit is in pixels (its resolution defaults to 1).
+    unit = !fileUnit.empty() ? fileUnit : unit.empty() ? "pixel" : unit;
   }
 
   vtkPolyData* result = vtkPolyData::SafeDownCast(tree->GetOutputDataObject(0));

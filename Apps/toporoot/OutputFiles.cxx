@@ -1,12 +1,16 @@
 #include "OutputFiles.h"
 
 #include "CommandLine.h"
+#include "Excerpt.h"
 #include "CsvTable.h"
 #include "FieldText.h"
 #include "Pipeline.h"
 #include "TraitColumns.h"
 
 #include "vtkDataObject.h"
+#include "vtkNew.h"
+#include "vtkFieldData.h"
+#include "vtkStringArray.h"
 #include "vtkImageData.h"
 #include "vtkPolyData.h"
 #include "vtkRSMLWriter.h"
@@ -168,6 +172,30 @@ void commitTemporary(const std::string& temporary, const std::string& path)
     std::remove(temporary.c_str());
     throw RunError("cannot write '" + path + "'.");
   }
+}
+
+void setSpatialUnit(vtkDataObject* data, const std::string& unit)
+{
+  if (unit.empty())
+    return;
+  vtkNew<vtkStringArray> field;
+  field->SetName("SpatialUnit");
+  field->InsertNextValue(unit);
+  data->GetFieldData()->RemoveArray("SpatialUnit");
+  data->GetFieldData()->AddArray(field);
+}
+
+std::string imageUnit(const std::string& fileUnit, const double spacing[3])
+{
+  if (!fileUnit.empty())
+    return fileUnit;
+  return spacing[0] == 1 && spacing[1] == 1 && spacing[2] == 1 ? "pixel" : "";
+}
+
+std::string spatialUnitOf(vtkDataObject* data)
+{
+  auto* field = vtkStringArray::SafeDownCast(data->GetFieldData()->GetAbstractArray("SpatialUnit"));
+  return field && field->GetNumberOfValues() == 1 ? toporoot::excerpt(field->GetValue(0), 32) : "";
 }
 
 void writeTableCsv(vtkTable* table, const std::string& path)

@@ -22,6 +22,16 @@ void checkOutputPath(const std::string& input, const std::string& output, const 
 /// Throws RunError on failure.
 void writeData(vtkDataObject* data, const std::string& path);
 
+/// The unit of a data set's coordinates, as field data "SpatialUnit" (the
+/// image reader's name for it), so that a segmentation, skeleton or hierarchy
+/// file says it to the next command. Nothing for an empty unit.
+void setSpatialUnit(vtkDataObject* data, const std::string& unit);
+/// The unit of an image as read: the file's, else "pixel" for a voxel size
+/// of 1 (slices), else "" (not known).
+std::string imageUnit(const std::string& fileUnit, const double spacing[3]);
+/// That field, or "" when the data does not say its unit.
+std::string spatialUnitOf(vtkDataObject* data);
+
 /// A table as CSV (header of column names), written the same way.
 void writeTableCsv(vtkTable* table, const std::string& path);
 

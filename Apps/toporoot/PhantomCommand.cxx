@@ -121,12 +121,10 @@ int runPhantom(const Arguments& args)
   runPipeline(phantom, cl.progress());
   runPipeline(traits, false);
   // The unit travels with the image: `analyze` reads it back for its RSML.
-  vtkNew<vtkStringArray> unit;
-  unit->SetName("SpatialUnit");
-  unit->InsertNextValue(cl.text("unit"));
-  phantom->GetOutput()->GetFieldData()->AddArray(unit);
+  setSpatialUnit(phantom->GetOutput(), cl.text("unit"));
   writeData(phantom->GetOutput(), image);
   vtkPolyData* truth = phantom->GetTruth();
+  setSpatialUnit(truth, cl.text("unit"));
   writeData(truth, truthPath("hierarchy.vtp"));
   writeTraitTables(traits->GetOutput(0), vtkTable::SafeDownCast(traits->GetOutputDataObject(1)),
     vtkTable::SafeDownCast(traits->GetOutputDataObject(2)), truthDir, cl.text("unit"));

@@ -141,6 +141,7 @@ int runSimplify(const Arguments& args)
   vtkImageData* segmentation = simplify->GetOutput(0);
   if (!cl.has("candidates"))
     simplify->GetOutputDataObject(1)->Initialize(); // 5 bytes per voxel nobody asked for
+  setSpatialUnit(segmentation, imageUnit(reader->GetSpatialUnit(), segmentation->GetSpacing()));
   writeData(segmentation, out);
   if (cl.has("candidates"))
     writeData(simplify->GetOutputDataObject(1), cl.text("candidates"));
@@ -193,6 +194,7 @@ int runFillHollow(const Arguments& args)
   }
   runPipeline(hollow, cl.progress());
   vtkImageData* filled = hollow->GetOutput();
+  setSpatialUnit(filled, imageUnit(reader->GetSpatialUnit(), filled->GetSpacing()));
   writeData(filled, out);
   ResultTable table({ "input", "S", "N", "voids_filled", "voxels_changed" });
   table.addRow({ input, numberText(cl.number("S")),

@@ -77,6 +77,7 @@ int runSkeleton(const Arguments& args)
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   vtkPolyData* result = skeleton->GetOutput();
+  setSpatialUnit(result, imageUnit(reader->GetSpatialUnit(), reader->GetOutput()->GetSpacing()));
   writeData(result, out);
   ResultTable table({ "input", "branches", "junctions", "ends", "components", "cycles",
     "total_length", "pruned", "seconds" });

@@ -217,6 +217,65 @@ class UnitsTest(unittest.TestCase):
         bounds = reader.GetOutput().GetBounds()
         self.assertAlmostEqual(bounds[1], widest / 300.0, places=4)
 
+    def test_unit_travels_from_the_image_to_every_table(self):
+        # The analysis' skeleton and hierarchy files say their unit: `hierarchy`
+        # on them names its columns in it, as `analyze` does.
+        out = self.analyze(self.phantom(max_level=1), "a")
+        header = next(csv.reader(open(os.path.join(out, "system.csv"))))
+        self.assertIn("total_length_cm", header)
+        for name in ("skeleton.vtp", "hierarchy.vtp"):
+            system = os.path.join(self.tmp, name + ".csv")
+            code, _, err = run("hierarchy", os.path.join(out, name), "--out", os.path.join(self.tmp, "t.vtp"),
+                               "--system", system, "--no-progress")
+            self.assertEqual(code, 0, err)
+            with open(system, newline="") as f:
+                self.assertIn("total_length_cm", next(csv.reader(f)), name)
+        # A skeleton that says nothing of its unit: "unknown", and a warning, not pixels.
+        from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter
+        reader = vtkXMLPolyDataReader()
+        reader.SetFileName(os.path.join(out, "skeleton.vtp"))
+        reader.Update()
+        bare = reader.GetOutput()
+        bare.GetFieldData().RemoveArray("SpatialUnit")
+        writer = vtkXMLPolyDataWriter()
+        writer.SetInputData(bare)
+        writer.SetFileName(os.path.join(self.tmp, "bare.vtp"))
+        writer.Write()
+        system = os.path.join(self.tmp, "bare.csv")
+        code, _, err = run("hierarchy", os.path.join(self.tmp, "bare.vtp"), "--out", os.path.join(self.tmp, "b.vtp"),
+                           "--system", system, "--no-progress")
+        self.assertEqual(code, 0, err)
+        self.assertIn("does not say the unit of its coordinates", err)
+        with open(system, newline="") as f:
+            self.assertIn("total_length_unknown", next(csv.reader(f)))
+
+    def test_batch_of_mixed_units_fails_the_odd_sample_only(self):
+        # Two samples in cm and one in mm: one table holds one unit, so the mm
+        # sample is failed with the reason, the others are in it, and a second
+        # run resumes the same way (the batch went down on the first).
+        samples = os.path.join(self.tmp, "mixed")
+        os.makedirs(samples)
+        for name, unit in (("a", "cm"), ("b", "mm"), ("c", "cm")):
+            folder = os.path.join(self.tmp, "phantom-" + name)
+            code, _, err = run("phantom", "--out", folder, "--nodal", "4", "--whorls", "1", "--max-level", "1",
+                               "--nodal-length", "3,4", "--voxel-size", "0.1", "--unit", unit, "--no-progress")
+            self.assertEqual(code, 0, err)
+            shutil.copy(os.path.join(folder, "image.vti"), os.path.join(samples, name + ".vti"))
+        out = os.path.join(self.tmp, "mixed-batch")
+        for attempt in (1, 2):
+            code, _, err = run("batch", samples, "--out", out, "--S", "-0.025", "--N", "-0.1", "--K", "0",
+                               "--no-progress")
+            self.assertEqual(code, 1, err)
+            with open(os.path.join(out, "status.csv"), newline="") as f:
+                status = {row["sample"]: row for row in csv.DictReader(f)}
+            self.assertEqual(status["b"]["status"], "failed", (attempt, status))
+            self.assertIn("another unit", status["b"]["reason"])
+            self.assertEqual({status[s]["status"] for s in "ac"} <= {"done", "skipped"}, True, (attempt, status))
+            with open(os.path.join(out, "traits.csv"), newline="") as f:
+                rows = list(csv.DictReader(f))
+            self.assertEqual([r["sample"] for r in rows], ["a", "c"])
+            self.assertIn("total_length_cm", rows[0])
+
     def write_nrrd(self, name, geometry):
         path = os.path.join(self.tmp, name)
         with open(path, "wb") as f:

@@ -542,11 +542,14 @@ TraitsResult computeRootTraits(const RootSkeleton& s, const HierarchyResult& h, 
     g.stemLength += r->length;
     stemRadiusWeighted += r->radius * r->length;
   }
-  g.stemRadius = g.stemLength > 0 ? stemRadiusWeighted / g.stemLength : 0;
+  // Without a stem (a taproot) its radius, and without roots their mean
+  // length, have no value: NaN (an empty cell), not a 0 that reads as one.
+  const double none = std::numeric_limits<double>::quiet_NaN();
+  g.stemRadius = g.stemLength > 0 ? stemRadiusWeighted / g.stemLength : none;
   g.rootCount = static_cast<int64_t>(all.size());
   for (const RootTraitRow* r : all)
     g.totalLength += r->length;
-  g.averageLength = g.rootCount ? g.totalLength / g.rootCount : 0;
+  g.averageLength = g.rootCount ? g.totalLength / g.rootCount : none;
   std::vector<uint8_t> used(s.points.size(), 0);
   for (const auto& line : s.polylines)
     for (int32_t q : line)
