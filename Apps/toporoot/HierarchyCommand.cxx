@@ -9,6 +9,7 @@
 #include "TraitColumns.h"
 
 #include "vtkFieldData.h"
+#include "vtkTopoRootFieldData.h"
 #include "vtkImageData.h"
 #include "vtkImageStackReader.h"
 #include "vtkNew.h"
@@ -164,8 +165,7 @@ int runHierarchy(const Arguments& args)
   }
   if (ext == ".rsml")
   {
-    auto* units = vtkStringArray::SafeDownCast(read->GetFieldData()->GetAbstractArray("Unit"));
-    const std::string fileUnit = units && units->GetNumberOfValues() > 0 ? units->GetValue(0) : "";
+    const std::string fileUnit = vtkTopoRootFieldData::GetString(read->GetFieldData(), "Unit");
     if (!fileUnit.empty() && cl.has("unit") && cl.text("unit") != fileUnit)
       throw UsageError("--unit " + cl.text("unit") + " differs from the unit of '" + input + "' (" + fileUnit +
         "), in which its coordinates are; leave --unit out.");

@@ -2,6 +2,7 @@
 
 #include "CommandLine.h"
 #include "Excerpt.h"
+#include "vtkTopoRootFieldData.h"
 #include "CsvTable.h"
 #include "FieldText.h"
 #include "Pipeline.h"
@@ -176,13 +177,8 @@ void commitTemporary(const std::string& temporary, const std::string& path)
 
 void setSpatialUnit(vtkDataObject* data, const std::string& unit)
 {
-  if (unit.empty())
-    return;
-  vtkNew<vtkStringArray> field;
-  field->SetName("SpatialUnit");
-  field->InsertNextValue(unit);
-  data->GetFieldData()->RemoveArray("SpatialUnit");
-  data->GetFieldData()->AddArray(field);
+  if (!unit.empty())
+    vtkTopoRootFieldData::SetString(data->GetFieldData(), "SpatialUnit", unit);
 }
 
 std::string imageUnit(const std::string& fileUnit, const double spacing[3])
@@ -194,8 +190,7 @@ std::string imageUnit(const std::string& fileUnit, const double spacing[3])
 
 std::string spatialUnitOf(vtkDataObject* data)
 {
-  auto* field = vtkStringArray::SafeDownCast(data->GetFieldData()->GetAbstractArray("SpatialUnit"));
-  return field && field->GetNumberOfValues() == 1 ? toporoot::excerpt(field->GetValue(0), 32) : "";
+  return toporoot::excerpt(vtkTopoRootFieldData::GetString(data->GetFieldData(), "SpatialUnit"), 32);
 }
 
 void writeTableCsv(vtkTable* table, const std::string& path)

@@ -40,6 +40,12 @@ void vtkTopoRootFieldData::SetString(vtkFieldData* fd, const char* name, const s
   fd->AddArray(a);
 }
 
+std::string vtkTopoRootFieldData::GetString(vtkFieldData* fd, const char* name)
+{
+  auto* a = vtkStringArray::SafeDownCast(fd->GetAbstractArray(name));
+  return a && a->GetNumberOfValues() == 1 ? a->GetValue(0) : std::string();
+}
+
 void vtkTopoRootFieldData::SetVersion(vtkFieldData* fd)
 {
   SetString(fd, "TopoRootVersion", toporoot::kVersion);

@@ -23,6 +23,8 @@ public:
   static void SetNumber(vtkFieldData* fd, const char* name, double value);
   static void SetIntegers(vtkFieldData* fd, const char* name, std::initializer_list<int64_t> values);
   static void SetString(vtkFieldData* fd, const char* name, const std::string& value);
+  /// The value of a string array of one value (as SetString writes it), else "".
+  static std::string GetString(vtkFieldData* fd, const char* name);
   /// Adds "TopoRootVersion".
   static void SetVersion(vtkFieldData* fd);
 };

@@ -1,6 +1,7 @@
 #include "vtkImageStackReader.h"
 
 #include "Excerpt.h"
+#include "vtkTopoRootFieldData.h"
 #include "FileSeries.h"
 #include "VolumeFileChecks.h"
 #include "vtkTopoRootArrayRange.h"
@@ -512,9 +513,8 @@ int vtkImageStackReader::RequestInformation(
   }
   else if (readByVTK)
   {
-    auto* unit = vtkStringArray::SafeDownCast(this->VTKImage->GetFieldData()->GetAbstractArray("SpatialUnit"));
-    if (unit && unit->GetNumberOfValues() == 1)
-      this->SpatialUnit = toporoot::excerpt(unit->GetValue(0), 32);
+    this->SpatialUnit =
+      toporoot::excerpt(vtkTopoRootFieldData::GetString(this->VTKImage->GetFieldData(), "SpatialUnit"), 32);
   }
   else if (!this->IsStack && !contains(kSliceExtensions, ext))
     this->SpatialUnit = "mm"; // ITK's unit (NIfTI's own units are converted to it)
@@ -649,10 +649,6 @@ int vtkImageStackReader::RequestData(
 
 void vtkImageStackReader::AddSpatialUnit(vtkImageData* output) const
 {
-  if (this->SpatialUnit.empty())
-    return;
-  vtkNew<vtkStringArray> unit;
-  unit->SetName("SpatialUnit");
-  unit->InsertNextValue(this->SpatialUnit);
-  output->GetFieldData()->AddArray(unit);
+  if (!this->SpatialUnit.empty())
+    vtkTopoRootFieldData::SetString(output->GetFieldData(), "SpatialUnit", this->SpatialUnit);
 }
