@@ -1,5 +1,5 @@
 # toporoot::Core — every algorithm, in plain C++17 (no VTK, no ITK; Eigen for
-# linear algebra, Qhull for hulls, zlib for the image checks), so it can be tested alone and linked into the VTK
+# linear algebra, Qhull for hulls, zlib for the image checks, nlohmann-json for the edits file), so it can be tested alone and linked into the VTK
 # modules, the CLI and the benchmarks.
 add_library(TopoRootCore STATIC
   # Common
@@ -7,6 +7,7 @@ add_library(TopoRootCore STATIC
   Common/DistanceTransform.cpp
   Common/Grid.cpp
   Common/MaskedValues.cpp
+  Common/SampleFingerprint.cpp
   Common/Morphology.cpp
   Common/StrictNumbers.cpp
   # Topology
@@ -45,6 +46,7 @@ add_library(TopoRootCore STATIC
   Architecture/AnalysisWarnings.cpp
   Architecture/ConvexHull.cpp
   Architecture/CycleBreaking.cpp
+  Architecture/HierarchyEdits.cpp
   Architecture/RootContinuation.cpp
   Architecture/RootCrossings.cpp
   Architecture/RootHierarchy.cpp
@@ -61,6 +63,7 @@ add_library(TopoRootCore STATIC
   Synthetic/SyntheticRootSystem.cpp
   # Formats
   Formats/FileSeries.cpp
+  Formats/HierarchyEditsFile.cpp
   Formats/InflatedSize.cpp
   Formats/TiffFileCheck.cpp
   Formats/TopoRootPly.cpp
@@ -95,6 +98,9 @@ find_package(Qhull REQUIRED)
 target_link_libraries(TopoRootCore PRIVATE Qhull::qhull_r)
 # Eigen (header only, in .cpp files only): Core's linear algebra.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# nlohmann-json (header only, in .cpp files only): the edits file (the CLI uses it too).
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(TopoRootCore PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 target_link_libraries(TopoRootCore PRIVATE $<BUILD_INTERFACE:Eigen3::Eigen>)
 
 if(NOT TOPOROOT_CORE_ONLY OR TOPOROOT_FUZZ)
@@ -117,12 +123,13 @@ if(NOT TOPOROOT_CORE_ONLY OR TOPOROOT_FUZZ)
     Simplification/TopologicalSimplification.h Simplification/TopologyGraph.h
     Skeleton/CurveSkeleton.h Skeleton/PointGraph.h Skeleton/RootSkeleton.h
     Skeleton/SkeletonBranches.h
-    Architecture/ConvexHull.h Architecture/CycleBreaking.h Architecture/RootHierarchy.h
+    Architecture/ConvexHull.h Architecture/CycleBreaking.h Architecture/HierarchyEdits.h Architecture/RootHierarchy.h
     Architecture/RootTraits.h Architecture/StemDetection.h
     Architecture/RootWhorls.h Architecture/SoilPlane.h Architecture/StemAxis.h
     Architecture/RootCrossings.h Architecture/RootContinuation.h
     Synthetic/RootRasterizer.h Synthetic/SyntheticRootSystem.h
-    Formats/FileSeries.h Formats/TopoRootPly.h
+    Formats/FileSeries.h Formats/HierarchyEditsFile.h Formats/TopoRootPly.h
+    Common/SampleFingerprint.h
     "${CMAKE_CURRENT_BINARY_DIR}/Version.h"
     DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/toporoot")
 endif()

@@ -7,6 +7,7 @@ add_executable(TopoRootCoreTests
   TestBettiNumbers.cpp
   TestCurveSkeleton.cpp
   TestFileSeries.cpp
+  TestHierarchyEdits.cpp
   TestHostileInput.cpp
   TestLabellingSolver.cpp
   TestNestedSimplification.cpp

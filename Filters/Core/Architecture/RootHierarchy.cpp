@@ -151,6 +151,58 @@ Point3 axisOf(const RootSkeleton& s, const std::vector<int32_t>& path)
   return dot(v, chord) < 0 ? Point3{ -v[0], -v[1], -v[2] } : v;
 }
 
+std::vector<int32_t> renumberRoots(const RootSkeleton& s, HierarchyResult& r)
+{
+  const int32_t bases = r.stems;
+  std::vector<int32_t> order;
+  for (int32_t k = bases; k < static_cast<int32_t>(r.roots.size()); ++k)
+    order.push_back(k);
+  // Parents must be renumbered before children are sorted by them: sort by
+  // level first, then by the parent's new id, level by level.
+  std::vector<int32_t> newId(r.roots.size(), -1);
+  for (int32_t k = 0; k < bases; ++k)
+    newId[k] = k;
+  std::stable_sort(order.begin(), order.end(),
+    [&](int32_t a, int32_t b) { return r.roots[a].level < r.roots[b].level; });
+  int32_t assigned = bases;
+  for (size_t i = 0; i < order.size();)
+  {
+    size_t j = i;
+    while (j < order.size() && r.roots[order[j]].level == r.roots[order[i]].level)
+      ++j;
+    std::stable_sort(order.begin() + i, order.begin() + j, [&](int32_t a, int32_t b) {
+      const int32_t pa = r.roots[a].parent >= 0 ? newId[r.roots[a].parent] : -1;
+      const int32_t pb = r.roots[b].parent >= 0 ? newId[r.roots[b].parent] : -1;
+      if (pa != pb)
+        return pa < pb;
+      const double ha = dot(s.points[r.roots[a].points.front()], r.growth);
+      const double hb = dot(s.points[r.roots[b].points.front()], r.growth);
+      if (ha != hb)
+        return ha < hb;
+      // Ties (bases at one height) by the points, so the order does not depend on the input's.
+      if (r.roots[a].points.front() != r.roots[b].points.front())
+        return r.roots[a].points.front() < r.roots[b].points.front();
+      return r.roots[a].points.back() < r.roots[b].points.back();
+    });
+    for (size_t k = i; k < j; ++k)
+      newId[order[k]] = assigned++;
+    i = j;
+  }
+  std::vector<HierarchyRoot> renumbered(r.roots.size());
+  for (size_t k = 0; k < r.roots.size(); ++k)
+  {
+    HierarchyRoot root = std::move(r.roots[k]);
+    root.id = newId[k];
+    root.parent = root.parent >= 0 ? newId[root.parent] : -1;
+    renumbered[newId[k]] = std::move(root);
+  }
+  r.roots = std::move(renumbered);
+  for (size_t q = 0; q < r.rootId.size(); ++q)
+    if (r.rootId[q] >= 0)
+      r.rootId[q] = newId[r.rootId[q]];
+  return newId;
+}
+
 HierarchyResult computeHierarchy(const RootSkeleton& s, const HierarchyParameters& p)
 {
   validateSkeleton(s);
@@ -311,48 +363,7 @@ HierarchyResult computeHierarchy(const RootSkeleton& s, const HierarchyParameter
   else if (!r.roots.empty())
     r.growth = axisOf(s, r.roots[0].points);
 
-  // Renumber the non-base roots by (level, parent, base position along the
-  // growth direction), so that ids read like the hierarchy.
-  const int32_t bases = r.stems;
-  std::vector<int32_t> order;
-  for (int32_t k = bases; k < static_cast<int32_t>(r.roots.size()); ++k)
-    order.push_back(k);
-  // Parents must be renumbered before children are sorted by them: sort by
-  // level first, then by the parent's new id, level by level.
-  std::vector<int32_t> newId(r.roots.size(), -1);
-  for (int32_t k = 0; k < bases; ++k)
-    newId[k] = k;
-  std::stable_sort(order.begin(), order.end(),
-    [&](int32_t a, int32_t b) { return r.roots[a].level < r.roots[b].level; });
-  int32_t assigned = bases;
-  for (size_t i = 0; i < order.size();)
-  {
-    size_t j = i;
-    while (j < order.size() && r.roots[order[j]].level == r.roots[order[i]].level)
-      ++j;
-    std::stable_sort(order.begin() + i, order.begin() + j, [&](int32_t a, int32_t b) {
-      const int32_t pa = newId[r.roots[a].parent], pb = newId[r.roots[b].parent];
-      if (pa != pb)
-        return pa < pb;
-      return dot(s.points[r.roots[a].points.front()], r.growth) <
-        dot(s.points[r.roots[b].points.front()], r.growth);
-    });
-    for (size_t k = i; k < j; ++k)
-      newId[order[k]] = assigned++;
-    i = j;
-  }
-  std::vector<HierarchyRoot> renumbered(r.roots.size());
-  for (size_t k = 0; k < r.roots.size(); ++k)
-  {
-    HierarchyRoot root = std::move(r.roots[k]);
-    root.id = newId[k];
-    root.parent = root.parent >= 0 ? newId[root.parent] : -1;
-    renumbered[newId[k]] = std::move(root);
-  }
-  r.roots = std::move(renumbered);
-  for (int32_t q = 0; q < n; ++q)
-    if (r.rootId[q] >= 0)
-      r.rootId[q] = newId[r.rootId[q]];
+  renumberRoots(s, r);
 
   // The stem region off the stem paths.
   if (!p.taproot)

@@ -67,6 +67,13 @@ struct HierarchyResult
 /// first-order laterals), "lateral 2" (3), ...; "unassigned" below 0.
 std::string levelName(int32_t level);
 
+/// Gives the roots ids in the hierarchy's order: stems (ids 0 .. stems - 1)
+/// first, then by level, by the parent's new id, and by the base's position
+/// along the growth direction; parents and the per-point rootId follow.
+/// Every root's parent must be a root of `r` (or -1). Returns the new id of
+/// each root by its old position.
+std::vector<int32_t> renumberRoots(const RootSkeleton& s, HierarchyResult& r);
+
 /// Throws std::invalid_argument when `tree` is not a tree (one component, no
 /// cycle: break cycles first) or has no stem (outside taproot mode).
 HierarchyResult computeHierarchy(const RootSkeleton& tree, const HierarchyParameters& p);
