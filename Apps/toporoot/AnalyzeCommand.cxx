@@ -10,6 +10,7 @@
 #include "ResultTable.h"
 #include "ThresholdSweep.h"
 
+#include "HierarchyEditsFile.h"
 #include "ProcessMemory.h"
 #include "Version.h"
 
@@ -21,6 +22,7 @@
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkRootAnalysis.h"
+#include "vtkRootHierarchyEdits.h"
 #include "vtkStringArray.h"
 #include "vtkTable.h"
 
@@ -66,6 +68,9 @@ int runAnalyze(const Arguments& args)
     "floating-point image), find where nodal roots and length hold within 10 %, and use S there unless --S is "
     "given (sweep.csv, sweep.svg)");
   cl.addFlag("sweep-margins", "with --sweep, also vary N and K around their values at the chosen S");
+  cl.addOption("edits", "FILE",
+    "corrections by hand to the hierarchy (an edits file, saved by ParaView's TopoRoot macros), made again "
+    "before the whorls and traits; refused when made on another sample");
   cl.addSummaryOptions();
   if (cl.parseOrHelp(args))
     return 0;
@@ -91,6 +96,20 @@ int runAnalyze(const Arguments& args)
       checkOutputPath(input, path(name), "out", fs::path(name).extension().string().c_str());
   if (cl.has("sweep-margins") && !sweep)
     throw UsageError("--sweep-margins goes with --sweep.");
+  std::string editsPath, edits;
+  if (cl.has("edits"))
+  {
+    editsPath = cl.text("edits");
+    edits = readTextFile(editsPath, "edits file");
+    try
+    {
+      toporoot::parseEditsFile(edits);
+    }
+    catch (const std::invalid_argument& e)
+    {
+      throw UsageError("the edits file '" + editsPath + "' cannot be used: " + e.what() + ".");
+    }
+  }
 
   // Until this run's summary.json is written, the folder does not claim a
   // finished analysis (batch skips folders that have one).
@@ -105,6 +124,14 @@ int runAnalyze(const Arguments& args)
   runPipeline(reader, progress);
   stepList.push_back(stepJson("read", secondsSince(start), toporoot::peakMemoryMB()));
   vtkImageData* image = reader->GetOutput();
+  const std::string fingerprint = vtkRootAnalysis::GetSampleFingerprint(image);
+  if (!edits.empty())
+  {
+    const std::string refusal = vtkRootHierarchyEdits::CheckSample(edits, fingerprint);
+    if (!refusal.empty())
+      throw RunError("'" + editsPath + "': " + refusal);
+    analysis->SetEdits(edits.c_str());
+  }
 
   analysis->SetInputConnection(reader->GetOutputPort());
   SweepReport sweepReport;
@@ -185,8 +212,24 @@ int runAnalyze(const Arguments& args)
     .numbers("dimensions", { double(dims[0]), double(dims[1]), double(dims[2]) })
     .numbers("spacing", { spacing[0], spacing[1], spacing[2] })
     .text("unit", unit)
-    .text("type", scalars ? scalars->GetDataTypeAsString() : "none");
+    .text("type", scalars ? scalars->GetDataTypeAsString() : "none")
+    .text("fingerprint", fingerprint);
   std::vector<std::string> warnings = sweepWarnings;
+  // Every edit that no longer applies is said (a warning, and here), never dropped in silence.
+  JsonObject editsJson;
+  if (!edits.empty())
+  {
+    std::vector<std::string> report;
+    if (auto* r = vtkStringArray::SafeDownCast(hierarchy->GetFieldData()->GetAbstractArray("EditsReport")))
+      for (vtkIdType i = 0; i < r->GetNumberOfValues(); ++i)
+        report.push_back(r->GetValue(i)); // those that do not apply were warnings on stderr too
+    const double notApplied = fieldValue(hierarchy, "EditsNotApplied");
+    editsJson.text("file", editsPath)
+      .number("applied", fieldValue(hierarchy, "EditsApplied"))
+      .number("not_applied", notApplied)
+      .number("tolerance", fieldValue(hierarchy, "EditsTolerance"))
+      .texts("report", report);
+  }
   if (auto* w = vtkStringArray::SafeDownCast(hierarchy->GetFieldData()->GetAbstractArray("Warnings")))
     for (vtkIdType i = 0; i < w->GetNumberOfValues(); ++i)
       warnings.push_back(w->GetValue(i));
@@ -234,6 +277,8 @@ int runAnalyze(const Arguments& args)
         hierarchy->GetFieldData(), { segmentation->GetFieldData(), analysis->GetSkeleton()->GetFieldData() }))
     .object("decisions", decisions)
     .texts("warnings", warnings);
+  if (!edits.empty())
+    summary.object("edits", editsJson);
   if (sweep)
     summary.object("sweep", sweepJson(sweepReport));
   summary

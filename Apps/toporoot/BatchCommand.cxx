@@ -19,6 +19,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <set>
@@ -77,13 +78,15 @@ int runBatch(const Arguments& args)
     "killed batch is resumed by running the same command again. --shard i/n takes every\n"
     "n-th sample from the i-th (in name order), for job arrays on a cluster; --merge\n"
     "combines the shards' folders. Samples: the sub-folders (slices) and 3D image files\n"
-    "of a folder, or the paths listed in a file, one per line.");
+    "of a folder, or the paths listed in a file, one per line. A sample's corrections by\n"
+    "hand, <name>.edits.json beside it, are made again (analyze --edits).");
   cl.addPositional("samples", "folder of samples, or a list file", false);
   cl.addOption("out", "DIR", "folder of the results");
   cl.addOption("jobs", "N", "samples analysed at once (also -j N)", "1");
   cl.addOption("shard", "i/n", "analyse only the i-th of n shares of the samples");
   cl.addList("merge", "DIR", "combine these batch folders (the words up to the next option) into --out");
   cl.addShortName('j', "jobs");
+  cl.addFlag("ignore-edits", "leave out the samples' edits files (<name>.edits.json beside each)");
   addAnalysisOptions(cl);
   cl.addSummaryOptions();
   if (cl.parseOrHelp(args))
@@ -124,7 +127,8 @@ int runBatch(const Arguments& args)
   checkOutputPath(input, (fs::path(out) / "status.csv").string(), "out", ".csv");
 
   // The options every `analyze` gets: those given, minus the batch's own.
-  const Arguments forwarded = cl.givenOptions({ "out", "jobs", "shard", "format", "no-progress", "merge" });
+  const Arguments forwarded =
+    cl.givenOptions({ "out", "jobs", "shard", "format", "no-progress", "merge", "ignore-edits" });
   // One batch at a time writes a folder: a second one (or a resumed one
   // while the first still runs) is refused. The lock goes with the process.
   const std::string lockPath = (fs::path(out) / ".batch.lock").string();
@@ -135,9 +139,25 @@ int runBatch(const Arguments& args)
     throw RunError("another batch is writing '" + out + "'; wait for it to end (or stop it) first.");
   // Each sample's folder records the options it was analysed with: a sample
   // done with other options is analysed again, and said so.
-  std::string optionsText;
+  std::string commonOptions;
   for (const std::string& a : forwarded)
-    optionsText += a + "\n";
+    commonOptions += a + "\n";
+  // A sample with an edits file is analysed with it; its options record the
+  // file's content, so that a changed file has the sample analysed again.
+  const bool useEdits = !cl.has("ignore-edits");
+  auto editsOf = [&](const Sample& s) {
+    const std::string path = editsFileOf(s);
+    std::error_code ec;
+    return useEdits && fs::is_regular_file(path, ec) ? path : std::string();
+  };
+  auto optionsTextOf = [&](const Sample& s) {
+    const std::string edits = editsOf(s);
+    if (edits.empty())
+      return commonOptions;
+    const std::string text = readTextFile(edits, "edits file");
+    return commonOptions + "--edits\n" + edits + "\n# edits file of " + std::to_string(text.size()) +
+      " bytes, content " + std::to_string(std::hash<std::string>()(text)) + "\n";
+  };
   auto optionsOf = [](const fs::path& folder) {
     std::ifstream in(folder / "options.txt");
     std::stringstream text;
@@ -160,12 +180,12 @@ int runBatch(const Arguments& args)
   {
     if (!fs::exists(folderOf(s) / "summary.json"))
       queue.push_back(&s);
-    else if (optionsOf(folderOf(s)) == optionsText)
+    else if (optionsOf(folderOf(s)) == optionsTextOf(s))
       outcome[s.name] = { "skipped", 0, "already analysed" };
     else
     {
       redone.push_back(s.name + ": analysed again (its results were made with " + oneLine(optionsOf(folderOf(s))) +
-        ", not " + oneLine(optionsText) + ")");
+        ", not " + oneLine(optionsTextOf(s)) + ")");
       std::error_code ignored;
       fs::remove(folderOf(s) / "summary.json", ignored); // not done until the new run ends
       queue.push_back(&s);
@@ -242,11 +262,13 @@ int runBatch(const Arguments& args)
       const Sample* s = queue[next++];
       const fs::path folder = folderOf(*s);
       fs::create_directories(folder);
-      writeTextFile((folder / "options.txt").string(), optionsText);
+      writeTextFile((folder / "options.txt").string(), optionsTextOf(*s));
       const std::string log = (folder / "log.txt").string();
       std::vector<std::string> argvText = { self, "analyze", s->path, "--out", folder.string(), "--no-progress",
         "--format", "csv" };
       argvText.insert(argvText.end(), forwarded.begin(), forwarded.end());
+      if (const std::string edits = editsOf(*s); !edits.empty())
+        argvText.insert(argvText.end(), { "--edits", edits });
       const pid_t parent = getpid();
       const pid_t pid = fork();
       if (pid < 0)

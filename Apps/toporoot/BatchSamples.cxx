@@ -103,4 +103,12 @@ std::pair<int, int> parseShard(const std::string& text)
   return { static_cast<int>(i), static_cast<int>(n) };
 }
 
+std::string editsFileOf(const Sample& sample)
+{
+  fs::path p(sample.path);
+  if (!p.has_filename()) // a folder of slices given with a trailing '/'
+    p = p.parent_path();
+  return (p.parent_path() / (sample.name + ".edits.json")).string();
+}
+
 } // namespace toporootcli

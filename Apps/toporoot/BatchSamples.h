@@ -20,6 +20,10 @@ struct Sample
 /// name, which must be unique: the order of every table. RunError otherwise.
 std::vector<Sample> findSamples(const std::string& input);
 
+/// Where a sample's corrections by hand are kept: <name>.edits.json in the
+/// folder that holds the sample (whether or not the file exists).
+std::string editsFileOf(const Sample& sample);
+
 /// "i/n" with 1 <= i <= n (UsageError otherwise).
 std::pair<int, int> parseShard(const std::string& text);
 

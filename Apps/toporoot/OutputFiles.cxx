@@ -27,6 +27,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <fcntl.h>
 #include <sys/resource.h>
 #include <unistd.h>
@@ -229,6 +230,17 @@ void writeRsml(vtkPolyData* hierarchy, const std::string& path, const std::strin
   rsml->Write();
   if (!rsml->GetSucceeded())
     throw RunError("cannot write '" + path + "': " + whyWritingFailed(path, ""));
+}
+
+std::string readTextFile(const std::string& path, const std::string& what)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  if (in)
+    text << in.rdbuf();
+  if (!in || std::filesystem::is_directory(path))
+    throw RunError("cannot read the " + what + " '" + path + "'.");
+  return text.str();
 }
 
 } // namespace toporootcli

@@ -55,6 +55,9 @@ void requireWritableFolder(const std::string& folder, const std::string& what);
 
 /// Writes `text` to `path` atomically (temporary, then rename).
 void writeTextFile(const std::string& path, const std::string& text);
+
+/// The whole of a text file; RunError "cannot read the <what> 'path'." otherwise.
+std::string readTextFile(const std::string& path, const std::string& what);
 /// Why writing `path` failed, as the end of a sentence: a full disk, a file
 /// size limit, else the writer's own `error`.
 std::string whyWritingFailed(const std::string& path, const std::string& error);

@@ -3,6 +3,7 @@
 #include "vtkHollowStemFill.h"
 #include "vtkRootCycleBreaking.h"
 #include "vtkRootHierarchy.h"
+#include "vtkRootHierarchyEdits.h"
 #include "vtkRootSkeleton.h"
 #include "vtkRootTraits.h"
 #include "vtkRootWhorls.h"
@@ -15,6 +16,7 @@
 #include "AnalysisWarnings.h"
 #include "Histogram.h"
 #include "ProcessMemory.h"
+#include "SampleFingerprint.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
@@ -37,6 +39,7 @@
 #include "vtkTable.h"
 
 #include <chrono>
+#include <stdexcept>
 #include <string>
 
 
@@ -174,6 +177,7 @@ void vtkRootAnalysis::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "DownsampleFactor: " << this->DownsampleFactor << "\n";
+  os << indent << "Edits: " << this->Edits.size() << " characters\n";
   os << indent << "ShapeThreshold: " << this->ShapeThreshold
      << (this->AutomaticShapeThreshold ? " (automatic)" : "") << "\n";
   os << indent << "NeighbourhoodThreshold: " << this->NeighbourhoodThreshold
@@ -274,6 +278,29 @@ int vtkRootAnalysis::RequestUpdateExtent(
   return 1;
 }
 
+namespace
+{
+std::string fingerprintOf(vtkImageData* image, vtkDataArray* scalars)
+{
+  if (!image || !scalars)
+    return std::string();
+  int dims[3];
+  image->GetDimensions(dims);
+  const size_t bytes = static_cast<size_t>(scalars->GetNumberOfValues()) * scalars->GetDataTypeSize();
+  return toporoot::sampleFingerprint(
+    scalars->GetVoidPointer(0), bytes, dims, image->GetSpacing(), scalars->GetDataTypeAsString());
+}
+} // namespace
+
+std::string vtkRootAnalysis::GetSampleFingerprint(vtkImageData* image, const char* arrayName)
+{
+  if (!image)
+    return std::string();
+  vtkDataArray* scalars =
+    arrayName ? image->GetPointData()->GetArray(arrayName) : image->GetPointData()->GetScalars();
+  return fingerprintOf(image, scalars);
+}
+
 int vtkRootAnalysis::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -295,6 +322,26 @@ int vtkRootAnalysis::RequestData(
       vtkErrorMacro("The analysis works on point data; array '"
         << (scalars && scalars->GetName() ? scalars->GetName() : "") << "' is on the cells.");
       return 0;
+    }
+    // The sample's name for edits files; edits made on another sample are
+    // refused before any work.
+    const std::string fingerprint = fingerprintOf(input, scalars);
+    if (!this->Edits.empty())
+    {
+      std::string refusal;
+      try
+      {
+        refusal = vtkRootHierarchyEdits::CheckSample(this->Edits, fingerprint);
+      }
+      catch (const std::invalid_argument& e)
+      {
+        refusal = std::string("The edits are not an edits file: ") + e.what() + ".";
+      }
+      if (!refusal.empty())
+      {
+        vtkErrorMacro(<< refusal);
+        return 0;
+      }
     }
     vtkNew<vtkTable> steps;
     vtkNew<vtkStringArray> stepNames;
@@ -451,8 +498,23 @@ int vtkRootAnalysis::RequestData(
       return fail("hierarchy");
     logStep("hierarchy", runner.Seconds);
 
+    vtkTopoRootFieldData::SetString(hierarchy->GetOutput()->GetFieldData(), "SampleFingerprint", fingerprint);
+    vtkNew<vtkRootHierarchyEdits> edits;
+    vtkAlgorithm* corrected = hierarchy;
+    if (!this->Edits.empty())
+    {
+      vtkNew<vtkPolyData> found;
+      found->ShallowCopy(hierarchy->GetOutput());
+      edits->SetInputData(found);
+      edits->SetEdits(this->Edits.c_str());
+      if (!runner.run(edits, "hierarchy edits", 0.95, 0.95))
+        return fail("hierarchy edits");
+      logStep("hierarchy edits", runner.Seconds);
+      corrected = edits;
+    }
+
     vtkNew<vtkRootWhorls> whorls;
-    whorls->SetInputConnection(hierarchy->GetOutputPort());
+    whorls->SetInputConnection(corrected->GetOutputPort());
     whorls->SetBandwidthFactor(this->WhorlBandwidthFactor);
     whorls->SetSoilPlane(this->SoilPlane);
     whorls->SetUseGivenSoilPlane(this->UseGivenSoilPlane);

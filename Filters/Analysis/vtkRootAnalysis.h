@@ -25,12 +25,19 @@
  * limit reached, a margin of one grey level, much of the skeleton left out,
  * a stem cut by the image's border, a plant lying sideways, no roots.
  * 7 the whorls (vtkRootWhorls' table).
+ *
+ * With Edits, the hierarchy is corrected by hand (vtkRootHierarchyEdits)
+ * before whorls and traits: its field data then has EditsApplied,
+ * EditsNotApplied and EditsReport, and cell data Edited. The hierarchy's
+ * field data SampleFingerprint names the input image (GetSampleFingerprint).
  */
 #ifndef vtkRootAnalysis_h
 #define vtkRootAnalysis_h
 
 #include "TopoRootFiltersAnalysisModule.h" // for export macro
 #include "vtkImageAlgorithm.h"
+
+#include <string>
 
 class vtkImageData;
 class vtkPolyData;
@@ -161,6 +168,20 @@ public:
   vtkBooleanMacro(UseGivenSoilPlane, bool);
   ///@}
 
+  ///@{
+  /// Corrections by hand (vtkRootHierarchyEdits): the text of an edits file,
+  /// applied to the hierarchy before the whorls and traits. Empty (the
+  /// default): none. Edits made on another sample (another fingerprint) are
+  /// an error before any work is done.
+  vtkSetStdStringFromCharMacro(Edits);
+  vtkGetCharFromStdStringMacro(Edits);
+  ///@}
+
+  /// The sample fingerprint of an image's active scalars (or of `arrayName`),
+  /// as the hierarchy's field data SampleFingerprint records it: what an
+  /// edits file is checked against. "" for an image without them.
+  static std::string GetSampleFingerprint(vtkImageData* image, const char* arrayName = nullptr);
+
   vtkImageData* GetSegmentation();
   vtkPolyData* GetSkeleton();
   vtkPolyData* GetHierarchy();
@@ -198,6 +219,7 @@ protected:
   double NoiseVoxels = 3;
   double MinimumAspectRatio = 5;
   double Lambda = 1;
+  std::string Edits;
   double StemLowerFraction = 0.2;
   double StemUpperFraction = 0.9;
   double StemRegionFactor = 1.6;

@@ -3,6 +3,7 @@ vtk_module_add_module(TopoRoot::FiltersRoot
     vtkHollowStemFill
     vtkRootCycleBreaking
     vtkRootHierarchy
+    vtkRootHierarchyEdits
     vtkRootSkeleton
     vtkRootSkeletonData
     vtkRootTraits

@@ -146,6 +146,29 @@ TEST(HierarchyEdits, NoEditsKeepTheHierarchy)
   EXPECT_DOUBLE_EQ(r.tolerance, 2.0); // twice the unit step
 }
 
+TEST(HierarchyEdits, TheStemRegionStaysWithItsStem)
+{
+  // Parts of the stem region off the stem path, as a hierarchy read back from
+  // a file gives them: their points carry no root. They stay, owned by the stem.
+  Crown c;
+  Tree& t = c.t;
+  std::vector<int32_t> part{ t.h.roots[c.stem].points[50] };
+  for (int k = 1; k <= 3; ++k)
+    part.push_back(t.point({ 0.5 * k, 0.5 * k, 50 }, 4));
+  std::vector<int32_t> loose;
+  for (int k = 0; k < 3; ++k)
+    loose.push_back(t.point({ -0.5 * k, 0.5, 70 }, 4)); // no point on the stem path at all
+  t.h.stemRegion = { part, loose };
+  const EditsResult r = applyEdits(t.s, t.h, { { EditAction::Delete, t.tip(c.b), {} } });
+  ASSERT_EQ(r.hierarchy.stemRegion.size(), 2u);
+  for (const auto& p : r.hierarchy.stemRegion)
+    for (int32_t q : p)
+    {
+      EXPECT_EQ(r.hierarchy.rootId[q], 0);
+      EXPECT_EQ(r.hierarchy.level[q], 0);
+    }
+}
+
 TEST(HierarchyEdits, MarkNodalMovesTheRootToTheStem)
 {
   Crown c;

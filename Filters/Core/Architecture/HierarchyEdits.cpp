@@ -1,5 +1,7 @@
 #include "HierarchyEdits.h"
 
+#include "SkeletonStretch.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -36,19 +38,6 @@ EditAction editActionFromName(const std::string& name)
       return a;
   throw std::invalid_argument("'" + name +
     "' is not an edit; the edits are mark_nodal, mark_lateral, attach, delete and join");
-}
-
-double skeletonSpacing(const RootSkeleton& s)
-{
-  std::vector<double> steps;
-  for (const auto& line : s.polylines)
-    for (size_t i = 1; i < line.size(); ++i)
-      steps.push_back(distance(s.points[line[i - 1]], s.points[line[i]]));
-  if (steps.empty())
-    return 0;
-  auto middle = steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2);
-  std::nth_element(steps.begin(), middle, steps.end());
-  return *middle;
 }
 
 namespace
@@ -92,12 +81,23 @@ public:
     }
     alive_.assign(roots_.size(), 1);
     edited_.assign(roots_.size(), 0);
-    // The stem region's parts belong to the stem their first point is on.
+    // The stem region's parts belong to the stem one of their points is on
+    // (a hierarchy read back gives its region points no root), else the nearest stem.
     for (const auto& part : h.stemRegion)
     {
-      const int32_t id = part.empty() ? -1 : h.rootId[part.front()];
-      const auto found = indexOf.find(id);
-      regionOwner_.push_back(found == indexOf.end() ? -1 : found->second);
+      int32_t owner = -1;
+      for (int32_t q : part)
+      {
+        const auto found = indexOf.find(q < static_cast<int32_t>(h.rootId.size()) ? h.rootId[q] : -1);
+        if (found != indexOf.end() && isBase(found->second))
+        {
+          owner = found->second;
+          break;
+        }
+      }
+      if (owner < 0 && !part.empty())
+        owner = nearestRoot(s.points[part.front()], [&](int32_t j) { return isBase(j) && roots_[j].level == 0; });
+      regionOwner_.push_back(owner);
     }
   }
 
@@ -494,7 +494,7 @@ EditsResult applyEdits(
   const RootSkeleton& s, const HierarchyResult& h, const std::vector<HierarchyEdit>& edits, double tolerance)
 {
   EditsResult result;
-  result.tolerance = tolerance > 0 ? tolerance : 2 * skeletonSpacing(s);
+  result.tolerance = tolerance > 0 ? tolerance : 2 * medianEdgeLength(s);
   if (!(result.tolerance > 0))
     result.tolerance = 1e-9;
   EditableHierarchy work(s, h);

@@ -51,14 +51,11 @@ struct EditsResult
   double tolerance = 0; // the tolerance used, in world units
 };
 
-/// The median step between consecutive points of the skeleton's polylines
-/// (about one voxel on our skeletons): the unit of the default tolerance.
-double skeletonSpacing(const RootSkeleton& s);
-
 /// Applies `edits` in order, each to the result of those before it, and
 /// recomputes levels (a stem 0, a root one more than its parent) and ids.
 /// A root is the one whose tip (its last point) is nearest the edit's point
-/// and within `tolerance` world units (0 or less: twice skeletonSpacing).
+/// and within `tolerance` world units (0 or less: twice medianEdgeLength,
+/// the skeleton's point spacing, about a voxel).
 ///
 /// A root given a new parent (MarkNodal, MarkLateral, Attach) leaves its old
 /// base point to the old parent and starts at the new parent's point nearest
