@@ -13,9 +13,11 @@ paraview_add_plugin(TopoRoot
     RootCycleBreaking.xml
     RootAnalysis.xml
     RootHierarchy.xml
+    RootHierarchyEdits.xml
     RootPhantomSource.xml
     RootSkeleton.xml
     RootTraits.xml
+    RootWhorls.xml
     TopologicalSimplification.xml
   # On load: arrays named Level get the hierarchy's categorical colours.
   SOURCES             TopoRootLevelColours.cxx TopoRootLevelColours.h
@@ -30,3 +32,8 @@ configure_file(TopoRootLevels.json
   "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/TopoRoot/TopoRootLevels.json" COPYONLY)
 install(FILES TopoRootLevels.json
   DESTINATION "${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/TopoRoot")
+
+# The edit macros (Macros > Import new macro...), beside the plugin.
+file(GLOB _toporoot_macros "${CMAKE_CURRENT_SOURCE_DIR}/Macros/*.py")
+install(FILES ${_toporoot_macros}
+  DESTINATION "${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/TopoRoot/Macros")

@@ -155,6 +155,23 @@
       <DoubleVectorProperty name="GrowthDirection" command="SetGrowthDirection" number_of_elements="3" default_values="0 0 0" panel_visibility="advanced">
         <Documentation>Direction of growth; (0, 0, 0) takes it from the stem, from its free end towards the roots.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="WhorlBandwidthFactor" command="SetWhorlBandwidthFactor" number_of_elements="1" default_values="0.1" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.001" max="100"/>
+        <Documentation>Whorls: the width of the kernel over the nodal roots' nodes along the stem, in stem radii.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="UseGivenSoilPlane" command="SetUseGivenSoilPlane" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Use the soil plane given below instead of finding it from the first-order laterals.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="SoilPlane" command="SetSoilPlane" number_of_elements="6" default_values="0 0 0 0 0 1" panel_visibility="advanced">
+        <Documentation>The soil plane by hand: a point (x, y, z) and a normal (nx, ny, nz); used with Use Given Soil Plane.</Documentation>
+      </DoubleVectorProperty>
+      <StringVectorProperty name="Edits" command="SetEdits" number_of_elements="1" default_values="" panel_visibility="advanced">
+        <Hints>
+          <Widget type="multi_line"/>
+        </Hints>
+        <Documentation>Corrections by hand: the text of an edits file (JSON, docs/formats.md), applied to the hierarchy before the whorls and traits. Edits made on another sample are refused. The TopoRoot edit macros fill a TopoRoot Hierarchy Edits filter instead; paste its Edits here to keep them in one filter.</Documentation>
+      </StringVectorProperty>
       <Hints>
         <ShowInMenu category="TopoRoot"/>
       </Hints>

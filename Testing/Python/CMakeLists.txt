@@ -25,6 +25,9 @@ if(TOPOROOT_USE_PARAVIEW)
   add_test(NAME pvpython.plugin_real_data
     COMMAND "${TOPOROOT_PVPYTHON}" --dr --force-offscreen-rendering
       "${CMAKE_CURRENT_SOURCE_DIR}/test_plugin.py" "${TOPOROOT_PLUGIN_FILE}" --real-data)
+  add_test(NAME pvpython.edits
+    COMMAND "${TOPOROOT_PVPYTHON}" --dr --force-offscreen-rendering
+      "${CMAKE_CURRENT_SOURCE_DIR}/test_plugin_edits.py" "${TOPOROOT_PLUGIN_FILE}")
   find_program(TOPOROOT_PVSERVER pvserver REQUIRED)
   add_test(NAME pvpython.client_server
     COMMAND "${TOPOROOT_PVPYTHON}" --dr --force-offscreen-rendering
@@ -34,7 +37,8 @@ if(TOPOROOT_USE_PARAVIEW)
     COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/run_with_xvfb.sh" "${TOPOROOT_XVFB_RUN}" "${TOPOROOT_PVPYTHON}" --dr
       "${CMAKE_CURRENT_SOURCE_DIR}/test_rendering.py" "${TOPOROOT_PLUGIN_FILE}"
       "${CMAKE_SOURCE_DIR}/Examples/ParaView/phantom_hierarchy.py" "${CMAKE_CURRENT_BINARY_DIR}/rendering")
-  set_tests_properties(pvpython.plugin pvpython.plugin_real_data pvpython.client_server pvpython.rendering PROPERTIES
+  set_tests_properties(pvpython.plugin pvpython.plugin_real_data pvpython.edits pvpython.client_server
+    pvpython.rendering PROPERTIES
     ENVIRONMENT "${_environment}"
     SKIP_RETURN_CODE 77
     TIMEOUT 600)

@@ -60,7 +60,8 @@ for group, name in (("sources", "TopoRootImageStackReader"), ("sources", "TopoRo
                     ("filters", "TopoRootRootAnalysis"), ("filters", "TopoRootTopologicalSimplification"),
                     ("filters", "TopoRootNestedTopologicalSimplification"),
                     ("filters", "TopoRootRootSkeleton"), ("filters", "TopoRootRootHierarchy"),
-                    ("filters", "TopoRootRootTraits"), ("writers", "TopoRootRSMLWriter")):
+                    ("filters", "TopoRootRootTraits"), ("filters", "TopoRootRootWhorls"),
+                    ("filters", "TopoRootHierarchyEdits"), ("writers", "TopoRootRSMLWriter")):
     p = pxm.GetPrototypeProxy(group, name)
     it = p.NewPropertyIterator()
     it.Begin()
@@ -77,6 +78,8 @@ for name, label in (("TopoRootTopologicalSimplification", "TopoRoot Topological 
                     ("TopoRootRootCycleBreaking", "TopoRoot Root Cycle Breaking"),
                     ("TopoRootRootHierarchy", "TopoRoot Root Hierarchy"),
                     ("TopoRootRootTraits", "TopoRoot Root Traits"),
+                    ("TopoRootRootWhorls", "TopoRoot Root Whorls"),
+                    ("TopoRootHierarchyEdits", "TopoRoot Hierarchy Edits"),
                     ("TopoRootRootAnalysis", "TopoRoot Root Analysis")):
     p = pxm.GetPrototypeProxy("filters", name)
     check(p is not None and p.GetXMLLabel() == label, "%s is registered as '%s'" % (name, label))

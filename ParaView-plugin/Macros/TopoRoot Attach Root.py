@@ -1,0 +1,6 @@
+# TopoRoot macro: attaches the selected root of higher level (else the shorter) to the other selected root, as an edit of a TopoRoot Hierarchy Edits
+# filter (made on the selected hierarchy when there is none); Edit > Undo
+# takes it back. Macros > Import new macro... adds it to the toolbar.
+from toporoot import edits
+
+edits.apply_to_selection("attach")

@@ -1,0 +1,6 @@
+# TopoRoot macro: deletes the selected roots with their laterals, as an edit of a TopoRoot Hierarchy Edits
+# filter (made on the selected hierarchy when there is none); Edit > Undo
+# takes it back. Macros > Import new macro... adds it to the toolbar.
+from toporoot import edits
+
+edits.apply_to_selection("delete")
