@@ -107,7 +107,7 @@ int runAnalyze(const Arguments& args)
     }
     catch (const std::invalid_argument& e)
     {
-      throw UsageError("the edits file '" + editsPath + "' cannot be used: " + e.what() + ".");
+      throw RunError("the edits file '" + editsPath + "' cannot be used: " + e.what() + ".");
     }
   }
 

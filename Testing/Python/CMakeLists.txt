@@ -7,7 +7,7 @@ set(_environment
   "TOPOROOT_DATA_DIR=${TOPOROOT_DATA_DIR}"
   "TOPOROOT_CLI=$<TARGET_FILE:toporoot>")
 
-foreach(_name accuracy analysis architecture betti_oracle filters hostile nested reader real_data resolution cli simplify_oracle skeleton progress examples units docs slurm whorls)
+foreach(_name accuracy analysis architecture betti_oracle filters hostile nested reader real_data resolution cli simplify_oracle skeleton progress examples units docs slurm whorls edits)
   add_test(NAME python.${_name}
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_${_name}.py")
   set_tests_properties(python.${_name} PROPERTIES

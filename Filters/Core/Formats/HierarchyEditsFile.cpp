@@ -46,7 +46,12 @@ EditsFile parseEditsFile(const std::string& text)
   }
   catch (const Json::parse_error& e)
   {
-    throw std::invalid_argument(std::string("it is not JSON (") + e.what() + ")");
+    // nlohmann's text less its "[json.exception.parse_error.101] " prefix.
+    std::string what = e.what();
+    const size_t end = what.find("] ");
+    if (what.rfind("[json.exception.", 0) == 0 && end != std::string::npos)
+      what = what.substr(end + 2);
+    throw std::invalid_argument("it is not JSON (" + what + ")");
   }
   if (!doc.is_object() || doc.value("format", std::string()) != "toporoot-edits")
     throw std::invalid_argument("it is not a TopoRoot edits file (its \"format\" must be \"toporoot-edits\")");
