@@ -34,6 +34,9 @@
         <IntRangeDomain name="range" min="0" max="20"/>
         <Documentation>Whorls of nodal roots; 0 draws 5 or 6.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="SoilLevel" command="SetSoilLevel" number_of_elements="1" default_values="-1">
+        <Documentation>The soil surface (protocol phantoms), as a height above the stem's lower end (cm): nodal roots bear laterals only below it. Negative: no soil.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="NodalRoots" command="SetNodalRoots" number_of_elements="1" default_values="0">
         <IntRangeDomain name="range" min="0" max="1000"/>
         <Documentation>Nodal roots; 0 draws 31 to 69.</Documentation>

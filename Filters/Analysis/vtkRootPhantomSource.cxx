@@ -1,5 +1,7 @@
 #include "vtkRootPhantomSource.h"
 
+#include <limits>
+
 #include "vtkRSMLReader.h"
 #include "vtkRootSkeletonData.h"
 #include "vtkTopoRootArrayRange.h"
@@ -186,7 +188,7 @@ bool vtkRootPhantomSource::MakeArchitecture()
       p.stemDiameter = this->StemDiameter;
       p.nodalLengthMin = this->NodalLengthRange[0];
       p.nodalLengthMax = this->NodalLengthRange[1];
-      p.soilLevel = this->SoilLevel;
+      p.soilLevel = this->SoilLevel >= 0 ? this->SoilLevel : std::numeric_limits<double>::quiet_NaN();
       toporoot::SyntheticRootSystem system = toporoot::makeSyntheticRootSystem(p);
       a->skeleton = std::move(system.skeleton);
       a->truth = std::move(system.hierarchy);
@@ -302,7 +304,7 @@ int vtkRootPhantomSource::RequestData(
       truth->GetCellData()->AddArray(whorl);
     }
     for (vtkFieldData* fd : { image->GetFieldData(), truth->GetFieldData() })
-      F::SetNumber(fd, "SoilLevel", this->SoilLevel);
+      F::SetNumber(fd, "SoilLevel", this->SoilLevel >= 0 ? this->SoilLevel : std::numeric_limits<double>::quiet_NaN());
     return 1;
   });
 }

@@ -58,8 +58,8 @@ public:
   vtkSetVector2Macro(NodalLengthRange, double);
   vtkGetVector2Macro(NodalLengthRange, double);
   /// The soil surface (Protocol only), as a height above the stem's lower
-  /// end (cm): nodal roots bear laterals only below it. NaN (the default):
-  /// no soil. The truth's field data SoilLevel records it; its cell data
+  /// end (cm): nodal roots bear laterals only below it. NaN (the default)
+  /// or negative: no soil. The truth's field data SoilLevel records it; its cell data
   /// Whorl gives each nodal root's whorl (1 = the top one, -1 for others).
   vtkSetMacro(SoilLevel, double);
   vtkGetMacro(SoilLevel, double);

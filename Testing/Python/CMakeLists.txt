@@ -37,8 +37,12 @@ if(TOPOROOT_USE_PARAVIEW)
     COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/run_with_xvfb.sh" "${TOPOROOT_XVFB_RUN}" "${TOPOROOT_PVPYTHON}" --dr
       "${CMAKE_CURRENT_SOURCE_DIR}/test_rendering.py" "${TOPOROOT_PLUGIN_FILE}"
       "${CMAKE_SOURCE_DIR}/Examples/ParaView/phantom_hierarchy.py" "${CMAKE_CURRENT_BINARY_DIR}/rendering")
+  add_test(NAME pvpython.rendering_whorls
+    COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/run_with_xvfb.sh" "${TOPOROOT_XVFB_RUN}" "${TOPOROOT_PVPYTHON}" --dr
+      "${CMAKE_CURRENT_SOURCE_DIR}/test_rendering_whorls.py" "${TOPOROOT_PLUGIN_FILE}"
+      "${CMAKE_SOURCE_DIR}/Examples/ParaView/phantom_whorls.py" "${CMAKE_CURRENT_BINARY_DIR}/rendering")
   set_tests_properties(pvpython.plugin pvpython.plugin_real_data pvpython.edits pvpython.client_server
-    pvpython.rendering PROPERTIES
+    pvpython.rendering pvpython.rendering_whorls PROPERTIES
     ENVIRONMENT "${_environment}"
     SKIP_RETURN_CODE 77
     TIMEOUT 600)
