@@ -47,6 +47,7 @@ add_library(TopoRootCore STATIC
   Architecture/ConvexHull.cpp
   Architecture/CycleBreaking.cpp
   Architecture/HierarchyEdits.cpp
+  Architecture/HierarchyEditsFile.cpp
   Architecture/RootContinuation.cpp
   Architecture/RootCrossings.cpp
   Architecture/RootHierarchy.cpp
@@ -63,7 +64,6 @@ add_library(TopoRootCore STATIC
   Synthetic/SyntheticRootSystem.cpp
   # Formats
   Formats/FileSeries.cpp
-  Formats/HierarchyEditsFile.cpp
   Formats/InflatedSize.cpp
   Formats/TiffFileCheck.cpp
   Formats/TopoRootPly.cpp
@@ -123,12 +123,13 @@ if(NOT TOPOROOT_CORE_ONLY OR TOPOROOT_FUZZ)
     Simplification/TopologicalSimplification.h Simplification/TopologyGraph.h
     Skeleton/CurveSkeleton.h Skeleton/PointGraph.h Skeleton/RootSkeleton.h
     Skeleton/SkeletonBranches.h
-    Architecture/ConvexHull.h Architecture/CycleBreaking.h Architecture/HierarchyEdits.h Architecture/RootHierarchy.h
+    Architecture/ConvexHull.h Architecture/CycleBreaking.h Architecture/HierarchyEdits.h Architecture/HierarchyEditsFile.h
+    Architecture/RootHierarchy.h
     Architecture/RootTraits.h Architecture/StemDetection.h
     Architecture/RootWhorls.h Architecture/SoilPlane.h Architecture/StemAxis.h
     Architecture/RootCrossings.h Architecture/RootContinuation.h
     Synthetic/RootRasterizer.h Synthetic/SyntheticRootSystem.h
-    Formats/FileSeries.h Formats/HierarchyEditsFile.h Formats/TopoRootPly.h
+    Formats/FileSeries.h Formats/TopoRootPly.h
     Common/SampleFingerprint.h
     "${CMAKE_CURRENT_BINARY_DIR}/Version.h"
     DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/toporoot")
