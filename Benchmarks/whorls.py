@@ -59,7 +59,11 @@ def compare(found_dir, truth_dir):
     for r in mine:
         m = min(true, key=lambda q: math.dist(tip(q), tip(r)))
         right += r["whorl"] != "" and mapped.get(int(r["whorl"])) == int(m["whorl"] or -1)
-    return len(truth), len(ours), max(errors), exact / len(truth), right / max(1, len(mine))
+    # Nodal roots: true, found, and found without the roots of single-root
+    # whorls (the rejection of roots that emerge from no whorl).
+    single = sum(int(value(o, "nodal_roots")) for o in ours if int(value(o, "nodal_roots")) == 1)
+    counts = (len(true), len(mine), len(mine) - single)
+    return len(truth), len(ours), max(errors), exact / len(truth), right / max(1, len(mine)), counts
 
 
 def soil(found_dir, truth_dir):
@@ -83,7 +87,7 @@ def soil(found_dir, truth_dir):
     return offset, tilt, agree / max(1, len(ours))
 
 
-def original(cli, folder, out):
+def original(cli, folder, out, clustering):
     """Our whorls and plane on the original tool's 591-4 skeleton (its levels
     ignored) against its own: whorls as stem-path vertex ids, the plane as a
     point and PCA axes (the first the normal)."""
@@ -105,7 +109,7 @@ def original(cli, folder, out):
     point = [float(x) for x in a[p0].split()]
     normal = [float(x) for x in a[p0 + 2].split()]
     run([cli, "hierarchy", ply, "--out", os.path.join(out, "591-4.vtp"), "--whorls", os.path.join(out, "591-4-whorls.csv"),
-         "--system", os.path.join(out, "591-4-system.csv"), "--no-progress"])
+         "--system", os.path.join(out, "591-4-system.csv"), "--no-progress", *clustering])
     ours = rows(os.path.join(out, "591-4-whorls.csv"))
     s = rows(os.path.join(out, "591-4-system.csv"))[0]
     p = [value(s, k) for k in ("soil_x", "soil_y", "soil_z")]
@@ -126,12 +130,16 @@ def main():
     ap.add_argument("--out", default=None)
     ap.add_argument("--seeds", default=None, help="comma list (default: tuning and held-out seeds)")
     ap.add_argument("--data", default=os.path.join(os.path.dirname(__file__), "..", "..", "shared", "data"))
+    ap.add_argument("--clustering", default="modes", choices=("modes", "mixture"), help="--whorl-clustering")
     a = ap.parse_args()
+    clustering = ["--whorl-clustering", a.clustering]
     seeds = [int(s) for s in a.seeds.split(",")] if a.seeds else TUNING + HELD_OUT
     out = a.out or tempfile.mkdtemp(prefix="whorls-")
     os.makedirs(out, exist_ok=True)
-    print("| seed | set | noise (voxels) | whorls true / found | worst height error (voxels) | whorls with exact nodal count | nodal roots in the right whorl | soil height error (voxels) | soil tilt (deg) | nodal above/below agree |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+    print(f"Whorls clustered by {a.clustering} (--whorl-clustering {a.clustering}).\n")
+    print("| seed | set | noise (voxels) | whorls true / found | worst height error (voxels) | whorls with exact nodal count | nodal roots in the right whorl | nodal roots true / found / without single-root whorls | soil height error (voxels) | soil tilt (deg) | nodal above/below agree |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    totals = {"tuning": [0, 0, 0, 0], "held out": [0, 0, 0, 0]}  # runs, exact counts, |found - true|, |rejected - true|
     for seed in seeds:
         for noise in (0.0, 0.05):
             tag = f"s{seed}-e{noise}"
@@ -139,13 +147,23 @@ def main():
             run([a.cli, "phantom", "--out", phantom, "--seed", str(seed), "--noise", str(noise), "--max-level", "2",
                  "--nodal-length", "3,4", "--soil-level", "2.8", "--no-progress"])
             run([a.cli, "analyze", os.path.join(phantom, "image.vti"), "--out", found, "--S", str(-VOXEL / 4),
-                 "--N", str(-VOXEL), "--K", "0", "--min-aspect", "4", "--no-progress"])
-            t, f, err, exact, right = compare(found, os.path.join(phantom, "truth"))
+                 "--N", str(-VOXEL), "--K", "0", "--min-aspect", "4", "--no-progress", *clustering])
+            t, f, err, exact, right, (n_true, n_found, n_kept) = compare(found, os.path.join(phantom, "truth"))
             offset, tilt, agree = soil(found, os.path.join(phantom, "truth"))
             kind = "tuning" if seed in TUNING else "held out"
-            print(f"| {seed} | {kind} | {noise / VOXEL:g} | {t} / {f} | {err:.1f} | {100 * exact:.0f} % | {100 * right:.0f} % | {offset:.1f} | {tilt:.1f} | {100 * agree:.0f} % |",
+            print(f"| {seed} | {kind} | {noise / VOXEL:g} | {t} / {f} | {err:.1f} | {100 * exact:.0f} % | {100 * right:.0f} % | {n_true} / {n_found} / {n_kept} | {offset:.1f} | {tilt:.1f} | {100 * agree:.0f} % |",
                   flush=True)
-    original(a.cli, os.path.join(a.data, "toporoot-output"), out)
+            tot = totals[kind]
+            tot[0] += 1
+            tot[1] += t == f
+            tot[2] += abs(n_found - n_true)
+            tot[3] += abs(n_kept - n_true)
+    for kind, (runs, exact_counts, err_all, err_kept) in totals.items():
+        if runs:
+            print(f"\n{kind}: whorl count exact in {exact_counts} of {runs}; nodal count off by {err_all / runs:.1f} "
+                  f"on average, {err_kept / runs:.1f} without the roots of single-root whorls", end="")
+    print()
+    original(a.cli, os.path.join(a.data, "toporoot-output"), out, clustering)
 
 
 if __name__ == "__main__":

@@ -90,6 +90,9 @@ void addHierarchyOptions(CommandLine& cl)
     "the default with --continuation reach)");
   cl.addOption("whorl-bandwidth", "b", "whorls: width of the kernel over the nodal roots' nodes along the stem, in stem radii",
     "0.1");
+  cl.addOption("whorl-clustering", "modes|mixture",
+    "whorls: the modes of the nodes' density (a kernel --whorl-bandwidth wide), or a Gaussian mixture whose "
+    "number of whorls and spread come from the nodes (BIC)", "modes");
   cl.addOption("soil-plane", "x,y,z,nx,ny,nz",
     "the soil plane by hand: a point and a normal (default: where first-order laterals start along the stem)");
 }
@@ -127,6 +130,10 @@ HierarchyOptions hierarchyOptions(const CommandLine& cl)
   o.whorlBandwidth = cl.number("whorl-bandwidth");
   if (!(o.whorlBandwidth >= 1e-3 && o.whorlBandwidth <= 100))
     throw UsageError("--whorl-bandwidth must be a number of stem radii from 0.001 to 100.");
+  const std::string clustering = cl.text("whorl-clustering");
+  if (clustering != "modes" && clustering != "mixture")
+    throw UsageError("--whorl-clustering must be modes or mixture.");
+  o.whorlMixture = clustering == "mixture";
   if (cl.has("soil-plane"))
   {
     const std::vector<double> plane = cl.numbers("soil-plane", 6, "six numbers x,y,z,nx,ny,nz");
@@ -197,6 +204,7 @@ void configureAnalysis(const CommandLine& cl, vtkRootAnalysis* a)
   a->SetContinuation(h.reach ? 1 : 0);
   a->SetStemEnd(h.thresholdStem ? 1 : 0);
   a->SetWhorlBandwidthFactor(h.whorlBandwidth);
+  a->SetWhorlClustering(h.whorlMixture ? 1 : 0);
   a->SetSoilPlane(h.soilPlane);
   a->SetUseGivenSoilPlane(h.soilGiven);
 }

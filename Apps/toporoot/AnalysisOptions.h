@@ -24,6 +24,7 @@ struct HierarchyOptions
   bool thresholdStem = false;  // --stem-end threshold (the default with --continuation reach)
   double growth[3] = { 0, 0, 0 }; // all zero: from the stem
   double whorlBandwidth = 0.1; // the whorls' kernel, in stem radii
+  bool whorlMixture = false;   // --whorl-clustering mixture
   bool soilGiven = false;
   double soilPlane[6] = { 0, 0, 0, 0, 0, 1 }; // point, normal
 };

@@ -144,6 +144,7 @@ int runHierarchy(const Arguments& args)
   vtkNew<vtkRootWhorls> whorls;
   whorls->SetInputConnection(tree->GetOutputPort());
   whorls->SetBandwidthFactor(options.whorlBandwidth);
+  whorls->SetClustering(options.whorlMixture ? 1 : 0);
   whorls->SetSoilPlane(options.soilPlane);
   whorls->SetUseGivenSoilPlane(options.soilGiven);
   vtkNew<vtkRootTraits> traits;

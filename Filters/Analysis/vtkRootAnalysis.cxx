@@ -203,6 +203,7 @@ void vtkRootAnalysis::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "GrowthDirection: " << this->GrowthDirection[0] << " " << this->GrowthDirection[1] << " "
      << this->GrowthDirection[2] << "\n";
   os << indent << "WhorlBandwidthFactor: " << this->WhorlBandwidthFactor << "\n";
+  os << indent << "WhorlClustering: " << this->WhorlClustering << "\n";
   os << indent << "UseGivenSoilPlane: " << this->UseGivenSoilPlane << "\n";
 }
 
@@ -516,6 +517,7 @@ int vtkRootAnalysis::RequestData(
     vtkNew<vtkRootWhorls> whorls;
     whorls->SetInputConnection(corrected->GetOutputPort());
     whorls->SetBandwidthFactor(this->WhorlBandwidthFactor);
+    whorls->SetClustering(this->WhorlClustering);
     whorls->SetSoilPlane(this->SoilPlane);
     whorls->SetUseGivenSoilPlane(this->UseGivenSoilPlane);
     if (!runner.run(whorls, "whorls", 0.95, 0.96))

@@ -160,6 +160,9 @@ public:
   /// radii. Default 0.1.
   vtkSetClampMacro(WhorlBandwidthFactor, double, 1e-3, 100.0);
   vtkGetMacro(WhorlBandwidthFactor, double);
+  /// vtkRootWhorls::Modes (0, the default) or vtkRootWhorls::Mixture (1).
+  vtkSetClampMacro(WhorlClustering, int, 0, 1);
+  vtkGetMacro(WhorlClustering, int);
   /// A soil plane given by hand (point, normal), used when UseGivenSoilPlane is on.
   vtkSetVector6Macro(SoilPlane, double);
   vtkGetVector6Macro(SoilPlane, double);
@@ -229,6 +232,7 @@ protected:
   int StemEnd = 0;
   double GrowthDirection[3] = { 0, 0, 0 };
   double WhorlBandwidthFactor = 0.1;
+  int WhorlClustering = 0;
   double SoilPlane[6] = { 0, 0, 0, 0, 0, 1 };
   bool UseGivenSoilPlane = false;
 

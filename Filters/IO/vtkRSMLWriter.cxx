@@ -3,6 +3,8 @@
 #include "vtkRootSkeletonData.h"
 #include "Version.h"
 
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
 #include "vtkInformation.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
@@ -90,6 +92,14 @@ void vtkRSMLWriter::WriteData()
     vtkErrorMacro(<< error);
     return;
   }
+  // Whorls and the soil (vtkRootWhorls upstream), written for nodal roots.
+  vtkDataArray* whorlCells = input->GetCellData()->GetArray("Whorl");
+  vtkDataArray* aboveCells = input->GetCellData()->GetArray("AboveSoil");
+  const std::map<int32_t, vtkIdType> cellOf = vtkRootSkeletonData::GetRootCells(input);
+  auto cellValue = [&](vtkDataArray* a, int32_t id) {
+    const auto c = cellOf.find(id);
+    return a && c != cellOf.end() ? static_cast<int>(a->GetComponent(c->second, 0)) : -1;
+  };
   std::map<int32_t, std::vector<size_t>> children; // parent id -> roots
   std::map<int32_t, size_t> indexOf;
   for (size_t k = 0; k < h.roots.size(); ++k)
@@ -132,6 +142,9 @@ void vtkRSMLWriter::WriteData()
       << "      <property-definition><label>diameter</label><type>float</type><unit>" << escape(this->Unit)
       << "</unit></property-definition>\n"
       << "      <property-definition><label>growth-direction</label><type>vector</type></property-definition>\n"
+      << (whorlCells ? "      <property-definition><label>whorl</label><type>integer</type></property-definition>\n" : "")
+      << (aboveCells ? "      <property-definition><label>above-soil</label><type>integer</type></property-definition>\n"
+                     : "")
       << "    </property-definitions>\n  </metadata>\n  <scene>\n    <plant id=\"1\" label=\"root system\">\n"
       // The direction the angles are measured against, so that reading the
       // file back gives the same traits.
@@ -143,7 +156,13 @@ void vtkRSMLWriter::WriteData()
     // the file grow with the square of its depth.
     const std::string pad(static_cast<size_t>(6 + 2 * std::min(depth, 16)), ' ');
     xml << pad << "<root id=\"" << r.id << "\" label=\"" << levelLabel(r.level) << "\">\n"
-        << pad << "  <properties><level>" << r.level << "</level></properties>\n"
+        << pad << "  <properties><level>" << r.level << "</level>";
+    // A nodal root's whorl (1 = the top one) and whether it leaves the stem above the soil (1) or below (0).
+    if (const int whorl = cellValue(whorlCells, r.id); whorl >= 0)
+      xml << "<whorl>" << whorl << "</whorl>";
+    if (const int above = cellValue(aboveCells, r.id); above >= 0)
+      xml << "<above-soil>" << above << "</above-soil>";
+    xml << "</properties>\n"
         << pad << "  <geometry>\n" << pad << "    <polyline>\n";
     for (int32_t q : r.points)
     {

@@ -67,6 +67,19 @@ bool vtkRootSkeletonData::ToCore(
   return true;
 }
 
+std::map<int32_t, vtkIdType> vtkRootSkeletonData::GetRootCells(vtkPolyData* hierarchy)
+{
+  std::map<int32_t, vtkIdType> cells;
+  vtkDataArray* ids = hierarchy ? hierarchy->GetCellData()->GetArray("RootId") : nullptr;
+  if (!ids)
+    return cells;
+  vtkDataArray* region = hierarchy->GetCellData()->GetArray("StemRegion");
+  for (vtkIdType c = 0; c < hierarchy->GetNumberOfCells(); ++c)
+    if (!region || region->GetComponent(c, 0) == 0)
+      cells.emplace(static_cast<int32_t>(ids->GetComponent(c, 0)), c);
+  return cells;
+}
+
 void vtkRootSkeletonData::CopyPoints(const toporoot::RootSkeleton& s, vtkPolyData* input,
   const std::vector<int32_t>& sourcePoint, vtkPolyData* output)
 {

@@ -15,6 +15,9 @@
 #include "RootHierarchy.h"
 #include "RootSkeleton.h"
 
+#include "vtkType.h" // for vtkIdType
+
+#include <map>
 #include <string>
 #include <vector>
 
@@ -38,6 +41,10 @@ public:
   /// `error` for anything else.
   static bool HierarchyToCore(vtkPolyData* input, toporoot::RootSkeleton& skeleton,
     toporoot::HierarchyResult& hierarchy, std::string& error);
+
+  /// Each root's polyline cell in a hierarchy, by RootId (the stem region's
+  /// cells, StemRegion = 1, left out); empty without a RootId cell array.
+  static std::map<int32_t, vtkIdType> GetRootCells(vtkPolyData* hierarchy);
 
   /// Points of `s` into `output`; point data of `input` copied through
   /// `sourcePoint` (output point i takes input point sourcePoint[i]; identity when empty).

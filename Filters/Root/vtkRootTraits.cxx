@@ -165,12 +165,9 @@ int vtkRootTraits::RequestData(
     std::map<int32_t, std::pair<int, int>> whorlOfRoot;
     if (whorlCells && aboveCells)
     {
-      vtkDataArray* ids = input->GetCellData()->GetArray("RootId");
-      vtkDataArray* region = input->GetCellData()->GetArray("StemRegion");
-      for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
-        if (!region || region->GetComponent(c, 0) == 0)
-          whorlOfRoot[static_cast<int32_t>(ids->GetComponent(c, 0))] = { static_cast<int>(whorlCells->GetComponent(c, 0)),
-            static_cast<int>(aboveCells->GetComponent(c, 0)) };
+      for (const auto& [id, c] : vtkRootSkeletonData::GetRootCells(input))
+        whorlOfRoot[id] = { static_cast<int>(whorlCells->GetComponent(c, 0)),
+          static_cast<int>(aboveCells->GetComponent(c, 0)) };
       column<Root, vtkIntArray>(roots, "whorl", t.roots, [&](const Root& r) { return whorlOfRoot[r.id].first; });
       column<Root, vtkIntArray>(roots, "above_soil", t.roots, [&](const Root& r) { return whorlOfRoot[r.id].second; });
     }

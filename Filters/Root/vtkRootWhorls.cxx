@@ -36,6 +36,7 @@ void vtkRootWhorls::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "BandwidthFactor: " << this->BandwidthFactor << "\n";
+  os << indent << "Clustering: " << (this->Clustering == Mixture ? "Mixture" : "Modes") << "\n";
   os << indent << "UseInputWhorls: " << this->UseInputWhorls << "\n";
   os << indent << "UseGivenSoilPlane: " << this->UseGivenSoilPlane << "\n";
   os << indent << "SoilPlane: " << this->SoilPlane[0] << " " << this->SoilPlane[1] << " " << this->SoilPlane[2]
@@ -92,13 +93,7 @@ int vtkRootWhorls::RequestData(
     const toporoot::TraitsResult traits = toporoot::computeRootTraits(skeleton, hierarchy);
     this->UpdateProgress(0.5);
 
-    // Each root's polyline cell, by root id.
-    std::map<int32_t, vtkIdType> cellOf;
-    vtkDataArray* rootIds = input->GetCellData()->GetArray("RootId");
-    vtkDataArray* region = input->GetCellData()->GetArray("StemRegion");
-    for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
-      if (!region || region->GetComponent(c, 0) == 0)
-        cellOf.emplace(static_cast<int32_t>(rootIds->GetComponent(c, 0)), c);
+    const std::map<int32_t, vtkIdType> cellOf = vtkRootSkeletonData::GetRootCells(input);
 
     toporoot::WhorlResult whorls;
     if (this->UseInputWhorls)
@@ -112,6 +107,8 @@ int vtkRootWhorls::RequestData(
     {
       toporoot::WhorlParameters p;
       p.bandwidthFactor = this->BandwidthFactor;
+      p.clustering =
+        this->Clustering == Mixture ? toporoot::WhorlClustering::Mixture : toporoot::WhorlClustering::Modes;
       whorls = toporoot::computeWhorls(skeleton, hierarchy, traits.roots, p);
     }
     toporoot::SoilPlane soil;
@@ -164,6 +161,7 @@ int vtkRootWhorls::RequestData(
     vtkTopoRootFieldData::SetNumber(fd, "SoilPlaneGiven", soil.given ? 1 : 0);
     vtkTopoRootFieldData::SetNumber(fd, "SoilPlaneLaterals", static_cast<double>(soil.laterals));
     vtkTopoRootFieldData::SetNumber(fd, "WhorlBandwidthFactor", this->BandwidthFactor);
+    vtkTopoRootFieldData::SetString(fd, "WhorlClustering", this->Clustering == Mixture ? "mixture" : "modes");
 
     // Output 1: the whorls table.
     vtkTable* table = vtkTable::GetData(outputVector, 1);

@@ -46,6 +46,19 @@ public:
   ///@}
 
   ///@{
+  /// How nodes are grouped: Modes (0, the default: of their density, a
+  /// kernel BandwidthFactor wide) or Mixture (1: a Gaussian mixture whose
+  /// number of whorls and spread come from the nodes, by BIC).
+  enum Clusterings
+  {
+    Modes = 0,
+    Mixture = 1,
+  };
+  vtkSetClampMacro(Clustering, int, Modes, Mixture);
+  vtkGetMacro(Clustering, int);
+  ///@}
+
+  ///@{
   /// Describe the input's own cell array Whorl instead of clustering. Default off.
   vtkSetMacro(UseInputWhorls, bool);
   vtkGetMacro(UseInputWhorls, bool);
@@ -85,6 +98,7 @@ protected:
     vtkInformationVector* outputVector) override;
 
   double BandwidthFactor = 0.1;
+  int Clustering = Modes;
   bool UseInputWhorls = false;
   double SoilPlane[6] = { 0, 0, 0, 0, 0, 1 };
   bool UseGivenSoilPlane = false;

@@ -152,6 +152,27 @@ TEST(RootWhorls, NodesSeparateWhorlsWhoseExitsOverlap)
   EXPECT_EQ(computeWhorls(c.s, h, t.roots, wide).whorls.size(), 3u);
 }
 
+TEST(RootWhorls, AMixtureFindsTheWhorlsWithoutAWidth)
+{
+  // The same four whorls of four, from the nodes alone.
+  const Crown c = makeCrown();
+  const HierarchyResult h = computeHierarchy(c.s, {});
+  const TraitsResult t = computeRootTraits(c.s, h);
+  WhorlParameters mixture;
+  mixture.clustering = WhorlClustering::Mixture;
+  const WhorlResult w = computeWhorls(c.s, h, t.roots, mixture);
+  ASSERT_EQ(w.whorls.size(), 4u);
+  for (size_t i = 0; i < 4; ++i)
+  {
+    EXPECT_EQ(w.whorls[i].nodalRoots, 4) << "whorl " << i + 1;
+    EXPECT_NEAR(w.whorls[i].nodeHeight, c.nodes[i], 1.0) << "whorl " << i + 1;
+  }
+  // Unlike the modes, it needs no width: at any bandwidth the answer is the same.
+  WhorlParameters wide = mixture;
+  wide.bandwidthFactor = 0.7;
+  EXPECT_EQ(computeWhorls(c.s, h, t.roots, wide).whorls.size(), 4u);
+}
+
 TEST(RootWhorls, AGivenAssignmentIsDescribedTopToBottom)
 {
   const Crown c = makeCrown();

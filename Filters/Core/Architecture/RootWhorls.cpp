@@ -1,11 +1,13 @@
 #include "RootWhorls.h"
 
+#include "SkeletonStretch.h"
 #include "StemAxis.h"
 
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -220,6 +222,120 @@ std::vector<int32_t> modesOf(const std::vector<double>& sortedNodes, double sigm
   return cluster;
 }
 
+// Whorls along one stem as a mixture of Gaussians of one shared width, the
+// number of whorls and the width both from the nodes themselves: for each k
+// (1 to 16 whorls, at most one per node) EM from the nodes split at their
+// k - 1 widest gaps, and the k of least BIC (2k parameters: k means, k - 1
+// weights, the width). The width is kept at `minimumSigma` at least (a
+// node is not placed closer than a skeleton step). Each node goes to its
+// most likely whorl; whorls are numbered from 0 up the sorted nodes.
+std::vector<int32_t> mixtureOf(const std::vector<double>& sortedNodes, double minimumSigma)
+{
+  const size_t n = sortedNodes.size();
+  std::vector<int32_t> best(n, 0);
+  if (n < 2)
+    return best;
+  const double pi2 = 6.283185307179586;
+  double bestBic = std::numeric_limits<double>::infinity();
+  std::vector<size_t> gaps(n - 1);
+  for (size_t i = 0; i + 1 < n; ++i)
+    gaps[i] = i;
+  std::stable_sort(gaps.begin(), gaps.end(), [&](size_t a, size_t b) {
+    return sortedNodes[a + 1] - sortedNodes[a] > sortedNodes[b + 1] - sortedNodes[b];
+  });
+  for (size_t k = 1; k <= std::min<size_t>(n, 16); ++k)
+  {
+    // Start: groups between the k - 1 widest gaps.
+    std::vector<size_t> cuts(gaps.begin(), gaps.begin() + static_cast<std::ptrdiff_t>(k - 1));
+    std::sort(cuts.begin(), cuts.end());
+    std::vector<double> mean(k, 0), weight(k, 0);
+    std::vector<int32_t> group(n, 0);
+    for (size_t i = 0, g = 0; i < n; ++i)
+    {
+      group[i] = static_cast<int32_t>(g);
+      mean[g] += sortedNodes[i];
+      weight[g] += 1;
+      if (g < cuts.size() && i == cuts[g])
+        ++g;
+    }
+    double sigma2 = 0;
+    for (size_t g = 0; g < k; ++g)
+      mean[g] /= weight[g];
+    for (size_t i = 0; i < n; ++i)
+      sigma2 += (sortedNodes[i] - mean[group[i]]) * (sortedNodes[i] - mean[group[i]]);
+    sigma2 = std::max(sigma2 / static_cast<double>(n), minimumSigma * minimumSigma);
+    for (double& w : weight)
+      w /= static_cast<double>(n);
+    std::vector<double> resp(n * k);
+    double logLikelihood = -std::numeric_limits<double>::infinity();
+    for (int iteration = 0; iteration < 200; ++iteration)
+    {
+      // E: responsibilities (in log space, for far nodes), and the likelihood.
+      double total = 0;
+      for (size_t i = 0; i < n; ++i)
+      {
+        double top = -std::numeric_limits<double>::infinity();
+        for (size_t g = 0; g < k; ++g)
+        {
+          const double d = sortedNodes[i] - mean[g];
+          resp[i * k + g] = weight[g] > 0 ? std::log(weight[g]) - 0.5 * d * d / sigma2
+                                          : -std::numeric_limits<double>::infinity();
+          top = std::max(top, resp[i * k + g]);
+        }
+        double sum = 0;
+        for (size_t g = 0; g < k; ++g)
+          sum += (resp[i * k + g] = std::exp(resp[i * k + g] - top));
+        for (size_t g = 0; g < k; ++g)
+          resp[i * k + g] /= sum;
+        total += top + std::log(sum) - 0.5 * std::log(pi2 * sigma2);
+      }
+      const bool settled = total - logLikelihood < 1e-10 * (1 + std::abs(total));
+      logLikelihood = total;
+      if (settled)
+        break;
+      // M: means, weights and the shared width.
+      double spread = 0;
+      for (size_t g = 0; g < k; ++g)
+      {
+        double mass = 0, sum = 0;
+        for (size_t i = 0; i < n; ++i)
+        {
+          mass += resp[i * k + g];
+          sum += resp[i * k + g] * sortedNodes[i];
+        }
+        weight[g] = mass / static_cast<double>(n);
+        if (mass > 0)
+          mean[g] = sum / mass;
+        for (size_t i = 0; i < n; ++i)
+          spread += resp[i * k + g] * (sortedNodes[i] - mean[g]) * (sortedNodes[i] - mean[g]);
+      }
+      sigma2 = std::max(spread / static_cast<double>(n), minimumSigma * minimumSigma);
+    }
+    const double bic = -2 * logLikelihood + 2.0 * static_cast<double>(k) * std::log(static_cast<double>(n));
+    if (bic < bestBic - 1e-9)
+    {
+      bestBic = bic;
+      for (size_t i = 0; i < n; ++i)
+      {
+        size_t g = 0;
+        for (size_t c = 1; c < k; ++c)
+          if (resp[i * k + c] > resp[i * k + g])
+            g = c;
+        best[i] = static_cast<int32_t>(g);
+      }
+      // Numbered in the order of the nodes, empty components left out.
+      std::vector<int32_t> renumber(k, -1);
+      int32_t next = 0;
+      for (size_t i = 0; i < n; ++i)
+        if (renumber[best[i]] < 0)
+          renumber[best[i]] = next++;
+      for (size_t i = 0; i < n; ++i)
+        best[i] = renumber[best[i]];
+    }
+  }
+  return best;
+}
+
 WhorlResult computeWhorls(const RootSkeleton& s, const HierarchyResult& h, const std::vector<RootTraitRow>& traits,
   const WhorlParameters& p)
 {
@@ -228,6 +344,7 @@ WhorlResult computeWhorls(const RootSkeleton& s, const HierarchyResult& h, const
     throw std::invalid_argument("the whorls' bandwidth must be positive and their valley ratio in (0, 1]");
   std::vector<int32_t> assignment(h.roots.size(), -1);
   int32_t next = 1;
+  const double spacing = medianEdgeLength(s);
   for (size_t stem : stemsOf(h))
   {
     const StemAxis axis(s, h.roots[stem].points);
@@ -241,10 +358,12 @@ WhorlResult computeWhorls(const RootSkeleton& s, const HierarchyResult& h, const
     std::vector<double> heights;
     for (const auto& node : nodes)
       heights.push_back(node.first);
-    const std::vector<int32_t> cluster = modesOf(heights, p.bandwidthFactor * axis.radius(), p.valleyRatio);
+    const std::vector<int32_t> cluster = p.clustering == WhorlClustering::Mixture
+      ? mixtureOf(heights, std::max(spacing, p.minimumSpreadFactor * axis.radius()))
+      : modesOf(heights, p.bandwidthFactor * axis.radius(), p.valleyRatio);
     for (size_t i = 0; i < nodes.size(); ++i)
       assignment[nodes[i].second] = next + cluster[i];
-    next += cluster.back() + 1;
+    next += *std::max_element(cluster.begin(), cluster.end()) + 1;
   }
   return describeWhorls(s, h, traits, assignment);
 }

@@ -32,12 +32,25 @@
 namespace toporoot
 {
 
+/// How the nodes along a stem are grouped into whorls.
+enum class WhorlClustering
+{
+  /// Modes of the nodes' density, a kernel of bandwidthFactor stem radii.
+  Modes,
+  /// A Gaussian mixture of one shared width: the number of whorls and their
+  /// spread from the nodes (BIC), no width given.
+  Mixture,
+};
+
 struct WhorlParameters
 {
-  /// The kernel's width, in stem radii (the stem path's median radius).
+  WhorlClustering clustering = WhorlClustering::Modes;
+  /// Modes: the kernel's width, in stem radii (the stem path's median radius).
   double bandwidthFactor = 0.1;
-  /// Modes whose valley keeps this fraction of the lower peak are one whorl.
+  /// Modes: modes whose valley keeps this fraction of the lower peak are one whorl.
   double valleyRatio = 0.6;
+  /// Mixture: the least spread of a whorl's nodes, in stem radii (and a skeleton step at least).
+  double minimumSpreadFactor = 0.02;
 };
 
 struct Whorl
