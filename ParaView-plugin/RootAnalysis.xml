@@ -159,6 +159,13 @@
         <DoubleRangeDomain name="range" min="0.001" max="100"/>
         <Documentation>Whorls: the width of the kernel over the nodal roots' nodes along the stem, in stem radii.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="WhorlClustering" command="SetWhorlClustering" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Modes"/>
+          <Entry value="1" text="Mixture"/>
+        </EnumerationDomain>
+        <Documentation>Whorls: the modes of the nodes' density, or a Gaussian mixture whose number of whorls comes from the nodes (BIC).</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="UseGivenSoilPlane" command="SetUseGivenSoilPlane" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>Use the soil plane given below instead of finding it from the first-order laterals.</Documentation>

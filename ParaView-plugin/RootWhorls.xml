@@ -22,6 +22,13 @@
         <DoubleRangeDomain name="range" min="0.001" max="100"/>
         <Documentation>The width of the kernel over the nodes along the stem, in stem radii.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="Clustering" command="SetClustering" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Modes"/>
+          <Entry value="1" text="Mixture"/>
+        </EnumerationDomain>
+        <Documentation>How nodes are grouped: the modes of their density (a kernel Bandwidth Factor wide), or a Gaussian mixture whose number of whorls and spread come from the nodes (BIC; Benchmarks/results/whorls.md compares them).</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="UseInputWhorls" command="SetUseInputWhorls" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>Describe the input's own cell array Whorl (a ground truth) instead of clustering.</Documentation>

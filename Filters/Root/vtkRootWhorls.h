@@ -5,7 +5,9 @@
  * Input: a hierarchy (vtkRootHierarchy, vtkRSMLReader). Nodal roots are
  * clustered along their stem on their nodes, the line of their first stem
  * radius followed back to the stem's axis: whorls are the modes of the
- * nodes' density, a kernel BandwidthFactor stem radii wide (RootWhorls.h). With
+ * nodes' density, a kernel BandwidthFactor stem radii wide (RootWhorls.h), or
+ * with Clustering Mixture a Gaussian mixture whose number of whorls comes from
+ * the nodes (BIC). With
  * UseInputWhorls and a cell array Whorl on the input (a ground truth), that
  * assignment is described instead. The soil plane is where first-order
  * laterals start to leave their parents in numbers along the growth

@@ -115,6 +115,26 @@ class WhorlsTest(unittest.TestCase):
         self.assertEqual(code, 2)
         self.assertIn("--soil-plane", err)
 
+    def test_the_mixture_clustering(self):
+        # The other grouping gives whorls too (its accuracy: Benchmarks/results/whorls.md), recorded in
+        # the hierarchy's field data; a wrong name is a usage error.
+        out = os.path.join(self.tmp, "mixture")
+        os.mkdir(out)
+        code, _, err = run("hierarchy", os.path.join(self.found, "skeleton.vtp"), "--out", os.path.join(out, "h.vtp"),
+                           "--whorls", os.path.join(out, "whorls.csv"), "--whorl-clustering", "mixture",
+                           "--no-progress")
+        self.assertEqual(code, 0, err)
+        whorls = rows(os.path.join(out, "whorls.csv"))
+        self.assertGreater(len(whorls), 0)
+        self.assertEqual(sum(int(w["nodal_roots"]) for w in whorls),
+                         sum(int(w["nodal_roots"]) for w in rows(os.path.join(self.found, "whorls.csv"))))
+        with open(os.path.join(out, "h.vtp"), errors="replace") as f:
+            self.assertIn("WhorlClustering", f.read())
+        code, _, err = run("hierarchy", os.path.join(self.found, "skeleton.vtp"), "--out", os.path.join(out, "b.vtp"),
+                           "--whorl-clustering", "kmeans")
+        self.assertEqual(code, 2)
+        self.assertIn("--whorl-clustering must be modes or mixture", err)
+
 
 if __name__ == "__main__":
     run_tests()

@@ -222,115 +222,158 @@ std::vector<int32_t> modesOf(const std::vector<double>& sortedNodes, double sigm
   return cluster;
 }
 
+namespace
+{
+struct MixtureFit
+{
+  double logLikelihood = -std::numeric_limits<double>::infinity();
+  std::vector<int32_t> label; // per node: its component
+};
+
+// EM for `k` Gaussians of one shared width (at least `minimumSigma`), from
+// the components' first members `start` (per node, 0 .. k - 1).
+MixtureFit fitMixture(const std::vector<double>& x, const std::vector<int32_t>& start, size_t k, double minimumSigma)
+{
+  const size_t n = x.size();
+  const double pi2 = 6.283185307179586;
+  std::vector<double> mean(k, 0), weight(k, 0);
+  for (size_t i = 0; i < n; ++i)
+  {
+    mean[start[i]] += x[i];
+    weight[start[i]] += 1;
+  }
+  for (size_t g = 0; g < k; ++g)
+    mean[g] = weight[g] > 0 ? mean[g] / weight[g] : x[n / 2];
+  double sigma2 = 0;
+  for (size_t i = 0; i < n; ++i)
+    sigma2 += (x[i] - mean[start[i]]) * (x[i] - mean[start[i]]);
+  sigma2 = std::max(sigma2 / static_cast<double>(n), minimumSigma * minimumSigma);
+  for (double& w : weight)
+    w /= static_cast<double>(n);
+  std::vector<double> resp(n * k);
+  MixtureFit fit;
+  for (int iteration = 0; iteration < 300; ++iteration)
+  {
+    // E: responsibilities (in log space: far nodes underflow), and the likelihood.
+    double total = 0;
+    for (size_t i = 0; i < n; ++i)
+    {
+      double* r = &resp[i * k];
+      double top = -std::numeric_limits<double>::infinity();
+      for (size_t g = 0; g < k; ++g)
+      {
+        const double d = x[i] - mean[g];
+        r[g] = weight[g] > 0 ? std::log(weight[g]) - 0.5 * std::log(pi2 * sigma2) - 0.5 * d * d / sigma2
+                             : -std::numeric_limits<double>::infinity();
+        top = std::max(top, r[g]);
+      }
+      double sum = 0;
+      for (size_t g = 0; g < k; ++g)
+        sum += (r[g] = std::exp(r[g] - top));
+      for (size_t g = 0; g < k; ++g)
+        r[g] /= sum;
+      total += top + std::log(sum);
+    }
+    const bool settled = total - fit.logLikelihood < 1e-10 * (1 + std::abs(total));
+    fit.logLikelihood = total;
+    if (settled)
+      break;
+    // M: means, weights and the shared width.
+    double spread = 0;
+    for (size_t g = 0; g < k; ++g)
+    {
+      double mass = 0, sum = 0;
+      for (size_t i = 0; i < n; ++i)
+      {
+        mass += resp[i * k + g];
+        sum += resp[i * k + g] * x[i];
+      }
+      weight[g] = mass / static_cast<double>(n);
+      if (mass > 0)
+        mean[g] = sum / mass;
+      for (size_t i = 0; i < n; ++i)
+        spread += resp[i * k + g] * (x[i] - mean[g]) * (x[i] - mean[g]);
+    }
+    sigma2 = std::max(spread / static_cast<double>(n), minimumSigma * minimumSigma);
+  }
+  fit.label.assign(n, 0);
+  for (size_t i = 0; i < n; ++i)
+    for (size_t c = 1; c < k; ++c)
+      if (resp[i * k + c] > resp[i * k + static_cast<size_t>(fit.label[i])])
+        fit.label[i] = static_cast<int32_t>(c);
+  return fit;
+}
+} // namespace
+
 // Whorls along one stem as a mixture of Gaussians of one shared width, the
-// number of whorls and the width both from the nodes themselves: for each k
-// (1 to 16 whorls, at most one per node) EM from the nodes split at their
-// k - 1 widest gaps, and the k of least BIC (2k parameters: k means, k - 1
-// weights, the width). The width is kept at `minimumSigma` at least (a
-// node is not placed closer than a skeleton step). Each node goes to its
-// most likely whorl; whorls are numbered from 0 up the sorted nodes.
-std::vector<int32_t> mixtureOf(const std::vector<double>& sortedNodes, double minimumSigma)
+// number of whorls and their spread both from the nodes: for each k (1 to
+// 16 whorls, at most one per node) EM from several starts (the nodes split
+// at their k - 1 widest gaps, in k equal shares, and at the density modes
+// of kernels 0.05 to 0.5 stem radii wide that give k), the best kept, and
+// the k of least BIC (2k parameters: k means, k - 1 weights, the width).
+// The width is kept at `minimumSigma` at least. Each node goes to its most
+// likely whorl. (Measured, Benchmarks/results/whorls.md: it finds the
+// original tool's five whorls on 591-4, but BIC merges the protocol's
+// whorls, 0.6 stem radii apart with nodes spread 0.3 wide, into one on a
+// third of the crowns. AIC splits real CT's whorls instead, and a uniform
+// background for roots from no whorl took the whorls' own outlying nodes.)
+std::vector<int32_t> mixtureOf(const std::vector<double>& sortedNodes, double minimumSigma, double stemRadius)
 {
   const size_t n = sortedNodes.size();
   std::vector<int32_t> best(n, 0);
   if (n < 2)
     return best;
-  const double pi2 = 6.283185307179586;
-  double bestBic = std::numeric_limits<double>::infinity();
   std::vector<size_t> gaps(n - 1);
   for (size_t i = 0; i + 1 < n; ++i)
     gaps[i] = i;
   std::stable_sort(gaps.begin(), gaps.end(), [&](size_t a, size_t b) {
     return sortedNodes[a + 1] - sortedNodes[a] > sortedNodes[b + 1] - sortedNodes[b];
   });
-  for (size_t k = 1; k <= std::min<size_t>(n, 16); ++k)
+  std::map<size_t, std::vector<std::vector<int32_t>>> starts; // by k
+  const size_t most = std::min<size_t>(n, 16);
+  for (size_t k = 1; k <= most; ++k)
   {
-    // Start: groups between the k - 1 widest gaps.
     std::vector<size_t> cuts(gaps.begin(), gaps.begin() + static_cast<std::ptrdiff_t>(k - 1));
     std::sort(cuts.begin(), cuts.end());
-    std::vector<double> mean(k, 0), weight(k, 0);
-    std::vector<int32_t> group(n, 0);
+    std::vector<int32_t> byGaps(n), byShares(n);
     for (size_t i = 0, g = 0; i < n; ++i)
     {
-      group[i] = static_cast<int32_t>(g);
-      mean[g] += sortedNodes[i];
-      weight[g] += 1;
+      byGaps[i] = static_cast<int32_t>(g);
       if (g < cuts.size() && i == cuts[g])
         ++g;
+      byShares[i] = static_cast<int32_t>(i * k / n);
     }
-    double sigma2 = 0;
-    for (size_t g = 0; g < k; ++g)
-      mean[g] /= weight[g];
-    for (size_t i = 0; i < n; ++i)
-      sigma2 += (sortedNodes[i] - mean[group[i]]) * (sortedNodes[i] - mean[group[i]]);
-    sigma2 = std::max(sigma2 / static_cast<double>(n), minimumSigma * minimumSigma);
-    for (double& w : weight)
-      w /= static_cast<double>(n);
-    std::vector<double> resp(n * k);
-    double logLikelihood = -std::numeric_limits<double>::infinity();
-    for (int iteration = 0; iteration < 200; ++iteration)
+    starts[k] = { byGaps, byShares };
+  }
+  for (double factor : { 0.05, 0.1, 0.2, 0.3, 0.5 })
+  {
+    const std::vector<int32_t> modes = modesOf(sortedNodes, factor * stemRadius, 0.6);
+    const auto k = static_cast<size_t>(*std::max_element(modes.begin(), modes.end()) + 1);
+    if (k <= most)
+      starts[k].push_back(modes);
+  }
+  double bestBic = std::numeric_limits<double>::infinity();
+  for (const auto& [k, list] : starts)
+  {
+    MixtureFit fit;
+    for (const auto& start : list)
     {
-      // E: responsibilities (in log space, for far nodes), and the likelihood.
-      double total = 0;
-      for (size_t i = 0; i < n; ++i)
-      {
-        double top = -std::numeric_limits<double>::infinity();
-        for (size_t g = 0; g < k; ++g)
-        {
-          const double d = sortedNodes[i] - mean[g];
-          resp[i * k + g] = weight[g] > 0 ? std::log(weight[g]) - 0.5 * d * d / sigma2
-                                          : -std::numeric_limits<double>::infinity();
-          top = std::max(top, resp[i * k + g]);
-        }
-        double sum = 0;
-        for (size_t g = 0; g < k; ++g)
-          sum += (resp[i * k + g] = std::exp(resp[i * k + g] - top));
-        for (size_t g = 0; g < k; ++g)
-          resp[i * k + g] /= sum;
-        total += top + std::log(sum) - 0.5 * std::log(pi2 * sigma2);
-      }
-      const bool settled = total - logLikelihood < 1e-10 * (1 + std::abs(total));
-      logLikelihood = total;
-      if (settled)
-        break;
-      // M: means, weights and the shared width.
-      double spread = 0;
-      for (size_t g = 0; g < k; ++g)
-      {
-        double mass = 0, sum = 0;
-        for (size_t i = 0; i < n; ++i)
-        {
-          mass += resp[i * k + g];
-          sum += resp[i * k + g] * sortedNodes[i];
-        }
-        weight[g] = mass / static_cast<double>(n);
-        if (mass > 0)
-          mean[g] = sum / mass;
-        for (size_t i = 0; i < n; ++i)
-          spread += resp[i * k + g] * (sortedNodes[i] - mean[g]) * (sortedNodes[i] - mean[g]);
-      }
-      sigma2 = std::max(spread / static_cast<double>(n), minimumSigma * minimumSigma);
+      MixtureFit candidate = fitMixture(sortedNodes, start, k, minimumSigma);
+      if (candidate.logLikelihood > fit.logLikelihood)
+        fit = std::move(candidate);
     }
-    const double bic = -2 * logLikelihood + 2.0 * static_cast<double>(k) * std::log(static_cast<double>(n));
+    const double bic = -2 * fit.logLikelihood + 2.0 * static_cast<double>(k) * std::log(static_cast<double>(n));
     if (bic < bestBic - 1e-9)
     {
       bestBic = bic;
-      for (size_t i = 0; i < n; ++i)
-      {
-        size_t g = 0;
-        for (size_t c = 1; c < k; ++c)
-          if (resp[i * k + c] > resp[i * k + g])
-            g = c;
-        best[i] = static_cast<int32_t>(g);
-      }
       // Numbered in the order of the nodes, empty components left out.
-      std::vector<int32_t> renumber(k, -1);
+      std::map<int32_t, int32_t> renumber;
       int32_t next = 0;
       for (size_t i = 0; i < n; ++i)
-        if (renumber[best[i]] < 0)
-          renumber[best[i]] = next++;
-      for (size_t i = 0; i < n; ++i)
-        best[i] = renumber[best[i]];
+      {
+        const auto found = renumber.find(fit.label[i]);
+        best[i] = found != renumber.end() ? found->second : (renumber[fit.label[i]] = next++);
+      }
     }
   }
   return best;
@@ -359,7 +402,7 @@ WhorlResult computeWhorls(const RootSkeleton& s, const HierarchyResult& h, const
     for (const auto& node : nodes)
       heights.push_back(node.first);
     const std::vector<int32_t> cluster = p.clustering == WhorlClustering::Mixture
-      ? mixtureOf(heights, std::max(spacing, p.minimumSpreadFactor * axis.radius()))
+      ? mixtureOf(heights, std::max(spacing, p.minimumSpreadFactor * axis.radius()), axis.radius())
       : modesOf(heights, p.bandwidthFactor * axis.radius(), p.valleyRatio);
     for (size_t i = 0; i < nodes.size(); ++i)
       assignment[nodes[i].second] = next + cluster[i];
