@@ -12,7 +12,8 @@ whorls whose nodal root count is exact. With --soil-level 2.8 (between the
 whorls at 2.5 and 3.1 cm): the soil plane's height and tilt
 error, and above/below agreement of the nodal roots matched by tip.
 
-    python3 Benchmarks/whorls.py [--cli build/bin/toporoot] [--out DIR] [--seeds 21,22]
+    PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 Benchmarks/whorls.py [--cli build/bin/toporoot]
+        [--out DIR] [--seeds 21,22] [--clustering modes|mixture]
 """
 import argparse, csv, math, os, subprocess, sys, tempfile
 
@@ -124,6 +125,57 @@ def original(cli, folder, out, clustering):
           f"{tilt:.1f} degrees apart")
 
 
+def soil_sensitivity(out, data):
+    """The soil line's smoothing (vtkRootWhorls SoilBandwidthFactor, 0.5 stem
+    radii, chosen on seeds 11-12) against the error of the plane's height on
+    every crown of this run and on 591-4, to show how much rests on it. Needs
+    the `toporoot` package (PYTHONPATH=build/lib/python3/dist-packages)."""
+    try:
+        import toporoot
+        from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+    except ImportError:
+        print("\n(no toporoot package on PYTHONPATH: the soil smoothing sweep is skipped)")
+        return
+
+    def load(path):
+        r = vtkXMLPolyDataReader()
+        r.SetFileName(path)
+        r.Update()
+        return r.GetOutput()
+
+    def offset(h, factor, point, normal):
+        w = toporoot.vtkRootWhorls()
+        w.SetInputData(h)
+        w.SetSoilBandwidthFactor(factor)
+        w.Update()
+        a = w.GetOutput().GetFieldData().GetArray("SoilPlane")
+        return abs(sum((a.GetValue(i) - point[i]) * normal[i] for i in range(3)))
+
+    factors = (0.5, 0.35, 0.25, 0.15)
+    print("\n| soil smoothing (stem radii) | tuning crowns: worst / mean height error (voxels) | held out: worst / mean | 591-4 (voxels) |")
+    print("|---|---|---|---|")
+    notes = os.path.join(data, "toporoot-output", "591-4-topo-with-plane-annotations.txt")
+    original_plane = None
+    if os.path.exists(notes) and os.path.exists(os.path.join(out, "591-4.vtp")):
+        a = open(notes).read().split("\n")
+        p0 = a.index("Plane parameters:") + 1
+        original_plane = ([float(x) for x in a[p0].split()], [float(x) for x in a[p0 + 2].split()])
+    crowns = []
+    for name in sorted(os.listdir(out)):
+        if name.endswith("-found"):
+            t = rows(os.path.join(out, name[:-len("-found")], "truth", "system.csv"))[0]
+            crowns.append((int(name[1:].split("-")[0]), load(os.path.join(out, name, "hierarchy.vtp")),
+                           [value(t, k) for k in ("soil_x", "soil_y", "soil_z")],
+                           [value(t, k) for k in ("soil_nx", "soil_ny", "soil_nz")]))
+    for f in factors:
+        errors = {"tuning": [], "held out": []}
+        for seed, h, point, normal in crowns:
+            errors["tuning" if seed in TUNING else "held out"].append(offset(h, f, point, normal) / VOXEL)
+        cells = [f"{max(e):.1f} / {sum(e) / len(e):.1f}" if e else "-" for e in errors.values()]
+        real = f"{offset(load(os.path.join(out, '591-4.vtp')), f, *original_plane):.1f}" if original_plane else "-"
+        print(f"| {f:g} | {cells[0]} | {cells[1]} | {real} |")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--cli", default=os.path.join(os.path.dirname(__file__), "..", "build", "bin", "toporoot"))
@@ -164,6 +216,8 @@ def main():
                   f"on average, {err_kept / runs:.1f} without the roots of single-root whorls", end="")
     print()
     original(a.cli, os.path.join(a.data, "toporoot-output"), out, clustering)
+    if a.clustering == "modes":
+        soil_sensitivity(out, a.data)
 
 
 if __name__ == "__main__":
