@@ -130,7 +130,6 @@ int runAnalyze(const Arguments& args)
     const std::string refusal = vtkRootHierarchyEdits::CheckSample(edits, fingerprint);
     if (!refusal.empty())
       throw RunError("'" + editsPath + "': " + refusal);
-    analysis->SetEdits(edits.c_str());
   }
 
   analysis->SetInputConnection(reader->GetOutputPort());
@@ -180,6 +179,9 @@ int runAnalyze(const Arguments& args)
         numberText(sweepReport.rows[pl.first].s) + " to " + numberText(sweepReport.rows[pl.last].s) +
         "), where the results change with S: S = " + numberText(sweepReport.chosenS) + " is in it.");
   }
+  // The edits were made at one threshold: set after the sweep, which tries others.
+  if (!edits.empty())
+    analysis->SetEdits(edits.c_str());
   runPipeline(analysis, progress);
   vtkTable* log = analysis->GetSteps();
   for (vtkIdType r = 0; r < log->GetNumberOfRows(); ++r)

@@ -9,6 +9,8 @@
 #include "FieldText.h"
 #include "OutputFiles.h"
 
+#include "SampleFingerprint.h"
+
 #include "vtkNew.h"
 #include "vtkRootAnalysis.h"
 
@@ -19,7 +21,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <iostream>
 #include <map>
 #include <set>
@@ -154,9 +155,17 @@ int runBatch(const Arguments& args)
     const std::string edits = editsOf(s);
     if (edits.empty())
       return commonOptions;
-    const std::string text = readTextFile(edits, "edits file");
-    return commonOptions + "--edits\n" + edits + "\n# edits file of " + std::to_string(text.size()) +
-      " bytes, content " + std::to_string(std::hash<std::string>()(text)) + "\n";
+    // An unreadable file fails its sample (analyze says why), not the batch.
+    std::string content = "unreadable";
+    try
+    {
+      const std::string text = readTextFile(edits, "edits file");
+      content = toporoot::contentFingerprint(text.data(), text.size());
+    }
+    catch (const RunError&)
+    {
+    }
+    return commonOptions + "--edits\n" + edits + "\n# edits file content " + content + "\n";
   };
   auto optionsOf = [](const fs::path& folder) {
     std::ifstream in(folder / "options.txt");

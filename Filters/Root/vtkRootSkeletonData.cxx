@@ -2,6 +2,8 @@
 
 #include "vtkTopoRootProgress.h"
 
+#include "RootTraits.h" // kMaxRootLevel
+
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
@@ -141,6 +143,12 @@ bool vtkRootSkeletonData::HierarchyToCore(vtkPolyData* input, toporoot::RootSkel
     root.level = static_cast<int32_t>(level->GetComponent(cell, 0));
     root.parent = static_cast<int32_t>(parent->GetComponent(cell, 0));
     root.points.assign(ids, ids + count);
+    if (root.level < 0 || root.level > toporoot::kMaxRootLevel)
+    {
+      error = "Root " + std::to_string(root.id) + " has level " + std::to_string(root.level) +
+        "; levels run from 0 (stem) to " + std::to_string(toporoot::kMaxRootLevel) + ".";
+      return false;
+    }
     if (std::find(seen.begin(), seen.end(), root.id) != seen.end())
     {
       error = "Root " + std::to_string(root.id) + " has more than one polyline; a hierarchy has one per root.";

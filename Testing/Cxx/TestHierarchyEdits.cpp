@@ -80,8 +80,10 @@ void expectConsistent(const RootSkeleton& s, const HierarchyResult& h)
       ASSERT_LT(r.parent, static_cast<int32_t>(k)) << "parents come first";
       const HierarchyRoot& p = h.roots[r.parent];
       EXPECT_EQ(r.level, p.level + 1) << "root " << k;
-      EXPECT_NE(std::find(p.points.begin(), p.points.end(), r.points.front()), p.points.end())
-        << "root " << k << " starts on its parent";
+      // On one of the parent's own points (its base point is the grandparent's).
+      const auto own = p.points.begin() + (p.parent >= 0 ? 1 : 0);
+      EXPECT_NE(std::find(own, p.points.end(), r.points.front()), p.points.end())
+        << "root " << k << " starts on its parent's own points";
     }
     for (size_t i = r.parent < 0 ? 0 : 1; i < r.points.size(); ++i)
     {
@@ -407,7 +409,7 @@ TEST(HierarchyEdits, RandomEditsOnLargeTreesKeepAHierarchy)
       ASSERT_EQ(r.outcomes.size(), 1u);
       ASSERT_FALSE(r.outcomes[0].message.empty());
       (r.outcomes[0].applied ? applied : refusedCount)++;
-      if (stem && edit.action != EditAction::Join && edit.action != EditAction::Attach)
+      if (stem)
         EXPECT_FALSE(r.outcomes[0].applied) << r.outcomes[0].message;
       h = r.hierarchy;
       expectConsistent(t.s, h);
@@ -418,6 +420,59 @@ TEST(HierarchyEdits, RandomEditsOnLargeTreesKeepAHierarchy)
     EXPECT_GT(refusedCount, 0);
     EXPECT_GT(h.roots.size(), 100u);
   }
+}
+
+TEST(HierarchyEdits, StemsAreNotMovedAndAmbiguousTipsNameNoRoot)
+{
+  Crown c;
+  const EditsResult join = applyEdits(c.t.s, c.t.h, { { EditAction::Join, c.t.tip(c.stem), c.t.tip(c.a) } });
+  EXPECT_EQ(join.applied, 0);
+  EXPECT_NE(join.outcomes[0].message.find("a stem, which a join would reshape"), std::string::npos)
+    << join.outcomes[0].message;
+  // Two tips 1 apart, an edit between them within the tolerance (2) of both: refused.
+  Tree& t = c.t;
+  const int32_t twin = t.root(c.b, 20, { 0, -1, 0 }, 8, 0.5);
+  Point3 between = t.tip(c.n);
+  t.s.points[t.h.roots[twin].points.back()] = { between[0] + 1, between[1], between[2] };
+  between[0] += 0.3; // 0.3 from N's tip, 0.7 from its twin's
+  const EditsResult ambiguous = applyEdits(t.s, t.h, { { EditAction::Delete, between, {} } });
+  EXPECT_EQ(ambiguous.applied, 0);
+  EXPECT_NE(ambiguous.outcomes[0].message.find("two roots have their tips within"), std::string::npos)
+    << ambiguous.outcomes[0].message;
+  // A tolerance that reaches only the nearer tells them apart.
+  EXPECT_EQ(applyEdits(t.s, t.h, { { EditAction::Delete, between, {} } }, 0.6).applied, 1);
+}
+
+TEST(HierarchyEdits, TaprootsHaveNoStemToMarkNodalOn)
+{
+  // A primary root (level 1, no parent) with a lateral: mark_nodal is refused, not a second main root.
+  Tree t;
+  const int32_t primary = t.root(-1, 0, { 0, 0, 1 }, 50, 2);
+  t.h.roots[primary].level = 1;
+  t.h.stems = 0;
+  for (int32_t q : t.h.roots[primary].points)
+    t.h.level[q] = 1;
+  const int32_t lateral = t.root(primary, 10, { 1, 0, 0 }, 10, 0.5);
+  t.h.growth = { 0, 0, 1 };
+  const EditsResult r = applyEdits(t.s, t.h, { { EditAction::MarkNodal, t.tip(lateral), {} } });
+  EXPECT_EQ(r.applied, 0);
+  EXPECT_NE(r.outcomes[0].message.find("no stem"), std::string::npos) << r.outcomes[0].message;
+  expectConsistent(t.s, r.hierarchy);
+  EXPECT_EQ(r.hierarchy.roots[1].level, 2);
+}
+
+TEST(HierarchyEdits, ParentCyclesAreRefused)
+{
+  Crown c;
+  HierarchyResult looped = c.t.h;
+  looped.roots[c.a].parent = c.l; // A on L, L on A
+  EXPECT_THROW(applyEdits(c.t.s, looped, {}), std::invalid_argument);
+  HierarchyResult self = c.t.h;
+  self.roots[c.n].parent = c.n;
+  EXPECT_THROW(applyEdits(c.t.s, self, {}), std::invalid_argument);
+  HierarchyResult orphan = c.t.h;
+  orphan.roots[c.n].parent = 99;
+  EXPECT_THROW(applyEdits(c.t.s, orphan, {}), std::invalid_argument);
 }
 
 TEST(HierarchyEditsFile, RoundTrip)
@@ -470,6 +525,16 @@ TEST(HierarchyEditsFile, BadFilesGetOneSentence)
     std::string::npos);
   EXPECT_NE(why(R"({"format": "toporoot-edits", "version": 1, "tolerance": -1, "edits": []})").find("tolerance"),
     std::string::npos);
+  // Values of the wrong type and numbers out of range: still one sentence of ours.
+  EXPECT_NE(why(R"({"format": 5})").find("not a TopoRoot edits file"), std::string::npos);
+  EXPECT_NE(why(head + R"([{"action": "delete", "tip": [1e999, 2, 3]}]})").find("not JSON"), std::string::npos);
+  EXPECT_NE(why(R"({"format": "toporoot-edits", "version": 1, "sample": 7, "edits": []})").find("must be strings"),
+    std::string::npos);
+  EXPECT_NE(why(head + R"([{"action": 3, "tip": [1, 2, 3]}]})").find("no \"action\""), std::string::npos);
+  EXPECT_NE(why(head + R"({"action": "delete"}})").find("no \"edits\" list"), std::string::npos);
+  for (const std::string& text : { std::string(R"({"format": "toporoot-edits", "version": 1.5, "edits": []})"),
+         head + R"([[1, 2]]})", std::string("[]"), std::string("null"), std::string("") })
+    EXPECT_NE(why(text), "accepted") << text;
   EXPECT_EQ(why(head + "[]}"), "accepted");
 }
 
@@ -487,12 +552,29 @@ TEST(SampleFingerprint, NamesTheVoxels)
   EXPECT_NE(f, sampleFingerprint(voxels.data(), bytes, other, spacing, "unsigned short"));
   EXPECT_NE(f, sampleFingerprint(voxels.data(), bytes, dims, coarser, "unsigned short"));
   EXPECT_NE(f, sampleFingerprint(voxels.data(), bytes, dims, spacing, "short"));
+  // Every single-bit change, anywhere (the tail bytes included), and every
+  // pair of top-bit flips in two words (which a multiply-only hash cancels).
   std::set<std::string> seen{ f };
-  for (size_t i = 0; i < voxels.size(); ++i)
-  {
-    std::vector<uint16_t> changed = voxels;
-    changed[i] ^= 1; // one bit of one voxel, anywhere (the tail bytes included)
-    seen.insert(sampleFingerprint(changed.data(), bytes, dims, spacing, "unsigned short"));
-  }
-  EXPECT_EQ(seen.size(), voxels.size() + 1);
+  const auto* raw = reinterpret_cast<const unsigned char*>(voxels.data());
+  for (size_t byte = 0; byte < bytes; ++byte)
+    for (int bit = 0; bit < 8; ++bit)
+    {
+      std::vector<unsigned char> changed(raw, raw + bytes);
+      changed[byte] ^= static_cast<unsigned char>(1u << bit);
+      seen.insert(sampleFingerprint(changed.data(), bytes, dims, spacing, "unsigned short"));
+    }
+  EXPECT_EQ(seen.size(), 8 * bytes + 1);
+  std::set<std::string> pairs;
+  size_t tried = 0;
+  for (size_t a = 7; a < bytes; a += 8)
+    for (size_t b = a + 8; b < bytes; b += 8, ++tried)
+    {
+      std::vector<unsigned char> changed(raw, raw + bytes);
+      changed[a] ^= 0x80;
+      changed[b] ^= 0x80;
+      pairs.insert(sampleFingerprint(changed.data(), bytes, dims, spacing, "unsigned short"));
+    }
+  EXPECT_EQ(pairs.size(), tried);
+  EXPECT_EQ(pairs.count(f), 0u);
+  EXPECT_NE(contentFingerprint("edits", 5), contentFingerprint("edit", 4));
 }

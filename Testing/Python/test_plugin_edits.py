@@ -236,9 +236,13 @@ check(report.GetNumberOfRows() == 6 and report.GetValueByName(5, "applied").ToIn
 doc["edits"].pop()
 editor.Edits = json.dumps(doc)
 
-# 8. Saved beside the sample and replayed by the CLI: the same tables.
-SetActiveSource(editor)
+# 8. Saved beside the sample (with Root Traits active: the edits filter above
+# it is the one saved, none is made) and replayed by the CLI: the same tables.
+sources_before = len(servermanager.ProxyManager().GetProxiesInGroup("sources"))
+SetActiveSource(traits)
 run_macro("Save Edits")
+check(len(servermanager.ProxyManager().GetProxiesInGroup("sources")) == sources_before,
+      "saving made no filter")
 saved = os.path.join(tmp, "phantom", "image.edits.json")
 check(os.path.exists(saved), "Save Edits wrote %s" % saved)
 traits.UpdatePipeline()

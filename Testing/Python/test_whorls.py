@@ -128,8 +128,13 @@ class WhorlsTest(unittest.TestCase):
         self.assertGreater(len(whorls), 0)
         self.assertEqual(sum(int(w["nodal_roots"]) for w in whorls),
                          sum(int(w["nodal_roots"]) for w in rows(os.path.join(self.found, "whorls.csv"))))
-        with open(os.path.join(out, "h.vtp"), errors="replace") as f:
-            self.assertIn("WhorlClustering", f.read())
+        from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+        reader = vtkXMLPolyDataReader()
+        reader.SetFileName(os.path.join(out, "h.vtp"))
+        reader.Update()
+        recorded = reader.GetOutput().GetFieldData().GetAbstractArray("WhorlClustering")
+        self.assertIsNotNone(recorded)
+        self.assertEqual(recorded.GetValue(0), "mixture")  # the option reached the filter
         code, _, err = run("hierarchy", os.path.join(self.found, "skeleton.vtp"), "--out", os.path.join(out, "b.vtp"),
                            "--whorl-clustering", "kmeans")
         self.assertEqual(code, 2)

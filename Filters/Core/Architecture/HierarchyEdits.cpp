@@ -79,6 +79,16 @@ public:
         r.parent = found->second;
       }
     }
+    // Parents must lead to a root without one: a cycle (a file edited by
+    // hand) would have no levels.
+    for (size_t k = 0; k < roots_.size(); ++k)
+    {
+      size_t steps = 0;
+      for (int32_t j = static_cast<int32_t>(k); j >= 0; j = roots_[j].parent)
+        if (++steps > roots_.size())
+          throw std::invalid_argument("the roots' parents form a cycle (root " + std::to_string(h.roots[k].id) +
+            " is among its own ancestors)");
+    }
     alive_.assign(roots_.size(), 1);
     edited_.assign(roots_.size(), 0);
     // The stem region's parts belong to the stem one of their points is on
@@ -125,17 +135,27 @@ public:
   int32_t rootAt(const Point3& p, double tolerance, std::string& why) const
   {
     int32_t best = -1;
-    double bestDistance = std::numeric_limits<double>::infinity();
+    double bestDistance = std::numeric_limits<double>::infinity(), second = bestDistance;
     for (size_t k = 0; k < roots_.size(); ++k)
       if (alive_[k])
       {
         const double d = distance(tipOf(static_cast<int32_t>(k)), p);
         if (d < bestDistance)
         {
+          second = bestDistance;
           bestDistance = d;
           best = static_cast<int32_t>(k);
         }
+        else if (d < second)
+          second = d;
       }
+    // Two tips in range name no root for sure: a wrong one would be edited.
+    if (best >= 0 && bestDistance <= tolerance && second <= tolerance)
+    {
+      why = "two roots have their tips within " + numberText(tolerance) + " of " + pointText(p) +
+        " (at " + numberText(bestDistance) + " and " + numberText(second) + "): the edit names neither for sure";
+      return -1;
+    }
     if (best >= 0 && bestDistance <= tolerance)
       return best;
     why = "no root has its tip within " + numberText(tolerance) + " of " + pointText(p) +
@@ -201,17 +221,6 @@ public:
     if (r.points.size() < 2) // a root must span a step; keep the own point twice rather than lose it
       r.points.push_back(r.points.back());
     r.parent = parent;
-    edited_[k] = 1;
-  }
-
-  // Root `k` without a parent (a taproot's second main root): it keeps its own points only.
-  void detach(int32_t k)
-  {
-    HierarchyRoot& r = roots_[k];
-    if (r.points.size() > 2)
-      r.points.erase(r.points.begin());
-    r.parent = -1;
-    r.level = 1;
     edited_[k] = 1;
   }
 
@@ -312,18 +321,7 @@ public:
       r.roots.push_back(std::move(root));
       edited.push_back(edited_[k]);
     }
-    // Levels top-down: parents come before children in no fixed order, so relax until stable.
-    for (bool changed = true; changed;)
-    {
-      changed = false;
-      for (HierarchyRoot& root : r.roots)
-        if (root.parent >= 0 && root.level != r.roots[root.parent].level + 1)
-        {
-          root.level = r.roots[root.parent].level + 1;
-          changed = true;
-        }
-    }
-    r.levels = 0;
+    r.levels = 0; // the levels are relevel()'s
     for (const HierarchyRoot& root : r.roots)
       r.levels = std::max(r.levels, root.level);
     r.level.assign(s_.points.size(), -1);
@@ -411,9 +409,8 @@ EditOutcome applyOne(EditableHierarchy& work, const HierarchyEdit& edit, double 
       const int32_t stem =
         work.nearestRoot(own, [&](int32_t j) { return work.isBase(j) && work.root(j).level == 0; });
       if (stem < 0)
-        work.detach(k);
-      else
-        work.reattach(k, stem);
+        return refused("there is no stem (a taproot system) for " + who + " to be a nodal root of");
+      work.reattach(k, stem);
       return { true, who + " is now a nodal root" };
     }
     case EditAction::MarkLateral:
@@ -459,6 +456,11 @@ EditOutcome applyOne(EditableHierarchy& work, const HierarchyEdit& edit, double 
       if (other == k)
         return refused("both pieces of the join are " + who);
       const std::string whom = work.describe(other);
+      // A stem (or a taproot's primary root) is what the hierarchy, the
+      // whorls and the soil plane are measured along: joins do not move it.
+      if (base || work.isBase(other))
+        return refused((base ? who : whom) + " is " + (base ? baseName : (work.root(other).level == 0
+          ? "a stem" : "the primary root")) + ", which a join would reshape; change the stem parameters instead");
       if (work.root(other).parent == k)
         work.joinBranch(k, other);
       else if (work.root(k).parent == other)
@@ -475,12 +477,6 @@ EditOutcome applyOne(EditableHierarchy& work, const HierarchyEdit& edit, double 
         };
         if (lo < lk || (lo == lk && gap(other, k) < gap(k, other)))
           std::swap(proximal, distal);
-        if (work.isBase(distal))
-        {
-          if (work.isBase(proximal))
-            return refused(who + " and " + whom + " are both stems (or main roots) and cannot be one root");
-          std::swap(proximal, distal);
-        }
         work.joinPieces(proximal, distal);
       }
       return { true, who + " and " + whom + " are now one root" };
@@ -506,6 +502,7 @@ EditsResult applyEdits(
     result.applied += outcome.applied ? 1 : 0;
     result.outcomes.push_back(std::move(outcome));
   }
+  work.relevel(); // also when there were no edits: levels follow the parents
   work.finish(h, result);
   return result;
 }

@@ -67,10 +67,13 @@ struct EditsResult
 /// nearer the other) is continued by the other from its tip. Delete removes
 /// the root's laterals with it.
 ///
-/// An edit that cannot apply (no root at its tip, a stem to delete, a
-/// parent that is the root's own lateral ...) changes nothing and says why
-/// in its outcome. Throws std::invalid_argument for a hierarchy whose
-/// parents are not among its roots.
+/// An edit that cannot apply changes nothing and says why in its outcome:
+/// no root's tip within the tolerance, or two (ambiguous), a stem (or a
+/// taproot's primary root) to delete, move or join (joins would reshape the
+/// stem path that whorls and the soil are measured along), no stem for a
+/// nodal root (taproot mode), a parent that is the root's own lateral.
+/// Throws std::invalid_argument for a hierarchy whose parents are not among
+/// its roots or form a cycle.
 EditsResult applyEdits(const RootSkeleton& s, const HierarchyResult& h, const std::vector<HierarchyEdit>& edits,
   double tolerance = 0);
 

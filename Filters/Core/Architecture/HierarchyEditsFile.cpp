@@ -37,14 +37,38 @@ const char* otherKeyOf(EditAction action)
 }
 } // namespace
 
+namespace
+{
+EditsFile parseDocument(const std::string& text);
+} // namespace
+
 EditsFile parseEditsFile(const std::string& text)
+{
+  try
+  {
+    return parseDocument(text);
+  }
+  catch (const Json::exception& e)
+  {
+    // Past the parser: a value of the wrong type, or a number out of range.
+    std::string what = e.what();
+    const size_t end = what.find("] ");
+    if (what.rfind("[json.exception.", 0) == 0 && end != std::string::npos)
+      what = what.substr(end + 2);
+    throw std::invalid_argument("it is not an edits file (" + what + ")");
+  }
+}
+
+namespace
+{
+EditsFile parseDocument(const std::string& text)
 {
   Json doc;
   try
   {
     doc = Json::parse(text);
   }
-  catch (const Json::parse_error& e)
+  catch (const Json::exception& e) // parse_error, or out_of_range for a number like 1e999
   {
     // nlohmann's text less its "[json.exception.parse_error.101] " prefix.
     std::string what = e.what();
@@ -53,7 +77,8 @@ EditsFile parseEditsFile(const std::string& text)
       what = what.substr(end + 2);
     throw std::invalid_argument("it is not JSON (" + what + ")");
   }
-  if (!doc.is_object() || doc.value("format", std::string()) != "toporoot-edits")
+  if (!doc.is_object() || !doc.contains("format") || !doc["format"].is_string() ||
+    doc["format"].get<std::string>() != "toporoot-edits")
     throw std::invalid_argument("it is not a TopoRoot edits file (its \"format\" must be \"toporoot-edits\")");
   if (!doc.contains("version") || !doc["version"].is_number_integer() || doc["version"].get<int>() != 1)
     throw std::invalid_argument("its \"version\" must be 1, the only version this TopoRoot reads");
@@ -95,6 +120,7 @@ EditsFile parseEditsFile(const std::string& text)
   }
   return file;
 }
+} // namespace
 
 std::string formatEditsFile(const EditsFile& file)
 {

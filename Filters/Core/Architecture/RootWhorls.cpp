@@ -391,6 +391,8 @@ WhorlResult computeWhorls(const RootSkeleton& s, const HierarchyResult& h, const
   for (size_t stem : stemsOf(h))
   {
     const StemAxis axis(s, h.roots[stem].points);
+    if (!(axis.radius() > 0))
+      continue; // a skeleton without thickness (RSML without diameters): no scale, no whorls
     std::vector<std::pair<double, size_t>> nodes;
     for (size_t k = 0; k < h.roots.size(); ++k)
       if (isNodalOf(h.roots[k], h.roots[stem]))

@@ -84,7 +84,7 @@ struct WhorlResult
 
 /// Whorls of the nodal roots (level 1, parent a stem). `traits` are those of
 /// computeRootTraits on the same hierarchy (their bases and emergence
-/// angles). No stem (taproot mode): no whorls. Throws std::invalid_argument
+/// angles). No stem (taproot mode), or a stem without radius: no whorls. Throws std::invalid_argument
 /// when the traits do not belong to the hierarchy.
 WhorlResult computeWhorls(const RootSkeleton& s, const HierarchyResult& h, const std::vector<RootTraitRow>& traits,
   const WhorlParameters& p = {});

@@ -126,12 +126,36 @@ def selected_roots(source, port=0):
     return out
 
 
+def _upstream(source):
+    """`source` and the proxies above it, nearest first (first inputs only)."""
+    seen = 0
+    while source is not None and seen < 100:
+        yield source
+        inputs = source.SMProxy.GetProperty("Input") if source.SMProxy.GetProperty("Input") else None
+        if inputs is None or not inputs.GetNumberOfProxies():
+            return
+        source = _servermanager()._getPyProxy(inputs.GetProxy(0))
+        seen += 1
+
+
+def find_edits_filter(source):
+    """The TopoRoot Hierarchy Edits filter at or above `source` (its
+    Whorls or Traits downstream, say), or None."""
+    for proxy in _upstream(source):
+        if proxy.GetXMLName() == "TopoRootHierarchyEdits":
+            return proxy
+    return None
+
+
 def edits_filter_for(source, port=0):
-    """The TopoRoot Hierarchy Edits filter to add edits to: `source` itself
-    if it is one, else one fed by `source`'s output `port` (made when missing)."""
+    """The TopoRoot Hierarchy Edits filter to add edits to: the one at or
+    above `source`, else one fed by `source`'s output `port` (made when
+    missing). Roots are named by their tips, which the filters below the
+    edits (Root Whorls) keep, so a selection there names the same roots."""
     from paraview import simple
-    if source.GetXMLName() == "TopoRootHierarchyEdits":
-        return source
+    found = find_edits_filter(source)
+    if found is not None:
+        return found
     for proxy in simple.GetSources().values():
         if proxy.GetXMLName() == "TopoRootHierarchyEdits":
             feeding = proxy.SMProxy.GetProperty("Input")
@@ -245,8 +269,14 @@ def edits_path_for(source):
     return os.path.join(os.path.dirname(path), _sample_name(source) + ".edits.json") if path else ""
 
 
-def save(edits_filter, path=None):
-    """Writes the filter's edits to `path` (default: beside the sample) and returns the path."""
+def save(source, path=None):
+    """Writes the edits of the TopoRoot Hierarchy Edits filter at or above
+    `source` to `path` (default: beside the sample) and returns the path.
+    Never makes a filter: with none, there is nothing to save."""
+    edits_filter = find_edits_filter(source)
+    if edits_filter is None:
+        raise RuntimeError("no TopoRoot Hierarchy Edits filter at or above the active source: nothing to save "
+                           "(make the active source the edits filter, or one below it)")
     path = path or edits_path_for(edits_filter)
     if not path:
         raise RuntimeError("this pipeline read no file: give the path to save the edits to")
