@@ -40,14 +40,21 @@ int vtkRootHierarchyEdits::FillOutputPortInformation(int port, vtkInformation* i
   return 1;
 }
 
-std::string vtkRootHierarchyEdits::CheckSample(const std::string& edits, const std::string& fingerprint)
+namespace
 {
-  const toporoot::EditsFile file = toporoot::parseEditsFile(edits);
+std::string refusalOf(const toporoot::EditsFile& file, const std::string& fingerprint)
+{
   if (file.fingerprint.empty() || fingerprint.empty() || file.fingerprint == fingerprint)
     return std::string();
   return "The edits were made on another sample" +
     (file.sample.empty() ? std::string() : " (" + file.sample + ")") + ": its image's fingerprint is " +
     file.fingerprint + ", this one's is " + fingerprint + "; use the edits file saved with this sample.";
+}
+} // namespace
+
+std::string vtkRootHierarchyEdits::CheckSample(const std::string& edits, const std::string& fingerprint)
+{
+  return refusalOf(toporoot::parseEditsFile(edits), fingerprint);
 }
 
 int vtkRootHierarchyEdits::RequestData(
@@ -69,7 +76,7 @@ int vtkRootHierarchyEdits::RequestData(
       try
       {
         file = toporoot::parseEditsFile(this->Edits);
-        error = CheckSample(this->Edits, vtkTopoRootFieldData::GetString(input->GetFieldData(), "SampleFingerprint"));
+        error = refusalOf(file, vtkTopoRootFieldData::GetString(input->GetFieldData(), "SampleFingerprint"));
       }
       catch (const std::invalid_argument& e)
       {
