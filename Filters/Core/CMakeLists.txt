@@ -6,6 +6,7 @@ add_library(TopoRootCore STATIC
   Common/CsvText.cpp
   Common/DistanceTransform.cpp
   Common/Grid.cpp
+  Common/KernelDensity.cpp
   Common/MaskedValues.cpp
   Common/SampleFingerprint.cpp
   Common/Morphology.cpp

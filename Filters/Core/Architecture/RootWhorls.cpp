@@ -1,5 +1,6 @@
 #include "RootWhorls.h"
 
+#include "KernelDensity.h"
 #include "SkeletonStretch.h"
 #include "StemAxis.h"
 
@@ -167,16 +168,10 @@ std::vector<int32_t> modesOf(const std::vector<double>& sortedNodes, double sigm
   std::vector<int32_t> cluster(n, 0);
   if (n < 2)
     return cluster;
-  const double low = sortedNodes.front() - 3 * sigma, step = sigma / 10;
-  const size_t cells = static_cast<size_t>(std::ceil((sortedNodes.back() + 3 * sigma - low) / step)) + 1;
-  std::vector<double> density(cells, 0.0);
-  for (double x : sortedNodes)
-    for (size_t i = 0; i < cells; ++i)
-    {
-      const double u = (low + static_cast<double>(i) * step - x) / sigma;
-      if (std::abs(u) < 5)
-        density[i] += std::exp(-0.5 * u * u);
-    }
+  const GridDensity grid = gaussianDensity(sortedNodes, sigma);
+  const std::vector<double>& density = grid.values;
+  const double low = grid.low, step = grid.step;
+  const size_t cells = density.size();
   // Peaks and the valleys between them, then merge across shallow valleys.
   std::vector<size_t> peaks, valleys;
   for (size_t i = 1; i + 1 < cells; ++i)

@@ -1,5 +1,7 @@
 #include "SoilPlane.h"
 
+#include "KernelDensity.h"
+
 #include "StemAxis.h"
 
 #include <Eigen/Eigenvalues>
@@ -39,22 +41,9 @@ SoilPlane findSoilPlane(const RootSkeleton& s, const HierarchyResult& h, const s
   if (static_cast<int>(bases.size()) < std::max(1, p.minimumLaterals) || !(axis.radius() > 0))
     return plane;
 
-  // The density on a grid of a tenth of the bandwidth.
-  const double sigma = p.bandwidthFactor * axis.radius();
-  const auto [lowIt, highIt] = std::minmax_element(depth.begin(), depth.end());
-  const double low = *lowIt - 3 * sigma, high = *highIt + 3 * sigma, step = sigma / 10;
-  const size_t cells = static_cast<size_t>(std::ceil((high - low) / step)) + 1;
-  std::vector<double> density(cells, 0.0);
-  for (double d : depth)
-  {
-    const size_t from = static_cast<size_t>(std::max(0.0, std::floor((d - 4 * sigma - low) / step)));
-    const size_t to = std::min(cells - 1, static_cast<size_t>(std::ceil((d + 4 * sigma - low) / step)));
-    for (size_t i = from; i <= to; ++i)
-    {
-      const double u = (low + static_cast<double>(i) * step - d) / sigma;
-      density[i] += std::exp(-0.5 * u * u);
-    }
-  }
+  const GridDensity grid = gaussianDensity(depth, p.bandwidthFactor * axis.radius());
+  const std::vector<double>& density = grid.values;
+  const double low = grid.low, step = grid.step;
   const size_t peak = static_cast<size_t>(std::max_element(density.begin(), density.end()) - density.begin());
   size_t i = peak;
   while (i > 0 && density[i] > 0.5 * density[peak])
