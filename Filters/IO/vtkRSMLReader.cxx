@@ -31,6 +31,7 @@
 #include <fstream>
 #include <sstream>
 #include <strings.h>
+#include <tuple>
 #include <vector>
 
 vtkStandardNewMacro(vtkRSMLReader);
@@ -91,6 +92,8 @@ struct Reading
   vtkFloatArray* radius;
   vtkIntArray *pointLevel, *pointRoot, *level, *rootId, *parent;
   vtkUnsignedCharArray* region;
+  vtkIntArray *whorl, *aboveSoil; // a nodal root's properties (vtkRSMLWriter writes them); -1 when absent
+  bool whorls = false;
   int roots = 0;
   std::string error;
 };
@@ -143,6 +146,23 @@ void readRoot(vtkXMLDataElement* root, int parentId, int depth, Reading& r)
       if (!value.empty())
         level = static_cast<int>(given);
     }
+  // A nodal root's whorl (1 = the top one) and above-soil (1 above, 0 below), as vtkRSMLWriter writes them.
+  int whorlValue = -1, aboveValue = -1;
+  if (vtkXMLDataElement* properties = child(root, "properties"))
+    for (const auto& [name, value, most] :
+      { std::tuple<const char*, int*, int64_t>{ "whorl", &whorlValue, 1000000 }, { "above-soil", &aboveValue, 1 } })
+      if (vtkXMLDataElement* e = child(properties, name))
+      {
+        int64_t given = 0;
+        if (!toporoot::parseInteger(text(e), given) || given < (most == 1 ? 0 : 1) || given > most)
+        {
+          r.error = "root " + std::to_string(id) + " has " + name + " \"" + toporoot::excerpt(text(e)) + "\"; " +
+            (most == 1 ? "above-soil is 0 or 1" : "a whorl is a whole number from 1");
+          return;
+        }
+        *value = static_cast<int>(given);
+        r.whorls = true;
+      }
   // Diameter samples, one per point.
   std::vector<double> diameter;
   if (vtkXMLDataElement* functions = child(root, "functions"))
@@ -188,6 +208,8 @@ void readRoot(vtkXMLDataElement* root, int parentId, int depth, Reading& r)
     r.rootId->InsertNextValue(id);
     r.parent->InsertNextValue(parentId);
     r.region->InsertNextValue(0);
+    r.whorl->InsertNextValue(whorlValue);
+    r.aboveSoil->InsertNextValue(aboveValue);
   }
   for (int i = 0; i < root->GetNumberOfNestedElements() && r.error.empty(); ++i)
     if (localName(root->GetNestedElement(i)) == "root")
@@ -262,7 +284,10 @@ int vtkRSMLReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInfor
     parent->SetName("ParentRootId");
     vtkNew<vtkUnsignedCharArray> region;
     region->SetName("StemRegion");
-    Reading r{ points, lines, radius, pointLevel, pointRoot, level, rootId, parent, region };
+    vtkNew<vtkIntArray> whorl, aboveSoil;
+    whorl->SetName("Whorl");
+    aboveSoil->SetName("AboveSoil");
+    Reading r{ points, lines, radius, pointLevel, pointRoot, level, rootId, parent, region, whorl, aboveSoil };
     int plants = 0;
     std::vector<double> growth; // a plant's "growth-direction" property (vtkRSMLWriter writes it)
     if (vtkXMLDataElement* scene = child(top, "scene"))
@@ -338,6 +363,11 @@ int vtkRSMLReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInfor
     output->GetCellData()->AddArray(rootId);
     output->GetCellData()->AddArray(parent);
     output->GetCellData()->AddArray(region);
+    if (r.whorls)
+    {
+      output->GetCellData()->AddArray(whorl);
+      output->GetCellData()->AddArray(aboveSoil);
+    }
     output->GetCellData()->SetActiveScalars("Level");
     vtkFieldData* fd = output->GetFieldData();
     if (!growth.empty() && plants == 1)

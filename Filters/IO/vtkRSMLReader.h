@@ -9,7 +9,10 @@
  * the plant's own), StemRegion (0), and point data Radius (half the
  * "diameter" function, 0 without one), Level and RootId. Level is the
  * root's "level" property when present (as vtkRSMLWriter writes it), else
- * its nesting depth (1 for a plant's roots). Coordinates and radii are in
+ * its nesting depth (1 for a plant's roots). With "whorl" or "above-soil"
+ * properties on any root (vtkRSMLWriter writes them for nodal roots), cell
+ * data Whorl and AboveSoil too (-1 where a root has none), as vtkRootWhorls
+ * makes them. Coordinates and radii are in
  * the file's <unit>: RSML stores pixels, and <resolution> is pixels per unit
  * (SmartRoot writes inch and 300 for a 300 dpi scan), so each is divided by
  * the resolution (1 when absent). Field data: Unit, Resolution, Software

@@ -115,6 +115,42 @@ class WhorlsTest(unittest.TestCase):
         self.assertEqual(code, 2)
         self.assertIn("--soil-plane", err)
 
+    def test_rsml_carries_the_whorls(self):
+        # roots.rsml writes each nodal root's whorl and above-soil; the reader gives them back.
+        import toporoot
+        reader = toporoot.vtkRSMLReader()
+        reader.SetFileName(os.path.join(self.found, "roots.rsml"))
+        reader.Update()
+        tree = reader.GetOutput()
+        whorl = tree.GetCellData().GetArray("Whorl")
+        self.assertIsNotNone(whorl)
+        tips = {}
+        for c in range(tree.GetNumberOfCells()):
+            cell = tree.GetCell(c)
+            tips[tuple(round(v, 4) for v in tree.GetPoint(cell.GetPointId(cell.GetNumberOfPoints() - 1)))] = \
+                whorl.GetValue(c)
+        roots = rows(os.path.join(self.found, "roots.csv"))
+        nodal = [r for r in roots if r["level"] == "1"]
+        self.assertGreater(len(nodal), 0)
+        for r in roots:
+            tip = tuple(round(float(r["tip_%s_cm" % a]), 4) for a in "xyz")
+            self.assertEqual(tips[tip], int(r["whorl"]) if r["whorl"] else -1, r["root_id"])
+
+    def test_rsml_with_a_bad_whorl_is_refused(self):
+        import toporoot
+        from toporoot_testing import ErrorCatcher
+        bad = os.path.join(self.tmp, "bad-whorl.rsml")
+        with open(os.path.join(self.found, "roots.rsml")) as f:
+            text = f.read()
+        self.assertIn("<whorl>1</whorl>", text)
+        with open(bad, "w") as f:
+            f.write(text.replace("<whorl>1</whorl>", "<whorl>first</whorl>", 1))
+        reader = toporoot.vtkRSMLReader()
+        errors = ErrorCatcher(reader)
+        reader.SetFileName(bad)
+        reader.Update()
+        self.assertTrue(any('has whorl "first"' in m for m in errors.messages), errors.messages)
+
     def test_the_mixture_clustering(self):
         # The other grouping gives whorls too (its accuracy: Benchmarks/results/whorls.md), recorded in
         # the hierarchy's field data; a wrong name is a usage error.
