@@ -120,7 +120,7 @@ lateral = laterals[0]
 tip_lateral = roots0[lateral][2][-1]
 select(analysis, HIERARCHY, [cell_of(before, lateral)])
 SetActiveSource(analysis)
-editor = edits.apply_to_selection("mark_nodal", analysis, HIERARCHY)
+editor = edits.apply_to_selection("mark_nodal", analysis)  # the port with the selection: the Hierarchy
 check(editor.GetXMLName() == "TopoRootHierarchyEdits", "the first edit made a Hierarchy Edits filter")
 whorls = TopoRootRootWhorls(Input=OutputPort(editor, 0))  # noqa: F821
 traits = TopoRootRootTraits(Input=OutputPort(whorls, 0), Segmentation=OutputPort(analysis, 0))  # noqa: F821

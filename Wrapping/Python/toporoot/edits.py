@@ -204,13 +204,25 @@ def add_edits(edits_filter, new_edits, label="TopoRoot edit"):
     return doc
 
 
-def apply_to_selection(action, source=None, port=0):
+def selected_port(source):
+    """The output port of `source` that has a selection (the Hierarchy output
+    of Root Analysis is its port 2), else 0."""
+    for port in range(source.SMProxy.GetNumberOfOutputPorts()):
+        if source.SMProxy.GetSelectionInput(port) is not None:
+            return port
+    return 0
+
+
+def apply_to_selection(action, source=None, port=None):
     """The macros' body: `action` on the roots selected on `source` (the
-    active source by default). Returns the edits filter."""
+    active source by default), on its output `port` (by default the one
+    with a selection). Returns the edits filter."""
     from paraview import simple
     source = source or simple.GetActiveSource()
     if source is None:
         raise RuntimeError("select roots of a TopoRoot hierarchy first")
+    if port is None:
+        port = selected_port(source)
     roots = selected_roots(source, port)
     if not roots:
         raise RuntimeError("no root is selected on the active source: select roots (cells) or branch points "
