@@ -6,5 +6,7 @@ vtk_module_add_module(TopoRoot::FiltersCommon
     vtkTopoRootImageInput
     vtkTopoRootProgress
     vtkTopoRootRequest
-    vtkTopoRootThreads)
+    vtkTopoRootThreads
+  HEADERS
+    vtkTopoRootTable.h)
 vtk_module_link(TopoRoot::FiltersCommon PUBLIC toporoot::Core)

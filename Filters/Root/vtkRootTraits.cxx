@@ -4,6 +4,7 @@
 #include "vtkTopoRootFieldData.h"
 #include "vtkTopoRootImageInput.h"
 #include "vtkTopoRootRequest.h"
+#include "vtkTopoRootTable.h"
 
 #include "RootTraits.h"
 
@@ -55,20 +56,6 @@ int vtkRootTraits::FillInputPortInformation(int port, vtkInformation* info)
   return 1;
 }
 
-namespace
-{
-// Adds a column filled from `rows` by `value`.
-template <typename Row, typename Array, typename Value>
-void column(vtkTable* t, const char* name, const std::vector<Row>& rows, Value&& value)
-{
-  vtkNew<Array> a;
-  a->SetName(name);
-  a->SetNumberOfTuples(static_cast<vtkIdType>(rows.size()));
-  for (size_t i = 0; i < rows.size(); ++i)
-    a->SetValue(static_cast<vtkIdType>(i), value(rows[i]));
-  t->AddColumn(a);
-}
-} // namespace
 
 int vtkRootTraits::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
@@ -116,27 +103,33 @@ int vtkRootTraits::RequestData(
         group->InsertNextValue(l.group);
       levels->AddColumn(group);
     }
-    column<Level, vtkIntArray>(levels, "level", t.levels, [](const Level& l) { return l.level; });
-    column<Level, vtkIntArray>(levels, "count", t.levels, [](const Level& l) { return static_cast<int>(l.count); });
-    column<Level, vtkDoubleArray>(levels, "total_length", t.levels, [](const Level& l) { return l.totalLength; });
-    column<Level, vtkDoubleArray>(levels, "average_length", t.levels, [](const Level& l) { return l.averageLength; });
-    column<Level, vtkDoubleArray>(levels, "average_radius", t.levels, [](const Level& l) { return l.averageRadius; });
-    column<Level, vtkDoubleArray>(
+    vtkTopoRootTable::AddColumn<vtkIntArray>(levels, "level", t.levels, [](const Level& l) { return l.level; });
+    vtkTopoRootTable::AddColumn<vtkIntArray>(levels, "count", t.levels,
+      [](const Level& l) { return static_cast<int>(l.count); });
+    vtkTopoRootTable::AddColumn<vtkDoubleArray>(levels, "total_length", t.levels,
+      [](const Level& l) { return l.totalLength; });
+    vtkTopoRootTable::AddColumn<vtkDoubleArray>(levels, "average_length", t.levels,
+      [](const Level& l) { return l.averageLength; });
+    vtkTopoRootTable::AddColumn<vtkDoubleArray>(levels, "average_radius", t.levels,
+      [](const Level& l) { return l.averageRadius; });
+    vtkTopoRootTable::AddColumn<vtkDoubleArray>(
       levels, "average_diameter", t.levels, [](const Level& l) { return 2 * l.averageRadius; });
-    column<Level, vtkDoubleArray>(
+    vtkTopoRootTable::AddColumn<vtkDoubleArray>(
       levels, "average_tortuosity", t.levels, [](const Level& l) { return l.averageTortuosity; });
-    column<Level, vtkDoubleArray>(
+    vtkTopoRootTable::AddColumn<vtkDoubleArray>(
       levels, "average_emergence_angle", t.levels, [](const Level& l) { return l.averageEmergenceAngle; });
-    column<Level, vtkDoubleArray>(
+    vtkTopoRootTable::AddColumn<vtkDoubleArray>(
       levels, "average_midpoint_angle", t.levels, [](const Level& l) { return l.averageMidpointAngle; });
-    column<Level, vtkDoubleArray>(levels, "average_tip_angle", t.levels, [](const Level& l) { return l.averageTipAngle; });
-    column<Level, vtkDoubleArray>(levels, "average_children", t.levels, [](const Level& l) { return l.averageChildren; });
+    vtkTopoRootTable::AddColumn<vtkDoubleArray>(levels, "average_tip_angle", t.levels,
+      [](const Level& l) { return l.averageTipAngle; });
+    vtkTopoRootTable::AddColumn<vtkDoubleArray>(levels, "average_children", t.levels,
+      [](const Level& l) { return l.averageChildren; });
 
     using Root = toporoot::RootTraitRow;
     vtkTable* roots = vtkTable::GetData(outputVector, 1);
-    column<Root, vtkIntArray>(roots, "root_id", t.roots, [](const Root& r) { return r.id; });
-    column<Root, vtkIntArray>(roots, "parent_id", t.roots, [](const Root& r) { return r.parent; });
-    column<Root, vtkIntArray>(roots, "level", t.roots, [](const Root& r) { return r.level; });
+    vtkTopoRootTable::AddColumn<vtkIntArray>(roots, "root_id", t.roots, [](const Root& r) { return r.id; });
+    vtkTopoRootTable::AddColumn<vtkIntArray>(roots, "parent_id", t.roots, [](const Root& r) { return r.parent; });
+    vtkTopoRootTable::AddColumn<vtkIntArray>(roots, "level", t.roots, [](const Root& r) { return r.level; });
     {
       vtkNew<vtkStringArray> name;
       name->SetName("level_name");
@@ -144,20 +137,23 @@ int vtkRootTraits::RequestData(
         name->InsertNextValue(toporoot::levelName(r.level));
       roots->AddColumn(name);
     }
-    column<Root, vtkDoubleArray>(roots, "length", t.roots, [](const Root& r) { return r.length; });
-    column<Root, vtkDoubleArray>(roots, "radius", t.roots, [](const Root& r) { return r.radius; });
-    column<Root, vtkDoubleArray>(roots, "diameter", t.roots, [](const Root& r) { return 2 * r.radius; });
-    column<Root, vtkDoubleArray>(roots, "tortuosity", t.roots, [](const Root& r) { return r.tortuosity; });
-    column<Root, vtkDoubleArray>(roots, "emergence_angle", t.roots, [](const Root& r) { return r.emergenceAngle; });
-    column<Root, vtkDoubleArray>(roots, "midpoint_angle", t.roots, [](const Root& r) { return r.midpointAngle; });
-    column<Root, vtkDoubleArray>(roots, "tip_angle", t.roots, [](const Root& r) { return r.tipAngle; });
-    column<Root, vtkIntArray>(roots, "children", t.roots, [](const Root& r) { return r.children; });
+    vtkTopoRootTable::AddColumn<vtkDoubleArray>(roots, "length", t.roots, [](const Root& r) { return r.length; });
+    vtkTopoRootTable::AddColumn<vtkDoubleArray>(roots, "radius", t.roots, [](const Root& r) { return r.radius; });
+    vtkTopoRootTable::AddColumn<vtkDoubleArray>(roots, "diameter", t.roots, [](const Root& r) { return 2 * r.radius; });
+    vtkTopoRootTable::AddColumn<vtkDoubleArray>(roots, "tortuosity", t.roots,
+      [](const Root& r) { return r.tortuosity; });
+    vtkTopoRootTable::AddColumn<vtkDoubleArray>(roots, "emergence_angle", t.roots,
+      [](const Root& r) { return r.emergenceAngle; });
+    vtkTopoRootTable::AddColumn<vtkDoubleArray>(roots, "midpoint_angle", t.roots,
+      [](const Root& r) { return r.midpointAngle; });
+    vtkTopoRootTable::AddColumn<vtkDoubleArray>(roots, "tip_angle", t.roots, [](const Root& r) { return r.tipAngle; });
+    vtkTopoRootTable::AddColumn<vtkIntArray>(roots, "children", t.roots, [](const Root& r) { return r.children; });
     const char* axes[3] = { "x", "y", "z" };
     for (int a = 0; a < 3; ++a)
-      column<Root, vtkDoubleArray>(roots, (std::string("base_") + axes[a]).c_str(), t.roots,
+      vtkTopoRootTable::AddColumn<vtkDoubleArray>(roots, (std::string("base_") + axes[a]).c_str(), t.roots,
         [a](const Root& r) { return r.base[a]; });
     for (int a = 0; a < 3; ++a)
-      column<Root, vtkDoubleArray>(roots, (std::string("tip_") + axes[a]).c_str(), t.roots,
+      vtkTopoRootTable::AddColumn<vtkDoubleArray>(roots, (std::string("tip_") + axes[a]).c_str(), t.roots,
         [a](const Root& r) { return r.tip[a]; });
     // Whorls and the soil (vtkRootWhorls upstream): per root from its cell.
     vtkDataArray* whorlCells = input->GetCellData()->GetArray("Whorl");
@@ -168,8 +164,10 @@ int vtkRootTraits::RequestData(
       for (const auto& [id, c] : vtkRootSkeletonData::GetRootCells(input))
         whorlOfRoot[id] = { static_cast<int>(whorlCells->GetComponent(c, 0)),
           static_cast<int>(aboveCells->GetComponent(c, 0)) };
-      column<Root, vtkIntArray>(roots, "whorl", t.roots, [&](const Root& r) { return whorlOfRoot[r.id].first; });
-      column<Root, vtkIntArray>(roots, "above_soil", t.roots, [&](const Root& r) { return whorlOfRoot[r.id].second; });
+      vtkTopoRootTable::AddColumn<vtkIntArray>(roots, "whorl", t.roots,
+        [&](const Root& r) { return whorlOfRoot[r.id].first; });
+      vtkTopoRootTable::AddColumn<vtkIntArray>(roots, "above_soil", t.roots,
+        [&](const Root& r) { return whorlOfRoot[r.id].second; });
     }
 
     vtkTable* global = vtkTable::GetData(outputVector, 2);

@@ -3,6 +3,7 @@
 #include "vtkRootSkeletonData.h"
 #include "vtkTopoRootFieldData.h"
 #include "vtkTopoRootRequest.h"
+#include "vtkTopoRootTable.h"
 
 #include "RootTraits.h"
 #include "RootWhorls.h"
@@ -51,25 +52,6 @@ int vtkRootWhorls::FillOutputPortInformation(int port, vtkInformation* info)
   return 1;
 }
 
-namespace
-{
-void addColumn(vtkTable* t, const char* name, const std::vector<double>& values)
-{
-  vtkNew<vtkDoubleArray> a;
-  a->SetName(name);
-  for (double v : values)
-    a->InsertNextValue(v);
-  t->AddColumn(a);
-}
-void addIntColumn(vtkTable* t, const char* name, const std::vector<int>& values)
-{
-  vtkNew<vtkIntArray> a;
-  a->SetName(name);
-  for (int v : values)
-    a->InsertNextValue(v);
-  t->AddColumn(a);
-}
-} // namespace
 
 int vtkRootWhorls::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
@@ -181,17 +163,17 @@ int vtkRootWhorls::RequestData(
       next.push_back(w.distanceToNext);
       above.push_back(toporoot::aboveSoil(soil, w.node));
     }
-    addIntColumn(table, "whorl", number);
-    addIntColumn(table, "stem_id", stem);
-    addColumn(table, "centroid_x", cx);
-    addColumn(table, "centroid_y", cy);
-    addColumn(table, "centroid_z", cz);
-    addColumn(table, "height", height);
-    addColumn(table, "node_height", node);
-    addIntColumn(table, "nodal_roots", count);
-    addColumn(table, "mean_emergence_angle", angle);
-    addColumn(table, "distance_to_next", next);
-    addIntColumn(table, "above_soil", above);
+    vtkTopoRootTable::AddColumn<vtkIntArray>(table, "whorl", number);
+    vtkTopoRootTable::AddColumn<vtkIntArray>(table, "stem_id", stem);
+    vtkTopoRootTable::AddColumn<vtkDoubleArray>(table, "centroid_x", cx);
+    vtkTopoRootTable::AddColumn<vtkDoubleArray>(table, "centroid_y", cy);
+    vtkTopoRootTable::AddColumn<vtkDoubleArray>(table, "centroid_z", cz);
+    vtkTopoRootTable::AddColumn<vtkDoubleArray>(table, "height", height);
+    vtkTopoRootTable::AddColumn<vtkDoubleArray>(table, "node_height", node);
+    vtkTopoRootTable::AddColumn<vtkIntArray>(table, "nodal_roots", count);
+    vtkTopoRootTable::AddColumn<vtkDoubleArray>(table, "mean_emergence_angle", angle);
+    vtkTopoRootTable::AddColumn<vtkDoubleArray>(table, "distance_to_next", next);
+    vtkTopoRootTable::AddColumn<vtkIntArray>(table, "above_soil", above);
     vtkTopoRootFieldData::SetVersion(table->GetFieldData());
 
     // Output 2: the centroids, for glyphs.
