@@ -24,6 +24,7 @@
 #include "vtkRootAnalysis.h"
 #include "vtkRootHierarchyEdits.h"
 #include "vtkStringArray.h"
+#include "vtkTopoRootFieldData.h"
 #include "vtkTable.h"
 
 #include <chrono>
@@ -124,10 +125,12 @@ int runAnalyze(const Arguments& args)
   runPipeline(reader, progress);
   stepList.push_back(stepJson("read", secondsSince(start), toporoot::peakMemoryMB()));
   vtkImageData* image = reader->GetOutput();
-  const std::string fingerprint = vtkRootAnalysis::GetSampleFingerprint(image);
+  // Edits of another sample are refused here, before a --sweep runs the analysis at
+  // other thresholds (the analysis checks again when it gets them).
   if (!edits.empty())
   {
-    const std::string refusal = vtkRootHierarchyEdits::CheckSample(edits, fingerprint);
+    const std::string refusal =
+      vtkRootHierarchyEdits::CheckSample(edits, vtkRootAnalysis::GetSampleFingerprint(image));
     if (!refusal.empty())
       throw RunError("'" + editsPath + "': " + refusal);
   }
@@ -215,7 +218,7 @@ int runAnalyze(const Arguments& args)
     .numbers("spacing", { spacing[0], spacing[1], spacing[2] })
     .text("unit", unit)
     .text("type", scalars ? scalars->GetDataTypeAsString() : "none")
-    .text("fingerprint", fingerprint);
+    .text("fingerprint", vtkTopoRootFieldData::GetString(hierarchy->GetFieldData(), "SampleFingerprint"));
   std::vector<std::string> warnings = sweepWarnings;
   // Every edit that no longer applies is said (a warning, and here), never dropped in silence.
   JsonObject editsJson;
