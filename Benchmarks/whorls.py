@@ -38,6 +38,14 @@ def run(cmd):
     subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
 
 
+def nodal_matches(found_dir, truth_dir):
+    """Our nodal roots, the true ones, and each of ours with the true root whose tip is nearest."""
+    mine = [r for r in rows(os.path.join(found_dir, "roots.csv")) if r["level"] == "1"]
+    true = [r for r in rows(os.path.join(truth_dir, "roots.csv")) if r["level"] == "1"]
+    tip = lambda r: [value(r, "tip_x"), value(r, "tip_y"), value(r, "tip_z")]
+    return mine, true, [(r, min(true, key=lambda q: math.dist(tip(q), tip(r)))) for r in mine]
+
+
 def compare(found_dir, truth_dir):
     ours = rows(os.path.join(found_dir, "whorls.csv"))
     truth = rows(os.path.join(truth_dir, "whorls.csv"))
@@ -53,13 +61,8 @@ def compare(found_dir, truth_dir):
     # Nodal roots in the right whorl: ours matched to the true roots by tip,
     # our whorl mapped to the true one it was paired with.
     mapped = {int(value(o, "whorl")): int(value(t, "whorl")) for t, o in pairs} if len(ours) == len(truth) else {}
-    mine = [r for r in rows(os.path.join(found_dir, "roots.csv")) if r["level"] == "1"]
-    true = [r for r in rows(os.path.join(truth_dir, "roots.csv")) if r["level"] == "1"]
-    tip = lambda r: [value(r, "tip_x"), value(r, "tip_y"), value(r, "tip_z")]
-    right = 0
-    for r in mine:
-        m = min(true, key=lambda q: math.dist(tip(q), tip(r)))
-        right += r["whorl"] != "" and mapped.get(int(r["whorl"])) == int(m["whorl"] or -1)
+    mine, true, matches = nodal_matches(found_dir, truth_dir)
+    right = sum(1 for r, m in matches if r["whorl"] != "" and mapped.get(int(r["whorl"])) == int(m["whorl"] or -1))
     # Nodal roots: true, found, and found without the roots of single-root
     # whorls (the rejection of roots that emerge from no whorl).
     single = sum(int(value(o, "nodal_roots")) for o in ours if int(value(o, "nodal_roots")) == 1)
@@ -78,13 +81,8 @@ def soil(found_dir, truth_dir):
     tp = [value(t, k) for k in ("soil_x", "soil_y", "soil_z")]
     offset = abs(sum((a - b) * c for a, b, c in zip(p, tp, tn))) / VOXEL
     # Above/below of nodal roots, matched by tip.
-    ours = [r for r in rows(os.path.join(found_dir, "roots.csv")) if r["level"] == "1"]
-    true = [r for r in rows(os.path.join(truth_dir, "roots.csv")) if r["level"] == "1"]
-    tip = lambda r: [value(r, "tip_x"), value(r, "tip_y"), value(r, "tip_z")]
-    agree = 0
-    for r in ours:
-        m = min(true, key=lambda q: math.dist(tip(q), tip(r)))
-        agree += r["above_soil"] == m["above_soil"]
+    ours, _, matches = nodal_matches(found_dir, truth_dir)
+    agree = sum(1 for r, m in matches if r["above_soil"] == m["above_soil"])
     return offset, tilt, agree / max(1, len(ours))
 
 

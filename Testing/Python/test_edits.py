@@ -4,30 +4,18 @@ roots.csv; an edit whose root is gone is reported; an edits file from another
 sample, or one that is not an edits file, is refused with one sentence; and
 `batch` replays <name>.edits.json beside each sample (--ignore-edits leaves
 it out)."""
-import csv
 import filecmp
 import json
 import os
 import shutil
-import subprocess
 import tempfile
 import unittest
 
-from toporoot_testing import cli, run_tests
+from toporoot_testing import csv_rows, run_cli, run_tests
 
 THRESHOLDS = ["--S", "-0.0125", "--N", "-0.05", "--K", "0", "--min-aspect", "4"]
 PHANTOM = ["--whorls", "2", "--nodal", "8", "--max-level", "2", "--nodal-length", "3,4"]
 TABLES = ("roots.csv", "traits.csv", "system.csv", "whorls.csv")
-
-
-def run(*args):
-    p = subprocess.run([cli(), *args], capture_output=True, text=True, timeout=600)
-    return p.returncode, p.stdout, p.stderr
-
-
-def rows(path):
-    with open(path, newline="") as f:
-        return list(csv.DictReader(f))
 
 
 def tip(row):
@@ -39,14 +27,14 @@ class EditsTest(unittest.TestCase):
     def setUpClass(cls):
         cls.tmp = tempfile.mkdtemp(prefix="toporoot-edits-")
         for seed, name in ((11, "a"), (12, "b")):
-            code, _, err = run("phantom", "--out", os.path.join(cls.tmp, name), "--seed", str(seed), *PHANTOM,
+            code, _, err = run_cli("phantom", "--out", os.path.join(cls.tmp, name), "--seed", str(seed), *PHANTOM,
                                "--no-progress")
             assert code == 0, err
         cls.image = os.path.join(cls.tmp, "a", "image.vti")
         cls.plain = os.path.join(cls.tmp, "plain")
-        code, _, err = run("analyze", cls.image, "--out", cls.plain, *THRESHOLDS, "--no-progress")
+        code, _, err = run_cli("analyze", cls.image, "--out", cls.plain, *THRESHOLDS, "--no-progress")
         assert code == 0, err
-        cls.roots = rows(os.path.join(cls.plain, "roots.csv"))
+        cls.roots = csv_rows(os.path.join(cls.plain, "roots.csv"))
         with open(os.path.join(cls.plain, "summary.json")) as f:
             cls.fingerprint = json.load(f)["input"]["fingerprint"]
 
@@ -59,7 +47,7 @@ class EditsTest(unittest.TestCase):
         return path
 
     def analyze(self, out, *extra):
-        return run("analyze", self.image, "--out", os.path.join(self.tmp, out), *THRESHOLDS, "--no-progress", *extra)
+        return run_cli("analyze", self.image, "--out", os.path.join(self.tmp, out), *THRESHOLDS, "--no-progress", *extra)
 
     def test_replay_gives_the_same_tables(self):
         nodal = [r for r in self.roots if r["level"] == "1"]
@@ -72,7 +60,7 @@ class EditsTest(unittest.TestCase):
         for table in TABLES:
             self.assertTrue(filecmp.cmp(os.path.join(self.tmp, "once", table), os.path.join(self.tmp, "twice", table),
                                         shallow=False), table)
-        edited = rows(os.path.join(self.tmp, "once", "roots.csv"))
+        edited = csv_rows(os.path.join(self.tmp, "once", "roots.csv"))
         gone = [r for r in self.roots if r["parent_id"] == nodal[0]["root_id"]]
         self.assertEqual(len(edited), len(self.roots) - 1 - len(gone))
         self.assertEqual(sum(r["level"] == "1" for r in edited), len(nodal) - 1 + 1)
@@ -111,7 +99,7 @@ class EditsTest(unittest.TestCase):
         self.assertEqual(len(err.strip().splitlines()), 1, err)
         self.assertFalse(os.path.exists(os.path.join(self.tmp, "other", "summary.json")))
         # The fingerprint is the image's: sample b's own analysis names another one.
-        code, _, err = run("analyze", os.path.join(self.tmp, "b", "image.vti"), "--out", os.path.join(self.tmp, "b-out"),
+        code, _, err = run_cli("analyze", os.path.join(self.tmp, "b", "image.vti"), "--out", os.path.join(self.tmp, "b-out"),
                            *THRESHOLDS, "--no-progress", "--edits", self.edits_file([], name="a-only.json"))
         self.assertNotEqual(code, 0)
         self.assertIn("made on another sample", err)
@@ -140,10 +128,10 @@ class EditsTest(unittest.TestCase):
         shutil.copy(self.edits_file([{"action": "delete", "tip": tip(nodal[0])}], name="batch.json"),
                     os.path.join(samples, "a.edits.json"))
         out = os.path.join(self.tmp, "batch")
-        code, _, err = run("batch", samples, "--out", out, *THRESHOLDS, "--no-progress")
+        code, _, err = run_cli("batch", samples, "--out", out, *THRESHOLDS, "--no-progress")
         self.assertEqual(code, 0, err)
         one = os.path.join(self.tmp, "one")
-        code, _, err = run("analyze", self.image, "--out", one, *THRESHOLDS, "--no-progress",
+        code, _, err = run_cli("analyze", self.image, "--out", one, *THRESHOLDS, "--no-progress",
                            "--edits", os.path.join(samples, "a.edits.json"))
         self.assertEqual(code, 0, err)
         for table in TABLES:
@@ -152,11 +140,11 @@ class EditsTest(unittest.TestCase):
         with open(os.path.join(out, "samples", "b", "summary.json")) as f:
             self.assertNotIn("edits", json.load(f), "b has no edits file")
         # Run again: done, skipped; edit the file: a is analysed again.
-        code, _, err = run("batch", samples, "--out", out, *THRESHOLDS, "--no-progress")
+        code, _, err = run_cli("batch", samples, "--out", out, *THRESHOLDS, "--no-progress")
         self.assertIn("a: skipped", err)
         with open(os.path.join(samples, "a.edits.json"), "w") as f:
             json.dump({"format": "toporoot-edits", "version": 1, "fingerprint": self.fingerprint, "edits": []}, f)
-        code, _, err = run("batch", samples, "--out", out, *THRESHOLDS, "--no-progress")
+        code, _, err = run_cli("batch", samples, "--out", out, *THRESHOLDS, "--no-progress")
         self.assertEqual(code, 0, err)
         self.assertIn("a: analysed again", err)
         self.assertTrue(filecmp.cmp(os.path.join(self.plain, "roots.csv"),
@@ -164,7 +152,7 @@ class EditsTest(unittest.TestCase):
         # --ignore-edits: the plain analysis, whatever the file says.
         shutil.copy(os.path.join(self.tmp, "batch.json"), os.path.join(samples, "a.edits.json"))
         ignored = os.path.join(self.tmp, "ignored")
-        code, _, err = run("batch", samples, "--out", ignored, *THRESHOLDS, "--no-progress", "--ignore-edits")
+        code, _, err = run_cli("batch", samples, "--out", ignored, *THRESHOLDS, "--no-progress", "--ignore-edits")
         self.assertEqual(code, 0, err)
         self.assertTrue(filecmp.cmp(os.path.join(self.plain, "roots.csv"),
                                     os.path.join(ignored, "samples", "a", "roots.csv"), shallow=False))

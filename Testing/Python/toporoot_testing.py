@@ -43,6 +43,20 @@ def cli():
     return os.environ["TOPOROOT_CLI"]
 
 
+def run_cli(*args, timeout=600):
+    """The CLI run with `args`: (exit code, stdout, stderr)."""
+    import subprocess
+    p = subprocess.run([cli(), *args], capture_output=True, text=True, timeout=timeout)
+    return p.returncode, p.stdout, p.stderr
+
+
+def csv_rows(path):
+    """A CSV file's rows, as dicts by column name."""
+    import csv
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
 class ErrorCatcher:
     """Collects the ErrorEvent messages of a VTK algorithm (and its executive)
     instead of letting VTK print them."""
