@@ -126,6 +126,7 @@ int runSimplify(const Arguments& args)
   if (bridges < 0 || bridges > 10)
     throw UsageError("--bridge-rounds must be between 0 and 10.");
   simplify->SetBridgeRounds(bridges);
+  simplify->SetGenerateCandidateMap(cl.has("candidates")); // 5 bytes per voxel nobody asked for
 
   const auto start = std::chrono::steady_clock::now();
   if (cl.has("fill-hollow") && !cl.has("N"))
@@ -139,8 +140,6 @@ int runSimplify(const Arguments& args)
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   vtkImageData* segmentation = simplify->GetOutput(0);
-  if (!cl.has("candidates"))
-    simplify->GetOutputDataObject(1)->Initialize(); // 5 bytes per voxel nobody asked for
   setSpatialUnit(segmentation, imageUnit(reader->GetSpatialUnit(), segmentation->GetSpacing()));
   writeData(segmentation, out);
   if (cl.has("candidates"))

@@ -416,6 +416,7 @@ int vtkRootAnalysis::RequestData(
     simplify->SetShapeThreshold(s);
     simplify->SetConnectivity(this->Connectivity);
     simplify->SetBridgeRounds(this->BridgeRounds);
+    simplify->GenerateCandidateMapOff(); // the analysis reads the segmentation only
     simplify->SetTimeLimit(this->TimeLimit);
     simplify->SetAutomaticNeighbourhoodThreshold(this->AutomaticNeighbourhoodThreshold);
     simplify->SetNeighbourhoodThreshold(this->NeighbourhoodThreshold);

@@ -109,6 +109,7 @@ void vtkTopologicalSimplification::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TimeLimit: " << this->TimeLimit << "\n";
   os << indent << "WindowSize: " << this->WindowSize << "\n";
   os << indent << "BridgeRounds: " << this->BridgeRounds << "\n";
+  os << indent << "GenerateCandidateMap: " << (this->GenerateCandidateMap ? "on" : "off") << "\n";
 }
 
 int vtkTopologicalSimplification::FillInputPortInformation(int, vtkInformation* info)
@@ -228,9 +229,20 @@ int vtkTopologicalSimplification::RequestData(
     auto label = adoptArray<vtkUnsignedCharArray>("Label", r.label);
     auto edit = adoptArray<vtkSignedCharArray>("Edit", r.edit);
     attach(segmentation, { label, edit });
-    auto code = adoptArray<vtkUnsignedCharArray>("Candidate", r.candidateMap);
-    auto node = adoptArray<vtkIntArray>("NodeId", r.nodeOfVoxel);
-    attach(candidates, { code, node });
+    if (this->GenerateCandidateMap)
+    {
+      auto code = adoptArray<vtkUnsignedCharArray>("Candidate", r.candidateMap);
+      // The core keeps nodes sparse (blocks without candidates store nothing).
+      toporoot::VoxelArray<int32_t> nodes = r.nodeOfVoxel.dense();
+      auto node = adoptArray<vtkIntArray>("NodeId", nodes);
+      attach(candidates, { code, node });
+    }
+    else
+    {
+      r.candidateMap = {};
+      candidates->CopyStructure(image);
+    }
+    r.nodeOfVoxel = {};
 
     for (vtkImageData* out : { segmentation, candidates })
     {

@@ -23,7 +23,9 @@
  * GeometricCost, node and candidate counts, solver statistics, seconds per
  * phase and the parameters used. Output 1: the candidate map, point arrays
  * Candidate (0 background, 1 kernel, 2 cut kept, 3 cut removed, 4 fill added,
- * 5 fill rejected) and NodeId.
+ * 5 fill rejected) and NodeId; with GenerateCandidateMap off it holds only
+ * the field data (5 bytes per voxel fewer: a pipeline that only wants the
+ * segmentation, such as vtkRootAnalysis, turns it off).
  */
 #ifndef vtkTopologicalSimplification_h
 #define vtkTopologicalSimplification_h
@@ -143,6 +145,13 @@ public:
   vtkGetMacro(WindowSize, int);
   ///@}
 
+  ///@{
+  /// Whether output 1 holds the Candidate and NodeId arrays (default on).
+  vtkSetMacro(GenerateCandidateMap, bool);
+  vtkGetMacro(GenerateCandidateMap, bool);
+  vtkBooleanMacro(GenerateCandidateMap, bool);
+  ///@}
+
 protected:
   vtkTopologicalSimplification();
   ~vtkTopologicalSimplification() override = default;
@@ -169,6 +178,7 @@ protected:
   double TimeLimit = 60.0;
   int WindowSize = 12;
   int BridgeRounds = 2;
+  bool GenerateCandidateMap = true;
 
 private:
   vtkTopologicalSimplification(const vtkTopologicalSimplification&) = delete;

@@ -42,7 +42,7 @@ struct GraphBuilder
       g.adjacency.insert(g.adjacency.end(), l.begin(), l.end());
       g.offsets.push_back(static_cast<int64_t>(g.adjacency.size()));
     }
-    return g;
+    return std::move(g);
   }
 };
 

@@ -98,9 +98,8 @@ int64_t freeCount(const TopologyGraph& g)
 
 std::vector<uint8_t> voxelsOf(const TopologyGraph& g, const std::vector<uint8_t>& labels)
 {
-  std::vector<uint8_t> v(g.nodeOfVoxel.size());
-  for (size_t i = 0; i < v.size(); ++i)
-    v[i] = labels[g.nodeOfVoxel[i]];
+  std::vector<uint8_t> v(static_cast<size_t>(g.nodeOfVoxel.size()));
+  g.nodeOfVoxel.forEachVoxel([&](int64_t i, int32_t node) { v[static_cast<size_t>(i)] = labels[node]; });
   return v;
 }
 } // namespace

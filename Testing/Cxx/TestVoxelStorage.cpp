@@ -1,11 +1,13 @@
 // How voxel values are stored and read: the distance transform on the
 // shape's voxels only (MaskedValues), intensities read in their own type
-// (ScalarField), result buffers handed over (VoxelArray).
+// (ScalarField), result buffers handed over (VoxelArray), the sparse node
+// map (SparseVoxelMap).
 #include "DistanceTransform.h"
 #include "Histogram.h"
 #include "MaskedValues.h"
 #include "RootPhantom.h"
 #include "ScalarField.h"
+#include "SparseVoxelMap.h"
 #include "TopologicalSimplification.h"
 #include "VoxelArray.h"
 
@@ -147,4 +149,97 @@ TEST(VoxelArray, HandsItsBufferOverAndCopiesOnRequest)
   VoxelArray<int32_t> moved = VoxelArray<int32_t>::uninitialised(3);
   moved = std::move(copy);
   EXPECT_EQ(moved.size(), 5u);
+}
+
+// Against a plain array: random writes (runs, single voxels, the background
+// into fresh blocks), a background change, reads by coordinates and index,
+// the in-order walk and the dense copy; sizes not multiples of the block.
+TEST(SparseVoxelMap, ReadsWhatAPlainArrayHolds)
+{
+  const GridDims d{ 23, 9, 14 };
+  const int64_t n = d.voxelCount();
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int64_t> voxel(0, n - 1);
+  std::uniform_int_distribution<int32_t> value(0, 4);
+  SparseVoxelMap<int32_t> map(d, -1);
+  std::vector<int32_t> plain(static_cast<size_t>(n), -1);
+  // A block is stored once anything but the background is written into it.
+  std::vector<uint8_t> blockStored(6 * 3 * 4, 0);
+  auto blockOf = [&](int64_t x, int64_t y, int64_t z) { return static_cast<size_t>(x / 4 + 6 * (y / 4 + 3 * (z / 4))); };
+  auto write = [&](int64_t x, int64_t y, int64_t z, int32_t v) {
+    plain[static_cast<size_t>(d.index(x, y, z))] = v;
+    if (v != -1)
+      blockStored[blockOf(x, y, z)] = 1;
+  };
+  for (int k = 0; k < 300; ++k)
+  {
+    const int64_t i = voxel(rng);
+    const auto c = d.coordinates(i);
+    const int32_t v = value(rng) - 1; // -1 is the background
+    if (k % 3 == 0)
+    {
+      const int64_t x1 = std::min<int64_t>(d.nx - 1, c[0] + 6);
+      map.setRun(c[0], x1, c[1], c[2], v);
+      for (int64_t x = c[0]; x <= x1; ++x)
+        write(x, c[1], c[2], v);
+    }
+    else
+    {
+      map.set(i, v);
+      write(c[0], c[1], c[2], v);
+    }
+  }
+  // Voxels of blocks never written take the new background; the others keep
+  // what they hold.
+  map.setBackground(7);
+  for (int64_t i = 0; i < n; ++i)
+  {
+    const auto c = d.coordinates(i);
+    if (!blockStored[blockOf(c[0], c[1], c[2])])
+      plain[static_cast<size_t>(i)] = 7;
+  }
+  const int64_t blocks = std::count(blockStored.begin(), blockStored.end(), 1);
+  EXPECT_EQ(map.storedBlocks(), blocks);
+  EXPECT_GT(blocks, 0);
+  EXPECT_LT(blocks, 6 * 3 * 4);
+  for (int64_t i = 0; i < n; ++i)
+  {
+    const auto c = d.coordinates(i);
+    ASSERT_EQ(map[i], plain[static_cast<size_t>(i)]) << i;
+    ASSERT_EQ(map.at(c[0], c[1], c[2]), plain[static_cast<size_t>(i)]) << i;
+  }
+  int64_t expected = 0;
+  map.forEachVoxel([&](int64_t i, int32_t v) {
+    EXPECT_EQ(i, expected++);
+    EXPECT_EQ(v, plain[static_cast<size_t>(i)]);
+  });
+  EXPECT_EQ(expected, n);
+  EXPECT_TRUE(map.dense() == plain);
+}
+
+// The graph's node map is that sparse map: on a thin tube in a large grid it
+// stores a small part of the blocks, and every voxel reads the node the
+// dense labelling of its class gives.
+TEST(SparseVoxelMap, GraphNodesOfAThinShapeStoreFewBlocks)
+{
+  const GridDims d{ 64, 64, 64 };
+  std::vector<float> image(static_cast<size_t>(d.voxelCount()), 0.0f);
+  for (int64_t z = 2; z < 62; ++z)
+    for (int64_t y = 30; y < 33; ++y)
+      for (int64_t x = 30; x < 33; ++x)
+        image[static_cast<size_t>(d.index(x, y, z))] = (x == 31 && y == 31) ? 3.0f : 2.0f;
+  SimplificationParameters p;
+  p.shapeThreshold = 2;
+  p.neighbourhoodThreshold = 1;
+  p.kernelThreshold = 3;
+  const double spacing[3] = { 1, 1, 1 };
+  const SimplificationResult r =
+    simplifyTopology(ScalarField(image.data()), d, spacing, p, nullptr, nullptr, nullptr);
+  EXPECT_LT(r.nodeOfVoxel.storedBlocks(), 16 * 16 * 16 / 20);
+  const int32_t outside = r.nodeOfVoxel.background();
+  for (int64_t i = 0; i < d.voxelCount(); ++i)
+  {
+    const bool inTube = image[static_cast<size_t>(i)] > 0;
+    ASSERT_EQ(r.nodeOfVoxel[i] == outside, !inTube) << i;
+  }
 }

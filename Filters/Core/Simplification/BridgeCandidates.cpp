@@ -56,6 +56,8 @@ int64_t carveBridges(const TopologyGraph& g, const std::vector<uint8_t>& labels,
   std::vector<std::vector<int64_t>> voxelsOf(candidates.size());
   for (int64_t i = 0; i < d.voxelCount(); ++i)
   {
+    if (!isFillLike(static_cast<VoxelClass>(classes[i])))
+      continue; // candidates are fills: no need to look the others up
     const int32_t k = slot[g.nodeOfVoxel[i]];
     if (k >= 0)
       voxelsOf[k].push_back(i);

@@ -315,19 +315,19 @@ NestedCandidates computeNestedCandidates(const NestedShapes& shapes,
     SimplificationResult scratch;
     const LabellingResult solution =
       solveWithBridges(graph, classes, dims, single, cost, scratch, phase.sub(0.6, 1.0));
-    const VoxelArray<int32_t> nodeOfVoxel = std::move(graph.nodeOfVoxel);
+    const SparseVoxelMap<int32_t> nodeOfVoxel = std::move(graph.nodeOfVoxel);
     report.cutNodes = graph.count(VoxelClass::Cut);
     report.bridgeNodes = graph.count(VoxelClass::Bridge);
     report.fillNodes = graph.count(VoxelClass::Fill) + report.bridgeNodes;
     problem.labelling = std::make_unique<ConstrainedLabelling>(
       std::move(graph), p.solver, phase.sub(1.0, 1.0), &solution.labels);
     for (size_t v = 0; v < voxels; ++v)
-    {
       report.kernelVoxels += problem.kernel[v] != 0;
-      const int32_t c = problem.labelling->candidateOfNode(nodeOfVoxel[v]);
+    nodeOfVoxel.forEachVoxel([&](int64_t v, int32_t node) {
+      const int32_t c = problem.labelling->candidateOfNode(node);
       if (c >= 0)
-        problem.candidateVoxels.push_back({ static_cast<int64_t>(v), c });
-    }
+        problem.candidateVoxels.push_back({ v, c });
+    });
     r.candidates += problem.labelling->candidateCount();
   }
 

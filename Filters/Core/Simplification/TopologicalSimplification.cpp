@@ -19,6 +19,12 @@ double since(Clock::time_point t)
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
+bool isMiddle(uint8_t voxelClass)
+{
+  return voxelClass != static_cast<uint8_t>(VoxelClass::Kernel) &&
+    voxelClass != static_cast<uint8_t>(VoxelClass::Neighbourhood);
+}
+
 std::string text(double value)
 {
   std::ostringstream s;
@@ -48,26 +54,32 @@ LabellingResult solveWithBridges(TopologyGraph& graph, std::vector<uint8_t>& cla
     if (carved == 0)
       break;
     r.bridgeVoxels += carved;
-    // Per voxel: its label (bit 0) and whether its fill was carved (bit 1).
-    std::vector<uint8_t> voxelLabel(n);
+    // The label of every middle voxel (bit 0) and whether its fill was
+    // carved (bit 1); kernel and neighbourhood nodes never change label.
+    std::vector<int64_t> middleVoxels;
+    std::vector<uint8_t> middleLabels;
     for (size_t i = 0; i < n; ++i)
     {
-      const int32_t s = graph.nodeOfVoxel[i];
-      voxelLabel[i] = static_cast<uint8_t>(solution.labels[s] | (considered[s] << 1));
+      if (!isMiddle(classes[i]))
+        continue;
+      const int32_t s = graph.nodeOfVoxel[static_cast<int64_t>(i)];
+      middleVoxels.push_back(static_cast<int64_t>(i));
+      middleLabels.push_back(static_cast<uint8_t>(solution.labels[s] | (considered[s] << 1)));
     }
-    graph = buildTopologyGraph(classes, dims, p.connectivity, cost,
-      progress.sub(from, from + 0.5 * share), std::move(graph.nodeOfVoxel));
+    graph = TopologyGraph();
+    graph = buildTopologyGraph(classes, dims, p.connectivity, cost, progress.sub(from, from + 0.5 * share));
     r.seconds.graph += since(t);
     t = Clock::now();
     // The previous solution, carried over (bridges are parts of fills it left
     // at 0, so it is a proper labelling of the new graph with the same energy).
     // Only the pieces around the carved fills need solving again.
-    std::vector<uint8_t> carried(static_cast<size_t>(graph.nodeCount()), 0);
+    std::vector<uint8_t> carried = originalLabels(graph);
     std::vector<uint8_t> changed(static_cast<size_t>(graph.nodeCount()), 0);
-    for (size_t i = 0; i < n; ++i)
+    for (size_t k = 0; k < middleVoxels.size(); ++k)
     {
-      carried[graph.nodeOfVoxel[i]] = voxelLabel[i] & 1;
-      changed[graph.nodeOfVoxel[i]] |= voxelLabel[i] >> 1;
+      const int32_t s = graph.nodeOfVoxel[middleVoxels[k]];
+      carried[s] = middleLabels[k] & 1;
+      changed[s] |= middleLabels[k] >> 1;
     }
     LabellingResult refined = solveLabelling(graph, p.solver,
       progress.sub(from + 0.5 * share, from + share), &carried, &changed);
@@ -186,37 +198,37 @@ SimplificationResult simplifyTopology(ScalarField intensity, const GridDims& dim
   r.solver = solution.statistics;
 
   t = Clock::now();
-  r.label = VoxelArray<uint8_t>::uninitialised(n);
-  r.edit = VoxelArray<int8_t>(n, 0);
+  // The candidate map first, while the classes and nodes are there; then
+  // they go, and the label and edit arrays are read off the map (a full-grid
+  // array fewer at the peak).
   r.candidateMap = VoxelArray<uint8_t>::uninitialised(n);
   for (size_t i = 0; i < n; ++i)
   {
-    const int32_t s = graph.nodeOfVoxel[i];
-    const uint8_t l = solution.labels[s];
-    r.label[i] = l;
+    const VoxelClass c = static_cast<VoxelClass>(classes[i]);
     CandidateCode code = CandidateCode::Background;
-    switch (static_cast<VoxelClass>(classes[i]))
+    switch (c)
     {
       case VoxelClass::Kernel:
         code = CandidateCode::Kernel;
         break;
       case VoxelClass::Cut:
-        code = l ? CandidateCode::CutKept : CandidateCode::CutRemoved;
-        break;
       case VoxelClass::Fill:
       case VoxelClass::Bridge:
-        code = l ? CandidateCode::FillAdded : CandidateCode::FillRejected;
+      {
+        const bool l = solution.labels[graph.nodeOfVoxel[static_cast<int64_t>(i)]] != 0;
+        code = c == VoxelClass::Cut ? (l ? CandidateCode::CutKept : CandidateCode::CutRemoved)
+                                    : (l ? CandidateCode::FillAdded : CandidateCode::FillRejected);
+        if (l != (c == VoxelClass::Cut))
+        {
+          (l ? r.voxelsFilled : r.voxelsCut)++;
+          r.geometricCost += cost.at(static_cast<int64_t>(i));
+        }
         break;
+      }
       case VoxelClass::Neighbourhood:
         break;
     }
     r.candidateMap[i] = static_cast<uint8_t>(code);
-    if (l != TopologyGraph::originalLabel(static_cast<VoxelClass>(classes[i])))
-    {
-      r.edit[i] = l ? 1 : -1;
-      (l ? r.voxelsFilled : r.voxelsCut)++;
-      r.geometricCost += cost.at(static_cast<int64_t>(i));
-    }
   }
   for (int32_t s = 0; s < graph.nodeCount(); ++s)
   {
@@ -226,14 +238,19 @@ SimplificationResult simplifyTopology(ScalarField intensity, const GridDims& dim
       ++r.fillsAdded;
   }
   r.nodeOfVoxel = std::move(graph.nodeOfVoxel);
-  // The last full-grid temporary goes before the check allocates its own.
   std::vector<uint8_t>().swap(classes);
+  r.label = VoxelArray<uint8_t>::uninitialised(n);
+  for (size_t i = 0; i < n; ++i)
+    r.label[i] = isShape(static_cast<CandidateCode>(r.candidateMap[i]));
   r.after = computeBettiNumbers(r.label.data(), dims, p.connectivity);
   r.seconds.betti = since(t);
   if (r.after.b0 != solution.b0 || r.after.b1 != solution.b1 || r.after.b2 != solution.b2)
     throw std::logic_error("the simplified shape has topology " + r.after.toString() +
       " but the labelling predicted b0=" + std::to_string(solution.b0) +
       " b1=" + std::to_string(solution.b1) + " b2=" + std::to_string(solution.b2));
+  r.edit = VoxelArray<int8_t>::uninitialised(n);
+  for (size_t i = 0; i < n; ++i)
+    r.edit[i] = editOf(static_cast<CandidateCode>(r.candidateMap[i]));
   progress.update(1.0);
   return r;
 }

@@ -36,6 +36,17 @@ enum class CandidateCode : uint8_t
   FillRejected = 5
 };
 
+/// In the simplified shape.
+inline bool isShape(CandidateCode c)
+{
+  return c == CandidateCode::Kernel || c == CandidateCode::CutKept || c == CandidateCode::FillAdded;
+}
+/// +1 filled, -1 cut, 0 unchanged.
+inline int8_t editOf(CandidateCode c)
+{
+  return c == CandidateCode::FillAdded ? 1 : c == CandidateCode::CutRemoved ? -1 : 0;
+}
+
 struct SimplificationParameters
 {
   CandidateMethod method = CandidateMethod::Thresholds;
@@ -65,7 +76,7 @@ struct SimplificationResult
   VoxelArray<uint8_t> label;        // 1 = shape
   VoxelArray<int8_t> edit;          // +1 filled, -1 cut, 0 unchanged
   VoxelArray<uint8_t> candidateMap; // CandidateCode
-  VoxelArray<int32_t> nodeOfVoxel;  // graph node
+  SparseVoxelMap<int32_t> nodeOfVoxel; // graph node
   BettiNumbers before;               // of {I >= S}
   BettiNumbers after;                // of `label`, recomputed from the voxels
   double geometricCost = 0;          // of the changed voxels

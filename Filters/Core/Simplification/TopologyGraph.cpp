@@ -33,7 +33,7 @@ struct Ranks
 // the middle classes in index order; their node is -1 until labelled.
 void labelByRConnectivity(const std::vector<uint8_t>& classes, const GridDims& d,
   const Ranks& ranks, uint8_t voxelClass, const std::vector<int64_t>& voxels,
-  VoxelArray<int32_t>& node, int32_t& nodes)
+  SparseVoxelMap<int32_t>& node, int32_t& nodes)
 {
   const int rank = ranks.of(voxelClass);
   auto rankAt = [&](int64_t x, int64_t y, int64_t z) {
@@ -45,7 +45,7 @@ void labelByRConnectivity(const std::vector<uint8_t>& classes, const GridDims& d
   {
     if (classes[start] != voxelClass || node[start] >= 0)
       continue;
-    node[start] = next;
+    node.set(start, next);
     stack.assign(1, start);
     while (!stack.empty())
     {
@@ -60,7 +60,7 @@ void labelByRConnectivity(const std::vector<uint8_t>& classes, const GridDims& d
             if (n == 0 || !d.contains(x + dx, y + dy, z + dz))
               continue;
             const int64_t u = d.index(x + dx, y + dy, z + dz);
-            if (classes[u] != voxelClass || node[u] >= 0)
+            if (classes[u] != voxelClass || node.at(x + dx, y + dy, z + dz) >= 0)
               continue;
             // The shared edge or vertex must not lie in a voxel of higher rank:
             // check the other voxels of the 2x2 ring or 2x2x2 block.
@@ -77,7 +77,7 @@ void labelByRConnectivity(const std::vector<uint8_t>& classes, const GridDims& d
                 }
             if (!connected)
               continue;
-            node[u] = next;
+            node.set(x + dx, y + dy, z + dz, next);
             stack.push_back(u);
           }
     }
@@ -132,8 +132,7 @@ private:
 } // namespace
 
 TopologyGraph buildTopologyGraph(const std::vector<uint8_t>& classes, const GridDims& d,
-  Connectivity connectivity, const GeometricCost& cost, const ProgressRange& progress,
-  VoxelArray<int32_t> reuse)
+  Connectivity connectivity, const GeometricCost& cost, const ProgressRange& progress)
 {
   if (classes.size() != static_cast<size_t>(d.voxelCount()))
     throw std::invalid_argument("voxel classes must cover the grid");
@@ -141,10 +140,8 @@ TopologyGraph buildTopologyGraph(const std::vector<uint8_t>& classes, const Grid
   TopologyGraph g;
   g.connectivity = connectivity;
   // Every voxel gets its node below (kernel and neighbourhood by runs, the
-  // middle classes by search), so a reused buffer needs no clearing.
-  g.nodeOfVoxel = reuse.size() == classes.size()
-    ? std::move(reuse)
-    : VoxelArray<int32_t>::uninitialised(classes.size());
+  // middle classes by search); -1 marks a middle voxel not reached yet.
+  g.nodeOfVoxel = SparseVoxelMap<int32_t>(d, -1);
   std::vector<int64_t> middle, nonNeighbourhood;
   {
     const int64_t outside = std::count(classes.begin(), classes.end(), kNeighbourhood);
@@ -157,10 +154,7 @@ TopologyGraph buildTopologyGraph(const std::vector<uint8_t>& classes, const Grid
       continue;
     nonNeighbourhood.push_back(static_cast<int64_t>(i));
     if (c != static_cast<uint8_t>(VoxelClass::Kernel))
-    {
       middle.push_back(static_cast<int64_t>(i));
-      g.nodeOfVoxel[i] = -1;
-    }
   }
 
   // Highest rank: 26-components; lowest rank: 6-components (a diagonal
@@ -171,7 +165,7 @@ TopologyGraph buildTopologyGraph(const std::vector<uint8_t>& classes, const Grid
   {
     const ConnectedComponents kernels = ConnectedComponents::ofValue(classes.data(), d,
       kernelClass, ranks.reversed ? Connectivity::Six : Connectivity::TwentySix);
-    kernels.paintLabels(g.nodeOfVoxel.data(), nodes);
+    kernels.paintLabels(g.nodeOfVoxel, nodes);
     g.type.insert(g.type.end(), kernels.count(), VoxelClass::Kernel);
     nodes += static_cast<int32_t>(kernels.count());
   }
@@ -186,8 +180,11 @@ TopologyGraph buildTopologyGraph(const std::vector<uint8_t>& classes, const Grid
   {
     const ConnectedComponents outside = ConnectedComponents::ofValue(classes.data(), d,
       kNeighbourhood, ranks.reversed ? Connectivity::TwentySix : Connectivity::Six, true);
-    outside.paintLabels(g.nodeOfVoxel.data(), nodes);
     g.outsideNode = nodes; // label 0 of a labelling with borderJoinsOutside
+    // Blocks still unwritten hold neighbourhood voxels only (every other
+    // voxel has its node by now): those of the outside component.
+    g.nodeOfVoxel.setBackground(g.outsideNode);
+    outside.paintLabels(g.nodeOfVoxel, nodes);
     g.type.insert(g.type.end(), outside.count(), VoxelClass::Neighbourhood);
     nodes += static_cast<int32_t>(outside.count());
   }
@@ -268,7 +265,7 @@ TopologyGraph buildTopologyGraph(const std::vector<uint8_t>& classes, const Grid
         if (d.contains(xx, yy, zz))
         {
           const int64_t u = d.index(xx, yy, zz);
-          blockNode[p] = g.nodeOfVoxel[u];
+          blockNode[p] = g.nodeOfVoxel.at(xx, yy, zz);
           blockRank[p] = ranks.of(classes[u]);
           if (firstNonNeighbourhood < 0 && classes[u] != kNeighbourhood)
             firstNonNeighbourhood = p;

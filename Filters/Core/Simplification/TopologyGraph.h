@@ -5,6 +5,7 @@
 #include "Grid.h"
 #include "Progress.h"
 #include "SimplificationCandidates.h"
+#include "SparseVoxelMap.h"
 #include "VoxelArray.h"
 
 #include <cstdint>
@@ -35,8 +36,9 @@ struct TopologyGraph
   // Adjacency in compressed rows: neighbours of s are adjacency[offsets[s] .. offsets[s+1]).
   std::vector<int64_t> offsets;
   std::vector<int32_t> adjacency;
-  // Node of every voxel.
-  VoxelArray<int32_t> nodeOfVoxel;
+  // Node of every voxel; voxels of blocks without a kernel, cut or fill voxel
+  // (most of a scan) read the outside node without storing it.
+  SparseVoxelMap<int32_t> nodeOfVoxel;
   int32_t outsideNode = -1; // the neighbourhood node of the world beyond the grid
 
   int32_t nodeCount() const { return static_cast<int32_t>(this->type.size()); }
@@ -49,10 +51,7 @@ struct TopologyGraph
   }
 };
 
-/// `reuse` may pass the nodeOfVoxel buffer of a previous graph of the same
-/// grid: rebuilding then touches no new memory.
 TopologyGraph buildTopologyGraph(const std::vector<uint8_t>& classes, const GridDims& dims,
-  Connectivity connectivity, const GeometricCost& cost, const ProgressRange& progress,
-  VoxelArray<int32_t> reuse = {});
+  Connectivity connectivity, const GeometricCost& cost, const ProgressRange& progress);
 
 } // namespace toporoot

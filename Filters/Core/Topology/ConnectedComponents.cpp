@@ -233,6 +233,17 @@ void ConnectedComponents::paintLabels(int32_t* out, int32_t offset) const
   }
 }
 
+void ConnectedComponents::paintLabels(SparseVoxelMap<int32_t>& out, int32_t offset) const
+{
+  const int64_t rows = this->Dims.ny * this->Dims.nz;
+  for (int64_t row = 0; row < rows; ++row)
+  {
+    const int64_t y = row % this->Dims.ny, z = row / this->Dims.ny;
+    for (int64_t r = this->RowStart[row]; r < this->RowStart[row + 1]; ++r)
+      out.setRun(this->Runs[r].x0, this->Runs[r].x1, y, z, this->RunLabel[r] + offset);
+  }
+}
+
 std::vector<int64_t> ConnectedComponents::sizes() const
 {
   std::vector<int64_t> out(static_cast<size_t>(this->Count), 0);

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "Grid.h"
+#include "SparseVoxelMap.h"
 
 #include <cstdint>
 #include <vector>
@@ -33,6 +34,7 @@ public:
 
   /// Writes label + offset into `out` at member voxels; other voxels are untouched.
   void paintLabels(int32_t* out, int32_t offset) const;
+  void paintLabels(SparseVoxelMap<int32_t>& out, int32_t offset) const;
 
   /// Voxel count per label (same labelling as labels()).
   std::vector<int64_t> sizes() const;
