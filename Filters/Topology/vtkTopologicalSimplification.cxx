@@ -169,6 +169,7 @@ int vtkTopologicalSimplification::RequestData(
     p.solver.timeLimitSeconds = this->TimeLimit;
     p.solver.windowSize = this->WindowSize;
     p.bridgeRounds = this->BridgeRounds;
+    p.candidateMap = this->GenerateCandidateMap;
     p.morphologicalRadius = this->MorphologicalRadius;
     p.method = static_cast<toporoot::CandidateMethod>(this->CandidateMethod);
 
@@ -238,10 +239,7 @@ int vtkTopologicalSimplification::RequestData(
       attach(candidates, { code, node });
     }
     else
-    {
-      r.candidateMap = {};
       candidates->CopyStructure(image);
-    }
     r.nodeOfVoxel = {};
 
     for (vtkImageData* out : { segmentation, candidates })

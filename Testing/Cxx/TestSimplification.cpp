@@ -230,6 +230,24 @@ TEST(Simplification, ResultTopologyIsRecomputedAndConsistent)
       // Edits are exactly the difference to {I >= S}.
       for (size_t i = 0; i < image.size(); ++i)
         ASSERT_EQ(r.edit[i], int(r.label[i]) - int(image[i] >= 0.5));
+      // The candidate map says the same; without it (the analysis' way: the
+      // label from the classes, the edit from the label and the image) the
+      // result is the same voxel for voxel.
+      for (size_t i = 0; i < image.size(); ++i)
+      {
+        const auto code = static_cast<CandidateCode>(r.candidateMap[i]);
+        ASSERT_EQ(isShape(code), r.label[i] != 0);
+        ASSERT_EQ(editOf(code), r.edit[i]);
+      }
+      p.candidateMap = false;
+      const SimplificationResult without =
+        simplifyTopology(image.data(), dims, kUnitSpacing, p, nullptr, nullptr, nullptr);
+      EXPECT_TRUE(without.candidateMap.empty());
+      EXPECT_TRUE(std::equal(without.label.data(), without.label.data() + image.size(), r.label.data()));
+      EXPECT_TRUE(std::equal(without.edit.data(), without.edit.data() + image.size(), r.edit.data()));
+      EXPECT_EQ(without.geometricCost, r.geometricCost);
+      EXPECT_EQ(without.voxelsCut, r.voxelsCut);
+      EXPECT_EQ(without.voxelsFilled, r.voxelsFilled);
     }
   }
 }

@@ -2,6 +2,7 @@
 
 #include "ConnectedComponents.h"
 #include "TopologyPreservingFront.h"
+#include "VoxelBits.h"
 
 #include <stdexcept>
 #include <string>
@@ -17,18 +18,15 @@ HollowFillResult findHollowFill(ScalarField intensity, const GridDims& d,
     throw std::invalid_argument("hollow filling needs N <= S (got N = " +
       std::to_string(neighbourhoodThreshold) + ", S = " + std::to_string(shapeThreshold) + ")");
   const size_t n = static_cast<size_t>(d.voxelCount());
-  std::vector<uint8_t> low(n), erodible(n);
+  std::vector<uint8_t> low(n);
   // Compared as float, like every value the algorithms read (ScalarField).
   intensity.visit([&](const auto* values) {
     for (size_t i = 0; i < n; ++i)
-    {
-      const float v = static_cast<float>(values[i]);
-      low[i] = v >= neighbourhoodThreshold;
-      erodible[i] = low[i] && v < shapeThreshold;
-    }
+      low[i] = static_cast<float>(values[i]) >= neighbourhoodThreshold;
   });
-  propagateFront(low, erodible.data(), intensity, d, connectivity, FrontDirection::Shrink,
-    progress.sub(0.0, 0.8));
+  // Only voxels below S erode (read off the scan: no mask of its own).
+  propagateFront(low, FrontRegion::below(intensity, shapeThreshold), intensity, d, connectivity,
+    FrontDirection::Shrink, progress.sub(0.0, 0.8));
 
   // Cavities: background components (dual connectivity) away from the border.
   const ConnectedComponents background(
@@ -39,18 +37,19 @@ HollowFillResult findHollowFill(ScalarField intensity, const GridDims& d,
   if (r.voids == 0)
     return r;
   // Voxels of the cavities (labels > 0: label 0 is the background reaching
-  // the border), a byte each rather than a full-grid label image.
-  std::vector<uint8_t> cavity(n, 0);
+  // the border), a bit each rather than a full-grid label image.
+  VoxelBits cavity(static_cast<int64_t>(n));
   background.forEachRun([&](int64_t first, int64_t last, int32_t label) {
     if (label > 0)
-      std::fill(cavity.begin() + first, cavity.begin() + last + 1, uint8_t(1));
+      for (int64_t i = first; i <= last; ++i)
+        cavity.set(i, true);
   });
   for (int64_t z = 0; z < d.nz; ++z)
     for (int64_t y = 0; y < d.ny; ++y)
       for (int64_t x = 0; x < d.nx; ++x)
       {
         const int64_t i = d.index(x, y, z);
-        if (cavity[i])
+        if (cavity.test(i))
         {
           r.voxels.push_back(i);
           continue;
@@ -58,7 +57,7 @@ HollowFillResult findHollowFill(ScalarField intensity, const GridDims& d,
         if (!low[i] || intensity[i] >= shapeThreshold)
           continue;
         bool lid = false;
-        d.forEachNeighbour26(x, y, z, [&](int64_t j) { lid = lid || cavity[j]; });
+        d.forEachNeighbour26(x, y, z, [&](int64_t j) { lid = lid || cavity.test(j); });
         if (lid)
           r.voxels.push_back(i);
       }

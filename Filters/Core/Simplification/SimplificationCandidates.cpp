@@ -10,9 +10,30 @@ namespace toporoot
 {
 namespace
 {
+// The shape as a byte mask (nested shapes) or as bits (the simplification's:
+// an eighth of the memory while the candidates are made).
+struct ShapeBytes
+{
+  const std::vector<uint8_t>& mask;
+  bool operator[](int64_t i) const { return this->mask[static_cast<size_t>(i)] != 0; }
+  size_t size() const { return this->mask.size(); }
+  FrontRegion inside() const { return FrontRegion(this->mask.data()); }
+  FrontRegion outside() const { return FrontRegion::outside(this->mask.data()); }
+};
+struct ShapeBits
+{
+  const VoxelBits& bits;
+  size_t voxels;
+  bool operator[](int64_t i) const { return this->bits.test(i); }
+  size_t size() const { return this->voxels; }
+  FrontRegion inside() const { return FrontRegion::of(this->bits); }
+  FrontRegion outside() const { return FrontRegion::outside(this->bits); }
+};
+
 // Voxels of the neighbourhood outside any component that holds shape voxels are dropped.
+template <typename Shape>
 void keepComponentsWithShape(
-  std::vector<uint8_t>& neighbourhood, const std::vector<uint8_t>& shape, const GridDims& dims,
+  std::vector<uint8_t>& neighbourhood, const Shape& shape, const GridDims& dims,
   Connectivity connectivity)
 {
   const ConnectedComponents components(neighbourhood.data(), dims, true, connectivity);
@@ -80,11 +101,11 @@ void countClasses(const std::vector<uint8_t>& classes, CandidateStatistics& s)
     s.fillVoxels += c == static_cast<uint8_t>(VoxelClass::Fill);
   }
 }
-} // namespace
 
-std::vector<uint8_t> inflateKernel(ScalarField key, const GridDims& dims,
-  const std::vector<uint8_t>& shape, std::vector<uint8_t> seed, Connectivity connectivity,
-  const ProgressRange& progress, CandidateStatistics* statistics)
+template <typename Shape>
+std::vector<uint8_t> inflate(ScalarField key, const GridDims& dims, const Shape& shape,
+  std::vector<uint8_t> seed, Connectivity connectivity, const ProgressRange& progress,
+  CandidateStatistics* statistics)
 {
   const size_t n = static_cast<size_t>(dims.voxelCount());
   if (shape.size() != n || seed.size() != n)
@@ -96,7 +117,7 @@ std::vector<uint8_t> inflateKernel(ScalarField key, const GridDims& dims,
     seedVoxels += seed[i];
   }
   const FrontStatistics growth =
-    propagateFront(seed, shape.data(), key, dims, connectivity, FrontDirection::Grow, progress);
+    propagateFront(seed, shape.inside(), key, dims, connectivity, FrontDirection::Grow, progress);
   if (statistics)
   {
     statistics->kernelSeedVoxels = seedVoxels;
@@ -105,9 +126,10 @@ std::vector<uint8_t> inflateKernel(ScalarField key, const GridDims& dims,
   return seed;
 }
 
-std::vector<uint8_t> deflateNeighbourhood(ScalarField key, const GridDims& dims,
-  const std::vector<uint8_t>& shape, std::vector<uint8_t> neighbourhood, Connectivity connectivity,
-  const ProgressRange& progress, CandidateStatistics* statistics)
+template <typename Shape>
+std::vector<uint8_t> deflate(ScalarField key, const GridDims& dims, const Shape& shape,
+  std::vector<uint8_t> neighbourhood, Connectivity connectivity, const ProgressRange& progress,
+  CandidateStatistics* statistics)
 {
   const size_t n = static_cast<size_t>(dims.voxelCount());
   if (shape.size() != n || neighbourhood.size() != n)
@@ -115,22 +137,21 @@ std::vector<uint8_t> deflateNeighbourhood(ScalarField key, const GridDims& dims,
   for (size_t i = 0; i < n; ++i)
     neighbourhood[i] = neighbourhood[i] || shape[i];
   keepComponentsWithShape(neighbourhood, shape, dims, connectivity);
-  std::vector<uint8_t> shrinkable(n);
-  for (size_t i = 0; i < n; ++i)
-    shrinkable[i] = neighbourhood[i] && !shape[i];
-  const FrontStatistics shrinking = propagateFront(neighbourhood, shrinkable.data(), key, dims,
+  // What may go: neighbourhood voxels outside the shape (the front only
+  // removes voxels of the mask, so the region is the shape's complement).
+  const FrontStatistics shrinking = propagateFront(neighbourhood, shape.outside(), key, dims,
     connectivity, FrontDirection::Shrink, progress);
   if (statistics)
     statistics->shrinking = shrinking;
   return neighbourhood;
 }
 
-std::vector<uint8_t> classifyCandidates(const std::vector<uint8_t>& shape,
-  const std::vector<uint8_t>& kernel, const std::vector<uint8_t>& neighbourhood,
-  const GridDims& dims, CandidateStatistics* statistics)
+// The kernel as bytes or bits, like the shape.
+template <typename Shape, typename Kernel>
+void classifyInto(std::vector<uint8_t>& classes, const Shape& shape, const Kernel& kernel,
+  const std::vector<uint8_t>& neighbourhood, const GridDims& dims, CandidateStatistics* statistics)
 {
   const size_t n = static_cast<size_t>(dims.voxelCount());
-  std::vector<uint8_t> classes(n);
   int64_t shapeVoxels = 0;
   for (size_t i = 0; i < n; ++i)
   {
@@ -151,7 +172,32 @@ std::vector<uint8_t> classifyCandidates(const std::vector<uint8_t>& shape,
     statistics->discardedFillVoxels = discarded;
     countClasses(classes, *statistics);
   }
-  return classes;
+}
+
+} // namespace
+
+std::vector<uint8_t> inflateKernel(ScalarField key, const GridDims& dims,
+  const std::vector<uint8_t>& shape, std::vector<uint8_t> seed, Connectivity connectivity,
+  const ProgressRange& progress, CandidateStatistics* statistics)
+{
+  return inflate(key, dims, ShapeBytes{ shape }, std::move(seed), connectivity, progress, statistics);
+}
+
+std::vector<uint8_t> deflateNeighbourhood(ScalarField key, const GridDims& dims,
+  const std::vector<uint8_t>& shape, std::vector<uint8_t> neighbourhood, Connectivity connectivity,
+  const ProgressRange& progress, CandidateStatistics* statistics)
+{
+  return deflate(
+    key, dims, ShapeBytes{ shape }, std::move(neighbourhood), connectivity, progress, statistics);
+}
+
+std::vector<uint8_t> classifyCandidates(const std::vector<uint8_t>& shape,
+  std::vector<uint8_t> kernel, const std::vector<uint8_t>& neighbourhood, const GridDims& dims,
+  CandidateStatistics* statistics)
+{
+  // Each voxel's class goes where its kernel byte was (read just before).
+  classifyInto(kernel, ShapeBytes{ shape }, ShapeBytes{ kernel }, neighbourhood, dims, statistics);
+  return kernel;
 }
 
 std::vector<uint8_t> inflationDeflationCandidates(ScalarField key, const GridDims& dims,
@@ -159,14 +205,27 @@ std::vector<uint8_t> inflationDeflationCandidates(ScalarField key, const GridDim
   std::vector<uint8_t> neighbourhood, Connectivity connectivity, const ProgressRange& progress,
   CandidateStatistics* statistics)
 {
+  return inflationDeflationCandidates(key, dims, VoxelBits::of(shape), std::move(kernel),
+    [&]() { return std::move(neighbourhood); }, connectivity, progress, statistics);
+}
+
+std::vector<uint8_t> inflationDeflationCandidates(ScalarField key, const GridDims& dims,
+  const VoxelBits& shapeBits, std::vector<uint8_t> kernel,
+  const std::function<std::vector<uint8_t>()>& makeNeighbourhood, Connectivity connectivity,
+  const ProgressRange& progress, CandidateStatistics* statistics)
+{
+  // At most one byte mask at a time: the kernel is kept in bits while the
+  // neighbourhood shrinks, and the classes take the neighbourhood's bytes.
+  const ShapeBits shape{ shapeBits, static_cast<size_t>(dims.voxelCount()) };
   CandidateStatistics stats;
-  kernel = inflateKernel(key, dims, shape, std::move(kernel), connectivity,
-    progress.sub(0.02, 0.4), &stats);
+  kernel = inflate(key, dims, shape, std::move(kernel), connectivity, progress.sub(0.02, 0.4), &stats);
+  const VoxelBits kernelBits = VoxelBits::of(kernel);
+  std::vector<uint8_t>().swap(kernel);
   progress.update(0.4);
-  neighbourhood = deflateNeighbourhood(key, dims, shape, std::move(neighbourhood), connectivity,
-    progress.sub(0.45, 0.9), &stats);
+  std::vector<uint8_t> classes = deflate(
+    key, dims, shape, makeNeighbourhood(), connectivity, progress.sub(0.45, 0.9), &stats);
   progress.update(0.9);
-  std::vector<uint8_t> classes = classifyCandidates(shape, kernel, neighbourhood, dims, &stats);
+  classifyInto(classes, shape, ShapeBits{ kernelBits, shape.voxels }, classes, dims, &stats);
   progress.update(1.0);
   if (statistics)
     *statistics = stats;

@@ -5,8 +5,10 @@
 #include "ScalarField.h"
 #include "Progress.h"
 #include "TopologyPreservingFront.h"
+#include "VoxelBits.h"
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace toporoot
@@ -57,6 +59,13 @@ std::vector<uint8_t> inflationDeflationCandidates(ScalarField key, const GridDim
   const std::vector<uint8_t>& shape, std::vector<uint8_t> kernelSeed,
   std::vector<uint8_t> neighbourhood, Connectivity connectivity, const ProgressRange& progress,
   CandidateStatistics* statistics = nullptr);
+/// The same with the shape in bits, and the neighbourhood made by
+/// `makeNeighbourhood` once the kernel has grown (and is kept in bits): at most
+/// one full-grid byte mask is held at a time, which becomes the classes.
+std::vector<uint8_t> inflationDeflationCandidates(ScalarField key, const GridDims& dims,
+  const VoxelBits& shape, std::vector<uint8_t> kernelSeed,
+  const std::function<std::vector<uint8_t>()>& makeNeighbourhood, Connectivity connectivity,
+  const ProgressRange& progress, CandidateStatistics* statistics = nullptr);
 
 /// The two halves of inflationDeflationCandidates, for the nested shapes
 /// (thesis 4.4.3), whose per-shape kernels grow from the previous shape's and
@@ -72,7 +81,7 @@ std::vector<uint8_t> deflateNeighbourhood(ScalarField key, const GridDims& dims,
   const std::vector<uint8_t>& shape, std::vector<uint8_t> neighbourhood, Connectivity connectivity,
   const ProgressRange& progress, CandidateStatistics* statistics = nullptr);
 std::vector<uint8_t> classifyCandidates(const std::vector<uint8_t>& shape,
-  const std::vector<uint8_t>& kernel, const std::vector<uint8_t>& neighbourhood,
+  std::vector<uint8_t> kernel, const std::vector<uint8_t>& neighbourhood,
   const GridDims& dims, CandidateStatistics* statistics = nullptr);
 
 /// Morphological candidates (thesis 2.7.2): cuts = shape minus its opening,

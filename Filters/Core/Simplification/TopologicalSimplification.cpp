@@ -132,29 +132,26 @@ SimplificationResult simplifyTopology(ScalarField intensity, const GridDims& dim
   }
   else
   {
-    std::vector<uint8_t> seed(n), neighbourhood(n);
+    // The fronts read the shape in bits: its bytes go before the kernel and
+    // neighbourhood masks come.
+    const VoxelBits shapeBits = VoxelBits::of(shape);
+    std::vector<uint8_t>().swap(shape);
+    std::vector<uint8_t> seed(n);
     if (p.method == CandidateMethod::Masks)
     {
       for (size_t i = 0; i < n; ++i)
-      {
         seed[i] = kernelMask[i] != 0;
-        neighbourhood[i] = neighbourhoodMask[i] != 0;
-      }
     }
     else
     {
       intensity.visit([&](const auto* values) {
         for (size_t i = 0; i < n; ++i)
-        {
-          const float v = static_cast<float>(values[i]);
-          seed[i] = v >= p.kernelThreshold;
-          neighbourhood[i] = v >= p.neighbourhoodThreshold;
-        }
+          seed[i] = static_cast<float>(values[i]) >= p.kernelThreshold;
       });
     }
     int64_t protectedVoxels = 0;
     for (size_t i = 0; i < n; ++i)
-      protectedVoxels += seed[i] && shape[i];
+      protectedVoxels += seed[i] && shapeBits.test(static_cast<int64_t>(i));
     if (protectedVoxels == 0)
       throw std::invalid_argument(p.method == CandidateMethod::Masks
           ? "no shape voxel is in the kernel mask: with nothing protected the optimum would be "
@@ -162,8 +159,24 @@ SimplificationResult simplifyTopology(ScalarField intensity, const GridDims& dim
           : "no shape voxel is in the kernel (K = " + text(p.kernelThreshold) +
             "): with nothing protected the optimum would be the empty shape; lower the kernel "
             "threshold");
-    classes = inflationDeflationCandidates(intensity, dims, shape, std::move(seed),
-      std::move(neighbourhood), p.connectivity, candidatePhase, &r.candidates);
+    auto neighbourhood = [&]() {
+      std::vector<uint8_t> mask(n);
+      if (p.method == CandidateMethod::Masks)
+      {
+        for (size_t i = 0; i < n; ++i)
+          mask[i] = neighbourhoodMask[i] != 0;
+      }
+      else
+      {
+        intensity.visit([&](const auto* values) {
+          for (size_t i = 0; i < n; ++i)
+            mask[i] = static_cast<float>(values[i]) >= p.neighbourhoodThreshold;
+        });
+      }
+      return mask;
+    };
+    classes = inflationDeflationCandidates(intensity, dims, shapeBits, std::move(seed),
+      neighbourhood, p.connectivity, candidatePhase, &r.candidates);
   }
   r.seconds.candidates = since(t);
   // The shape is the kernel and cut voxels from here on (bridges only ever
@@ -198,10 +211,14 @@ SimplificationResult simplifyTopology(ScalarField intensity, const GridDims& dim
   r.solver = solution.statistics;
 
   t = Clock::now();
-  // The candidate map first, while the classes and nodes are there; then
-  // they go, and the label and edit arrays are read off the map (a full-grid
-  // array fewer at the peak).
-  r.candidateMap = VoxelArray<uint8_t>::uninitialised(n);
+  // The candidate map (when asked for) first, while the classes and nodes are
+  // there; then they go, and the label and edit arrays are read off the map.
+  // Without it the label comes from the classes and the edit from the label
+  // and the scan. Either way one full-grid array fewer is held at the peak.
+  if (p.candidateMap)
+    r.candidateMap = VoxelArray<uint8_t>::uninitialised(n);
+  else
+    r.label = VoxelArray<uint8_t>::uninitialised(n);
   for (size_t i = 0; i < n; ++i)
   {
     const VoxelClass c = static_cast<VoxelClass>(classes[i]);
@@ -228,7 +245,10 @@ SimplificationResult simplifyTopology(ScalarField intensity, const GridDims& dim
       case VoxelClass::Neighbourhood:
         break;
     }
-    r.candidateMap[i] = static_cast<uint8_t>(code);
+    if (p.candidateMap)
+      r.candidateMap[i] = static_cast<uint8_t>(code);
+    else
+      r.label[i] = isShape(code);
   }
   for (int32_t s = 0; s < graph.nodeCount(); ++s)
   {
@@ -239,9 +259,12 @@ SimplificationResult simplifyTopology(ScalarField intensity, const GridDims& dim
   }
   r.nodeOfVoxel = std::move(graph.nodeOfVoxel);
   std::vector<uint8_t>().swap(classes);
-  r.label = VoxelArray<uint8_t>::uninitialised(n);
-  for (size_t i = 0; i < n; ++i)
-    r.label[i] = isShape(static_cast<CandidateCode>(r.candidateMap[i]));
+  if (p.candidateMap)
+  {
+    r.label = VoxelArray<uint8_t>::uninitialised(n);
+    for (size_t i = 0; i < n; ++i)
+      r.label[i] = isShape(static_cast<CandidateCode>(r.candidateMap[i]));
+  }
   r.after = computeBettiNumbers(r.label.data(), dims, p.connectivity);
   r.seconds.betti = since(t);
   if (r.after.b0 != solution.b0 || r.after.b1 != solution.b1 || r.after.b2 != solution.b2)
@@ -249,8 +272,19 @@ SimplificationResult simplifyTopology(ScalarField intensity, const GridDims& dim
       " but the labelling predicted b0=" + std::to_string(solution.b0) +
       " b1=" + std::to_string(solution.b1) + " b2=" + std::to_string(solution.b2));
   r.edit = VoxelArray<int8_t>::uninitialised(n);
-  for (size_t i = 0; i < n; ++i)
-    r.edit[i] = editOf(static_cast<CandidateCode>(r.candidateMap[i]));
+  if (p.candidateMap)
+  {
+    for (size_t i = 0; i < n; ++i)
+      r.edit[i] = editOf(static_cast<CandidateCode>(r.candidateMap[i]));
+  }
+  else
+  {
+    // Every method's unmodified shape is {I >= S} (kernel and cuts).
+    intensity.visit([&](const auto* values) {
+      for (size_t i = 0; i < n; ++i)
+        r.edit[i] = static_cast<int8_t>(r.label[i] - (static_cast<float>(values[i]) >= p.shapeThreshold));
+    });
+  }
   progress.update(1.0);
   return r;
 }

@@ -63,6 +63,10 @@ struct SimplificationParameters
   /// fills often touch a component twice, so adding them would join two
   /// components but open a handle; the bridge joins them alone. 0 disables.
   int bridgeRounds = 2;
+  /// Produce SimplificationResult::candidateMap. Without it the label and
+  /// edit arrays are made without one: a full-grid byte array fewer at the
+  /// end of the simplification.
+  bool candidateMap = true;
 };
 
 struct SimplificationTimings
@@ -75,7 +79,7 @@ struct SimplificationResult
   // Per voxel (buffers the VTK filter adopts without a copy):
   VoxelArray<uint8_t> label;        // 1 = shape
   VoxelArray<int8_t> edit;          // +1 filled, -1 cut, 0 unchanged
-  VoxelArray<uint8_t> candidateMap; // CandidateCode
+  VoxelArray<uint8_t> candidateMap; // CandidateCode (empty unless asked for)
   SparseVoxelMap<int32_t> nodeOfVoxel; // graph node
   BettiNumbers before;               // of {I >= S}
   BettiNumbers after;                // of `label`, recomputed from the voxels

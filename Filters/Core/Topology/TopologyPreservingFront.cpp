@@ -33,7 +33,7 @@ struct ShrinkOrder // lowest key first, then lowest index
 };
 
 template <typename Order, typename Key>
-FrontStatistics run(std::vector<uint8_t>& mask, const uint8_t* region, const Key& key,
+FrontStatistics run(std::vector<uint8_t>& mask, const FrontRegion& region, const Key& key,
   const GridDims& d, Connectivity connectivity, bool grow, const ProgressRange& progress,
   const std::function<bool(int64_t)>& keep)
 {
@@ -41,7 +41,8 @@ FrontStatistics run(std::vector<uint8_t>& mask, const uint8_t* region, const Key
   const int64_t n = d.voxelCount();
   // A voxel can change when it is in the region and on the side of the mask
   // that the front moves into.
-  auto eligible = [&](int64_t i) { return (!region || region[i] != 0) && (mask[i] != 0) != grow; };
+  // The side of the mask first: it is a byte read, and it rules out most voxels when shrinking.
+  auto eligible = [&](int64_t i) { return (mask[i] != 0) != grow && region.contains(i); };
   // One bit per voxel (the front's only full-grid temporary besides the queue).
   VoxelBits queued(n);
   std::priority_queue<Entry, std::vector<Entry>, Order> queue;
@@ -97,7 +98,7 @@ FrontStatistics run(std::vector<uint8_t>& mask, const uint8_t* region, const Key
   return stats;
 }
 template <typename Key>
-FrontStatistics propagate(std::vector<uint8_t>& mask, const uint8_t* region, const Key& key,
+FrontStatistics propagate(std::vector<uint8_t>& mask, const FrontRegion& region, const Key& key,
   const GridDims& dims, Connectivity connectivity, FrontDirection direction,
   const ProgressRange& progress, const std::function<bool(int64_t)>& keep)
 {
@@ -109,14 +110,14 @@ FrontStatistics propagate(std::vector<uint8_t>& mask, const uint8_t* region, con
 }
 } // namespace
 
-FrontStatistics propagateFront(std::vector<uint8_t>& mask, const uint8_t* region, ScalarField key,
+FrontStatistics propagateFront(std::vector<uint8_t>& mask, const FrontRegion& region, ScalarField key,
   const GridDims& dims, Connectivity connectivity, FrontDirection direction,
   const ProgressRange& progress, const std::function<bool(int64_t)>& keep)
 {
   return propagate(mask, region, key, dims, connectivity, direction, progress, keep);
 }
 
-FrontStatistics propagateFront(std::vector<uint8_t>& mask, const uint8_t* region,
+FrontStatistics propagateFront(std::vector<uint8_t>& mask, const FrontRegion& region,
   const MaskedValues& key, const GridDims& dims, Connectivity connectivity,
   FrontDirection direction, const ProgressRange& progress, const std::function<bool(int64_t)>& keep)
 {
