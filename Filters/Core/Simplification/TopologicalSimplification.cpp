@@ -136,19 +136,24 @@ SimplificationResult simplifyTopology(ScalarField intensity, const GridDims& dim
     // neighbourhood masks come.
     const VoxelBits shapeBits = VoxelBits::of(shape);
     std::vector<uint8_t>().swap(shape);
-    std::vector<uint8_t> seed(n);
-    if (p.method == CandidateMethod::Masks)
-    {
-      for (size_t i = 0; i < n; ++i)
-        seed[i] = kernelMask[i] != 0;
-    }
-    else
-    {
-      intensity.visit([&](const auto* values) {
+    // A given mask (Masks method) or {I >= threshold}.
+    auto maskOf = [&](const uint8_t* given, double threshold) {
+      std::vector<uint8_t> mask(n);
+      if (p.method == CandidateMethod::Masks)
+      {
         for (size_t i = 0; i < n; ++i)
-          seed[i] = static_cast<float>(values[i]) >= p.kernelThreshold;
-      });
-    }
+          mask[i] = given[i] != 0;
+      }
+      else
+      {
+        intensity.visit([&](const auto* values) {
+          for (size_t i = 0; i < n; ++i)
+            mask[i] = static_cast<float>(values[i]) >= threshold;
+        });
+      }
+      return mask;
+    };
+    std::vector<uint8_t> seed = maskOf(kernelMask, p.kernelThreshold);
     int64_t protectedVoxels = 0;
     for (size_t i = 0; i < n; ++i)
       protectedVoxels += seed[i] && shapeBits.test(static_cast<int64_t>(i));
@@ -159,22 +164,7 @@ SimplificationResult simplifyTopology(ScalarField intensity, const GridDims& dim
           : "no shape voxel is in the kernel (K = " + text(p.kernelThreshold) +
             "): with nothing protected the optimum would be the empty shape; lower the kernel "
             "threshold");
-    auto neighbourhood = [&]() {
-      std::vector<uint8_t> mask(n);
-      if (p.method == CandidateMethod::Masks)
-      {
-        for (size_t i = 0; i < n; ++i)
-          mask[i] = neighbourhoodMask[i] != 0;
-      }
-      else
-      {
-        intensity.visit([&](const auto* values) {
-          for (size_t i = 0; i < n; ++i)
-            mask[i] = static_cast<float>(values[i]) >= p.neighbourhoodThreshold;
-        });
-      }
-      return mask;
-    };
+    auto neighbourhood = [&]() { return maskOf(neighbourhoodMask, p.neighbourhoodThreshold); };
     classes = inflationDeflationCandidates(intensity, dims, shapeBits, std::move(seed),
       neighbourhood, p.connectivity, candidatePhase, &r.candidates);
   }
