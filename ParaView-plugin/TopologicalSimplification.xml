@@ -149,6 +149,11 @@
         <IntRangeDomain name="range" min="0" max="10"/>
         <Documentation>Rounds of bridge refinement: rejected fills that touch two components give up their cheapest path between them as a candidate of its own (0 disables).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="GenerateCandidateMap" command="SetGenerateCandidateMap" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Fill the second output with the Candidate and NodeId arrays (5 bytes per voxel); off leaves only its field data, for large scans.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="WindowSize" command="SetWindowSize" number_of_elements="1"
                          default_values="12" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" max="20"/>

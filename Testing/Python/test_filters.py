@@ -197,6 +197,36 @@ class StorageTest(unittest.TestCase):
                 self.assertGreater(kernel, s)
             numpy.testing.assert_array_equal(results[0], results[1], err_msg="S = %g" % s)
 
+    def test_without_candidate_map_the_segmentation_is_the_same(self):
+        image = noisy_torus(numpy.uint8)
+        full = self.simplify(image)
+        f = toporoot.vtkTopologicalSimplification()
+        f.SetInputData(image)
+        f.SetShapeThreshold(100)
+        f.AutomaticNeighbourhoodThresholdOff()
+        f.AutomaticKernelThresholdOff()
+        f.SetNeighbourhoodThreshold(80)
+        f.SetKernelThreshold(120)
+        f.GenerateCandidateMapOff()
+        f.Update()
+        for name in ("Label", "Edit"):
+            numpy.testing.assert_array_equal(as_array(f.GetOutput(0), name), as_array(full.GetOutput(0), name))
+        candidates = f.GetOutput(1)
+        self.assertEqual(candidates.GetPointData().GetNumberOfArrays(), 0)
+        self.assertEqual(candidates.GetDimensions(), full.GetOutput(1).GetDimensions())
+        self.assertEqual(candidates.GetFieldData().GetArray("GeometricCost").GetValue(0),
+                         full.GetOutput(1).GetFieldData().GetArray("GeometricCost").GetValue(0))
+        # The node map is sparse inside; NodeId, made from it, holds every
+        # node of the graph, and the voxels of a node share its class.
+        node = as_array(full.GetOutput(1), "NodeId").ravel()
+        code = as_array(full.GetOutput(1), "Candidate").ravel()
+        nodes = full.GetOutput(1).GetFieldData().GetArray("Nodes")
+        total = sum(int(nodes.GetValue(k)) for k in range(nodes.GetNumberOfTuples() * nodes.GetNumberOfComponents()))
+        self.assertEqual(sorted(set(node.tolist())), list(range(total)))
+        voxel_class = numpy.array([0, 1, 2, 2, 3, 3])[code]
+        for n in numpy.unique(node):
+            self.assertEqual(len(numpy.unique(voxel_class[node == n])), 1, n)
+
     def test_output_ranges_are_the_values_ranges(self):
         f = self.simplify(noisy_torus(numpy.uint8))
         for port, name in ((0, "Label"), (0, "Edit"), (1, "Candidate"), (1, "NodeId")):
