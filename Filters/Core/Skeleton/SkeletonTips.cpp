@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_set>
+#include <cstdint>
+#include <vector>
 
 namespace toporoot
 {
@@ -14,6 +15,60 @@ using Vec = std::array<double, 3>;
 
 Vec minus(const Vec& a, const Vec& b) { return { a[0] - b[0], a[1] - b[1], a[2] - b[2] }; }
 double dotOf(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+// The voxels one flood has reached, as bits over the box around the tip that
+// the flood cannot leave (every voxel it takes is within the tube's reach of
+// the tip). The words are reused from tip to tip; a node-based hash set
+// allocated per tip cost a third of the skeleton on a 4x finer scan.
+class VisitedVoxels
+{
+public:
+  /// An empty box of `reach` (world units) around voxel `centre`.
+  void reset(const std::array<int64_t, 3>& centre, double reach, const double spacing[3])
+  {
+    size_t bits = 1;
+    for (int a = 0; a < 3; ++a)
+    {
+      const int64_t half = static_cast<int64_t>(std::ceil(reach / spacing[a])) + 1;
+      this->Low[a] = centre[a] - half;
+      this->Size[a] = 2 * half + 1;
+      bits *= static_cast<size_t>(this->Size[a]);
+    }
+    this->Words.assign((bits + 63) / 64, 0);
+  }
+  bool inBox(const std::array<int64_t, 3>& c) const
+  {
+    for (int a = 0; a < 3; ++a)
+      if (c[a] < this->Low[a] || c[a] >= this->Low[a] + this->Size[a])
+        return false;
+    return true;
+  }
+  /// Adds `c` (in the box); false when it was there.
+  bool insert(const std::array<int64_t, 3>& c)
+  {
+    const size_t bit = this->bitOf(c);
+    uint64_t& word = this->Words[bit >> 6];
+    const uint64_t mask = uint64_t(1) << (bit & 63);
+    if (word & mask)
+      return false;
+    word |= mask;
+    return true;
+  }
+  bool contains(const std::array<int64_t, 3>& c) const
+  {
+    const size_t bit = this->bitOf(c);
+    return (this->Words[bit >> 6] >> (bit & 63)) & 1u;
+  }
+
+private:
+  size_t bitOf(const std::array<int64_t, 3>& c) const
+  {
+    return static_cast<size_t>(
+      (c[0] - this->Low[0]) + this->Size[0] * ((c[1] - this->Low[1]) + this->Size[1] * (c[2] - this->Low[2])));
+  }
+  std::array<int64_t, 3> Low{}, Size{};
+  std::vector<uint64_t> Words;
+};
 } // namespace
 
 int64_t extendTips(SkeletonGraph& g, const MaskedValues& shape, const GridDims& d, const double spacing[3],
@@ -21,6 +76,7 @@ int64_t extendTips(SkeletonGraph& g, const MaskedValues& shape, const GridDims& 
 {
   const double h = (spacing[0] + spacing[1] + spacing[2]) / 3;
   int64_t moved = 0;
+  VisitedVoxels seen;
   for (size_t n = 0; n < g.nodes.size(); ++n)
   {
     Node& end = g.nodes[n];
@@ -68,31 +124,44 @@ int64_t extendTips(SkeletonGraph& g, const MaskedValues& shape, const GridDims& 
       continue;
     double farthest = 0;
     std::vector<std::pair<double, double>> reached; // (ahead, across) of each voxel
-    std::vector<int64_t> open{ d.index(start[0], start[1], start[2]) };
-    std::unordered_set<int64_t> seen(open.begin(), open.end());
+    // The flood reaches the same voxels in any order: each is judged by its
+    // own position, so only the set matters.
+    std::vector<std::array<int64_t, 3>> open{ { start[0], start[1], start[2] } };
+    // A voxel the flood takes has t in [-h, ahead] and is at most `tube`
+    // across: within sqrt(ahead^2 + tube^2) of the tip (ahead >= h), plus
+    // the rounding of the tip to its voxel.
+    seen.reset(open.front(), std::sqrt(ahead * ahead + tube * tube) + h, spacing);
+    seen.insert(open.front());
     while (!open.empty())
     {
-      const int64_t v = open.back();
+      const std::array<int64_t, 3> c = open.back();
       open.pop_back();
-      const std::array<int64_t, 3> c = d.coordinates(v);
-      d.forEachNeighbour26(c[0], c[1], c[2], [&](int64_t j) {
-        if (seen.count(j) || !shape.contains(j))
-          return;
-        const std::array<int64_t, 3> cj = d.coordinates(j);
-        const Vec x{ origin[0] + cj[0] * spacing[0], origin[1] + cj[1] * spacing[1], origin[2] + cj[2] * spacing[2] };
-        const Vec rel = minus(x, tip);
-        const double t = dotOf(rel, dir);
-        const double across2 = dotOf(rel, rel) - t * t;
-        // Only through the root's own tube: a voxel deeper inside the shape
-        // than the root is thick belongs to something thicker (a spur
-        // pointing into the stem would run on through it).
-        if (t < -h || t > ahead || across2 > tube * tube || shape[j] > deepest2)
-          return;
-        seen.insert(j);
-        open.push_back(j);
-        farthest = std::max(farthest, t);
-        reached.emplace_back(t, std::sqrt(std::max(0.0, across2)));
-      });
+      for (int64_t dz = -1; dz <= 1; ++dz)
+        for (int64_t dy = -1; dy <= 1; ++dy)
+          for (int64_t dx = -1; dx <= 1; ++dx)
+          {
+            const std::array<int64_t, 3> cj{ c[0] + dx, c[1] + dy, c[2] + dz };
+            if ((dx == 0 && dy == 0 && dz == 0) || !d.contains(cj[0], cj[1], cj[2]))
+              continue;
+            if (!seen.inBox(cj) || seen.contains(cj))
+              continue;
+            const int64_t j = d.index(cj[0], cj[1], cj[2]);
+            if (!shape.contains(j))
+              continue;
+            const Vec x{ origin[0] + cj[0] * spacing[0], origin[1] + cj[1] * spacing[1], origin[2] + cj[2] * spacing[2] };
+            const Vec rel = minus(x, tip);
+            const double t = dotOf(rel, dir);
+            const double across2 = dotOf(rel, rel) - t * t;
+            // Only through the root's own tube: a voxel deeper inside the shape
+            // than the root is thick belongs to something thicker (a spur
+            // pointing into the stem would run on through it).
+            if (t < -h || t > ahead || across2 > tube * tube || shape[j] > deepest2)
+              continue;
+            seen.insert(cj);
+            open.push_back(cj);
+            farthest = std::max(farthest, t);
+            reached.emplace_back(t, std::sqrt(std::max(0.0, across2)));
+          }
     }
     // Where the centreline ends: a radius inside a rounded end; at a cut
     // end (a flat face, where the symmetric thinning stops a radius short,
