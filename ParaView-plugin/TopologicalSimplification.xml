@@ -149,6 +149,11 @@
         <IntRangeDomain name="range" min="0" max="10"/>
         <Documentation>Rounds of bridge refinement: rejected fills that touch two components give up their cheapest path between them as a candidate of its own (0 disables).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="GenerateEdit" command="SetGenerateEdit" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Add the Edit array (+1 filled, -1 cut) to the segmentation (a byte per voxel).</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="GenerateCandidateMap" command="SetGenerateCandidateMap" number_of_elements="1"
                          default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>

@@ -7,6 +7,7 @@
 #include "vtkRootSkeleton.h"
 #include "vtkRootTraits.h"
 #include "vtkRootWhorls.h"
+#include "vtkTopoRootArrayRange.h"
 #include "vtkTopoRootFieldData.h"
 #include "vtkTopoRootImageInput.h"
 #include "vtkTopoRootProgress.h"
@@ -17,6 +18,7 @@
 #include "Histogram.h"
 #include "ProcessMemory.h"
 #include "SampleFingerprint.h"
+#include "VoxelBits.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
@@ -33,10 +35,12 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkSignedCharArray.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
 #include "vtkTable.h"
+#include "vtkUnsignedCharArray.h"
 
 #include <chrono>
 #include <stdexcept>
@@ -417,6 +421,7 @@ int vtkRootAnalysis::RequestData(
     simplify->SetConnectivity(this->Connectivity);
     simplify->SetBridgeRounds(this->BridgeRounds);
     simplify->GenerateCandidateMapOff(); // the analysis reads the segmentation only
+    simplify->GenerateEditOff();         // made below, once the skeleton is done
     simplify->SetTimeLimit(this->TimeLimit);
     simplify->SetAutomaticNeighbourhoodThreshold(this->AutomaticNeighbourhoodThreshold);
     simplify->SetNeighbourhoodThreshold(this->NeighbourhoodThreshold);
@@ -451,6 +456,21 @@ int vtkRootAnalysis::RequestData(
     if (!runner.run(simplify, "topological simplification", 0.15, 0.65))
       return fail("topological simplification");
     logStep("simplification", runner.Seconds);
+    // The unmodified shape {I >= S} of what was simplified (the filled scan),
+    // in bits: the Edit array is made from it and the label at the end, so
+    // that the skeleton runs a byte per voxel lighter.
+    vtkImageData* simplified = vtkImageData::SafeDownCast(simplify->GetInput());
+    toporoot::VoxelBits unmodified(static_cast<int64_t>(simplified->GetNumberOfPoints()));
+    {
+      const vtkTopoRootImageInput view(
+        simplified, simplified->GetPointData()->GetScalars(), association, this->Connectivity);
+      std::vector<float> converted;
+      view.Field(converted).visit([&](const auto* values) {
+        for (vtkIdType i = 0; i < simplified->GetNumberOfPoints(); ++i)
+          if (static_cast<float>(values[i]) >= s)
+            unmodified.set(i, true);
+      });
+    }
     hollow->SetInputData(nullptr);
     hollow->GetOutput()->Initialize(); // the filled image is no longer needed
 
@@ -532,7 +552,22 @@ int vtkRootAnalysis::RequestData(
       return fail("traits");
     logStep("traits", runner.Seconds);
 
-    vtkImageData::GetData(outputVector, SEGMENTATION)->ShallowCopy(segmentation);
+    vtkImageData* segmentationOut = vtkImageData::GetData(outputVector, SEGMENTATION);
+    segmentationOut->ShallowCopy(segmentation);
+    {
+      // +1 filled, -1 cut, 0 unchanged, as vtkTopologicalSimplification's own.
+      vtkUnsignedCharArray* label =
+        vtkUnsignedCharArray::SafeDownCast(segmentation->GetPointData()->GetArray("Label"));
+      vtkNew<vtkSignedCharArray> edit;
+      edit->SetName("Edit");
+      edit->SetNumberOfValues(label->GetNumberOfValues());
+      const unsigned char* labels = label->GetPointer(0);
+      signed char* edits = edit->GetPointer(0);
+      for (vtkIdType i = 0; i < label->GetNumberOfValues(); ++i)
+        edits[i] = static_cast<signed char>(labels[i] - (unmodified.test(i) ? 1 : 0));
+      vtkTopoRootArrayRange::Store(edit);
+      segmentationOut->GetPointData()->AddArray(edit);
+    }
     vtkPolyData::GetData(outputVector, SKELETON)->ShallowCopy(skeleton->GetOutput());
     vtkPolyData* tree = vtkPolyData::GetData(outputVector, HIERARCHY);
     tree->ShallowCopy(whorls->GetOutput(0));

@@ -114,7 +114,7 @@ if(NOT TOPOROOT_CORE_ONLY OR TOPOROOT_FUZZ)
   # (RootPhantom.h) stay out, as do the solver's internal units.
   install(FILES
     Common/DistanceTransform.h Common/Grid.h Common/Morphology.h Common/Parallel.h Common/Progress.h
-    Common/UnionFind.h Common/ScalarField.h Common/MaskedValues.h Common/SparseVoxelMap.h Common/VoxelArray.h
+    Common/UnionFind.h Common/ScalarField.h Common/MaskedValues.h Common/SparseVoxelMap.h Common/VoxelArray.h Common/VoxelBits.h
     Topology/BettiNumbers.h Topology/ConnectedComponents.h Topology/SimplePoint.h
     Topology/TopologyPreservingFront.h
     Segmentation/Histogram.h Segmentation/HollowStemFill.h

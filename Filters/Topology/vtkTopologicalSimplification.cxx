@@ -109,6 +109,7 @@ void vtkTopologicalSimplification::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TimeLimit: " << this->TimeLimit << "\n";
   os << indent << "WindowSize: " << this->WindowSize << "\n";
   os << indent << "BridgeRounds: " << this->BridgeRounds << "\n";
+  os << indent << "GenerateEdit: " << (this->GenerateEdit ? "on" : "off") << "\n";
   os << indent << "GenerateCandidateMap: " << (this->GenerateCandidateMap ? "on" : "off") << "\n";
 }
 
@@ -170,6 +171,7 @@ int vtkTopologicalSimplification::RequestData(
     p.solver.windowSize = this->WindowSize;
     p.bridgeRounds = this->BridgeRounds;
     p.candidateMap = this->GenerateCandidateMap;
+    p.edit = this->GenerateEdit;
     p.morphologicalRadius = this->MorphologicalRadius;
     p.method = static_cast<toporoot::CandidateMethod>(this->CandidateMethod);
 
@@ -228,8 +230,10 @@ int vtkTopologicalSimplification::RequestData(
       }
     };
     auto label = adoptArray<vtkUnsignedCharArray>("Label", r.label);
-    auto edit = adoptArray<vtkSignedCharArray>("Edit", r.edit);
-    attach(segmentation, { label, edit });
+    if (this->GenerateEdit)
+      attach(segmentation, { label, adoptArray<vtkSignedCharArray>("Edit", r.edit) });
+    else
+      attach(segmentation, { label });
     if (this->GenerateCandidateMap)
     {
       auto code = adoptArray<vtkUnsignedCharArray>("Candidate", r.candidateMap);

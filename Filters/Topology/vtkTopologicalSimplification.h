@@ -146,6 +146,14 @@ public:
   ///@}
 
   ///@{
+  /// Whether output 0 holds the Edit array (default on; vtkRootAnalysis adds
+  /// its own once the skeleton is made, when less else is held).
+  vtkSetMacro(GenerateEdit, bool);
+  vtkGetMacro(GenerateEdit, bool);
+  vtkBooleanMacro(GenerateEdit, bool);
+  ///@}
+
+  ///@{
   /// Whether output 1 holds the Candidate and NodeId arrays (default on).
   vtkSetMacro(GenerateCandidateMap, bool);
   vtkGetMacro(GenerateCandidateMap, bool);
@@ -179,6 +187,7 @@ protected:
   int WindowSize = 12;
   int BridgeRounds = 2;
   bool GenerateCandidateMap = true;
+  bool GenerateEdit = true;
 
 private:
   vtkTopologicalSimplification(const vtkTopologicalSimplification&) = delete;

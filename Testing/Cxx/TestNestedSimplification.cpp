@@ -149,7 +149,7 @@ ConstrainedLabelling levelSetProblem(
     image.data(), d, shape, seedMask, all, Connectivity::TwentySix, ProgressRange(nullptr, 0, 1));
   const GeometricCost cost(GeometricCostType::IntensityDistance, image.data(), d, kUnitSpacing, level);
   return ConstrainedLabelling(
-    buildTopologyGraph(classes, d, Connectivity::TwentySix, cost, ProgressRange(nullptr, 0, 1)), options,
+    buildTopologyGraph(classes.data(), d, Connectivity::TwentySix, cost, ProgressRange(nullptr, 0, 1)), options,
     ProgressRange(nullptr, 0, 1));
 }
 

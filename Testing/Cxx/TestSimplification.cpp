@@ -87,7 +87,7 @@ Instance makeInstance(std::mt19937& rng, GridDims dims, Connectivity c, double n
     addRandomBridges(inst.classes, dims, rng);
   const GeometricCost cost(
     GeometricCostType::IntensityDistance, inst.intensity.data(), dims, kUnitSpacing, s);
-  inst.graph = buildTopologyGraph(inst.classes, dims, c, cost, ProgressRange(nullptr, 0, 1));
+  inst.graph = buildTopologyGraph(inst.classes.data(), dims, c, cost, ProgressRange(nullptr, 0, 1));
   return inst;
 }
 

@@ -12,6 +12,7 @@ import tempfile
 import time
 import unittest
 
+from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOXML import vtkXMLImageDataReader, vtkXMLImageDataWriter, vtkXMLPolyDataReader
 
 import toporoot
@@ -170,6 +171,37 @@ class AnalysisTest(unittest.TestCase):
         # A range that is no range is one sentence.
         code, _, err = run("analyze", os.path.join(self.phantom, "image.vti"), "--out", out + "2", "--sweep", "5:1:1")
         self.assertOneSentenceError(code, err, "--sweep must be", 2)
+
+    def test_analysis_segmentation_equals_simplify(self):
+        # The analysis makes its Edit array itself, after the skeleton (the
+        # simplification inside it leaves it out): Label and Edit must be those
+        # of `simplify --fill-hollow` on the same image, on a noisy phantom
+        # where the simplification cuts and fills.
+        folder = os.path.join(self.tmp, "noisy")
+        code, _, err = run("phantom", "--out", folder, "--seed", "5", "--noise", "0.04", "--format", "csv", *SMALL)
+        self.assertEqual(code, 0, err)
+        image = os.path.join(folder, "image.vti")
+        out = os.path.join(self.tmp, "noisy-analysis")
+        code, _, err = run("analyze", image, "--out", out, "--format", "csv", *THRESHOLDS)
+        self.assertEqual(code, 0, err)
+        seg = os.path.join(self.tmp, "noisy-seg.vti")
+        code, _, err = run("simplify", image, "--out", seg, "--fill-hollow", "--format", "csv", *THRESHOLDS)
+        self.assertEqual(code, 0, err)
+
+        def arrays(path):
+            reader = vtkXMLImageDataReader()
+            reader.SetFileName(path)
+            reader.Update()
+            data = reader.GetOutput().GetPointData()
+            return {name: vtk_to_numpy(data.GetArray(name)).copy() for name in ("Label", "Edit")}, data
+
+        ours, data = arrays(os.path.join(out, "segmentation.vti"))
+        theirs, _ = arrays(seg)
+        self.assertEqual(data.GetScalars().GetName(), "Label")
+        self.assertTrue((ours["Label"] == theirs["Label"]).all())
+        self.assertTrue((ours["Edit"] == theirs["Edit"]).all())
+        self.assertGreater(int((ours["Edit"] != 0).sum()), 0, "nothing was edited: the test checks nothing")
+        self.assertEqual(tuple(data.GetArray("Edit").GetRange()), (float(ours["Edit"].min()), float(ours["Edit"].max())))
 
     def test_analysis_rsml_is_valid(self):
         if not data_dir() or not os.path.exists(os.path.join(data_dir(), "rsml", "rsml.xsd")):

@@ -9,7 +9,7 @@ namespace toporoot
 {
 
 int64_t carveBridges(const TopologyGraph& g, const std::vector<uint8_t>& labels,
-  std::vector<uint8_t>& classes, const GridDims& d, Connectivity c, const GeometricCost& cost,
+  uint8_t* classes, const GridDims& d, Connectivity c, const GeometricCost& cost,
   std::vector<uint8_t>& considered)
 {
   const int32_t n = g.nodeCount();

@@ -20,7 +20,7 @@ namespace toporoot
 /// voxels in `classes`. Returns the number of voxels reclassified; the fills
 /// that were considered are marked in `considered` (per node of g).
 int64_t carveBridges(const TopologyGraph& g, const std::vector<uint8_t>& labels,
-  std::vector<uint8_t>& classes, const GridDims& d, Connectivity c, const GeometricCost& cost,
+  uint8_t* classes, const GridDims& d, Connectivity c, const GeometricCost& cost,
   std::vector<uint8_t>& considered);
 
 } // namespace toporoot

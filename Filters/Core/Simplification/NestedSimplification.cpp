@@ -306,7 +306,8 @@ NestedCandidates computeNestedCandidates(const NestedShapes& shapes,
       report.level = shapes.levels[i];
     const GeometricCost cost(p.cost, key.field(), dims, shapes.spacing,
       shapes.isLevelSets() ? shapes.levels[i] : 0.0);
-    TopologyGraph graph = buildTopologyGraph(classes, dims, p.connectivity, cost, phase.sub(0.4, 0.6));
+    TopologyGraph graph =
+      buildTopologyGraph(classes.data(), dims, p.connectivity, cost, phase.sub(0.4, 0.6));
     const LabellingResult original = evaluateLabelling(graph, originalLabels(graph));
     if (original.b0 != report.before.b0 || original.b1 != report.before.b1 ||
       original.b2 != report.before.b2)
@@ -314,7 +315,7 @@ NestedCandidates computeNestedCandidates(const NestedShapes& shapes,
         " misjudges its topology");
     SimplificationResult scratch;
     const LabellingResult solution =
-      solveWithBridges(graph, classes, dims, single, cost, scratch, phase.sub(0.6, 1.0));
+      solveWithBridges(graph, classes.data(), dims, single, cost, scratch, phase.sub(0.6, 1.0));
     const SparseVoxelMap<int32_t> nodeOfVoxel = std::move(graph.nodeOfVoxel);
     report.cutNodes = graph.count(VoxelClass::Cut);
     report.bridgeNodes = graph.count(VoxelClass::Bridge);

@@ -31,10 +31,9 @@ struct ShapeBits
 };
 
 // Voxels of the neighbourhood outside any component that holds shape voxels are dropped.
-template <typename Shape>
+template <typename Mask, typename Shape>
 void keepComponentsWithShape(
-  std::vector<uint8_t>& neighbourhood, const Shape& shape, const GridDims& dims,
-  Connectivity connectivity)
+  Mask& neighbourhood, const Shape& shape, const GridDims& dims, Connectivity connectivity)
 {
   const ConnectedComponents components(neighbourhood.data(), dims, true, connectivity);
   std::vector<uint8_t> useful(static_cast<size_t>(components.count()), 0);
@@ -44,12 +43,13 @@ void keepComponentsWithShape(
   });
   components.forEachRun([&](int64_t first, int64_t last, int32_t label) {
     if (!useful[label])
-      std::fill(neighbourhood.begin() + first, neighbourhood.begin() + last + 1, uint8_t(0));
+      std::fill(neighbourhood.data() + first, neighbourhood.data() + last + 1, uint8_t(0));
   });
 }
 
 // Fill components (26-connected) that touch no shape voxel become neighbourhood.
-int64_t discardDetachedFills(std::vector<uint8_t>& classes, const GridDims& d)
+template <typename Mask>
+int64_t discardDetachedFills(Mask& classes, const GridDims& d)
 {
   const uint8_t fill = static_cast<uint8_t>(VoxelClass::Fill);
   const ConnectedComponents components =
@@ -84,18 +84,20 @@ int64_t discardDetachedFills(std::vector<uint8_t>& classes, const GridDims& d)
   components.forEachRun([&](int64_t first, int64_t last, int32_t label) {
     if (touches[label])
       return;
-    std::fill(classes.begin() + first, classes.begin() + last + 1,
+    std::fill(classes.data() + first, classes.data() + last + 1,
       static_cast<uint8_t>(VoxelClass::Neighbourhood));
     discarded += last - first + 1;
   });
   return discarded;
 }
 
-void countClasses(const std::vector<uint8_t>& classes, CandidateStatistics& s)
+template <typename Mask>
+void countClasses(const Mask& classes, CandidateStatistics& s)
 {
   s.kernelVoxels = s.cutVoxels = s.fillVoxels = 0;
-  for (uint8_t c : classes)
+  for (size_t i = 0; i < classes.size(); ++i)
   {
+    const uint8_t c = classes[i];
     s.kernelVoxels += c == static_cast<uint8_t>(VoxelClass::Kernel);
     s.cutVoxels += c == static_cast<uint8_t>(VoxelClass::Cut);
     s.fillVoxels += c == static_cast<uint8_t>(VoxelClass::Fill);
@@ -126,10 +128,9 @@ std::vector<uint8_t> inflate(ScalarField key, const GridDims& dims, const Shape&
   return seed;
 }
 
-template <typename Shape>
-std::vector<uint8_t> deflate(ScalarField key, const GridDims& dims, const Shape& shape,
-  std::vector<uint8_t> neighbourhood, Connectivity connectivity, const ProgressRange& progress,
-  CandidateStatistics* statistics)
+template <typename Mask, typename Shape>
+Mask deflate(ScalarField key, const GridDims& dims, const Shape& shape, Mask neighbourhood,
+  Connectivity connectivity, const ProgressRange& progress, CandidateStatistics* statistics)
 {
   const size_t n = static_cast<size_t>(dims.voxelCount());
   if (shape.size() != n || neighbourhood.size() != n)
@@ -147,9 +148,9 @@ std::vector<uint8_t> deflate(ScalarField key, const GridDims& dims, const Shape&
 }
 
 // The kernel as bytes or bits, like the shape.
-template <typename Shape, typename Kernel>
-void classifyInto(std::vector<uint8_t>& classes, const Shape& shape, const Kernel& kernel,
-  const std::vector<uint8_t>& neighbourhood, const GridDims& dims, CandidateStatistics* statistics)
+template <typename Mask, typename Shape, typename Kernel>
+void classifyInto(Mask& classes, const Shape& shape, const Kernel& kernel, const Mask& neighbourhood,
+  const GridDims& dims, CandidateStatistics* statistics)
 {
   const size_t n = static_cast<size_t>(dims.voxelCount());
   int64_t shapeVoxels = 0;
@@ -205,13 +206,21 @@ std::vector<uint8_t> inflationDeflationCandidates(ScalarField key, const GridDim
   std::vector<uint8_t> neighbourhood, Connectivity connectivity, const ProgressRange& progress,
   CandidateStatistics* statistics)
 {
-  return inflationDeflationCandidates(key, dims, VoxelBits::of(shape), std::move(kernel),
-    [&]() { return std::move(neighbourhood); }, connectivity, progress, statistics);
+  const VoxelArray<uint8_t> classes = inflationDeflationCandidates(key, dims, VoxelBits::of(shape),
+    std::move(kernel),
+    [&]() {
+      VoxelArray<uint8_t> mask = VoxelArray<uint8_t>::uninitialised(neighbourhood.size());
+      std::copy(neighbourhood.begin(), neighbourhood.end(), mask.data());
+      std::vector<uint8_t>().swap(neighbourhood);
+      return mask;
+    },
+    connectivity, progress, statistics);
+  return std::vector<uint8_t>(classes.data(), classes.data() + classes.size());
 }
 
-std::vector<uint8_t> inflationDeflationCandidates(ScalarField key, const GridDims& dims,
+VoxelArray<uint8_t> inflationDeflationCandidates(ScalarField key, const GridDims& dims,
   const VoxelBits& shapeBits, std::vector<uint8_t> kernel,
-  const std::function<std::vector<uint8_t>()>& makeNeighbourhood, Connectivity connectivity,
+  const std::function<VoxelArray<uint8_t>()>& makeNeighbourhood, Connectivity connectivity,
   const ProgressRange& progress, CandidateStatistics* statistics)
 {
   // At most one byte mask at a time: the kernel is kept in bits while the
@@ -222,7 +231,7 @@ std::vector<uint8_t> inflationDeflationCandidates(ScalarField key, const GridDim
   const VoxelBits kernelBits = VoxelBits::of(kernel);
   std::vector<uint8_t>().swap(kernel);
   progress.update(0.4);
-  std::vector<uint8_t> classes = deflate(
+  VoxelArray<uint8_t> classes = deflate(
     key, dims, shape, makeNeighbourhood(), connectivity, progress.sub(0.45, 0.9), &stats);
   progress.update(0.9);
   classifyInto(classes, shape, ShapeBits{ kernelBits, shape.voxels }, classes, dims, &stats);

@@ -5,6 +5,7 @@
 #include "ScalarField.h"
 #include "Progress.h"
 #include "TopologyPreservingFront.h"
+#include "VoxelArray.h"
 #include "VoxelBits.h"
 
 #include <cstdint>
@@ -61,10 +62,11 @@ std::vector<uint8_t> inflationDeflationCandidates(ScalarField key, const GridDim
   CandidateStatistics* statistics = nullptr);
 /// The same with the shape in bits, and the neighbourhood made by
 /// `makeNeighbourhood` once the kernel has grown (and is kept in bits): at most
-/// one full-grid byte mask is held at a time, which becomes the classes.
-std::vector<uint8_t> inflationDeflationCandidates(ScalarField key, const GridDims& dims,
+/// one full-grid byte mask is held at a time, which becomes the classes (in a
+/// buffer that can be handed over, as the label later).
+VoxelArray<uint8_t> inflationDeflationCandidates(ScalarField key, const GridDims& dims,
   const VoxelBits& shape, std::vector<uint8_t> kernelSeed,
-  const std::function<std::vector<uint8_t>()>& makeNeighbourhood, Connectivity connectivity,
+  const std::function<VoxelArray<uint8_t>()>& makeNeighbourhood, Connectivity connectivity,
   const ProgressRange& progress, CandidateStatistics* statistics = nullptr);
 
 /// The two halves of inflationDeflationCandidates, for the nested shapes

@@ -34,7 +34,7 @@ std::string text(double value)
 
 } // namespace
 
-LabellingResult solveWithBridges(TopologyGraph& graph, std::vector<uint8_t>& classes,
+LabellingResult solveWithBridges(TopologyGraph& graph, uint8_t* classes,
   const GridDims& dims, const SimplificationParameters& p, const GeometricCost& cost,
   SimplificationResult& r, const ProgressRange& progress)
 {
@@ -123,12 +123,15 @@ SimplificationResult simplifyTopology(ScalarField intensity, const GridDims& dim
   });
   r.before = computeBettiNumbers(shape.data(), dims, p.connectivity);
 
-  std::vector<uint8_t> classes;
+  // The classes' buffer becomes the label at the end (it can be handed over).
+  VoxelArray<uint8_t> classes;
   const ProgressRange candidatePhase = progress.sub(0.0, 0.45);
   if (p.method == CandidateMethod::Morphological)
   {
-    classes = morphologicalCandidates(
+    const std::vector<uint8_t> morphological = morphologicalCandidates(
       shape, dims, spacing, p.morphologicalRadius, candidatePhase, &r.candidates);
+    classes = VoxelArray<uint8_t>::uninitialised(n);
+    std::copy(morphological.begin(), morphological.end(), classes.data());
   }
   else
   {
@@ -137,8 +140,7 @@ SimplificationResult simplifyTopology(ScalarField intensity, const GridDims& dim
     const VoxelBits shapeBits = VoxelBits::of(shape);
     std::vector<uint8_t>().swap(shape);
     // A given mask (Masks method) or {I >= threshold}.
-    auto maskOf = [&](const uint8_t* given, double threshold) {
-      std::vector<uint8_t> mask(n);
+    auto fillMask = [&](uint8_t* mask, const uint8_t* given, double threshold) {
       if (p.method == CandidateMethod::Masks)
       {
         for (size_t i = 0; i < n; ++i)
@@ -151,9 +153,9 @@ SimplificationResult simplifyTopology(ScalarField intensity, const GridDims& dim
             mask[i] = static_cast<float>(values[i]) >= threshold;
         });
       }
-      return mask;
     };
-    std::vector<uint8_t> seed = maskOf(kernelMask, p.kernelThreshold);
+    std::vector<uint8_t> seed(n);
+    fillMask(seed.data(), kernelMask, p.kernelThreshold);
     int64_t protectedVoxels = 0;
     for (size_t i = 0; i < n; ++i)
       protectedVoxels += seed[i] && shapeBits.test(static_cast<int64_t>(i));
@@ -164,7 +166,11 @@ SimplificationResult simplifyTopology(ScalarField intensity, const GridDims& dim
           : "no shape voxel is in the kernel (K = " + text(p.kernelThreshold) +
             "): with nothing protected the optimum would be the empty shape; lower the kernel "
             "threshold");
-    auto neighbourhood = [&]() { return maskOf(neighbourhoodMask, p.neighbourhoodThreshold); };
+    auto neighbourhood = [&]() {
+      VoxelArray<uint8_t> mask = VoxelArray<uint8_t>::uninitialised(n);
+      fillMask(mask.data(), neighbourhoodMask, p.neighbourhoodThreshold);
+      return mask;
+    };
     classes = inflationDeflationCandidates(intensity, dims, shapeBits, std::move(seed),
       neighbourhood, p.connectivity, candidatePhase, &r.candidates);
   }
@@ -179,7 +185,7 @@ SimplificationResult simplifyTopology(ScalarField intensity, const GridDims& dim
     p.method == CandidateMethod::Morphological ? GeometricCostType::Unit : p.cost;
   const GeometricCost cost(costType, intensity, dims, spacing, p.shapeThreshold);
   TopologyGraph graph =
-    buildTopologyGraph(classes, dims, p.connectivity, cost, progress.sub(0.45, 0.6));
+    buildTopologyGraph(classes.data(), dims, p.connectivity, cost, progress.sub(0.45, 0.6));
   r.seconds.graph = since(t);
 
   // The graph must see the unmodified shape as it is (Proposition 1).
@@ -190,7 +196,7 @@ SimplificationResult simplifyTopology(ScalarField intensity, const GridDims& dim
       std::to_string(original.b2) + ", voxels " + r.before.toString() + ")");
 
   const LabellingResult solution =
-    solveWithBridges(graph, classes, dims, p, cost, r, progress.sub(0.6, 0.95));
+    solveWithBridges(graph, classes.data(), dims, p, cost, r, progress.sub(0.6, 0.95));
   progress.update(0.95);
   r.kernelNodes = graph.count(VoxelClass::Kernel);
   r.cutNodes = graph.count(VoxelClass::Cut);
@@ -201,14 +207,12 @@ SimplificationResult simplifyTopology(ScalarField intensity, const GridDims& dim
   r.solver = solution.statistics;
 
   t = Clock::now();
-  // The candidate map (when asked for) first, while the classes and nodes are
-  // there; then they go, and the label and edit arrays are read off the map.
-  // Without it the label comes from the classes and the edit from the label
-  // and the scan. Either way one full-grid array fewer is held at the peak.
+  // One pass: each voxel's class gives way to its label in the same byte
+  // (the classes' buffer becomes the label array), and its candidate code goes
+  // to the candidate map when one is asked for. The edit array comes after,
+  // once the nodes have gone.
   if (p.candidateMap)
     r.candidateMap = VoxelArray<uint8_t>::uninitialised(n);
-  else
-    r.label = VoxelArray<uint8_t>::uninitialised(n);
   for (size_t i = 0; i < n; ++i)
   {
     const VoxelClass c = static_cast<VoxelClass>(classes[i]);
@@ -237,8 +241,7 @@ SimplificationResult simplifyTopology(ScalarField intensity, const GridDims& dim
     }
     if (p.candidateMap)
       r.candidateMap[i] = static_cast<uint8_t>(code);
-    else
-      r.label[i] = isShape(code);
+    classes[i] = isShape(code);
   }
   for (int32_t s = 0; s < graph.nodeCount(); ++s)
   {
@@ -248,28 +251,17 @@ SimplificationResult simplifyTopology(ScalarField intensity, const GridDims& dim
       ++r.fillsAdded;
   }
   r.nodeOfVoxel = std::move(graph.nodeOfVoxel);
-  std::vector<uint8_t>().swap(classes);
-  if (p.candidateMap)
-  {
-    r.label = VoxelArray<uint8_t>::uninitialised(n);
-    for (size_t i = 0; i < n; ++i)
-      r.label[i] = isShape(static_cast<CandidateCode>(r.candidateMap[i]));
-  }
+  r.label = std::move(classes);
   r.after = computeBettiNumbers(r.label.data(), dims, p.connectivity);
   r.seconds.betti = since(t);
   if (r.after.b0 != solution.b0 || r.after.b1 != solution.b1 || r.after.b2 != solution.b2)
     throw std::logic_error("the simplified shape has topology " + r.after.toString() +
       " but the labelling predicted b0=" + std::to_string(solution.b0) +
       " b1=" + std::to_string(solution.b1) + " b2=" + std::to_string(solution.b2));
-  r.edit = VoxelArray<int8_t>::uninitialised(n);
-  if (p.candidateMap)
-  {
-    for (size_t i = 0; i < n; ++i)
-      r.edit[i] = editOf(static_cast<CandidateCode>(r.candidateMap[i]));
-  }
-  else
+  if (p.edit)
   {
     // Every method's unmodified shape is {I >= S} (kernel and cuts).
+    r.edit = VoxelArray<int8_t>::uninitialised(n);
     intensity.visit([&](const auto* values) {
       for (size_t i = 0; i < n; ++i)
         r.edit[i] = static_cast<int8_t>(r.label[i] - (static_cast<float>(values[i]) >= p.shapeThreshold));

@@ -63,10 +63,12 @@ struct SimplificationParameters
   /// fills often touch a component twice, so adding them would join two
   /// components but open a handle; the bridge joins them alone. 0 disables.
   int bridgeRounds = 2;
-  /// Produce SimplificationResult::candidateMap. Without it the label and
-  /// edit arrays are made without one: a full-grid byte array fewer at the
-  /// end of the simplification.
+  /// Produce SimplificationResult::candidateMap (a full-grid byte array more
+  /// at the end of the simplification).
   bool candidateMap = true;
+  /// Produce SimplificationResult::edit. A caller that holds the unmodified
+  /// shape can make it later, when less else is held (vtkRootAnalysis does).
+  bool edit = true;
 };
 
 struct SimplificationTimings
@@ -78,7 +80,7 @@ struct SimplificationResult
 {
   // Per voxel (buffers the VTK filter adopts without a copy):
   VoxelArray<uint8_t> label;        // 1 = shape
-  VoxelArray<int8_t> edit;          // +1 filled, -1 cut, 0 unchanged
+  VoxelArray<int8_t> edit;          // +1 filled, -1 cut, 0 unchanged (empty unless asked for)
   VoxelArray<uint8_t> candidateMap; // CandidateCode (empty unless asked for)
   SparseVoxelMap<int32_t> nodeOfVoxel; // graph node
   BettiNumbers before;               // of {I >= S}
@@ -98,7 +100,7 @@ struct SimplificationResult
 /// the graph, solve again, and keep the better of the new solution and the
 /// previous one carried over. Uses p.solver, p.bridgeRounds and
 /// p.connectivity; adds to r.seconds.solve, r.seconds.graph, r.bridgeVoxels.
-LabellingResult solveWithBridges(TopologyGraph& graph, std::vector<uint8_t>& classes,
+LabellingResult solveWithBridges(TopologyGraph& graph, uint8_t* classes,
   const GridDims& dims, const SimplificationParameters& p, const GeometricCost& cost,
   SimplificationResult& r, const ProgressRange& progress);
 

@@ -31,7 +31,7 @@ struct Ranks
 // Nodes of a middle-ranked class (cut, bridge or fill), found by depth-first
 // search over R-connected voxels of that class. `voxels` lists the voxels of
 // the middle classes in index order; their node is -1 until labelled.
-void labelByRConnectivity(const std::vector<uint8_t>& classes, const GridDims& d,
+void labelByRConnectivity(const uint8_t* classes, const GridDims& d,
   const Ranks& ranks, uint8_t voxelClass, const std::vector<int64_t>& voxels,
   SparseVoxelMap<int32_t>& node, int32_t& nodes)
 {
@@ -131,11 +131,10 @@ private:
 };
 } // namespace
 
-TopologyGraph buildTopologyGraph(const std::vector<uint8_t>& classes, const GridDims& d,
+TopologyGraph buildTopologyGraph(const uint8_t* classes, const GridDims& d,
   Connectivity connectivity, const GeometricCost& cost, const ProgressRange& progress)
 {
-  if (classes.size() != static_cast<size_t>(d.voxelCount()))
-    throw std::invalid_argument("voxel classes must cover the grid");
+  const size_t voxels = static_cast<size_t>(d.voxelCount());
   const Ranks ranks(connectivity);
   TopologyGraph g;
   g.connectivity = connectivity;
@@ -144,10 +143,10 @@ TopologyGraph buildTopologyGraph(const std::vector<uint8_t>& classes, const Grid
   g.nodeOfVoxel = SparseVoxelMap<int32_t>(d, -1);
   std::vector<int64_t> middle, nonNeighbourhood;
   {
-    const int64_t outside = std::count(classes.begin(), classes.end(), kNeighbourhood);
-    nonNeighbourhood.reserve(classes.size() - static_cast<size_t>(outside));
+    const int64_t outside = std::count(classes, classes + voxels, kNeighbourhood);
+    nonNeighbourhood.reserve(voxels - static_cast<size_t>(outside));
   }
-  for (size_t i = 0; i < classes.size(); ++i)
+  for (size_t i = 0; i < voxels; ++i)
   {
     const uint8_t c = classes[i];
     if (c == kNeighbourhood)
@@ -163,7 +162,7 @@ TopologyGraph buildTopologyGraph(const std::vector<uint8_t>& classes, const Grid
   const uint8_t kernelClass = static_cast<uint8_t>(VoxelClass::Kernel);
   int32_t nodes = 0;
   {
-    const ConnectedComponents kernels = ConnectedComponents::ofValue(classes.data(), d,
+    const ConnectedComponents kernels = ConnectedComponents::ofValue(classes, d,
       kernelClass, ranks.reversed ? Connectivity::Six : Connectivity::TwentySix);
     kernels.paintLabels(g.nodeOfVoxel, nodes);
     g.type.insert(g.type.end(), kernels.count(), VoxelClass::Kernel);
@@ -178,7 +177,7 @@ TopologyGraph buildTopologyGraph(const std::vector<uint8_t>& classes, const Grid
   }
   progress.update(0.3);
   {
-    const ConnectedComponents outside = ConnectedComponents::ofValue(classes.data(), d,
+    const ConnectedComponents outside = ConnectedComponents::ofValue(classes, d,
       kNeighbourhood, ranks.reversed ? Connectivity::TwentySix : Connectivity::Six, true);
     g.outsideNode = nodes; // label 0 of a labelling with borderJoinsOutside
     // Blocks still unwritten hold neighbourhood voxels only (every other

@@ -51,7 +51,8 @@ struct TopologyGraph
   }
 };
 
-TopologyGraph buildTopologyGraph(const std::vector<uint8_t>& classes, const GridDims& dims,
+/// `classes`: a VoxelClass per voxel of the grid.
+TopologyGraph buildTopologyGraph(const uint8_t* classes, const GridDims& dims,
   Connectivity connectivity, const GeometricCost& cost, const ProgressRange& progress);
 
 } // namespace toporoot

@@ -33,7 +33,7 @@ struct ShrinkOrder // lowest key first, then lowest index
 };
 
 template <typename Order, typename Key>
-FrontStatistics run(std::vector<uint8_t>& mask, const FrontRegion& region, const Key& key,
+FrontStatistics run(uint8_t* mask, const FrontRegion& region, const Key& key,
   const GridDims& d, Connectivity connectivity, bool grow, const ProgressRange& progress,
   const std::function<bool(int64_t)>& keep)
 {
@@ -82,7 +82,7 @@ FrontStatistics run(std::vector<uint8_t>& mask, const FrontRegion& region, const
     if (keep && keep(e.index))
       continue;
     ++stats.simpleTests;
-    if (!isSimplePoint(neighbourhoodCode(mask.data(), d, x, y, z), connectivity))
+    if (!isSimplePoint(neighbourhoodCode(mask, d, x, y, z), connectivity))
       continue;
     mask[e.index] = grow ? 1 : 0;
     ++stats.changed;
@@ -98,15 +98,22 @@ FrontStatistics run(std::vector<uint8_t>& mask, const FrontRegion& region, const
   return stats;
 }
 template <typename Key>
+FrontStatistics propagate(uint8_t* mask, const FrontRegion& region, const Key& key,
+  const GridDims& dims, Connectivity connectivity, FrontDirection direction,
+  const ProgressRange& progress, const std::function<bool(int64_t)>& keep)
+{
+  if (direction == FrontDirection::Grow)
+    return run<GrowOrder>(mask, region, key, dims, connectivity, true, progress, keep);
+  return run<ShrinkOrder>(mask, region, key, dims, connectivity, false, progress, keep);
+}
+template <typename Key>
 FrontStatistics propagate(std::vector<uint8_t>& mask, const FrontRegion& region, const Key& key,
   const GridDims& dims, Connectivity connectivity, FrontDirection direction,
   const ProgressRange& progress, const std::function<bool(int64_t)>& keep)
 {
   if (mask.size() != static_cast<size_t>(dims.voxelCount()))
     throw std::invalid_argument("propagateFront: the mask must cover the grid");
-  if (direction == FrontDirection::Grow)
-    return run<GrowOrder>(mask, region, key, dims, connectivity, true, progress, keep);
-  return run<ShrinkOrder>(mask, region, key, dims, connectivity, false, progress, keep);
+  return propagate(mask.data(), region, key, dims, connectivity, direction, progress, keep);
 }
 } // namespace
 
@@ -115,6 +122,15 @@ FrontStatistics propagateFront(std::vector<uint8_t>& mask, const FrontRegion& re
   const ProgressRange& progress, const std::function<bool(int64_t)>& keep)
 {
   return propagate(mask, region, key, dims, connectivity, direction, progress, keep);
+}
+
+FrontStatistics propagateFront(VoxelArray<uint8_t>& mask, const FrontRegion& region, ScalarField key,
+  const GridDims& dims, Connectivity connectivity, FrontDirection direction,
+  const ProgressRange& progress, const std::function<bool(int64_t)>& keep)
+{
+  if (mask.size() != static_cast<size_t>(dims.voxelCount()))
+    throw std::invalid_argument("propagateFront: the mask must cover the grid");
+  return propagate(mask.data(), region, key, dims, connectivity, direction, progress, keep);
 }
 
 FrontStatistics propagateFront(std::vector<uint8_t>& mask, const FrontRegion& region,

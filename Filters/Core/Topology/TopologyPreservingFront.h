@@ -10,6 +10,7 @@
 #include "Grid.h"
 #include "MaskedValues.h"
 #include "ScalarField.h"
+#include "VoxelArray.h"
 #include "VoxelBits.h"
 #include "Progress.h"
 
@@ -121,6 +122,10 @@ private:
 /// changes, so at the end no voxel of the region can change. Voxels outside
 /// `region` never change. Throws Aborted on request.
 FrontStatistics propagateFront(std::vector<uint8_t>& mask, const FrontRegion& region, ScalarField key,
+  const GridDims& dims, Connectivity connectivity, FrontDirection direction,
+  const ProgressRange& progress, const std::function<bool(int64_t index)>& keep = {});
+/// The same on a mask handed over to VTK later (the simplification's classes).
+FrontStatistics propagateFront(VoxelArray<uint8_t>& mask, const FrontRegion& region, ScalarField key,
   const GridDims& dims, Connectivity connectivity, FrontDirection direction,
   const ProgressRange& progress, const std::function<bool(int64_t index)>& keep = {});
 /// The same with keys stored on a mask's voxels only (voxels outside it key 0).
