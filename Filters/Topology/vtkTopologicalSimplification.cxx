@@ -188,13 +188,17 @@ int vtkTopologicalSimplification::RequestData(
     }
     else if (p.method == toporoot::CandidateMethod::Thresholds)
     {
-      const toporoot::Histogram histogram(intensity, dims.voxelCount());
-      p.neighbourhoodThreshold = this->AutomaticNeighbourhoodThreshold
-        ? toporoot::autoNeighbourhoodThreshold(histogram, p.shapeThreshold)
-        : this->NeighbourhoodThreshold;
-      p.kernelThreshold = this->AutomaticKernelThreshold
-        ? toporoot::autoKernelThreshold(histogram, p.shapeThreshold)
-        : this->KernelThreshold;
+      p.neighbourhoodThreshold = this->NeighbourhoodThreshold;
+      p.kernelThreshold = this->KernelThreshold;
+      if (this->AutomaticNeighbourhoodThreshold || this->AutomaticKernelThreshold)
+      {
+        // A pass over the scan: only when a threshold comes from it.
+        const toporoot::Histogram histogram(intensity, dims.voxelCount());
+        if (this->AutomaticNeighbourhoodThreshold)
+          p.neighbourhoodThreshold = toporoot::autoNeighbourhoodThreshold(histogram, p.shapeThreshold);
+        if (this->AutomaticKernelThreshold)
+          p.kernelThreshold = toporoot::autoKernelThreshold(histogram, p.shapeThreshold);
+      }
       if (this->AutomaticNeighbourhoodThreshold && p.neighbourhoodThreshold >= p.shapeThreshold)
         vtkWarningMacro("The automatic neighbourhood threshold equals S = "
           << p.shapeThreshold << ": no voxel can be filled. Set N below S to allow fills.");

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -312,6 +313,84 @@ TEST(Parallel, ExceptionsReachTheCallerAndCountsArePerThread)
   EXPECT_EQ(after, std::vector<int>({ 2, 3 }));
   EXPECT_EQ(inside, std::vector<int>({ 2, 3 }));
   EXPECT_EQ(workerCount(), 4) << "this thread's count is its own";
+  setWorkerCount(0);
+}
+
+// The loop the labelling solver runs its pieces in: every item once; the
+// progress sink called only from the calling thread; an abort asked there
+// reaches the workers, which stop taking items; a failure in an item reaches
+// the caller (not the aborts it causes in the others).
+TEST(Parallel, ItemsOnWorkersProgressAndAbortOnTheCaller)
+{
+  class Recorder : public ProgressSink
+  {
+  public:
+    std::thread::id owner = std::this_thread::get_id();
+    std::atomic<int> foreignCalls{ 0 };
+    std::atomic<int> updates{ 0 };
+    std::atomic<bool> abortAfterFirst{ false };
+    void update(double) override
+    {
+      foreignCalls += std::this_thread::get_id() != this->owner;
+      ++this->updates;
+    }
+    bool abortRequested() override
+    {
+      foreignCalls += std::this_thread::get_id() != this->owner;
+      return this->abortAfterFirst && this->updates > 1;
+    }
+  };
+  setWorkerCount(3);
+  Recorder sink;
+  const ProgressRange progress(&sink, 0, 1);
+  std::vector<std::atomic<int>> calls(500);
+  parallelForEach(500, progress, [&](int64_t i, const ProgressRange& own) {
+    own.checkAbort(); // never the caller's sink
+    own.update(0.5);
+    ++calls[static_cast<size_t>(i)];
+  });
+  for (const auto& c : calls)
+    ASSERT_EQ(c.load(), 1);
+  EXPECT_EQ(sink.foreignCalls.load(), 0);
+  EXPECT_GE(sink.updates.load(), 1);
+
+  // An abort: items that are slow enough for the caller to notice it.
+  sink.abortAfterFirst = true;
+  std::atomic<int> started{ 0 };
+  EXPECT_THROW(parallelForEach(400, progress,
+                 [&](int64_t, const ProgressRange& own) {
+                   ++started;
+                   for (int k = 0; k < 40; ++k)
+                   {
+                     std::this_thread::sleep_for(std::chrono::milliseconds(1));
+                     own.checkAbort();
+                   }
+                 }),
+    Aborted);
+  EXPECT_LT(started.load(), 400) << "the workers went on after the abort";
+  EXPECT_EQ(sink.foreignCalls.load(), 0);
+
+  // A failure: the first reaches the caller, whatever the others threw after.
+  Recorder quiet;
+  try
+  {
+    parallelForEach(50, ProgressRange(&quiet, 0, 1), [&](int64_t i, const ProgressRange& own) {
+      if (i == 7)
+        throw std::runtime_error("item 7");
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      own.checkAbort();
+    });
+    ADD_FAILURE() << "no exception reached the caller";
+  }
+  catch (const std::runtime_error& e)
+  {
+    EXPECT_STREQ(e.what(), "item 7");
+  }
+  // One worker: the items run in order on the caller, with its own sink.
+  setWorkerCount(1);
+  std::vector<int64_t> order;
+  parallelForEach(5, ProgressRange(&quiet, 0, 1), [&](int64_t i, const ProgressRange&) { order.push_back(i); });
+  EXPECT_EQ(order, std::vector<int64_t>({ 0, 1, 2, 3, 4 }));
   setWorkerCount(0);
 }
 

@@ -1,9 +1,15 @@
 // A minimal parallel loop over an index range, on std::thread.
 #pragma once
 
+#include "Progress.h"
+
 #include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
 #include <cstdint>
 #include <exception>
+#include <mutex>
 #include <thread>
 #include <vector>
 
@@ -75,6 +81,95 @@ void parallelFor(int64_t count, Body&& body)
   for (const std::exception_ptr& f : failures)
     if (f)
       std::rethrow_exception(f);
+}
+
+/// Calls body(i, workerProgress) for every i in [0, count), items taken one
+/// at a time by the workers (for items of very different sizes: give the
+/// largest first). `workerProgress` only checks for an abort and reports
+/// nothing: the calling thread reports the share of items done on `progress`
+/// and forwards an abort to the workers, so that a VTK progress sink is only
+/// ever called from the thread that owns it. `body` must only write state
+/// owned by its item; exceptions reach the caller as in parallelFor.
+template <typename Body>
+void parallelForEach(int64_t count, const ProgressRange& progress, Body&& body)
+{
+  const int workers = workerCount();
+  const int threads = static_cast<int>(std::min<int64_t>(workers, count));
+  if (threads <= 1)
+  {
+    for (int64_t i = 0; i < count; ++i)
+    {
+      body(i, progress);
+      progress.update(static_cast<double>(i + 1) / count);
+    }
+    return;
+  }
+  // Workers stop taking items once `stop` is set (an abort, or a failure).
+  class StopFlag : public ProgressSink
+  {
+  public:
+    std::atomic<bool> stop{ false };
+    void update(double) override {}
+    bool abortRequested() override { return this->stop.load(std::memory_order_relaxed); }
+  };
+  StopFlag flag;
+  const ProgressRange workerProgress(&flag, 0, 1);
+  std::atomic<int64_t> next{ 0 };
+  std::atomic<int64_t> done{ 0 };
+  std::mutex mutex;
+  std::condition_variable finished;
+  int running = threads;
+  std::exception_ptr failure; // the first, in time: later ones are the workers stopped by it
+  std::vector<std::thread> pool;
+  for (int t = 0; t < threads; ++t)
+    pool.emplace_back([&] {
+      setWorkerCount(1); // the items are the parallelism
+      try
+      {
+        for (int64_t i = next++; i < count && !flag.stop.load(); i = next++)
+        {
+          body(i, workerProgress);
+          ++done;
+        }
+      }
+      catch (...)
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!failure)
+          failure = std::current_exception();
+        flag.stop = true;
+      }
+      std::lock_guard<std::mutex> lock(mutex);
+      --running;
+      finished.notify_one();
+    });
+  std::exception_ptr aborted;
+  {
+    std::unique_lock<std::mutex> lock(mutex);
+    while (running > 0)
+    {
+      finished.wait_for(lock, std::chrono::milliseconds(20));
+      if (aborted)
+        continue;
+      lock.unlock();
+      try
+      {
+        progress.update(static_cast<double>(done.load()) / count);
+      }
+      catch (...)
+      {
+        aborted = std::current_exception();
+        flag.stop = true;
+      }
+      lock.lock();
+    }
+  }
+  for (auto& th : pool)
+    th.join();
+  if (aborted)
+    std::rethrow_exception(aborted);
+  if (failure)
+    std::rethrow_exception(failure);
 }
 
 } // namespace toporoot

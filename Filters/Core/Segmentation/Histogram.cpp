@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <type_traits>
 
 namespace toporoot
 {
@@ -13,14 +14,18 @@ Histogram::Histogram(ScalarField field, int64_t count)
     throw std::invalid_argument("histogram of no values");
   // Values are read as float, the type the thresholds were always compared in.
   field.visit([&](const auto* values) {
+    using Value = std::remove_cv_t<std::remove_pointer_t<decltype(values)>>;
     float lo = static_cast<float>(values[0]), hi = lo;
+    // Integer types are whole numbers as floats too (to 2^24, and the span
+    // test below takes larger ones to 256 bins): no test per voxel.
     bool integral = true;
     for (int64_t i = 0; i < count; ++i)
     {
       const float v = static_cast<float>(values[i]);
       lo = std::min(lo, v);
       hi = std::max(hi, v);
-      integral = integral && v == std::floor(v);
+      if (!std::is_integral<Value>::value)
+        integral = integral && v == std::floor(v);
     }
     const double span = static_cast<double>(hi) - lo;
     int64_t bins;

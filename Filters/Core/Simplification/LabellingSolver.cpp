@@ -3,6 +3,7 @@
 #include "ExactSolver.h"
 #include "LocalSearch.h"
 #include "PieceDecomposition.h"
+#include "Parallel.h"
 
 #include <algorithm>
 #include <stdexcept>
@@ -92,31 +93,44 @@ LabellingResult solveLabelling(const TopologyGraph& g, const LabellingOptions& o
   int64_t totalFree = 0;
   for (const Piece& p : pieces)
     totalFree += p.size();
-  int64_t done = 0;
+  // Pieces are independent (no node in two): those left unchanged by a
+  // bridge round keep their labels, the others are solved in parallel, the
+  // largest first, and everything is gathered in the order above (the
+  // statistics and labels do not depend on which thread solved what).
+  std::vector<PieceLabelling> solutions(pieces.size());
+  std::vector<size_t> toSolve;
+  for (size_t k = order.size(); k-- > 0;)
+  {
+    const Piece& p = pieces[order[k]];
+    const bool unchanged = previous && changed &&
+      std::none_of(p.nodes.begin(), p.nodes.end(), [&](int32_t s) { return (*changed)[s] != 0; });
+    if (!unchanged)
+    {
+      toSolve.push_back(order[k]);
+      continue;
+    }
+    PieceLabelling& solution = solutions[order[k]];
+    solution.labels.resize(p.nodes.size());
+    for (size_t i = 0; i < p.nodes.size(); ++i)
+      solution.labels[i] = (*previous)[p.nodes[i]];
+    solution.exact = options.mode != SolverMode::Greedy && p.size() <= options.exactLimit;
+  }
+  parallelForEach(static_cast<int64_t>(toSolve.size()), progress.sub(0.05, 0.95),
+    [&](int64_t k, const ProgressRange& workerProgress) {
+      SearchBudget own = budget;
+      own.progress = workerProgress;
+      solutions[toSolve[static_cast<size_t>(k)]] = solvePiece(pieces[toSolve[static_cast<size_t>(k)]], options, own);
+    });
   for (size_t k = 0; k < order.size(); ++k)
   {
     const Piece& p = pieces[order[k]];
-    PieceLabelling solution;
-    const bool unchanged = previous && changed &&
-      std::none_of(p.nodes.begin(), p.nodes.end(), [&](int32_t s) { return (*changed)[s] != 0; });
-    if (unchanged)
-    {
-      solution.labels.resize(p.nodes.size());
-      for (size_t i = 0; i < p.nodes.size(); ++i)
-        solution.labels[i] = (*previous)[p.nodes[i]];
-      solution.exact = options.mode != SolverMode::Greedy && p.size() <= options.exactLimit;
-    }
-    else
-      solution = solvePiece(p, options, budget);
+    const PieceLabelling& solution = solutions[order[k]];
     stats.timeLimitReached = stats.timeLimitReached || solution.timedOut;
     (solution.exact ? stats.exactPieces : stats.heuristicPieces)++;
     (solution.exact ? stats.exactFreeNodes : stats.heuristicFreeNodes) += p.size();
     stats.largestPiece = std::max<int64_t>(stats.largestPiece, p.size());
     for (int i = 0; i < p.size(); ++i)
       labels[p.nodes[i]] = solution.labels[i];
-    done += p.size();
-    if ((k & 63) == 0 || p.size() > 64)
-      progress.update(0.05 + 0.9 * static_cast<double>(done) / std::max<int64_t>(1, totalFree));
   }
   stats.pieces = static_cast<int64_t>(pieces.size());
   stats.freeNodes = totalFree;

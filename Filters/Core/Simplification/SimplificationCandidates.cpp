@@ -2,6 +2,7 @@
 
 #include "ConnectedComponents.h"
 #include "Morphology.h"
+#include "Parallel.h"
 
 #include <algorithm>
 #include <stdexcept>
@@ -10,6 +11,10 @@ namespace toporoot
 {
 namespace
 {
+// Grids up to this size make their two fronts side by side (an extra byte per
+// voxel); larger ones one after the other, to keep the peak down.
+constexpr int64_t kConcurrentFrontsVoxels = int64_t(1) << 29;
+
 // The shape as a byte mask (nested shapes) or as bits (the simplification's:
 // an eighth of the memory while the candidates are made).
 struct ShapeBytes
@@ -223,18 +228,36 @@ VoxelArray<uint8_t> inflationDeflationCandidates(ScalarField key, const GridDims
   const std::function<VoxelArray<uint8_t>()>& makeNeighbourhood, Connectivity connectivity,
   const ProgressRange& progress, CandidateStatistics* statistics)
 {
-  // At most one byte mask at a time: the kernel is kept in bits while the
-  // neighbourhood shrinks, and the classes take the neighbourhood's bytes.
   const ShapeBits shape{ shapeBits, static_cast<size_t>(dims.voxelCount()) };
   CandidateStatistics stats;
-  kernel = inflate(key, dims, shape, std::move(kernel), connectivity, progress.sub(0.02, 0.4), &stats);
-  const VoxelBits kernelBits = VoxelBits::of(kernel);
-  std::vector<uint8_t>().swap(kernel);
-  progress.update(0.4);
-  VoxelArray<uint8_t> classes = deflate(
-    key, dims, shape, makeNeighbourhood(), connectivity, progress.sub(0.45, 0.9), &stats);
-  progress.update(0.9);
-  classifyInto(classes, shape, ShapeBits{ kernelBits, shape.voxels }, classes, dims, &stats);
+  VoxelArray<uint8_t> classes;
+  if (workerCount() >= 2 && dims.voxelCount() <= kConcurrentFrontsVoxels)
+  {
+    // The two fronts are independent: side by side, each on a thread, the
+    // two byte masks held together (at most 512 MB more on grids this size).
+    CandidateStatistics shrinking;
+    parallelForEach(2, progress.sub(0.02, 0.9), [&](int64_t front, const ProgressRange& own) {
+      if (front == 0)
+        kernel = inflate(key, dims, shape, std::move(kernel), connectivity, own, &stats);
+      else
+        classes = deflate(key, dims, shape, makeNeighbourhood(), connectivity, own, &shrinking);
+    });
+    stats.shrinking = shrinking.shrinking;
+    progress.update(0.9);
+    classifyInto(classes, shape, ShapeBytes{ kernel }, classes, dims, &stats);
+  }
+  else
+  {
+    // At most one byte mask at a time: the kernel is kept in bits while the
+    // neighbourhood shrinks, and the classes take the neighbourhood's bytes.
+    kernel = inflate(key, dims, shape, std::move(kernel), connectivity, progress.sub(0.02, 0.4), &stats);
+    const VoxelBits kernelBits = VoxelBits::of(kernel);
+    std::vector<uint8_t>().swap(kernel);
+    progress.update(0.4);
+    classes = deflate(key, dims, shape, makeNeighbourhood(), connectivity, progress.sub(0.45, 0.9), &stats);
+    progress.update(0.9);
+    classifyInto(classes, shape, ShapeBits{ kernelBits, shape.voxels }, classes, dims, &stats);
+  }
   progress.update(1.0);
   if (statistics)
     *statistics = stats;

@@ -1,9 +1,11 @@
 #include "TopologyGraph.h"
 
 #include "ConnectedComponents.h"
+#include "Parallel.h"
 
 #include <algorithm>
 #include <array>
+#include <mutex>
 #include <stdexcept>
 
 namespace toporoot
@@ -233,67 +235,85 @@ TopologyGraph buildTopologyGraph(const uint8_t* classes, const GridDims& d,
     cells.push_back({ -1, { pos(1, 1, 1) } });
   }
 
-  EdgeCollector edges;
+  // The voxels in chunks, in parallel: each chunk sums its own Euler
+  // characteristics (a count per node, so chunks are few: 16 per thread, for
+  // progress) and collects its own edges, and joins the graph's as it ends.
+  // The sums are integers and the edges are sorted and made unique, so the
+  // graph does not depend on the chunks or the threads.
   const int64_t rankSign = ranks.reversed ? -1 : 1;
-  int64_t processed = 0;
-  for (int64_t v : nonNeighbourhood)
-  {
-    if ((++processed & 0xfffff) == 0)
-      progress.update(0.55 + 0.4 * static_cast<double>(processed) / nonNeighbourhood.size());
-    const int64_t x = v % d.nx, y = (v / d.nx) % d.ny, z = v / (d.nx * d.ny);
-    for (int corner = 0; corner < 8; ++corner)
+  const int64_t listed = static_cast<int64_t>(nonNeighbourhood.size());
+  const int64_t chunks = std::max<int64_t>(1, std::min<int64_t>((listed + 65535) / 65536, 16 * workerCount()));
+  std::vector<uint64_t> pairs;
+  std::mutex gathering;
+  parallelForEach(chunks, progress.sub(0.55, 0.95), [&](int64_t chunk, const ProgressRange&) {
+    std::vector<int64_t> euler(nodeCount, 0);
+    EdgeCollector edges;
+    const size_t first = static_cast<size_t>(listed * chunk / chunks);
+    const size_t last = static_cast<size_t>(listed * (chunk + 1) / chunks);
+    for (size_t n = first; n < last; ++n)
     {
-      // Lattice vertex (i, j, k); v sits at block position 7 - corner.
-      const int64_t i = x + (corner & 1), j = y + ((corner >> 1) & 1), k = z + ((corner >> 2) & 1);
-      // The block is handled by its first non-neighbourhood voxel: skip it
-      // as soon as one comes before v (most blocks of a solid region).
-      bool earlier = false;
-      for (int p = 0; p < 7 - corner && !earlier; ++p)
+      const int64_t v = nonNeighbourhood[n];
+      const int64_t x = v % d.nx, y = (v / d.nx) % d.ny, z = v / (d.nx * d.ny);
+      for (int corner = 0; corner < 8; ++corner)
       {
-        const int64_t xx = i - 1 + (p & 1), yy = j - 1 + ((p >> 1) & 1), zz = k - 1 + ((p >> 2) & 1);
-        earlier = d.contains(xx, yy, zz) && classes[d.index(xx, yy, zz)] != kNeighbourhood;
-      }
-      if (earlier)
-        continue;
-      std::array<int32_t, 8> blockNode;
-      std::array<int, 8> blockRank;
-      int firstNonNeighbourhood = -1;
-      for (int p = 0; p < 8; ++p)
-      {
-        const int64_t xx = i - 1 + (p & 1), yy = j - 1 + ((p >> 1) & 1), zz = k - 1 + ((p >> 2) & 1);
-        if (d.contains(xx, yy, zz))
+        // Lattice vertex (i, j, k); v sits at block position 7 - corner.
+        const int64_t i = x + (corner & 1), j = y + ((corner >> 1) & 1), k = z + ((corner >> 2) & 1);
+        // The block is handled by its first non-neighbourhood voxel: skip it
+        // as soon as one comes before v (most blocks of a solid region).
+        bool earlier = false;
+        for (int p = 0; p < 7 - corner && !earlier; ++p)
         {
-          const int64_t u = d.index(xx, yy, zz);
-          blockNode[p] = g.nodeOfVoxel.at(xx, yy, zz);
-          blockRank[p] = ranks.of(classes[u]);
-          if (firstNonNeighbourhood < 0 && classes[u] != kNeighbourhood)
-            firstNonNeighbourhood = p;
+          const int64_t xx = i - 1 + (p & 1), yy = j - 1 + ((p >> 1) & 1), zz = k - 1 + ((p >> 2) & 1);
+          earlier = d.contains(xx, yy, zz) && classes[d.index(xx, yy, zz)] != kNeighbourhood;
         }
-        else
+        if (earlier)
+          continue;
+        std::array<int32_t, 8> blockNode;
+        std::array<int, 8> blockRank;
+        int firstNonNeighbourhood = -1;
+        for (int p = 0; p < 8; ++p)
         {
-          blockNode[p] = g.outsideNode;
-          blockRank[p] = ranks.of(kNeighbourhood);
+          const int64_t xx = i - 1 + (p & 1), yy = j - 1 + ((p >> 1) & 1), zz = k - 1 + ((p >> 2) & 1);
+          if (d.contains(xx, yy, zz))
+          {
+            const int64_t u = d.index(xx, yy, zz);
+            blockNode[p] = g.nodeOfVoxel.at(xx, yy, zz);
+            blockRank[p] = ranks.of(classes[u]);
+            if (firstNonNeighbourhood < 0 && classes[u] != kNeighbourhood)
+              firstNonNeighbourhood = p;
+          }
+          else
+          {
+            blockNode[p] = g.outsideNode;
+            blockRank[p] = ranks.of(kNeighbourhood);
+          }
         }
-      }
-      if (firstNonNeighbourhood != 7 - corner)
-        continue; // another voxel of this block handles it
-      for (const Cell& cell : cells)
-      {
-        int top = cell.voxels.front();
-        for (int p : cell.voxels)
-          if (blockRank[p] > blockRank[top])
-            top = p;
-        const int32_t owner = blockNode[top];
-        g.euler[owner] += rankSign * cell.sign;
-        for (int p : cell.voxels)
-          if (blockNode[p] != owner)
-            edges.add(owner, blockNode[p]);
+        if (firstNonNeighbourhood != 7 - corner)
+          continue; // another voxel of this block handles it
+        for (const Cell& cell : cells)
+        {
+          int top = cell.voxels.front();
+          for (int p : cell.voxels)
+            if (blockRank[p] > blockRank[top])
+              top = p;
+          const int32_t owner = blockNode[top];
+          euler[owner] += rankSign * cell.sign;
+          for (int p : cell.voxels)
+            if (blockNode[p] != owner)
+              edges.add(owner, blockNode[p]);
+        }
       }
     }
-  }
+    const std::vector<uint64_t>& found = edges.finish();
+    std::lock_guard<std::mutex> lock(gathering);
+    for (size_t s = 0; s < nodeCount; ++s)
+      g.euler[s] += euler[s];
+    pairs.insert(pairs.end(), found.begin(), found.end());
+  });
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
 
   // Compressed adjacency, both directions.
-  const std::vector<uint64_t>& pairs = edges.finish();
   g.offsets.assign(nodeCount + 1, 0);
   for (uint64_t e : pairs)
   {
