@@ -329,10 +329,13 @@ TEST(Parallel, ItemsOnWorkersProgressAndAbortOnTheCaller)
     std::atomic<int> foreignCalls{ 0 };
     std::atomic<int> updates{ 0 };
     std::atomic<bool> abortAfterFirst{ false };
-    void update(double) override
+    std::vector<double> values; // only ever written by the owner (checked)
+    void update(double fraction) override
     {
       foreignCalls += std::this_thread::get_id() != this->owner;
       ++this->updates;
+      if (std::this_thread::get_id() == this->owner)
+        this->values.push_back(fraction);
     }
     bool abortRequested() override
     {
@@ -346,13 +349,20 @@ TEST(Parallel, ItemsOnWorkersProgressAndAbortOnTheCaller)
   std::vector<std::atomic<int>> calls(500);
   parallelForEach(500, progress, [&](int64_t i, const ProgressRange& own) {
     own.checkAbort(); // never the caller's sink
-    own.update(0.5);
+    for (int k = 1; k <= 4; ++k)
+    {
+      own.update(0.25 * k); // gathered: the item's share
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
     ++calls[static_cast<size_t>(i)];
   });
   for (const auto& c : calls)
     ASSERT_EQ(c.load(), 1);
   EXPECT_EQ(sink.foreignCalls.load(), 0);
-  EXPECT_GE(sink.updates.load(), 1);
+  ASSERT_GE(sink.values.size(), 2u) << "progress is reported while the items run";
+  EXPECT_TRUE(std::is_sorted(sink.values.begin(), sink.values.end())) << "progress never goes back";
+  EXPECT_GT(sink.values.back(), 0.5);
+  EXPECT_LE(sink.values.back(), 1.0);
 
   // An abort: items that are slow enough for the caller to notice it.
   sink.abortAfterFirst = true;

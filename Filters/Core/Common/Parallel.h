@@ -9,6 +9,7 @@
 #include <condition_variable>
 #include <cstdint>
 #include <exception>
+#include <memory>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -85,11 +86,12 @@ void parallelFor(int64_t count, Body&& body)
 
 /// Calls body(i, workerProgress) for every i in [0, count), items taken one
 /// at a time by the workers (for items of very different sizes: give the
-/// largest first). `workerProgress` only checks for an abort and reports
-/// nothing: the calling thread reports the share of items done on `progress`
-/// and forwards an abort to the workers, so that a VTK progress sink is only
-/// ever called from the thread that owns it. `body` must only write state
-/// owned by its item; exceptions reach the caller as in parallelFor.
+/// largest first). What an item reports on `workerProgress` (its own share,
+/// 0 to 1) is gathered, and the calling thread reports the whole on
+/// `progress` (never going back) and forwards an abort to the workers: a VTK
+/// progress sink is only ever called from the thread that owns it. `body`
+/// must only write state owned by its item; the first exception, in time,
+/// reaches the caller once every worker has stopped.
 template <typename Body>
 void parallelForEach(int64_t count, const ProgressRange& progress, Body&& body)
 {
@@ -99,21 +101,31 @@ void parallelForEach(int64_t count, const ProgressRange& progress, Body&& body)
   {
     for (int64_t i = 0; i < count; ++i)
     {
-      body(i, progress);
+      body(i, progress.sub(static_cast<double>(i) / count, static_cast<double>(i + 1) / count));
       progress.update(static_cast<double>(i + 1) / count);
     }
     return;
   }
-  // Workers stop taking items once `stop` is set (an abort, or a failure).
-  class StopFlag : public ProgressSink
+  // What a worker's item has done so far, and whether to stop (an abort, or
+  // a failure elsewhere).
+  class ItemSink : public ProgressSink
   {
   public:
-    std::atomic<bool> stop{ false };
-    void update(double) override {}
-    bool abortRequested() override { return this->stop.load(std::memory_order_relaxed); }
+    explicit ItemSink(const std::atomic<bool>& stop)
+      : Stop(stop)
+    {
+    }
+    std::atomic<double> share{ 0.0 };
+    void update(double fraction) override { this->share.store(fraction, std::memory_order_relaxed); }
+    bool abortRequested() override { return this->Stop.load(std::memory_order_relaxed); }
+
+  private:
+    const std::atomic<bool>& Stop;
   };
-  StopFlag flag;
-  const ProgressRange workerProgress(&flag, 0, 1);
+  std::atomic<bool> stop{ false };
+  std::vector<std::unique_ptr<ItemSink>> sinks;
+  for (int t = 0; t < threads; ++t)
+    sinks.emplace_back(new ItemSink(stop));
   std::atomic<int64_t> next{ 0 };
   std::atomic<int64_t> done{ 0 };
   std::mutex mutex;
@@ -122,14 +134,17 @@ void parallelForEach(int64_t count, const ProgressRange& progress, Body&& body)
   std::exception_ptr failure; // the first, in time: later ones are the workers stopped by it
   std::vector<std::thread> pool;
   for (int t = 0; t < threads; ++t)
-    pool.emplace_back([&] {
+    pool.emplace_back([&, t] {
       setWorkerCount(1); // the items are the parallelism
+      ItemSink& sink = *sinks[static_cast<size_t>(t)];
       try
       {
-        for (int64_t i = next++; i < count && !flag.stop.load(); i = next++)
+        for (int64_t i = next++; i < count && !stop.load(); i = next++)
         {
-          body(i, workerProgress);
+          sink.share = 0.0;
+          body(i, ProgressRange(&sink, 0.0, 1.0));
           ++done;
+          sink.share = 0.0;
         }
       }
       catch (...)
@@ -137,13 +152,14 @@ void parallelForEach(int64_t count, const ProgressRange& progress, Body&& body)
         std::lock_guard<std::mutex> lock(mutex);
         if (!failure)
           failure = std::current_exception();
-        flag.stop = true;
+        stop = true;
       }
       std::lock_guard<std::mutex> lock(mutex);
       --running;
       finished.notify_one();
     });
   std::exception_ptr aborted;
+  double reported = 0.0;
   {
     std::unique_lock<std::mutex> lock(mutex);
     while (running > 0)
@@ -151,15 +167,19 @@ void parallelForEach(int64_t count, const ProgressRange& progress, Body&& body)
       finished.wait_for(lock, std::chrono::milliseconds(20));
       if (aborted)
         continue;
+      double whole = static_cast<double>(done.load());
+      for (const auto& sink : sinks)
+        whole += sink->share.load(std::memory_order_relaxed);
+      reported = std::max(reported, std::min(1.0, whole / count));
       lock.unlock();
       try
       {
-        progress.update(static_cast<double>(done.load()) / count);
+        progress.update(reported);
       }
       catch (...)
       {
         aborted = std::current_exception();
-        flag.stop = true;
+        stop = true;
       }
       lock.lock();
     }

@@ -11,9 +11,11 @@ namespace toporoot
 {
 namespace
 {
-// Grids up to this size make their two fronts side by side (an extra byte per
-// voxel); larger ones one after the other, to keep the peak down.
-constexpr int64_t kConcurrentFrontsVoxels = int64_t(1) << 29;
+// Grids from 2^22 to 2^29 voxels make their two fronts side by side (an extra
+// byte per voxel, at most 512 MB); larger ones one after the other, to keep
+// the peak down, and smaller ones too (a thread would not pay).
+constexpr int64_t kConcurrentFrontsFrom = int64_t(1) << 22;
+constexpr int64_t kConcurrentFrontsTo = int64_t(1) << 29;
 
 // The shape as a byte mask (nested shapes) or as bits (the simplification's:
 // an eighth of the memory while the candidates are made).
@@ -231,7 +233,8 @@ VoxelArray<uint8_t> inflationDeflationCandidates(ScalarField key, const GridDims
   const ShapeBits shape{ shapeBits, static_cast<size_t>(dims.voxelCount()) };
   CandidateStatistics stats;
   VoxelArray<uint8_t> classes;
-  if (workerCount() >= 2 && dims.voxelCount() <= kConcurrentFrontsVoxels)
+  if (workerCount() >= 2 && dims.voxelCount() >= kConcurrentFrontsFrom &&
+    dims.voxelCount() <= kConcurrentFrontsTo)
   {
     // The two fronts are independent: side by side, each on a thread, the
     // two byte masks held together (at most 512 MB more on grids this size).
