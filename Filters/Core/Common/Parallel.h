@@ -11,6 +11,7 @@
 #include <exception>
 #include <memory>
 #include <mutex>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -59,23 +60,33 @@ void parallelFor(int64_t count, Body&& body)
     return;
   }
   std::vector<std::thread> pool;
+  pool.reserve(static_cast<size_t>(threads));
   std::vector<std::exception_ptr> failures(static_cast<size_t>(threads));
   const int64_t chunk = (count + threads - 1) / threads;
   for (int t = 0; t < threads; ++t)
   {
     const int64_t b = t * chunk, e = std::min(count, b + chunk);
-    if (b < e)
-      pool.emplace_back([&body, &failures, workers, t, b, e] {
-        setWorkerCount(workers);
-        try
-        {
-          body(b, e);
-        }
-        catch (...)
-        {
-          failures[static_cast<size_t>(t)] = std::current_exception();
-        }
-      });
+    if (b >= e)
+      continue;
+    auto work = [&body, &failures, workers, t, b, e] {
+      setWorkerCount(workers);
+      try
+      {
+        body(b, e);
+      }
+      catch (...)
+      {
+        failures[static_cast<size_t>(t)] = std::current_exception();
+      }
+    };
+    try
+    {
+      pool.emplace_back(work);
+    }
+    catch (const std::system_error&)
+    {
+      work(); // no thread to be had (a process limit): the chunk runs here
+    }
   }
   for (auto& th : pool)
     th.join();
@@ -125,7 +136,7 @@ void parallelForEach(int64_t count, const ProgressRange& progress, Body&& body)
   std::atomic<bool> stop{ false };
   std::vector<std::unique_ptr<ItemSink>> sinks;
   for (int t = 0; t < threads; ++t)
-    sinks.emplace_back(new ItemSink(stop));
+    sinks.push_back(std::make_unique<ItemSink>(stop));
   std::atomic<int64_t> next{ 0 };
   std::atomic<int64_t> done{ 0 };
   std::mutex mutex;
@@ -133,8 +144,10 @@ void parallelForEach(int64_t count, const ProgressRange& progress, Body&& body)
   int running = threads;
   std::exception_ptr failure; // the first, in time: later ones are the workers stopped by it
   std::vector<std::thread> pool;
+  pool.reserve(static_cast<size_t>(threads));
   for (int t = 0; t < threads; ++t)
-    pool.emplace_back([&, t] {
+  {
+    auto work = [&, t] {
       setWorkerCount(1); // the items are the parallelism
       ItemSink& sink = *sinks[static_cast<size_t>(t)];
       try
@@ -143,8 +156,8 @@ void parallelForEach(int64_t count, const ProgressRange& progress, Body&& body)
         {
           sink.share = 0.0;
           body(i, ProgressRange(&sink, 0.0, 1.0));
+          sink.share = 0.0; // before the count: a report may undercount, never count twice
           ++done;
-          sink.share = 0.0;
         }
       }
       catch (...)
@@ -157,7 +170,29 @@ void parallelForEach(int64_t count, const ProgressRange& progress, Body&& body)
       std::lock_guard<std::mutex> lock(mutex);
       --running;
       finished.notify_one();
-    });
+    };
+    try
+    {
+      pool.emplace_back(work);
+    }
+    catch (const std::system_error&)
+    {
+      // No more threads to be had (a process limit): those started take
+      // every item; with none, the caller does.
+      std::lock_guard<std::mutex> lock(mutex);
+      running -= threads - t;
+      break;
+    }
+  }
+  if (pool.empty())
+  {
+    for (int64_t i = next++; i < count; i = next++)
+    {
+      body(i, progress.sub(static_cast<double>(i) / count, static_cast<double>(i + 1) / count));
+      progress.update(static_cast<double>(i + 1) / count);
+    }
+    return;
+  }
   std::exception_ptr aborted;
   double reported = 0.0;
   {

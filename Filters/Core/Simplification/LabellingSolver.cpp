@@ -94,12 +94,16 @@ LabellingResult solveLabelling(const TopologyGraph& g, const LabellingOptions& o
   for (const Piece& p : pieces)
     totalFree += p.size();
   // Pieces are independent (no node in two): those left unchanged by a
-  // bridge round keep their labels, the others are solved in parallel, the
-  // largest first, and everything is gathered in the order above (the
-  // statistics and labels do not depend on which thread solved what).
+  // bridge round keep their labels, the others are solved in parallel, and
+  // everything is gathered in the order above (the statistics and labels do
+  // not depend on which thread solved what). They are solved in that order
+  // too, small first, so that the time limit, when it is reached, falls on the
+  // large pieces as it always did; with several threads the pieces beyond
+  // the exact limit go largest first instead, so that no thread is left
+  // with the largest at the end.
   std::vector<PieceLabelling> solutions(pieces.size());
   std::vector<size_t> toSolve;
-  for (size_t k = order.size(); k-- > 0;)
+  for (size_t k = 0; k < order.size(); ++k)
   {
     const Piece& p = pieces[order[k]];
     const bool unchanged = previous && changed &&
@@ -114,6 +118,12 @@ LabellingResult solveLabelling(const TopologyGraph& g, const LabellingOptions& o
     for (size_t i = 0; i < p.nodes.size(); ++i)
       solution.labels[i] = (*previous)[p.nodes[i]];
     solution.exact = options.mode != SolverMode::Greedy && p.size() <= options.exactLimit;
+  }
+  if (workerCount() > 1)
+  {
+    const auto large = std::stable_partition(toSolve.begin(), toSolve.end(),
+      [&](size_t i) { return pieces[i].size() <= options.exactLimit; });
+    std::reverse(large, toSolve.end());
   }
   parallelForEach(static_cast<int64_t>(toSolve.size()), progress.sub(0.05, 0.95),
     [&](int64_t k, const ProgressRange& workerProgress) {

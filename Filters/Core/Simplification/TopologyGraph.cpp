@@ -236,13 +236,13 @@ TopologyGraph buildTopologyGraph(const uint8_t* classes, const GridDims& d,
   }
 
   // The voxels in chunks, in parallel: each chunk sums its own Euler
-  // characteristics (a count per node, so chunks are few: 16 per thread, for
+  // characteristics (a count per node, so chunks are few: 4 per thread, for
   // progress) and collects its own edges, and joins the graph's as it ends.
   // The sums are integers and the edges are sorted and made unique, so the
   // graph does not depend on the chunks or the threads.
   const int64_t rankSign = ranks.reversed ? -1 : 1;
   const int64_t listed = static_cast<int64_t>(nonNeighbourhood.size());
-  const int64_t chunks = std::max<int64_t>(1, std::min<int64_t>((listed + 65535) / 65536, 16 * workerCount()));
+  const int64_t chunks = std::max<int64_t>(1, std::min<int64_t>((listed + 65535) / 65536, 4 * workerCount()));
   std::vector<uint64_t> pairs;
   std::mutex gathering;
   parallelForEach(chunks, progress.sub(0.55, 0.95), [&](int64_t chunk, const ProgressRange&) {
