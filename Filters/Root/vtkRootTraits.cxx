@@ -96,13 +96,7 @@ int vtkRootTraits::RequestData(
 
     using Level = toporoot::LevelTraitRow;
     vtkTable* levels = vtkTable::GetData(outputVector, 0);
-    {
-      vtkNew<vtkStringArray> group;
-      group->SetName("group");
-      for (const Level& l : t.levels)
-        group->InsertNextValue(l.group);
-      levels->AddColumn(group);
-    }
+    vtkTopoRootTable::AddColumn<vtkStringArray>(levels, "group", t.levels, [](const Level& l) { return l.group; });
     vtkTopoRootTable::AddColumn<vtkIntArray>(levels, "level", t.levels, [](const Level& l) { return l.level; });
     vtkTopoRootTable::AddColumn<vtkIntArray>(levels, "count", t.levels,
       [](const Level& l) { return static_cast<int>(l.count); });
@@ -130,13 +124,8 @@ int vtkRootTraits::RequestData(
     vtkTopoRootTable::AddColumn<vtkIntArray>(roots, "root_id", t.roots, [](const Root& r) { return r.id; });
     vtkTopoRootTable::AddColumn<vtkIntArray>(roots, "parent_id", t.roots, [](const Root& r) { return r.parent; });
     vtkTopoRootTable::AddColumn<vtkIntArray>(roots, "level", t.roots, [](const Root& r) { return r.level; });
-    {
-      vtkNew<vtkStringArray> name;
-      name->SetName("level_name");
-      for (const Root& r : t.roots)
-        name->InsertNextValue(toporoot::levelName(r.level));
-      roots->AddColumn(name);
-    }
+    vtkTopoRootTable::AddColumn<vtkStringArray>(
+      roots, "level_name", t.roots, [](const Root& r) { return toporoot::levelName(r.level); });
     vtkTopoRootTable::AddColumn<vtkDoubleArray>(roots, "length", t.roots, [](const Root& r) { return r.length; });
     vtkTopoRootTable::AddColumn<vtkDoubleArray>(roots, "radius", t.roots, [](const Root& r) { return r.radius; });
     vtkTopoRootTable::AddColumn<vtkDoubleArray>(roots, "diameter", t.roots, [](const Root& r) { return 2 * r.radius; });

@@ -16,20 +16,10 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOXML import vtkXMLImageDataReader, vtkXMLImageDataWriter, vtkXMLPolyDataReader
 
 import toporoot
-from toporoot_testing import cli, data_dir, run_tests
+from toporoot_testing import cli, csv_rows as rows, data_dir, run_cli as run, run_tests
 
 SMALL = ["--whorls", "1", "--nodal", "6", "--max-level", "2", "--nodal-length", "3,4"]
 THRESHOLDS = ["--S", "0", "--N", "-0.05", "--K", "0.05"]
-
-
-def run(*args, timeout=600):
-    p = subprocess.run([cli(), *args], capture_output=True, text=True, timeout=timeout)
-    return p.returncode, p.stdout, p.stderr
-
-
-def rows(path):
-    with open(path, newline="") as f:
-        return list(csv.DictReader(f))
 
 
 class AnalysisTest(unittest.TestCase):

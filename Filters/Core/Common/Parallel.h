@@ -106,15 +106,20 @@ void parallelFor(int64_t count, Body&& body)
 template <typename Body>
 void parallelForEach(int64_t count, const ProgressRange& progress, Body&& body)
 {
-  const int workers = workerCount();
-  const int threads = static_cast<int>(std::min<int64_t>(workers, count));
-  if (threads <= 1)
-  {
+  // One thread (asked for, or the only one to be had): the items in order,
+  // on the caller, each on its share of `progress`.
+  auto serially = [&] {
     for (int64_t i = 0; i < count; ++i)
     {
       body(i, progress.sub(static_cast<double>(i) / count, static_cast<double>(i + 1) / count));
       progress.update(static_cast<double>(i + 1) / count);
     }
+  };
+  const int workers = workerCount();
+  const int threads = static_cast<int>(std::min<int64_t>(workers, count));
+  if (threads <= 1)
+  {
+    serially();
     return;
   }
   // What a worker's item has done so far, and whether to stop (an abort, or
@@ -186,11 +191,7 @@ void parallelForEach(int64_t count, const ProgressRange& progress, Body&& body)
   }
   if (pool.empty())
   {
-    for (int64_t i = next++; i < count; i = next++)
-    {
-      body(i, progress.sub(static_cast<double>(i) / count, static_cast<double>(i + 1) / count));
-      progress.update(static_cast<double>(i + 1) / count);
-    }
+    serially(); // no worker ran: no item was taken
     return;
   }
   std::exception_ptr aborted;

@@ -106,8 +106,9 @@ FrontStatistics propagate(uint8_t* mask, const FrontRegion& region, const Key& k
     return run<GrowOrder>(mask, region, key, dims, connectivity, true, progress, keep);
   return run<ShrinkOrder>(mask, region, key, dims, connectivity, false, progress, keep);
 }
-template <typename Key>
-FrontStatistics propagate(std::vector<uint8_t>& mask, const FrontRegion& region, const Key& key,
+// A mask of either container (std::vector, VoxelArray), checked to cover the grid.
+template <typename Mask, typename Key>
+FrontStatistics propagate(Mask& mask, const FrontRegion& region, const Key& key,
   const GridDims& dims, Connectivity connectivity, FrontDirection direction,
   const ProgressRange& progress, const std::function<bool(int64_t)>& keep)
 {
@@ -128,9 +129,7 @@ FrontStatistics propagateFront(VoxelArray<uint8_t>& mask, const FrontRegion& reg
   const GridDims& dims, Connectivity connectivity, FrontDirection direction,
   const ProgressRange& progress, const std::function<bool(int64_t)>& keep)
 {
-  if (mask.size() != static_cast<size_t>(dims.voxelCount()))
-    throw std::invalid_argument("propagateFront: the mask must cover the grid");
-  return propagate(mask.data(), region, key, dims, connectivity, direction, progress, keep);
+  return propagate(mask, region, key, dims, connectivity, direction, progress, keep);
 }
 
 FrontStatistics propagateFront(std::vector<uint8_t>& mask, const FrontRegion& region,
