@@ -114,6 +114,10 @@
         <DoubleRangeDomain name="range" min="0" max="50"/>
         <Documentation>Skeleton: end branches protruding less than this many times their own radius are bumps and pruned.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="Resolution" command="SetResolution" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Skeleton: the smallest detail the scan resolves (world units; 0: the voxel size). For a scan resampled finer than it was taken: NoiseVoxels then counts in this unit, and the aspect rules take radii of at least this.</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="Lambda" command="SetLambda" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Cycle breaking: weight of the distance to the stem against the angle.</Documentation>

@@ -54,6 +54,10 @@
         <DoubleRangeDomain name="range" min="0" max="50"/>
         <Documentation>A detached branch hanging by its other end is removed when shorter than this many times its radius (a piece of a small loop); 0 keeps them.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="Resolution" command="SetResolution" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Radii below this count as this in that rule: the smallest detail the scan resolves (world units; 0 takes them as measured).</Documentation>
+      </DoubleVectorProperty>
       <Hints>
         <ShowInMenu category="TopoRoot"/>
       </Hints>

@@ -46,6 +46,10 @@
         <DoubleRangeDomain name="range" min="0" max="50"/>
         <Documentation>End branches protruding less than this many times their own radius are bumps of the surface and pruned.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="Resolution" command="SetResolution" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>The smallest detail the scan resolves (world units; 0: the voxel size). For a scan resampled finer than it was taken: NoiseVoxels then counts in this unit, and the aspect rule takes radii of at least this.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="SmoothingIterations" command="SetSmoothingIterations" number_of_elements="1" default_values="2">
         <IntRangeDomain name="range" min="0" max="50"/>
         <Documentation>Passes of smoothing of branch points (ends and junctions stay).</Documentation>

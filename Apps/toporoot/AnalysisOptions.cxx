@@ -7,6 +7,7 @@
 #include "vtkRootAnalysis.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 namespace toporootcli
@@ -26,6 +27,10 @@ void addAnalysisOptions(CommandLine& cl)
   cl.addOption("min-length", "l", "skeleton: prune end branches shorter than l (world units)", "0");
   cl.addOption("noise-voxels", "v", "skeleton: prune end branches shorter than v voxels", "3");
   cl.addOption("min-aspect", "a", "skeleton: prune end branches shorter than a x their own radius", "5");
+  cl.addOption("resolution", "r",
+    "the smallest detail the scan resolves (world units; default: the voxel size): give it for a scan "
+    "resampled finer than it was taken, so that --noise-voxels counts in r and --min-aspect takes radii of "
+    "at least r");
   addHierarchyOptions(cl);
   cl.addOption("voxel-size", "h|x,y,z", "voxel size in world units, replacing the file's (slices carry none)");
   cl.addOption("unit", "name",
@@ -187,8 +192,12 @@ void configureAnalysis(const CommandLine& cl, vtkRootAnalysis* a)
   a->SetTimeLimit(timeLimit);
   const double prune = cl.number("prune-ratio"), minLength = cl.number("min-length"),
                noise = cl.number("noise-voxels"), aspect = cl.number("min-aspect");
+  const double resolution = cl.has("resolution") ? cl.number("resolution") : 0.0;
   if (!(prune >= 0) || !(minLength >= 0) || !(noise >= 0) || !(aspect >= 0))
     throw UsageError("--prune-ratio, --min-length, --noise-voxels and --min-aspect must not be negative.");
+  if (cl.has("resolution") && !(resolution > 0 && std::isfinite(resolution)))
+    throw UsageError("--resolution must be a positive length.");
+  a->SetResolution(resolution);
   a->SetMinimumAspectRatio(aspect);
   a->SetPruneRatio(prune);
   a->SetMinimumLength(minLength);

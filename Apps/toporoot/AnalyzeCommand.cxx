@@ -125,6 +125,16 @@ int runAnalyze(const Arguments& args)
   runPipeline(reader, progress);
   stepList.push_back(stepJson("read", secondsSince(start), toporoot::peakMemoryMB()));
   vtkImageData* image = reader->GetOutput();
+  // What summary.json says of the input, taken now: without a sweep the scan is
+  // released to the analysis, which fills it in place (held once, not twice).
+  int dims[3];
+  double spacing[3];
+  image->GetDimensions(dims);
+  image->GetSpacing(spacing);
+  const std::string scanType =
+    image->GetPointData()->GetScalars() ? image->GetPointData()->GetScalars()->GetDataTypeAsString() : "none";
+  if (!sweep)
+    reader->ReleaseDataFlagOn();
   // Edits of another sample are refused here, before a --sweep runs the analysis at
   // other thresholds (the analysis checks again when it gets them).
   if (!edits.empty())
@@ -208,16 +218,11 @@ int runAnalyze(const Arguments& args)
   stepList.push_back(stepJson("write", secondsSince(writing), toporoot::peakMemoryMB()));
 
   JsonObject in;
-  int dims[3];
-  double spacing[3];
-  image->GetDimensions(dims);
-  image->GetSpacing(spacing);
-  vtkDataArray* scalars = image->GetPointData()->GetScalars();
   in.text("path", input)
     .numbers("dimensions", { double(dims[0]), double(dims[1]), double(dims[2]) })
     .numbers("spacing", { spacing[0], spacing[1], spacing[2] })
     .text("unit", unit)
-    .text("type", scalars ? scalars->GetDataTypeAsString() : "none")
+    .text("type", scanType)
     .text("fingerprint", vtkTopoRootFieldData::GetString(hierarchy->GetFieldData(), "SampleFingerprint"));
   std::vector<std::string> warnings = sweepWarnings;
   // Every edit that no longer applies is said (a warning, and here), never dropped in silence.

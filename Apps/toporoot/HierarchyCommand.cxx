@@ -65,6 +65,7 @@ int runHierarchy(const Arguments& args)
   cl.addOption("segmentation", "seg.vti", "the segmentation, for volume and surface area");
   addHierarchyOptions(cl);
   cl.addOption("min-aspect", "a", "remove detached pieces shorter than a x their radius", "5");
+  cl.addOption("resolution", "r", "radii below r count as r there: the smallest detail the scan resolves (world units)");
   cl.addOption("unit", "name",
     "unit of the coordinates, for the tables and RSML (default: an RSML input's own, else pixel)");
   cl.addSummaryOptions();
@@ -130,6 +131,10 @@ int runHierarchy(const Arguments& args)
     if (!(aspect >= 0))
       throw UsageError("--min-aspect must not be negative.");
     breaking->SetMinimumAspectRatio(aspect);
+    const double resolution = cl.has("resolution") ? cl.number("resolution") : 0.0;
+    if (cl.has("resolution") && !(resolution > 0 && std::isfinite(resolution)))
+      throw UsageError("--resolution must be a positive length.");
+    breaking->SetResolution(resolution);
     hierarchy->SetInputConnection(breaking->GetOutputPort());
     hierarchy->SetStemLowerFraction(options.stemLower);
     hierarchy->SetStemUpperFraction(options.stemUpper);

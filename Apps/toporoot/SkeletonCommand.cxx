@@ -33,6 +33,9 @@ int runSkeleton(const Arguments& args)
   cl.addOption("min-length", "l", "also prune end branches protruding less than l (world units)", "0");
   cl.addOption("noise-voxels", "v", "and those protruding less than v voxels (surface noise)", "3");
   cl.addOption("min-aspect", "a", "and those protruding less than a x their own radius (bumps)", "5");
+  cl.addOption("resolution", "r",
+    "the smallest detail the scan resolves (world units; default: the voxel size): --noise-voxels counts in r "
+    "and --min-aspect takes radii of at least r");
   cl.addOption("smoothing", "n", "smoothing passes over branch points", "2");
   cl.addConnectivity();
   cl.addOption("out", "skel.vtp", "where to write the skeleton");
@@ -46,6 +49,9 @@ int runSkeleton(const Arguments& args)
   const double ratio = cl.number("prune-ratio"), minimum = cl.number("min-length"),
                noise = cl.number("noise-voxels"), aspect = cl.number("min-aspect");
   const int smoothing = cl.integer("smoothing");
+  const double resolution = cl.has("resolution") ? cl.number("resolution") : 0.0;
+  if (cl.has("resolution") && !(resolution > 0 && std::isfinite(resolution)))
+    throw UsageError("--resolution must be a positive length.");
   if (ratio < 0 || minimum < 0 || noise < 0 || aspect < 0 || smoothing < 0)
     throw UsageError(
       "--prune-ratio, --min-length, --noise-voxels, --min-aspect and --smoothing must not be negative.");
@@ -60,6 +66,7 @@ int runSkeleton(const Arguments& args)
   skeleton->SetMinimumLength(minimum);
   skeleton->SetNoiseVoxels(noise);
   skeleton->SetMinimumAspectRatio(aspect);
+  skeleton->SetResolution(resolution);
   skeleton->SetSmoothingIterations(smoothing);
   skeleton->SetConnectivity(cl.connectivity());
   // The mask array: explicit, else Label when the file has one, else the scalars.

@@ -196,6 +196,7 @@ void vtkRootAnalysis::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MinimumLength: " << this->MinimumLength << "\n";
   os << indent << "NoiseVoxels: " << this->NoiseVoxels << "\n";
   os << indent << "MinimumAspectRatio: " << this->MinimumAspectRatio << "\n";
+  os << indent << "Resolution: " << this->Resolution << "\n";
   os << indent << "Lambda: " << this->Lambda << "\n";
   os << indent << "StemLowerFraction: " << this->StemLowerFraction << "\n";
   os << indent << "StemUpperFraction: " << this->StemUpperFraction << "\n";
@@ -328,6 +329,12 @@ int vtkRootAnalysis::RequestData(
         << (scalars && scalars->GetName() ? scalars->GetName() : "") << "' is on the cells.");
       return 0;
     }
+    const bool integerScan = this->DownsampleFactor == 1 && scalars->GetDataType() != VTK_FLOAT &&
+      scalars->GetDataType() != VTK_DOUBLE;
+    // Filled in place (below) only when nothing else sees the scan again.
+    vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+    const bool scanReleased = this->DownsampleFactor <= 1 &&
+      (vtkDataObject::GetGlobalReleaseDataFlag() || inInfo->Get(vtkDemandDrivenPipeline::RELEASE_DATA()) != 0);
     // The sample's name for edits files; edits made on another sample are
     // refused before any work.
     const std::string fingerprint = fingerprintOf(input, scalars);
@@ -430,6 +437,11 @@ int vtkRootAnalysis::RequestData(
     if (this->FillHollow)
     {
       hollow->SetInputData(image);
+      // An input released after the analysis (its producer's ReleaseDataFlag,
+      // as toporoot analyze sets it) is filled in place and let go once the
+      // fill holds it: the scan is not held twice.
+      if (scanReleased)
+        hollow->GetInputAlgorithm()->ReleaseDataFlagOn();
       hollow->SetShapeThreshold(s);
       hollow->SetConnectivity(this->Connectivity);
       hollow->SetAutomaticNeighbourhoodThreshold(this->AutomaticNeighbourhoodThreshold);
@@ -447,6 +459,8 @@ int vtkRootAnalysis::RequestData(
       vtkNew<vtkImageData> filled;
       filled->ShallowCopy(hollow->GetOutput());
       simplify->SetInputData(filled);
+      if (scanReleased)
+        input->ReleaseData(); // what the executive does after the analysis anyway
     }
     else
     {
@@ -487,6 +501,7 @@ int vtkRootAnalysis::RequestData(
     skeleton->SetMinimumLength(this->MinimumLength);
     skeleton->SetNoiseVoxels(this->NoiseVoxels);
     skeleton->SetMinimumAspectRatio(this->MinimumAspectRatio);
+    skeleton->SetResolution(this->Resolution);
     skeleton->SetConnectivity(this->Connectivity);
     if (!runner.run(skeleton, "skeleton", 0.65, 0.85))
       return fail("skeleton");
@@ -502,6 +517,7 @@ int vtkRootAnalysis::RequestData(
     breaking->SetTaproot(this->Taproot);
     breaking->SetStemEnd(this->StemEnd);
     breaking->SetMinimumAspectRatio(this->MinimumAspectRatio);
+    breaking->SetResolution(this->Resolution);
     if (!runner.run(breaking, "cycle breaking", 0.85, 0.9))
       return fail("cycle breaking");
     logStep("cycle breaking", runner.Seconds);
@@ -607,8 +623,7 @@ int vtkRootAnalysis::RequestData(
     figures.shapeThreshold = s;
     figures.neighbourhoodThreshold = value(segmentation, "NeighbourhoodThreshold");
     figures.kernelThreshold = value(segmentation, "KernelThreshold");
-    figures.integerScan = this->DownsampleFactor == 1 && scalars->GetDataType() != VTK_FLOAT &&
-      scalars->GetDataType() != VTK_DOUBLE;
+    figures.integerScan = integerScan;
     figures.automaticNeighbourhood = this->AutomaticNeighbourhoodThreshold;
     figures.automaticKernel = this->AutomaticKernelThreshold;
     figures.componentsDropped = static_cast<int64_t>(value(breaking->GetOutput(), "ComponentsDropped"));

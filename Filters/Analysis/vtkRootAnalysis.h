@@ -120,6 +120,11 @@ public:
   vtkGetMacro(NoiseVoxels, double);
   vtkSetClampMacro(MinimumAspectRatio, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(MinimumAspectRatio, double);
+  /// The smallest detail the scan resolves (world units; 0, the default:
+  /// the voxel size), for the skeleton's noise and aspect rules and the
+  /// cycle breaking's (vtkRootSkeleton::SetResolution).
+  vtkSetClampMacro(Resolution, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(Resolution, double);
   ///@}
 
   ///@{
@@ -221,6 +226,7 @@ protected:
   double MinimumLength = 0;
   double NoiseVoxels = 3;
   double MinimumAspectRatio = 5;
+  double Resolution = 0;
   double Lambda = 1;
   std::string Edits;
   double StemLowerFraction = 0.2;

@@ -13,6 +13,7 @@
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
 #include "vtkDataSetAttributes.h"
+#include "vtkDemandDrivenPipeline.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -80,15 +81,26 @@ int vtkHollowStemFill::RequestData(
       input.GetConnectivity(),
       toporoot::ProgressRange(&progress, 0.0, 1.0));
 
-    // The output shares every input array but the processed one, which is copied.
+    // The output shares every input array but the processed one, which is
+    // copied, unless the input is released after this filter (its producer's
+    // ReleaseDataFlag, or the global one): then, as vtkImageInPlaceFilter
+    // does, the scan is filled where it is and never held twice.
+    vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+    const bool inPlace =
+      vtkDataObject::GetGlobalReleaseDataFlag() || inInfo->Get(vtkDemandDrivenPipeline::RELEASE_DATA()) != 0;
     output->ShallowCopy(image);
-    vtkSmartPointer<vtkDataArray> values = vtkSmartPointer<vtkDataArray>::Take(scalars->NewInstance());
-    values->DeepCopy(scalars);
+    vtkSmartPointer<vtkDataArray> values = scalars;
+    if (!inPlace)
+    {
+      values = vtkSmartPointer<vtkDataArray>::Take(scalars->NewInstance());
+      values->DeepCopy(scalars);
+    }
     // Integer arrays: the smallest representable value >= S.
     const bool integral = values->GetDataType() != VTK_FLOAT && values->GetDataType() != VTK_DOUBLE;
     const double raised = integral ? std::ceil(this->ShapeThreshold) : this->ShapeThreshold;
     for (int64_t i : fill.voxels)
       values->SetComponent(static_cast<vtkIdType>(i), 0, raised);
+    values->Modified();
     vtkTopoRootArrayRange::Store(values);
     vtkDataSetAttributes* attributes = association == vtkDataObject::FIELD_ASSOCIATION_CELLS
       ? static_cast<vtkDataSetAttributes*>(output->GetCellData())

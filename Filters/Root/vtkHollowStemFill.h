@@ -7,7 +7,11 @@
  * erodes {I >= N} towards {I >= S} keeping its topology, then raises the
  * voxels of the resulting cavities, and the voxels closing them off, to S. The
  * output image I' has the input's arrays; the processed array holds the new
- * values (rounded up to the array's type so that I' >= S holds there).
+ * values (rounded up to the array's type so that I' >= S holds there). When
+ * the input is released after this filter (its producer's ReleaseDataFlag, or
+ * vtkDataObject's global one), the processed array is filled in place, as
+ * vtkImageInPlaceFilter does, instead of copied: a large scan is then held
+ * once.
  *
  * N is chosen from the histogram (as for vtkTopologicalSimplification) unless
  * AutomaticNeighbourhoodThreshold is off. Field data: VoidsFilled,

@@ -31,6 +31,7 @@ void vtkRootCycleBreaking::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MultipleTillers: " << this->MultipleTillers << "\n";
   os << indent << "Taproot: " << this->Taproot << "\n";
   os << indent << "MinimumAspectRatio: " << this->MinimumAspectRatio << "\n";
+  os << indent << "Resolution: " << this->Resolution << "\n";
 }
 
 int vtkRootCycleBreaking::RequestData(
@@ -55,6 +56,7 @@ int vtkRootCycleBreaking::RequestData(
     p.stem.multipleTillers = this->MultipleTillers;
     p.taproot = this->Taproot;
     p.minimumAspectRatio = this->MinimumAspectRatio;
+    p.resolution = this->Resolution;
     toporoot::CycleBreakingResult r;
     this->UpdateProgress(0.1);
     r = toporoot::breakCycles(skeleton, p);
@@ -116,6 +118,7 @@ int vtkRootCycleBreaking::RequestData(
     F::SetNumber(fd, "DetachedPiecesRemoved", static_cast<double>(r.detachedPiecesRemoved));
     F::SetNumber(fd, "CrossingsPassedOver", static_cast<double>(r.crossingsPassedOver));
     F::SetNumber(fd, "MinimumAspectRatio", this->MinimumAspectRatio);
+    F::SetNumber(fd, "Resolution", this->Resolution);
     F::SetNumber(fd, "StemPathPoints", r.stem.paths.empty() ? 0.0 : static_cast<double>(r.stem.paths[0].size()));
     F::SetNumber(fd, "Lambda", this->Lambda);
     F::SetNumber(fd, "StemLowerFraction", this->StemLowerFraction);

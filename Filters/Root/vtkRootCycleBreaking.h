@@ -76,6 +76,10 @@ public:
   /// loop, not a root). Default 5, as the skeleton's bumps; 0 keeps them.
   vtkSetClampMacro(MinimumAspectRatio, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(MinimumAspectRatio, double);
+  /// Radii below this count as this in that rule: the smallest detail the
+  /// scan resolves (world units); 0, the default, takes them as measured.
+  vtkSetClampMacro(Resolution, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(Resolution, double);
   ///@}
 
   ///@{
@@ -107,6 +111,7 @@ protected:
   bool MultipleTillers = false;
   bool Taproot = false;
   double MinimumAspectRatio = 5.0;
+  double Resolution = 0.0;
 
 private:
   vtkRootCycleBreaking(const vtkRootCycleBreaking&) = delete;

@@ -41,6 +41,7 @@ void vtkRootSkeleton::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PruneRatio: " << this->PruneRatio << "\n";
   os << indent << "MinimumLength: " << this->MinimumLength << "\n";
   os << indent << "NoiseVoxels: " << this->NoiseVoxels << "\n";
+  os << indent << "Resolution: " << this->Resolution << "\n";
   os << indent << "MinimumAspectRatio: " << this->MinimumAspectRatio << "\n";
   os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
   os << indent << "Connectivity: " << this->Connectivity << "\n";
@@ -81,7 +82,16 @@ int vtkRootSkeleton::RequestData(
       vtkErrorMacro("The mask is empty: there is no shape to skeletonise.");
       return 0;
     }
-    std::vector<uint8_t> mask = input.NonzeroMask();
+    // A byte mask (the simplification's Label) is read where it is; other
+    // types are copied to bytes first.
+    vtkDataArray* maskArray = input.GetScalars();
+    const bool bytes = (maskArray->GetDataType() == VTK_UNSIGNED_CHAR || maskArray->GetDataType() == VTK_CHAR ||
+                         maskArray->GetDataType() == VTK_SIGNED_CHAR) &&
+      maskArray->GetNumberOfComponents() == 1 && maskArray->HasStandardMemoryLayout();
+    std::vector<uint8_t> copied;
+    if (!bytes)
+      copied = input.NonzeroMask();
+    const uint8_t* mask = bytes ? static_cast<const uint8_t*>(maskArray->GetVoidPointer(0)) : copied.data();
 
     double spacing[3], origin[3];
     image->GetSpacing(spacing);
@@ -95,10 +105,11 @@ int vtkRootSkeleton::RequestData(
     p.minimumLength = this->MinimumLength;
     p.noiseVoxels = this->NoiseVoxels;
     p.minimumAspectRatio = this->MinimumAspectRatio;
+    p.resolution = this->Resolution;
     p.smoothingIterations = this->SmoothingIterations;
     vtkTopoRootProgress progress(this);
     toporoot::Skeleton s;
-    s = toporoot::computeCurveSkeleton(std::move(mask), input.GetDims(), spacing, origin, p, &progress);
+    s = toporoot::computeCurveSkeleton(mask, input.GetDims(), spacing, origin, p, &progress);
 
     vtkNew<vtkPoints> points;
     points->SetDataTypeToDouble();
@@ -161,6 +172,7 @@ int vtkRootSkeleton::RequestData(
     F::SetNumber(fd, "MinimumLength", this->MinimumLength);
     F::SetNumber(fd, "NoiseVoxels", this->NoiseVoxels);
     F::SetNumber(fd, "MinimumAspectRatio", this->MinimumAspectRatio);
+    F::SetNumber(fd, "Resolution", this->Resolution);
     F::SetIntegers(fd, "SmoothingIterations", { this->SmoothingIterations });
     F::SetIntegers(fd, "Connectivity", { this->Connectivity });
     F::SetVersion(fd);

@@ -56,6 +56,12 @@ public:
   /// radius are bumps of the surface and pruned. Default 5.
   vtkSetClampMacro(MinimumAspectRatio, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(MinimumAspectRatio, double);
+  /// The smallest detail the scan resolves (world units); 0, the default,
+  /// means the voxel size. For a scan resampled finer than it was taken, or
+  /// voxels smaller than the scanner resolves: NoiseVoxels then counts in
+  /// units of it, and the aspect rule takes radii of at least it.
+  vtkSetClampMacro(Resolution, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(Resolution, double);
   ///@}
 
   ///@{
@@ -82,6 +88,7 @@ protected:
   double MinimumLength = 0.0;
   double NoiseVoxels = 3.0;
   double MinimumAspectRatio = 5.0;
+  double Resolution = 0.0;
   int SmoothingIterations = 2;
   int Connectivity = 26;
 

@@ -223,3 +223,36 @@ TEST(SimplePoint, DeletingSimplePointsKeepsTopology)
     }
   }
 }
+
+// The thinning reads its mask in bits: the code of every voxel, borders and
+// corners included, is the byte mask's, on random masks of any density.
+TEST(SimplePoint, BitMaskCodeEqualsByteMaskCode)
+{
+  std::mt19937 rng(7);
+  for (double density : { 0.05, 0.5, 0.95 })
+  {
+    shapes::BinaryVolume v = shapes::randomVolume({ 13, 9, 70 }, density, rng); // rows across word boundaries
+    const VoxelBits bits = VoxelBits::of(v.data(), v.dims.voxelCount());
+    int64_t checked = 0;
+    for (int64_t z = 0; z < v.dims.nz; ++z)
+      for (int64_t y = 0; y < v.dims.ny; ++y)
+        for (int64_t x = 0; x < v.dims.nx; ++x, ++checked)
+          ASSERT_EQ(neighbourhoodCode(bits, v.dims, x, y, z), neighbourhoodCode(v.data(), v.dims, x, y, z))
+            << x << " " << y << " " << z << " at density " << density;
+    EXPECT_EQ(checked, v.dims.voxelCount());
+  }
+}
+
+TEST(SimplePoint, BitMaskVisitsItsSetVoxelsInOrder)
+{
+  std::mt19937 rng(8);
+  shapes::BinaryVolume v = shapes::randomVolume({ 17, 11, 5 }, 0.3, rng);
+  const VoxelBits bits = VoxelBits::of(v.data(), v.dims.voxelCount());
+  std::vector<int64_t> visited, expected;
+  bits.forEachSet([&](int64_t i) { visited.push_back(i); });
+  for (int64_t i = 0; i < v.dims.voxelCount(); ++i)
+    if (v.data()[i])
+      expected.push_back(i);
+  EXPECT_EQ(visited, expected);
+  EXPECT_GT(expected.size(), 100u);
+}

@@ -129,6 +129,43 @@ class BettiFilterTest(unittest.TestCase):
             self.assertEqual(image.GetPointData().GetNumberOfArrays(), 1, f.GetClassName())
         self.assertEqual(image.GetMTime(), mtime)
 
+    def test_hollow_fill_in_place_only_when_its_input_is_released(self):
+        """A hollow ball (inside 0; shell 100, but 30 over a cap, so open at
+        S = 50 and closed at N = 20) is filled the same copied or in place; in
+        place only when the producer releases its data after the fill, and
+        then its array is the output's."""
+        from vtkmodules.util import numpy_support
+        from vtkmodules.vtkCommonExecutionModel import vtkTrivialProducer
+        x, y, z = numpy.mgrid[0:24, 0:24, 0:24]
+        r = numpy.sqrt((x - 11.5) ** 2 + (y - 11.5) ** 2 + (z - 11.5) ** 2)
+        ball = numpy.where(r <= 6, 0, numpy.where(r <= 9, numpy.where(x > 17, 30, 100), 0)).astype(numpy.uint8)
+
+        def fill(release):
+            image = toporoot.image_from_array(ball.copy())
+            producer = vtkTrivialProducer()
+            producer.SetOutput(image)
+            if release:
+                producer.ReleaseDataFlagOn()
+            f = toporoot.vtkHollowStemFill()
+            f.SetInputConnection(producer.GetOutputPort())
+            f.SetShapeThreshold(50)
+            f.AutomaticNeighbourhoodThresholdOff()
+            f.SetNeighbourhoodThreshold(20)
+            array = image.GetPointData().GetScalars()
+            before = numpy_support.vtk_to_numpy(array).copy()
+            f.Update()
+            out = f.GetOutput().GetPointData().GetScalars()
+            return image, array, before, out, numpy_support.vtk_to_numpy(out).copy()
+
+        image, array, before, out, copied = fill(False)
+        self.assertGreater(int((copied != before).sum()), 100)  # the inside was raised to S
+        self.assertTrue(numpy.array_equal(numpy_support.vtk_to_numpy(array), before))
+        self.assertNotEqual(out.GetAddressAsString("vtkDataArray"), array.GetAddressAsString("vtkDataArray"))
+        image, array, before, out, in_place = fill(True)
+        self.assertTrue(numpy.array_equal(in_place, copied))
+        self.assertEqual(out.GetAddressAsString("vtkDataArray"), array.GetAddressAsString("vtkDataArray"))
+        self.assertEqual(image.GetNumberOfPoints(), 0)  # released by the pipeline, as asked
+
     def test_cell_data_scalars(self):
         # A label map on cells: dimensions are the cell counts.
         image = vtkImageData()

@@ -251,7 +251,7 @@ CycleBreakingResult breakCycles(const RootSkeleton& s, const CycleBreakingParame
         radius += r.tree.radius[q];
       radius /= static_cast<double>(line.size());
       if (hanging && degree[attached] >= 3 &&
-        polylineLength(r.tree, line) < p.minimumAspectRatio * radius)
+        polylineLength(r.tree, line) < p.minimumAspectRatio * std::max(radius, p.resolution))
       {
         --degree[line.front()];
         --degree[line.back()];

@@ -31,6 +31,9 @@ struct CycleBreakingParameters
   /// when it is shorter than this many times its mean radius (a piece of a
   /// small loop, not a root; the skeleton's rule for bumps). 0 keeps them.
   double minimumAspectRatio = 5.0;
+  /// Radii below this count as this in that rule (world units; 0: as
+  /// measured): SkeletonParameters::resolution.
+  double resolution = 0.0;
   /// Where two roots cross, one passes over the other (RootCrossings.h).
   bool passOverCrossings = true;
   CrossingParameters crossings;

@@ -19,11 +19,24 @@ public:
   /// The voxels where `mask` is nonzero.
   static VoxelBits of(const std::vector<uint8_t>& mask)
   {
-    VoxelBits bits(static_cast<int64_t>(mask.size()));
-    for (size_t i = 0; i < mask.size(); ++i)
+    return of(mask.data(), static_cast<int64_t>(mask.size()));
+  }
+  static VoxelBits of(const uint8_t* mask, int64_t voxels)
+  {
+    VoxelBits bits(voxels);
+    for (int64_t i = 0; i < voxels; ++i)
       if (mask[i])
-        bits.Words[i >> 6] |= uint64_t(1) << (i & 63);
+        bits.Words[static_cast<size_t>(i >> 6)] |= uint64_t(1) << (i & 63);
     return bits;
+  }
+  /// Calls f(i) for every set voxel, in increasing order; empty words are
+  /// skipped 64 voxels at a time (a root crown sets a few per cent).
+  template <typename F>
+  void forEachSet(F&& f) const
+  {
+    for (size_t w = 0; w < this->Words.size(); ++w)
+      for (uint64_t word = this->Words[w]; word != 0; word &= word - 1)
+        f(static_cast<int64_t>(w * 64 + static_cast<size_t>(__builtin_ctzll(word))));
   }
   bool test(int64_t i) const { return (this->Words[static_cast<size_t>(i >> 6)] >> (i & 63)) & 1u; }
   void set(int64_t i, bool on)

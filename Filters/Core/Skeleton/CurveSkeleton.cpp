@@ -23,7 +23,7 @@ using skeleton::SkeletonGraph;
 
 void prune(SkeletonGraph& g, const SkeletonParameters& p, double voxelSize, int64_t& pruned)
 {
-  const double floor = std::max(p.minimumLength, p.noiseVoxels * voxelSize);
+  const double floor = std::max(p.minimumLength, p.noiseVoxels * std::max(voxelSize, p.resolution));
   // Bumps are thin next to the thickest part (the stem): the aspect rule
   // spares branches at least half as thick, such as the stem's own free end.
   double thickest = 0;
@@ -78,7 +78,8 @@ void prune(SkeletonGraph& g, const SkeletonParameters& p, double voxelSize, int6
       // own end (below its lowest whorl, above its top one), which the ratio
       // to its junction's radius would take for a spur: only the floor holds.
       const bool stemThick = branchRadius >= 0.5 * thickest;
-      const double aspectLimit = stemThick ? 0.0 : p.minimumAspectRatio * branchRadius;
+      const double aspectLimit =
+        stemThick ? 0.0 : p.minimumAspectRatio * std::max(branchRadius, p.resolution);
       const double limit = std::max({ floor, stemThick ? 0.0 : p.pruneRatio * centre.radius, aspectLimit });
       if (protrusion < limit)
         candidates.push_back({ protrusion / std::max(limit, 1e-12), static_cast<int>(id), junction });
@@ -139,7 +140,7 @@ namespace
 // root's direction. By passes, such a tip loses a few voxels while the root
 // thins to one voxel.
 template <typename Key>
-void thin(std::vector<uint8_t>& mask, const Key& distance2, const GridDims& d, Connectivity connectivity,
+void thin(VoxelBits& mask, const Key& distance2, const GridDims& d, Connectivity connectivity,
   const ProgressRange& progress)
 {
   const int64_t n = d.voxelCount();
@@ -155,29 +156,24 @@ void thin(std::vector<uint8_t>& mask, const Key& distance2, const GridDims& d, C
     pending[distance2[i]].push_back(i);
   };
   double shape = 0; // voxels at the start: progress is the share deleted
-  for (int64_t z = 0; z < d.nz; ++z)
-    for (int64_t y = 0; y < d.ny; ++y)
-      for (int64_t x = 0; x < d.nx; ++x)
-      {
-        const int64_t i = d.index(x, y, z);
-        if (!mask[i])
-          continue;
-        shape += 1;
-        bool touches = d.onBorder(x, y, z);
-        d.forEachNeighbour26(x, y, z, [&](int64_t j) { touches = touches || !mask[j]; });
-        if (touches)
-          enqueue(i);
-      }
+  mask.forEachSet([&](int64_t i) {
+    shape += 1;
+    const std::array<int64_t, 3> c = d.coordinates(i);
+    bool touches = d.onBorder(c[0], c[1], c[2]);
+    d.forEachNeighbour26(c[0], c[1], c[2], [&](int64_t j) { touches = touches || !mask.test(j); });
+    if (touches)
+      enqueue(i);
+  });
   auto isEnd = [&](int64_t i) {
     int neighbours = 0;
-    d.forEachNeighbourOf(i, connectivity, [&](int64_t j) { neighbours += mask[j] != 0; });
+    d.forEachNeighbourOf(i, connectivity, [&](int64_t j) { neighbours += mask.test(j); });
     return neighbours <= 1;
   };
   // Background (or outside the grid) on side `side` (0..5: +x, -x, +y, -y, +z, -z) of voxel i.
   auto openOn = [&](int64_t i, int side) {
     std::array<int64_t, 3> c = d.coordinates(i);
     c[side / 2] += side % 2 == 0 ? 1 : -1;
-    return !d.contains(c[0], c[1], c[2]) || !mask[d.index(c[0], c[1], c[2])];
+    return !d.contains(c[0], c[1], c[2]) || !mask.test(d.index(c[0], c[1], c[2]));
   };
   double levels = 0, deleted = 0;
   while (!pending.empty())
@@ -194,20 +190,20 @@ void thin(std::vector<uint8_t>& mask, const Key& distance2, const GridDims& d, C
       {
         std::vector<int64_t> open;
         for (int64_t i : batch)
-          if (mask[i] && openOn(i, side))
+          if (mask.test(i) && openOn(i, side))
             open.push_back(i);
         std::vector<int64_t> touched;
         for (int64_t i : open)
         {
           const std::array<int64_t, 3> c = d.coordinates(i);
-          if (!mask[i] || frozen.test(i) || isEnd(i) ||
-            !isSimplePoint(neighbourhoodCode(mask.data(), d, c[0], c[1], c[2]), connectivity))
+          if (!mask.test(i) || frozen.test(i) || isEnd(i) ||
+            !isSimplePoint(neighbourhoodCode(mask, d, c[0], c[1], c[2]), connectivity))
             continue;
-          mask[i] = 0;
+          mask.set(i, false);
           deleted += 1;
           changed = true;
           d.forEachNeighbour26(c[0], c[1], c[2], [&](int64_t j) {
-            if (!mask[j])
+            if (!mask.test(j))
               return;
             if (!frozen.test(j))
             {
@@ -228,7 +224,7 @@ void thin(std::vector<uint8_t>& mask, const Key& distance2, const GridDims& d, C
       }
       std::vector<int64_t> left;
       for (int64_t i : batch)
-        if (mask[i])
+        if (mask.test(i))
           left.push_back(i);
       batch = std::move(left);
     }
@@ -244,43 +240,63 @@ void thin(std::vector<uint8_t>& mask, const Key& distance2, const GridDims& d, C
 }
 } // namespace
 
+namespace
+{
+template <typename Key>
+void thinBytes(std::vector<uint8_t>& mask, const Key& distance2, const GridDims& d, Connectivity connectivity,
+  const ProgressRange& progress)
+{
+  VoxelBits bits = VoxelBits::of(mask);
+  thin(bits, distance2, d, connectivity, progress);
+  for (size_t i = 0; i < mask.size(); ++i)
+    mask[i] = bits.test(static_cast<int64_t>(i));
+}
+} // namespace
+
 void thinToCurves(std::vector<uint8_t>& mask, ScalarField distance2, const GridDims& d,
   Connectivity connectivity, const ProgressRange& progress)
 {
-  thin(mask, distance2, d, connectivity, progress);
+  thinBytes(mask, distance2, d, connectivity, progress);
 }
 
 void thinToCurves(std::vector<uint8_t>& mask, const MaskedValues& distance2, const GridDims& d,
   Connectivity connectivity, const ProgressRange& progress)
 {
+  thinBytes(mask, distance2, d, connectivity, progress);
+}
+
+void thinToCurves(VoxelBits& mask, const MaskedValues& distance2, const GridDims& d,
+  Connectivity connectivity, const ProgressRange& progress)
+{
   thin(mask, distance2, d, connectivity, progress);
+}
+
+Skeleton computeCurveSkeleton(std::vector<uint8_t>&& shape, const GridDims& d, const double spacing[3],
+  const double origin[3], const SkeletonParameters& p, ProgressSink* sink)
+{
+  if (shape.size() != static_cast<size_t>(d.voxelCount()))
+    throw std::invalid_argument("the mask must cover the grid");
+  const std::vector<uint8_t> mask = std::move(shape); // freed on return
+  return computeCurveSkeleton(mask.data(), d, spacing, origin, p, sink);
 }
 
 Skeleton computeCurveSkeleton(const uint8_t* input, const GridDims& d, const double spacing[3],
   const double origin[3], const SkeletonParameters& p, ProgressSink* sink)
 {
-  return computeCurveSkeleton(
-    std::vector<uint8_t>(input, input + d.voxelCount()), d, spacing, origin, p, sink);
-}
-
-Skeleton computeCurveSkeleton(std::vector<uint8_t>&& shape, const GridDims& d,
-  const double spacing[3], const double origin[3], const SkeletonParameters& p, ProgressSink* sink)
-{
   const ProgressRange progress(sink, 0.0, 1.0);
-  if (shape.size() != static_cast<size_t>(d.voxelCount()))
-    throw std::invalid_argument("the mask must cover the grid");
-  std::vector<uint8_t> mask = std::move(shape);
-  for (uint8_t& v : mask)
-    v = v != 0;
-  if (std::find(mask.begin(), mask.end(), uint8_t(1)) == mask.end())
-    throw std::invalid_argument("the mask is empty: there is no shape to skeletonise");
   if (!(p.pruneRatio >= 0) || !(p.minimumLength >= 0) || !(p.noiseVoxels >= 0) || !(p.minimumAspectRatio >= 0) ||
-    p.smoothingIterations < 0)
+    !(p.resolution >= 0) || p.smoothingIterations < 0)
     throw std::invalid_argument(
-      "pruning ratio, minimum length, noise length and smoothing must not be negative");
+      "pruning ratio, minimum length, noise length, resolution and smoothing must not be negative");
+  // The shape is read where it is and thinned in bits: no byte copy of the grid.
+  VoxelBits mask = VoxelBits::of(input, d.voxelCount());
+  bool empty = true;
+  mask.forEachSet([&](int64_t) { empty = false; });
+  if (empty)
+    throw std::invalid_argument("the mask is empty: there is no shape to skeletonise");
 
   // On the shape's voxels only: a quarter of a byte per grid voxel, not 4.
-  const MaskedValues distance2 = squaredDistanceInside(mask.data(), d, spacing, true);
+  const MaskedValues distance2 = squaredDistanceInside(input, d, spacing, true);
   progress.update(0.15);
   thinToCurves(mask, distance2, d, p.connectivity, progress.sub(0.15, 0.85));
 
@@ -289,7 +305,7 @@ Skeleton computeCurveSkeleton(std::vector<uint8_t>&& shape, const GridDims& d,
   // 0.2 voxel below the true radius on average (the skeleton voxel sits up to
   // half a voxel off the axis), closer than any fixed correction.
   Skeleton s;
-  s.skeletonVoxels = std::count(mask.begin(), mask.end(), uint8_t(1));
+  mask.forEachSet([&](int64_t) { ++s.skeletonVoxels; });
   SkeletonGraph g = skeleton::buildSkeletonGraph(mask, distance2, d, spacing, origin, p.connectivity);
   progress.update(0.9);
   // Junction clusters of two branches (artefacts of the voxel graph) merge first.

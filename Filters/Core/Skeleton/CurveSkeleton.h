@@ -14,6 +14,7 @@
 
 #include "Grid.h"
 #include "MaskedValues.h"
+#include "VoxelBits.h"
 #include "ScalarField.h"
 #include "Progress.h"
 
@@ -47,6 +48,17 @@ struct SkeletonParameters
   /// left 337 branches and +21 % length, 2 left 187 and +10 %, 3 left 107
   /// and +2.3 %.
   double noiseVoxels = 3.0;
+  /// The smallest detail the scan resolves, in world units; 0 (the
+  /// default) means the voxel size. A scan resampled finer than it was taken,
+  /// or taken with voxels smaller than its scanner resolves, holds no detail
+  /// below this: its surface noise is as coarse as this (noiseVoxels counts
+  /// in units of max(voxel size, resolution)), and a radius below it is not
+  /// measured, so the aspect rule takes max(radius, resolution). With the
+  /// voxel size (or less) nothing changes: the skeleton's radii are at least
+  /// a voxel. The crown at 4x per axis (resampled from 1x) keeps 772 roots
+  /// by default against 414 at 1x; given the 1x voxel it keeps (see
+  /// docs/benchmarks.md, Scale).
+  double resolution = 0.0;
   /// End branches protruding less than this many times their own mean
   /// radius are pruned: a bump of a noisy surface is about as tall as it is
   /// wide, a root is many times longer than thick. Relative to the local
@@ -94,14 +106,19 @@ void thinToCurves(std::vector<uint8_t>& mask, ScalarField distance2,
 /// The same with the distances stored on the shape's voxels only.
 void thinToCurves(std::vector<uint8_t>& mask, const MaskedValues& distance2,
   const GridDims& dims, Connectivity connectivity, const ProgressRange& progress);
+/// The same on a bit mask (what the pipeline uses: an eighth of the bytes).
+void thinToCurves(VoxelBits& mask, const MaskedValues& distance2,
+  const GridDims& dims, Connectivity connectivity, const ProgressRange& progress);
 
 /// The whole pipeline: distance transform, thinning, graph, pruning, smoothing.
 /// Radius = distance from the voxel centre to the nearest background voxel
 /// centre (the border counts as background).
 /// Throws std::invalid_argument for an empty mask, Aborted on request.
+/// `mask` is read, never written: the thinning works on a bit copy (an
+/// eighth of a byte per voxel).
 Skeleton computeCurveSkeleton(const uint8_t* mask, const GridDims& dims, const double spacing[3],
   const double origin[3], const SkeletonParameters& parameters, ProgressSink* progress);
-/// The same, thinning `mask` itself (no copy of the grid).
+/// The same, freeing `mask` when done.
 Skeleton computeCurveSkeleton(std::vector<uint8_t>&& mask, const GridDims& dims,
   const double spacing[3], const double origin[3], const SkeletonParameters& parameters,
   ProgressSink* progress);

@@ -76,14 +76,12 @@ void SkeletonGraph::mergeThrough(int n)
 }
 
 // Builds the graph of a thinned voxel set.
-SkeletonGraph buildSkeletonGraph(const std::vector<uint8_t>& skeleton,
+SkeletonGraph buildSkeletonGraph(const VoxelBits& skeleton,
   const MaskedValues& distance2, const GridDims& d, const double spacing[3],
   const double origin[3], Connectivity connectivity)
 {
   std::vector<int64_t> voxels;
-  for (int64_t i = 0; i < d.voxelCount(); ++i)
-    if (skeleton[i])
-      voxels.push_back(i);
+  skeleton.forEachSet([&](int64_t i) { voxels.push_back(i); });
   std::unordered_map<int64_t, int> local;
   local.reserve(voxels.size() * 2);
   for (size_t k = 0; k < voxels.size(); ++k)
@@ -93,7 +91,7 @@ SkeletonGraph buildSkeletonGraph(const std::vector<uint8_t>& skeleton,
   for (int k = 0; k < count; ++k)
   {
     d.forEachNeighbourOf(voxels[k], connectivity, [&](int64_t j) {
-      if (skeleton[j])
+      if (skeleton.test(j))
         neighbours[k].push_back(local.at(j));
     });
   }

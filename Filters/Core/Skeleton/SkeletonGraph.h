@@ -5,6 +5,7 @@
 
 #include "Grid.h"
 #include "MaskedValues.h"
+#include "VoxelBits.h"
 #include "RootSkeleton.h"
 
 #include <array>
@@ -61,7 +62,7 @@ public:
 /// radius. Every cycle of the voxel set is a cycle of the graph: cycles
 /// through a cluster and back become loops closed along the cluster, and
 /// holes inside a cluster (b1 of its voxels) become loops around them.
-SkeletonGraph buildSkeletonGraph(const std::vector<uint8_t>& skeleton,
+SkeletonGraph buildSkeletonGraph(const VoxelBits& skeleton,
   const MaskedValues& distance2, const GridDims& dims, const double spacing[3],
   const double origin[3], Connectivity connectivity);
 

@@ -18,6 +18,7 @@
 #pragma once
 
 #include "Grid.h"
+#include "VoxelBits.h"
 
 #include <cstdint>
 
@@ -147,6 +148,10 @@ inline bool isSimplePoint(NeighbourhoodCode code, Connectivity c)
 /// Voxels outside the grid count as background.
 NeighbourhoodCode neighbourhoodCode(
   const uint8_t* mask, const GridDims& dims, int64_t x, int64_t y, int64_t z);
+
+/// Same on a bit mask.
+NeighbourhoodCode neighbourhoodCode(
+  const VoxelBits& mask, const GridDims& dims, int64_t x, int64_t y, int64_t z);
 
 /// Same, without bounds checks: (x, y, z) must not lie on the grid border.
 inline NeighbourhoodCode interiorNeighbourhoodCode(
