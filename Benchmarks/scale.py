@@ -4,7 +4,8 @@
 
   toporoot analyze <scan> --S 15 --N 11 --K 19
 
-whole process (/usr/bin/time -v, reading and writing included). One JSON line
+whole process (/usr/bin/time -v, reading and writing included; at 1x the
+median of --repeats runs). One JSON line
 per factor: wall seconds, peak memory, peak bytes per voxel, the time ratio to
 1x, each step's seconds and peak memory (from summary.json; a step's peak is
 the process's highest so far, so a step that allocates less than an earlier
@@ -104,6 +105,7 @@ def main():
     parser.add_argument("--data", default=os.path.join(HERE, "..", "..", "shared", "data"))
     parser.add_argument("--factors", default="1,2,4", help="resampling factors per axis")
     parser.add_argument("--commands", default="", help="also run these CLI steps alone: betti,simplify,skeleton")
+    parser.add_argument("--repeats", type=int, default=3, help="runs of the 1x scan (its median is taken)")
     parser.add_argument("--work", help="directory for the resampled scans (default: a temporary one)")
     args = parser.parse_args()
     ct = os.path.join(args.data, "ct-maize-root-crown")
@@ -132,8 +134,12 @@ def main():
                     resample_slabs(original, factor, scan, 1.0 / factor)
             voxels = int(np.prod(original.shape)) * factor ** 3
             out = os.path.join(work, "analysis_x%d" % factor)
-            seconds, peak_mb, _ = timed([cli, "analyze", scan, "--out", out, "--no-progress", "--format", "csv"]
-                                        + thresholds)
+            # The smallest scan is run --repeats times and its median taken:
+            # a few seconds vary more from run to run than minutes do.
+            runs = sorted((timed([cli, "analyze", scan, "--out", out, "--no-progress", "--format", "csv"]
+                                 + thresholds) for _ in range(args.repeats if factor == 1 else 1)),
+                          key=lambda r: r[0])
+            seconds, peak_mb, _ = runs[len(runs) // 2]
             summary, traits = analysis_figures(out)
             row = {"command": "analyze", "factor": factor, "voxels": voxels, "seconds": round(seconds, 2),
                    "peak_mb": round(peak_mb), "bytes_per_voxel": round(peak_mb * 2 ** 20 / voxels, 2),

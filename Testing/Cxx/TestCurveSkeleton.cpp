@@ -455,3 +455,31 @@ TEST(CurveSkeleton, NoDegenerateLoopsOnRandomBlobs)
   EXPECT_GE(loopsSeen, 20); // the shapes do make loops
   EXPECT_GE(parallelSeen, 20); // and cycles of two branches
 }
+
+// A thin side root on a thick one: kept as the voxels measure it, pruned when
+// the scan is said to resolve nothing below 2.5 voxels (its radius then counts
+// as 2.5, and 5 x 2.5 exceeds its protrusion of about 10); a resolution of one
+// voxel changes nothing, since radii are at least a voxel.
+TEST(CurveSkeleton, ResolutionSetsTheScaleOfTheNoiseAndAspectRules)
+{
+  BinaryVolume v({ 70, 40, 40 });
+  sweep(v, [](double t) { return std::array<double, 3>{ 5 + 60 * t, 20, 20 }; }, 300, 5.0);
+  sweep(v, [](double t) { return std::array<double, 3>{ 35, 20 + 14 * t, 20 }; }, 100, 1.0);
+  const Skeleton measured = skeletonOf(v);
+  EXPECT_EQ(measured.junctions, 1);
+  EXPECT_EQ(measured.branches.size(), 3u);
+  SkeletonParameters voxel;
+  voxel.resolution = 1.0;
+  const Skeleton same = skeletonOf(v, voxel);
+  EXPECT_EQ(same.points, measured.points);
+  EXPECT_EQ(same.branches, measured.branches);
+  SkeletonParameters coarse;
+  coarse.resolution = 2.5;
+  const Skeleton pruned = skeletonOf(v, coarse);
+  EXPECT_EQ(pruned.junctions, 0);
+  EXPECT_EQ(pruned.branches.size(), 1u);
+  EXPECT_EQ(pruned.prunedBranches, measured.prunedBranches + 1);
+  SkeletonParameters bad;
+  bad.resolution = -1;
+  EXPECT_THROW(skeletonOf(v, bad), std::invalid_argument);
+}

@@ -104,6 +104,40 @@ class SkeletonTest(unittest.TestCase):
         self.assertTrue(((radius > 1.5) & (radius < 4.5)).mean() > 0.8)
         self.assertEqual(out.GetCellData().GetArray("BranchId").GetNumberOfTuples(), 3)
 
+    def test_every_mask_type_gives_the_same_skeleton(self):
+        # A byte mask is read where it is, other types are copied to bytes:
+        # the same Y of three tubes either way, whatever the nonzero value.
+        x, y, z = numpy.mgrid[0:60, 0:60, 0:16]
+        mask = numpy.zeros(x.shape, bool)
+        for angle in (0.0, 2.0944, 4.18879):
+            for t in numpy.linspace(0, 24, 200):
+                cx, cy = 30 + t * numpy.cos(angle), 30 + t * numpy.sin(angle)
+                mask |= (x - cx) ** 2 + (y - cy) ** 2 + (z - 8) ** 2 <= 9
+        outputs = []
+        for values in (mask.astype(numpy.uint8), mask.astype(numpy.uint8) * 255, mask.astype(numpy.int8) * 7,
+                       mask.astype(numpy.int16) * 300, mask.astype(numpy.float32)):
+            out, errors = skeleton_of(values)
+            self.assertEqual(errors, [], values.dtype)
+            outputs.append(numpy_support.vtk_to_numpy(out.GetPoints().GetData()).copy())
+        self.assertGreater(len(outputs[0]), 50)
+        for other in outputs[1:]:
+            self.assertTrue(numpy.array_equal(outputs[0], other))
+
+    def test_resolution_prunes_only_beyond_the_voxel(self):
+        # A thin side branch (radius 1) on a thick tube (radius 5): kept with the
+        # voxel's resolution, pruned when nothing below 4 voxels is resolved.
+        x, y, z = numpy.mgrid[0:70, 0:46, 0:40]
+        mask = ((x >= 5) & (x <= 65) & ((y - 20) ** 2 + (z - 20) ** 2 <= 25)) | \
+            (((x - 35) ** 2 + (z - 20) ** 2 <= 1) & (y >= 20) & (y <= 38))
+        measured, _ = skeleton_of(mask.astype(numpy.uint8))
+        same, _ = skeleton_of(mask.astype(numpy.uint8), Resolution=1.0)
+        coarse, _ = skeleton_of(mask.astype(numpy.uint8), Resolution=4.0)
+        self.assertEqual(field(measured, "Branches"), 3)
+        self.assertTrue(numpy.array_equal(numpy_support.vtk_to_numpy(measured.GetPoints().GetData()),
+                                          numpy_support.vtk_to_numpy(same.GetPoints().GetData())))
+        self.assertEqual(field(coarse, "Branches"), 1)
+        self.assertEqual(field(coarse, "Resolution"), 4.0)
+
     def test_spacing_gives_world_units(self):
         x, y, z = numpy.mgrid[0:50, 0:21, 0:21]
         mask = ((x >= 5) & (x <= 44) & ((y - 10) ** 2 + (z - 10) ** 2 <= 16)).astype(numpy.uint8)
@@ -177,6 +211,13 @@ class SkeletonCliTest(unittest.TestCase):
         code, _, err = self.run_cli("skeleton", image, "--out", skel)
         self.assertEqual(code, 1)
         self.assertIn("not a binary mask", err)
+        for bad in ("0", "-1", "nan"):
+            code, _, err = self.run_cli("skeleton", seg, "--out", skel, "--resolution", bad)
+            self.assertEqual(code, 2, bad)
+            self.assertIn("--resolution must be a", err.splitlines()[0])
+        code, _, err = self.run_cli("analyze", image, "--out", os.path.join(self.tmp, "a"), "--resolution", "0")
+        self.assertEqual(code, 2)
+        self.assertIn("--resolution must be a positive length", err)
 
 
 if __name__ == "__main__":
