@@ -122,19 +122,21 @@ int runAnalyze(const Arguments& args)
   vtkNew<vtkImageStackReader> reader;
   reader->SetFileName(input.c_str());
   reader->SetVoxelSize(voxelSize(cl).data());
+  // Without a sweep the scan is released to the analysis, which fills it in
+  // place (held once, not twice); set before reading, so that the reader keeps
+  // no cache of a VTK-read file beside it.
+  if (!sweep)
+    reader->ReleaseDataFlagOn();
   runPipeline(reader, progress);
   stepList.push_back(stepJson("read", secondsSince(start), toporoot::peakMemoryMB()));
   vtkImageData* image = reader->GetOutput();
-  // What summary.json says of the input, taken now: without a sweep the scan is
-  // released to the analysis, which fills it in place (held once, not twice).
+  // What summary.json says of the input, taken now: the analysis may release it.
   int dims[3];
   double spacing[3];
   image->GetDimensions(dims);
   image->GetSpacing(spacing);
   const std::string scanType =
     image->GetPointData()->GetScalars() ? image->GetPointData()->GetScalars()->GetDataTypeAsString() : "none";
-  if (!sweep)
-    reader->ReleaseDataFlagOn();
   // Edits of another sample are refused here, before a --sweep runs the analysis at
   // other thresholds (the analysis checks again when it gets them).
   if (!edits.empty())

@@ -43,6 +43,7 @@
 #include "vtkUnsignedCharArray.h"
 
 #include <chrono>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -310,6 +311,17 @@ std::string vtkRootAnalysis::GetSampleFingerprint(vtkImageData* image, const cha
 int vtkRootAnalysis::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  // The chain inside reads its steps' outputs after their consumers ran:
+  // it runs with vtkDataObject's global release flag off, restored on return
+  // (the flag still says the scan itself may be filled in place and let go).
+  struct GlobalReleaseOff
+  {
+    const int Was = vtkDataObject::GetGlobalReleaseDataFlag();
+    GlobalReleaseOff() { vtkDataObject::SetGlobalReleaseDataFlag(0); }
+    ~GlobalReleaseOff() { vtkDataObject::SetGlobalReleaseDataFlag(this->Was); }
+    GlobalReleaseOff(const GlobalReleaseOff&) = delete;
+    GlobalReleaseOff& operator=(const GlobalReleaseOff&) = delete;
+  } globalReleaseOff;
   return vtkTopoRootRequest::Run(this, [&] {
     vtkImageData* input = vtkImageData::GetData(inputVector[0]);
     int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
@@ -334,7 +346,12 @@ int vtkRootAnalysis::RequestData(
     // Filled in place (below) only when nothing else sees the scan again.
     vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
     const bool scanReleased = this->DownsampleFactor <= 1 &&
-      (vtkDataObject::GetGlobalReleaseDataFlag() || inInfo->Get(vtkDemandDrivenPipeline::RELEASE_DATA()) != 0);
+      (globalReleaseOff.Was || inInfo->Get(vtkDemandDrivenPipeline::RELEASE_DATA()) != 0);
+    if (!std::isfinite(this->Resolution))
+    {
+      vtkErrorMacro("Resolution must be a finite length (0: the voxel size); it is " << this->Resolution << ".");
+      return 0;
+    }
     // The sample's name for edits files; edits made on another sample are
     // refused before any work.
     const std::string fingerprint = fingerprintOf(input, scalars);

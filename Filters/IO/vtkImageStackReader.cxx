@@ -455,6 +455,7 @@ int vtkImageStackReader::RequestInformation(
   Header& h = this->Info;
   this->FlipRows = false;
   bool readByVTK = ext == ".vti" || ext == ".vtk";
+  this->ReadByVTK = false;
   if (!readByVTK &&
     !readImageInformation(this->Files.front(), h.Dims, h.Spacing, h.Origin, h.VTKType, error))
   {
@@ -469,6 +470,7 @@ int vtkImageStackReader::RequestInformation(
     }
     readByVTK = true;
   }
+  this->ReadByVTK = readByVTK;
   if (readByVTK)
   {
     if (!this->VTKImage && !this->ReadVTKFile(error))
@@ -623,11 +625,23 @@ int vtkImageStackReader::RequestData(
 {
   return vtkTopoRootRequest::Run(this, [&] {
     vtkImageData* output = vtkImageData::GetData(outputVector);
-    if (this->VTKImage)
+    if (this->ReadByVTK)
     {
+      std::string error;
+      if (!this->VTKImage && !this->ReadVTKFile(error)) // the cache went with a released output
+      {
+        vtkErrorMacro(<< error);
+        return 0;
+      }
       output->ShallowCopy(this->VTKImage);
       output->SetSpacing(this->Info.Spacing);
       this->AddSpatialUnit(output);
+      // An output released after its consumers ran may be filled in place by
+      // one of them (vtkHollowStemFill): the cache goes with it, so the scan
+      // is held once and a later run reads the file again.
+      vtkInformation* outInfo = outputVector->GetInformationObject(0);
+      if (vtkDataObject::GetGlobalReleaseDataFlag() || outInfo->Get(vtkDemandDrivenPipeline::RELEASE_DATA()))
+        this->VTKImage = nullptr;
       return 1;
     }
     if (this->Files.empty())

@@ -120,6 +120,7 @@ private:
   bool FlipRows = false; // 2D formats store the top row first
   Header Info;
   vtkSmartPointer<vtkImageData> VTKImage; // content of files read by VTK readers
+  bool ReadByVTK = false;                  // the file is one of those
 };
 
 #endif

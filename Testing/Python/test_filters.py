@@ -166,6 +166,91 @@ class BettiFilterTest(unittest.TestCase):
         self.assertEqual(out.GetAddressAsString("vtkDataArray"), array.GetAddressAsString("vtkDataArray"))
         self.assertEqual(image.GetNumberOfPoints(), 0)  # released by the pipeline, as asked
 
+    def test_released_reader_reads_its_file_again_after_an_in_place_fill(self):
+        """A .vti reader whose output is released is filled in place; a second
+        run at another S reads the file again, as if nothing had been filled."""
+        import os
+        import tempfile
+        from vtkmodules.util import numpy_support
+        from vtkmodules.vtkIOXML import vtkXMLImageDataWriter
+        x, y, z = numpy.mgrid[0:24, 0:24, 0:24]
+        r = numpy.sqrt((x - 11.5) ** 2 + (y - 11.5) ** 2 + (z - 11.5) ** 2)
+        ball = numpy.where(r <= 6, 0, numpy.where(r <= 9, numpy.where(x > 17, 30, 100), 0)).astype(numpy.uint8)
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, "ball.vti")
+            w = vtkXMLImageDataWriter()
+            w.SetFileName(path)
+            w.SetInputData(toporoot.image_from_array(ball))
+            w.Write()
+
+            def fill(s, release):
+                reader = toporoot.vtkImageStackReader()
+                reader.SetFileName(path)
+                if release:
+                    reader.ReleaseDataFlagOn()
+                f = toporoot.vtkHollowStemFill()
+                f.SetInputConnection(reader.GetOutputPort())
+                f.AutomaticNeighbourhoodThresholdOff()
+                f.SetNeighbourhoodThreshold(20)
+                return reader, f
+
+            changed = {}
+            for s_value in (50, 40):
+                _, fresh = fill(s_value, False)
+                fresh.SetShapeThreshold(s_value)
+                fresh.Update()
+                changed[s_value] = fresh.GetOutput().GetFieldData().GetArray("VoxelsChanged").GetValue(0)
+            self.assertGreater(changed[50], 100)
+            reader, f = fill(50, True)
+            f.SetShapeThreshold(50)
+            f.Update()
+            self.assertEqual(f.GetOutput().GetFieldData().GetArray("VoxelsChanged").GetValue(0), changed[50])
+            f.SetShapeThreshold(40)
+            f.Update()
+            self.assertEqual(f.GetOutput().GetFieldData().GetArray("VoxelsChanged").GetValue(0), changed[40])
+            reader.ReleaseDataFlagOff()
+            reader.Modified()
+            reader.Update()
+            values = numpy_support.vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars())
+            self.assertEqual(sorted(numpy.unique(values).tolist()), [0, 30, 100])  # the file, unfilled
+
+    def test_analysis_under_the_global_release_flag(self):
+        """With vtkDataObject's global release flag on, the analysis gives what it
+        gives without (its own chain runs with the flag off) and leaves the flag on."""
+        from vtkmodules.util import numpy_support
+        from vtkmodules.vtkCommonDataModel import vtkDataObject
+
+        def analyse():
+            source = toporoot.vtkRootPhantomSource()
+            source.SetSeed(3)
+            source.SetWhorls(2)
+            source.SetNodalRoots(8)
+            source.SetMaximumLevel(2)
+            source.SetVoxelSize(0.1)
+            a = toporoot.vtkRootAnalysis()
+            a.SetInputConnection(source.GetOutputPort())
+            a.AutomaticShapeThresholdOff()
+            a.SetShapeThreshold(-0.025)
+            a.AutomaticNeighbourhoodThresholdOff()
+            a.SetNeighbourhoodThreshold(-0.1)
+            a.AutomaticKernelThresholdOff()
+            a.SetKernelThreshold(0)
+            a.Update()
+            label = numpy_support.vtk_to_numpy(a.GetSegmentation().GetPointData().GetArray("Label")).copy()
+            return label, a.GetHierarchy().GetNumberOfCells(), toporoot.table_row(a.GetSystemTraits())
+
+        plain = analyse()
+        vtkDataObject.SetGlobalReleaseDataFlag(1)
+        try:
+            released = analyse()
+            self.assertEqual(vtkDataObject.GetGlobalReleaseDataFlag(), 1)
+        finally:
+            vtkDataObject.SetGlobalReleaseDataFlag(0)
+        self.assertGreater(int(plain[0].sum()), 1000)
+        self.assertTrue(numpy.array_equal(plain[0], released[0]))
+        self.assertEqual(plain[1], released[1])
+        self.assertEqual(plain[2], released[2])
+
     def test_cell_data_scalars(self):
         # A label map on cells: dimensions are the cell counts.
         image = vtkImageData()

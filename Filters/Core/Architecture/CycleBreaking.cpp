@@ -52,6 +52,8 @@ CycleBreakingResult breakCycles(const RootSkeleton& s, const CycleBreakingParame
   validateSkeleton(s);
   if (!(p.lambda >= 0) || !std::isfinite(p.lambda))
     throw std::invalid_argument("lambda (the weight of the distance to the stem) must be a number >= 0");
+  if (!(p.resolution >= 0) || !std::isfinite(p.resolution))
+    throw std::invalid_argument("the resolution must be a finite length >= 0 (0: radii as measured)");
   CycleBreakingResult r;
   const int32_t n = s.pointCount();
   const PointGraph g(s);

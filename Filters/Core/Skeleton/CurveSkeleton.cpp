@@ -249,7 +249,9 @@ void thinBytes(std::vector<uint8_t>& mask, const Key& distance2, const GridDims&
   VoxelBits bits = VoxelBits::of(mask);
   thin(bits, distance2, d, connectivity, progress);
   for (size_t i = 0; i < mask.size(); ++i)
-    mask[i] = bits.test(static_cast<int64_t>(i));
+    if (mask[i] && !bits.test(static_cast<int64_t>(i)))
+      mask[i] = 0; // deleted; what is left keeps its value
+
 }
 } // namespace
 
@@ -285,9 +287,10 @@ Skeleton computeCurveSkeleton(const uint8_t* input, const GridDims& d, const dou
 {
   const ProgressRange progress(sink, 0.0, 1.0);
   if (!(p.pruneRatio >= 0) || !(p.minimumLength >= 0) || !(p.noiseVoxels >= 0) || !(p.minimumAspectRatio >= 0) ||
-    !(p.resolution >= 0) || p.smoothingIterations < 0)
+    !(p.resolution >= 0) || !std::isfinite(p.resolution) || p.smoothingIterations < 0)
     throw std::invalid_argument(
-      "pruning ratio, minimum length, noise length, resolution and smoothing must not be negative");
+      "pruning ratio, minimum length, noise length, resolution and smoothing must not be negative "
+      "(and the resolution finite)");
   // The shape is read where it is and thinned in bits: no byte copy of the grid.
   VoxelBits mask = VoxelBits::of(input, d.voxelCount());
   bool empty = true;
