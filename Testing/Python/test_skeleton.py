@@ -26,6 +26,17 @@ def skeleton_of(values, **properties):
     return f.GetOutput(), errors.messages
 
 
+def y_of_three_tubes():
+    """Three tubes of radius 3, 24 long, from one point 120 degrees apart."""
+    x, y, z = numpy.mgrid[0:60, 0:60, 0:16]
+    mask = numpy.zeros(x.shape, bool)
+    for angle in (0.0, 2.0944, 4.18879):
+        for t in numpy.linspace(0, 24, 200):
+            cx, cy = 30 + t * numpy.cos(angle), 30 + t * numpy.sin(angle)
+            mask |= (x - cx) ** 2 + (y - cy) ** 2 + (z - 8) ** 2 <= 9
+    return mask
+
+
 def field(data, name):
     return data.GetFieldData().GetArray(name).GetValue(0)
 
@@ -84,12 +95,7 @@ class SkeletonTest(unittest.TestCase):
             self.assertEqual((field(out, "Components"), field(out, "Cycles")), (b0, b1), window)
 
     def test_polylines_radius_and_shared_junctions(self):
-        x, y, z = numpy.mgrid[0:60, 0:60, 0:16]
-        mask = numpy.zeros(x.shape, bool)
-        for angle in (0.0, 2.0944, 4.18879):
-            for t in numpy.linspace(0, 24, 200):
-                cx, cy = 30 + t * numpy.cos(angle), 30 + t * numpy.sin(angle)
-                mask |= (x - cx) ** 2 + (y - cy) ** 2 + (z - 8) ** 2 <= 9
+        mask = y_of_three_tubes()
         out, errors = skeleton_of(mask.astype(numpy.uint8) * 255)
         self.assertEqual(errors, [])
         self.assertEqual(out.GetNumberOfLines(), 3)
@@ -107,12 +113,7 @@ class SkeletonTest(unittest.TestCase):
     def test_every_mask_type_gives_the_same_skeleton(self):
         # A byte mask is read where it is, other types are copied to bytes:
         # the same Y of three tubes either way, whatever the nonzero value.
-        x, y, z = numpy.mgrid[0:60, 0:60, 0:16]
-        mask = numpy.zeros(x.shape, bool)
-        for angle in (0.0, 2.0944, 4.18879):
-            for t in numpy.linspace(0, 24, 200):
-                cx, cy = 30 + t * numpy.cos(angle), 30 + t * numpy.sin(angle)
-                mask |= (x - cx) ** 2 + (y - cy) ** 2 + (z - 8) ** 2 <= 9
+        mask = y_of_three_tubes()
         outputs = []
         for values in (mask.astype(numpy.uint8), mask.astype(numpy.uint8) * 255, mask.astype(numpy.int8) * 7,
                        mask.astype(numpy.int16) * 300, mask.astype(numpy.float32)):
