@@ -39,6 +39,17 @@ public:
         f(static_cast<int64_t>(w * 64 + static_cast<size_t>(__builtin_ctzll(word))));
   }
   bool test(int64_t i) const { return (this->Words[static_cast<size_t>(i >> 6)] >> (i & 63)) & 1u; }
+  /// Voxels i, i + 1 and i + 2 as bits 0, 1 and 2 (a row of a 3 x 3 x 3
+  /// neighbourhood in one or two word reads); i + 2 must be in the grid.
+  uint32_t threeFrom(int64_t i) const
+  {
+    const size_t w = static_cast<size_t>(i >> 6);
+    const int offset = static_cast<int>(i & 63);
+    uint64_t bits = this->Words[w] >> offset;
+    if (offset > 61)
+      bits |= this->Words[w + 1] << (64 - offset);
+    return static_cast<uint32_t>(bits & 7u);
+  }
   void set(int64_t i, bool on)
   {
     const uint64_t bit = uint64_t(1) << (i & 63);

@@ -35,6 +35,17 @@ NeighbourhoodCode neighbourhoodCode(
 NeighbourhoodCode neighbourhoodCode(
   const VoxelBits& mask, const GridDims& dims, int64_t x, int64_t y, int64_t z)
 {
+  if (x > 0 && y > 0 && z > 0 && x < dims.nx - 1 && y < dims.ny - 1 && z < dims.nz - 1)
+  {
+    // Nine rows of three, in the code's bit order (as interiorNeighbourhoodCode).
+    const int64_t sy = dims.nx, sz = dims.nx * dims.ny, first = dims.index(x, y, z) - 1;
+    NeighbourhoodCode code = 0;
+    int bit = 0;
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy, bit += 3)
+        code |= mask.threeFrom(first + dz * sz + dy * sy) << bit;
+    return code;
+  }
   return codeAround([&mask](int64_t i) { return mask.test(i); }, dims, x, y, z);
 }
 
