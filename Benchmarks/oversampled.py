@@ -22,6 +22,7 @@ count against the truth, total length error. Seeds 31-33 by default (not used
 to choose any parameter).
 """
 import argparse
+import json
 import os
 import shutil
 import subprocess
@@ -70,6 +71,11 @@ def resample(src, dst, factor):
     writer.Write()
 
 
+def length_error_of(found, truth):
+    total = lambda d: float(root_matching.read_trait_csv(os.path.join(d, "system.csv"))[0]["total_length"])
+    return total(found) / total(truth) - 1
+
+
 def thresholds(h):
     return ["--S", repr(-h / 4), "--N", repr(-h), "--K", "0", "--min-aspect", "4"]
 
@@ -114,11 +120,11 @@ def main():
                 out = os.path.join(work, "a")
                 analyse(cli, image, out, thresholds_voxel, extra)
                 m = root_matching.match_folders(truth, out, h)
-                length = float(root_matching.read_trait_csv(os.path.join(out, "system.csv"))[0]["total_length"])
-                true_length = float(root_matching.read_trait_csv(os.path.join(truth, "system.csv"))[0]["total_length"])
-                rows.append((seed, name, m, length / true_length - 1))
-                print(seed, name, {k: m[k] for k in ("recall", "precision", "found_roots", "nodal_found",
-                                                    "nodal_true", "true_roots")}, flush=True)
+                rows.append((seed, name, m, length_error_of(out, truth)))
+                print(json.dumps(dict({k: m[k] for k in ("recall", "precision", "found_roots", "nodal_found",
+                                                         "nodal_true", "true_roots")},
+                                      seed=seed, image=name, length_error=round(length_error_of(out, truth), 4))),
+                      flush=True)
                 shutil.rmtree(out, ignore_errors=True)
             for f in factors:
                 os.remove(os.path.join(work, "up%d-%d.vti" % (seed, f)))
