@@ -2,6 +2,7 @@
 // hub nodes of any degree, the local search's promise never to end worse than
 // its start, and an exhaustive search that honours the time limit and abort.
 #include "BlockDecomposition.h"
+#include "ExactSolver.h"
 #include "LabellingSolver.h"
 #include "PieceState.h"
 
@@ -305,4 +306,69 @@ TEST(LabellingSolver, ExhaustiveSearchHonoursAbort)
   options.timeLimitSeconds = 1e6;
   AbortAfter sink(3); // past the first progress reports, inside the search
   EXPECT_THROW(solveLabelling(g, options, ProgressRange(&sink, 0, 1)), Aborted);
+}
+
+// The exhaustive search against brute force on random pieces: every proper
+// labelling is a leaf (the same count), and the one returned has the least
+// energy of them all, as evaluated in full. The search keeps its topology as
+// it goes and evaluates in full only the leaves that can still win.
+TEST(LabellingSolver, ExhaustiveSearchEqualsBruteForce)
+{
+  std::mt19937 rng(31);
+  int withHandles = 0;
+  for (int trial = 0; trial < 300; ++trial)
+  {
+    const int n = 1 + static_cast<int>(rng() % 12);
+    PieceBuilder b(n);
+    for (int i = 0; i < n; ++i)
+      b.setNode(i, i, static_cast<uint8_t>(rng() % 2), static_cast<uint8_t>(rng() % 4),
+        static_cast<int64_t>(rng() % 5) - 2, 0.25 * static_cast<double>(rng() % 8));
+    std::set<std::pair<int, int>> edges;
+    for (int k = 0; k < 2 * n; ++k)
+    {
+      const int i = static_cast<int>(rng() % n), j = static_cast<int>(rng() % n);
+      if (i != j && edges.insert({ std::min(i, j), std::max(i, j) }).second)
+      {
+        b.linkFree(i, j);
+        b.linkFree(j, i);
+      }
+    }
+    for (int k = 0; k < n; ++k)
+      b.linkFixed(static_cast<int>(rng() % n), static_cast<int64_t>(rng() % 3), static_cast<uint8_t>(rng() % 2));
+    if (rng() % 4 == 0)
+      b.force(static_cast<int>(rng() % n), static_cast<uint8_t>(rng() % 2));
+    const Piece p = b.build();
+    const ExactSearchResult r = solveExactly(p, SearchBudget{});
+    ASSERT_TRUE(r.complete);
+    int64_t proper = 0;
+    Energy best;
+    bool any = false;
+    UnionFind uf;
+    std::vector<uint8_t> l(static_cast<size_t>(n));
+    for (uint32_t bits = 0; bits < (1u << n); ++bits)
+    {
+      bool allowed = true;
+      for (int i = 0; i < n; ++i)
+      {
+        l[static_cast<size_t>(i)] = (bits >> i) & 1u;
+        allowed = allowed && (p.forced.empty() || p.forced[i] < 0 || p.forced[i] == l[static_cast<size_t>(i)]);
+      }
+      if (!allowed || !p.proper(l))
+        continue;
+      ++proper;
+      const Energy e = p.evaluate(l, uf);
+      if (!any || e < best)
+        best = e, any = true;
+      withHandles += e.topology > 4;
+    }
+    EXPECT_EQ(r.leaves, proper) << "trial " << trial;
+    ASSERT_EQ(r.labels.empty(), !any) << "trial " << trial;
+    if (!any)
+      continue;
+    EXPECT_TRUE(p.proper(r.labels));
+    const Energy found = p.evaluate(r.labels, uf);
+    EXPECT_EQ(found.topology, best.topology) << "trial " << trial;
+    EXPECT_FALSE(best < found) << "trial " << trial;
+  }
+  EXPECT_GT(withHandles, 100); // the pieces are not all trivial
 }

@@ -1,7 +1,59 @@
 #include "ExactSolver.h"
 
+#include <utility>
+
 namespace toporoot
 {
+namespace
+{
+// Union-find that can take back its last unions (union by size, no path
+// compression): the search's partial labelling grows and shrinks by one node.
+class RollbackUnionFind
+{
+public:
+  explicit RollbackUnionFind(int n)
+    : Parent(static_cast<size_t>(n))
+    , Size(static_cast<size_t>(n), 1)
+  {
+    for (int i = 0; i < n; ++i)
+      this->Parent[static_cast<size_t>(i)] = i;
+  }
+  int find(int a) const
+  {
+    while (this->Parent[static_cast<size_t>(a)] != a)
+      a = this->Parent[static_cast<size_t>(a)];
+    return a;
+  }
+  bool unite(int a, int b)
+  {
+    a = this->find(a);
+    b = this->find(b);
+    if (a == b)
+      return false;
+    if (this->Size[static_cast<size_t>(a)] < this->Size[static_cast<size_t>(b)])
+      std::swap(a, b);
+    this->Parent[static_cast<size_t>(b)] = a;
+    this->Size[static_cast<size_t>(a)] += this->Size[static_cast<size_t>(b)];
+    this->Joined.push_back(b);
+    return true;
+  }
+  size_t unions() const { return this->Joined.size(); }
+  void undoTo(size_t mark)
+  {
+    while (this->Joined.size() > mark)
+    {
+      const int b = this->Joined.back();
+      this->Joined.pop_back();
+      const int a = this->Parent[static_cast<size_t>(b)];
+      this->Size[static_cast<size_t>(a)] -= this->Size[static_cast<size_t>(b)];
+      this->Parent[static_cast<size_t>(b)] = b;
+    }
+  }
+
+private:
+  std::vector<int> Parent, Size, Joined;
+};
+} // namespace
 
 ExactSearchResult solveExactly(const Piece& p, const SearchBudget& budget)
 {
@@ -43,6 +95,39 @@ ExactSearchResult solveExactly(const Piece& p, const SearchBudget& budget)
         return false;
     return true;
   };
+  // The topological energy of the assigned nodes, kept as they come and go
+  // (2 per component of either label, less the Euler characteristic of the
+  // 1-nodes). A leaf whose topology is worse than the best cannot win, so only
+  // the others are evaluated in full: same leaves, same energies, same result.
+  std::vector<std::vector<int>> groups(static_cast<size_t>(n)); // fixed groups of the node's own label
+  std::vector<std::vector<int>> groupLabel(static_cast<size_t>(n));
+  for (const auto& [a, g] : p.oneEdges)
+    groups[static_cast<size_t>(a)].push_back(g), groupLabel[static_cast<size_t>(a)].push_back(1);
+  for (const auto& [a, g] : p.zeroEdges)
+    groups[static_cast<size_t>(a)].push_back(g), groupLabel[static_cast<size_t>(a)].push_back(0);
+  RollbackUnionFind components(p.vertexCount());
+  int64_t topology = 2 * static_cast<int64_t>(p.fixedOnes + p.fixedZeros);
+  std::vector<int64_t> topologyBefore(static_cast<size_t>(n), 0);
+  std::vector<size_t> unionsBefore(static_cast<size_t>(n), 0);
+  std::vector<uint8_t> applied(static_cast<size_t>(n), 0);
+  auto apply = [&](int d, int v) {
+    topologyBefore[static_cast<size_t>(d)] = topology;
+    unionsBefore[static_cast<size_t>(d)] = components.unions();
+    applied[static_cast<size_t>(d)] = 1;
+    const uint8_t x = l[v];
+    topology += 2 - (x ? p.euler[v] : 0);
+    for (int u : p.freeNeighbours[v])
+      if (position[u] < position[v] && l[u] == x && components.unite(u, v))
+        topology -= 2;
+    for (size_t k = 0; k < groups[static_cast<size_t>(v)].size(); ++k)
+      if (groupLabel[static_cast<size_t>(v)][k] == x && components.unite(v, groups[static_cast<size_t>(v)][k]))
+        topology -= 2;
+  };
+  auto undo = [&](int d) {
+    components.undoTo(unionsBefore[static_cast<size_t>(d)]);
+    topology = topologyBefore[static_cast<size_t>(d)];
+    applied[static_cast<size_t>(d)] = 0;
+  };
   std::vector<int> value(n, -1);
   int depth = 0;
   for (uint32_t steps = 1; depth >= 0; ++steps)
@@ -51,16 +136,21 @@ ExactSearchResult solveExactly(const Piece& p, const SearchBudget& budget)
       return result;
     if (depth == n)
     {
-      const Energy e = p.evaluate(l, uf);
-      if (result.labels.empty() || e < bestEnergy)
+      if (result.labels.empty() || topology <= bestEnergy.topology)
       {
-        bestEnergy = e;
-        result.labels = l;
+        const Energy e = p.evaluate(l, uf);
+        if (result.labels.empty() || e < bestEnergy)
+        {
+          bestEnergy = e;
+          result.labels = l;
+        }
       }
       ++result.leaves;
       --depth;
       continue;
     }
+    if (applied[static_cast<size_t>(depth)])
+      undo(depth);
     const int v = order[depth];
     if (++value[depth] > 1)
     {
@@ -72,7 +162,10 @@ ExactSearchResult solveExactly(const Piece& p, const SearchBudget& budget)
       continue;
     l[v] = static_cast<uint8_t>(value[depth]);
     if (consistent(v))
+    {
+      apply(depth, v);
       ++depth;
+    }
   }
   result.complete = true;
   return result;

@@ -18,8 +18,11 @@ struct ExactSearchResult
 
 /// Depth-first search over all labellings of the free nodes of `p` (that
 /// respect p.forced), pruning improper partial labellings; returns the one of
-/// least energy (the first found among equals). Cost: up to 2^n leaves of
-/// O(size of the piece) each. Checks the budget every 65536 steps: past the
+/// least energy (the first found among equals). Cost: up to 2^n leaves; the
+/// topology is kept as nodes are assigned and taken back (a union-find that
+/// undoes its unions), and only leaves whose topology can still win are
+/// evaluated in full (O(size of the piece)), so the result is the one a full
+/// evaluation of every leaf gives. Checks the budget every 65536 steps: past the
 /// deadline it returns what it has with complete = false, and an abort
 /// request throws Aborted.
 ExactSearchResult solveExactly(const Piece& p, const SearchBudget& budget);
