@@ -224,7 +224,32 @@ bool vtkTopoRootImageInput::IsBinary() const
   // Any value strictly between 0 and the largest one makes a third value.
   bool binary = true;
   const double top = this->Maximum;
-  forEachValue(this->Scalars, [&](vtkIdType, double v) { binary = binary && (v == 0 || v == top); });
+  auto asDoubles = [&] {
+    forEachValue(this->Scalars, [&](vtkIdType, double v) { binary = binary && (v == 0 || v == top); });
+  };
+  dispatch(
+    this->Scalars,
+    [&](const auto* values, vtkIdType n) {
+      using T = std::decay_t<decltype(*values)>;
+      // Integers compared in their own type, without a branch: a vector loop
+      // (a 4 G-voxel label is checked in a fraction of a second). The maximum
+      // is one of the values, so it converts back exactly unless a 64-bit
+      // value lies beyond a double's 2^53.
+      if constexpr (std::is_integral<T>::value)
+      {
+        if (sizeof(T) < 8 || top < 9007199254740992.0)
+        {
+          const T t = static_cast<T>(top);
+          unsigned other = 0;
+          for (vtkIdType i = 0; i < n; ++i)
+            other |= static_cast<unsigned>(values[i] != 0) & static_cast<unsigned>(values[i] != t);
+          binary = other == 0;
+          return;
+        }
+      }
+      asDoubles();
+    },
+    asDoubles);
   return binary;
 }
 
