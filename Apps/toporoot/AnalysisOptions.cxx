@@ -7,7 +7,6 @@
 #include "vtkRootAnalysis.h"
 
 #include <algorithm>
-#include <cmath>
 #include <sstream>
 
 namespace toporootcli
@@ -192,11 +191,9 @@ void configureAnalysis(const CommandLine& cl, vtkRootAnalysis* a)
   a->SetTimeLimit(timeLimit);
   const double prune = cl.number("prune-ratio"), minLength = cl.number("min-length"),
                noise = cl.number("noise-voxels"), aspect = cl.number("min-aspect");
-  const double resolution = cl.has("resolution") ? cl.number("resolution") : 0.0;
+  const double resolution = cl.positiveLength("resolution", 0.0); // 0: the voxel size
   if (!(prune >= 0) || !(minLength >= 0) || !(noise >= 0) || !(aspect >= 0))
     throw UsageError("--prune-ratio, --min-length, --noise-voxels and --min-aspect must not be negative.");
-  if (cl.has("resolution") && !(resolution > 0 && std::isfinite(resolution)))
-    throw UsageError("--resolution must be a positive length.");
   a->SetResolution(resolution);
   a->SetMinimumAspectRatio(aspect);
   a->SetPruneRatio(prune);

@@ -289,6 +289,17 @@ double CommandLine::seconds(const std::string& name) const
   return v;
 }
 
+double CommandLine::positiveLength(const std::string& name, double absent) const
+{
+  if (!this->has(name))
+    return absent;
+  const std::string t = this->text(name);
+  double v = 0;
+  if (!toporoot::parseDouble(t, v) || !(v > 0) || !std::isfinite(v))
+    throw UsageError("--" + name + " must be a positive length, not '" + t + "'.");
+  return v;
+}
+
 int CommandLine::integer(const std::string& name) const
 {
   const std::string t = this->text(name);

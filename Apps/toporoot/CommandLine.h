@@ -72,6 +72,8 @@ public:
   std::vector<double> numbers(const std::string& name, size_t count, const std::string& form) const;
   /// A duration: a number of at least 0, or inf.
   double seconds(const std::string& name) const;
+  /// A finite length above 0, or `absent` when the option is not given.
+  double positiveLength(const std::string& name, double absent) const;
   int integer(const std::string& name) const;
   /// The options given (not the positionals), but those named in `except`,
   /// as words to pass on to another command: "--name=value" or "--flag", by name.

@@ -131,10 +131,7 @@ int runHierarchy(const Arguments& args)
     if (!(aspect >= 0))
       throw UsageError("--min-aspect must not be negative.");
     breaking->SetMinimumAspectRatio(aspect);
-    const double resolution = cl.has("resolution") ? cl.number("resolution") : 0.0;
-    if (cl.has("resolution") && !(resolution > 0 && std::isfinite(resolution)))
-      throw UsageError("--resolution must be a positive length.");
-    breaking->SetResolution(resolution);
+    breaking->SetResolution(cl.positiveLength("resolution", 0.0)); // 0: radii as measured
     hierarchy->SetInputConnection(breaking->GetOutputPort());
     hierarchy->SetStemLowerFraction(options.stemLower);
     hierarchy->SetStemUpperFraction(options.stemUpper);

@@ -49,9 +49,7 @@ int runSkeleton(const Arguments& args)
   const double ratio = cl.number("prune-ratio"), minimum = cl.number("min-length"),
                noise = cl.number("noise-voxels"), aspect = cl.number("min-aspect");
   const int smoothing = cl.integer("smoothing");
-  const double resolution = cl.has("resolution") ? cl.number("resolution") : 0.0;
-  if (cl.has("resolution") && !(resolution > 0 && std::isfinite(resolution)))
-    throw UsageError("--resolution must be a positive length.");
+  const double resolution = cl.positiveLength("resolution", 0.0); // 0: the voxel size
   if (ratio < 0 || minimum < 0 || noise < 0 || aspect < 0 || smoothing < 0)
     throw UsageError(
       "--prune-ratio, --min-length, --noise-voxels, --min-aspect and --smoothing must not be negative.");

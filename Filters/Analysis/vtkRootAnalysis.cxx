@@ -311,9 +311,12 @@ std::string vtkRootAnalysis::GetSampleFingerprint(vtkImageData* image, const cha
 int vtkRootAnalysis::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  // Filled in place (below) only when nothing else sees the scan again; asked
+  // before the global flag is turned off here.
+  const bool scanReleased =
+    this->DownsampleFactor <= 1 && vtkTopoRootRequest::IsReleasedAfterUse(inputVector[0]->GetInformationObject(0));
   // The chain inside reads its steps' outputs after their consumers ran:
-  // it runs with vtkDataObject's global release flag off, restored on return
-  // (the flag still says the scan itself may be filled in place and let go).
+  // it runs with vtkDataObject's global release flag off, restored on return.
   struct GlobalReleaseOff
   {
     const int Was = vtkDataObject::GetGlobalReleaseDataFlag();
@@ -343,10 +346,6 @@ int vtkRootAnalysis::RequestData(
     }
     const bool integerScan = this->DownsampleFactor == 1 && scalars->GetDataType() != VTK_FLOAT &&
       scalars->GetDataType() != VTK_DOUBLE;
-    // Filled in place (below) only when nothing else sees the scan again.
-    vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
-    const bool scanReleased = this->DownsampleFactor <= 1 &&
-      (globalReleaseOff.Was || inInfo->Get(vtkDemandDrivenPipeline::RELEASE_DATA()) != 0);
     if (!std::isfinite(this->Resolution))
     {
       vtkErrorMacro("Resolution must be a finite length (0: the voxel size); it is " << this->Resolution << ".");

@@ -4,7 +4,15 @@
 #include "vtkTopoRootThreads.h"
 
 #include <vtkAlgorithm.h>
+#include <vtkDataObject.h>
+#include <vtkDemandDrivenPipeline.h>
+#include <vtkInformation.h>
 #include <vtkSetGet.h>
+
+bool vtkTopoRootRequest::IsReleasedAfterUse(vtkInformation* info)
+{
+  return vtkDataObject::GetGlobalReleaseDataFlag() || (info && info->Get(vtkDemandDrivenPipeline::RELEASE_DATA()));
+}
 
 void vtkTopoRootRequest::Begin()
 {

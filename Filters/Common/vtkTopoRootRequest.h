@@ -30,6 +30,7 @@
 #include <exception>
 
 class vtkAlgorithm;
+class vtkInformation;
 
 class TOPOROOTFILTERSCOMMON_EXPORT vtkTopoRootRequest
 {
@@ -57,6 +58,12 @@ public:
       return 0;
     }
   }
+
+  /// Whether the data of an output port's information `info` is released
+  /// once its consumers ran (the producer's ReleaseDataFlag, or
+  /// vtkDataObject's global one): a consumer may then fill it in place, as
+  /// vtkImageInPlaceFilter does, and its producer need keep no cache of it.
+  static bool IsReleasedAfterUse(vtkInformation* info);
 
 private:
   static void Begin();

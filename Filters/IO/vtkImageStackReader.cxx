@@ -639,8 +639,7 @@ int vtkImageStackReader::RequestData(
       // An output released after its consumers ran may be filled in place by
       // one of them (vtkHollowStemFill): the cache goes with it, so the scan
       // is held once and a later run reads the file again.
-      vtkInformation* outInfo = outputVector->GetInformationObject(0);
-      if (vtkDataObject::GetGlobalReleaseDataFlag() || outInfo->Get(vtkDemandDrivenPipeline::RELEASE_DATA()))
+      if (vtkTopoRootRequest::IsReleasedAfterUse(outputVector->GetInformationObject(0)))
         this->VTKImage = nullptr;
       return 1;
     }

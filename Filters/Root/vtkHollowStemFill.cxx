@@ -13,7 +13,6 @@
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
 #include "vtkDataSetAttributes.h"
-#include "vtkDemandDrivenPipeline.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -85,9 +84,7 @@ int vtkHollowStemFill::RequestData(
     // copied, unless the input is released after this filter (its producer's
     // ReleaseDataFlag, or the global one): then, as vtkImageInPlaceFilter
     // does, the scan is filled where it is and never held twice.
-    vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
-    const bool inPlace =
-      vtkDataObject::GetGlobalReleaseDataFlag() || inInfo->Get(vtkDemandDrivenPipeline::RELEASE_DATA()) != 0;
+    const bool inPlace = vtkTopoRootRequest::IsReleasedAfterUse(inputVector[0]->GetInformationObject(0));
     output->ShallowCopy(image);
     vtkSmartPointer<vtkDataArray> values = scalars;
     if (!inPlace)

@@ -39,6 +39,22 @@ public:
         f(static_cast<int64_t>(w * 64 + static_cast<size_t>(__builtin_ctzll(word))));
   }
   bool test(int64_t i) const { return (this->Words[static_cast<size_t>(i >> 6)] >> (i & 63)) & 1u; }
+  /// Whether any voxel is set (stops at the first word that holds one).
+  bool any() const
+  {
+    for (uint64_t word : this->Words)
+      if (word != 0)
+        return true;
+    return false;
+  }
+  /// How many voxels are set.
+  int64_t count() const
+  {
+    int64_t n = 0;
+    for (uint64_t word : this->Words)
+      n += __builtin_popcountll(word);
+    return n;
+  }
   /// Voxels i, i + 1 and i + 2 as bits 0, 1 and 2 (a row of a 3 x 3 x 3
   /// neighbourhood in one or two word reads); i + 2 must be in the grid.
   uint32_t threeFrom(int64_t i) const

@@ -99,12 +99,12 @@ ExactSearchResult solveExactly(const Piece& p, const SearchBudget& budget)
   // (2 per component of either label, less the Euler characteristic of the
   // 1-nodes). A leaf whose topology is worse than the best cannot win, so only
   // the others are evaluated in full: same leaves, same energies, same result.
-  std::vector<std::vector<int>> groups(static_cast<size_t>(n)); // fixed groups of the node's own label
-  std::vector<std::vector<int>> groupLabel(static_cast<size_t>(n));
+  // Each node's fixed groups, with the label a node needs to join one.
+  std::vector<std::vector<std::pair<int, uint8_t>>> groups(static_cast<size_t>(n));
   for (const auto& [a, g] : p.oneEdges)
-    groups[static_cast<size_t>(a)].push_back(g), groupLabel[static_cast<size_t>(a)].push_back(1);
+    groups[static_cast<size_t>(a)].push_back({ g, 1 });
   for (const auto& [a, g] : p.zeroEdges)
-    groups[static_cast<size_t>(a)].push_back(g), groupLabel[static_cast<size_t>(a)].push_back(0);
+    groups[static_cast<size_t>(a)].push_back({ g, 0 });
   RollbackUnionFind components(p.vertexCount());
   int64_t topology = 2 * static_cast<int64_t>(p.fixedOnes + p.fixedZeros);
   std::vector<int64_t> topologyBefore(static_cast<size_t>(n), 0);
@@ -119,8 +119,8 @@ ExactSearchResult solveExactly(const Piece& p, const SearchBudget& budget)
     for (int u : p.freeNeighbours[v])
       if (position[u] < position[v] && l[u] == x && components.unite(u, v))
         topology -= 2;
-    for (size_t k = 0; k < groups[static_cast<size_t>(v)].size(); ++k)
-      if (groupLabel[static_cast<size_t>(v)][k] == x && components.unite(v, groups[static_cast<size_t>(v)][k]))
+    for (const auto& [group, label] : groups[static_cast<size_t>(v)])
+      if (label == x && components.unite(v, group))
         topology -= 2;
   };
   auto undo = [&](int d) {

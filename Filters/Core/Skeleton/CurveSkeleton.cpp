@@ -251,7 +251,6 @@ void thinBytes(std::vector<uint8_t>& mask, const Key& distance2, const GridDims&
   for (size_t i = 0; i < mask.size(); ++i)
     if (mask[i] && !bits.test(static_cast<int64_t>(i)))
       mask[i] = 0; // deleted; what is left keeps its value
-
 }
 } // namespace
 
@@ -293,9 +292,7 @@ Skeleton computeCurveSkeleton(const uint8_t* input, const GridDims& d, const dou
       "(and the resolution finite)");
   // The shape is read where it is and thinned in bits: no byte copy of the grid.
   VoxelBits mask = VoxelBits::of(input, d.voxelCount());
-  bool empty = true;
-  mask.forEachSet([&](int64_t) { empty = false; });
-  if (empty)
+  if (!mask.any())
     throw std::invalid_argument("the mask is empty: there is no shape to skeletonise");
 
   // On the shape's voxels only: a quarter of a byte per grid voxel, not 4.
@@ -308,7 +305,7 @@ Skeleton computeCurveSkeleton(const uint8_t* input, const GridDims& d, const dou
   // 0.2 voxel below the true radius on average (the skeleton voxel sits up to
   // half a voxel off the axis), closer than any fixed correction.
   Skeleton s;
-  mask.forEachSet([&](int64_t) { ++s.skeletonVoxels; });
+  s.skeletonVoxels = mask.count();
   SkeletonGraph g = skeleton::buildSkeletonGraph(mask, distance2, d, spacing, origin, p.connectivity);
   progress.update(0.9);
   // Junction clusters of two branches (artefacts of the voxel graph) merge first.
